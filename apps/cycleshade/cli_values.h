@@ -1,0 +1,17 @@
+#pragma once
+// Parsing the command line's compound values; each throws std::invalid_argument with a
+// message that names the option and what was expected.
+#include <string>
+
+#include <cs/core/math.h>
+
+namespace cs::app {
+
+// "x,y,z" -> vector.
+[[nodiscard]] core::Vec3 parse_vec3(const std::string& option, const std::string& text);
+// "WxH" -> width, height (each 1 .. 100000).
+[[nodiscard]] std::pair<int, int> parse_size(const std::string& option, const std::string& text);
+// "a,b" -> pair of numbers.
+[[nodiscard]] std::pair<double, double> parse_pair(const std::string& option, const std::string& text);
+
+}  // namespace cs::app

@@ -1,0 +1,30 @@
+// cycleshade: the command line. Subcommands live in their own files; this one only
+// dispatches and turns every failure into one line on stderr and a non-zero exit.
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "plot_command.h"
+#include "render_command.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"cycleshade: cycle shading and hatched cycle shading (Weiskopf & Hauser 2005)"};
+  app.require_subcommand(1);
+  cs::app::add_render_command(app);
+  cs::app::add_plot_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "cycleshade: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "cycleshade: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,220 @@
+#include "render_command.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+
+#include <cs/geom/builtin_scenes.h>
+#include <cs/io/atomic_write.h>
+#include <cs/io/image_writers.h>
+#include <cs/io/io_error.h>
+#include <cs/io/preset_json.h>
+#include <cs/render/renderer.h>
+
+#include "cli_values.h"
+#include "shading_options.h"
+
+namespace cs::app {
+namespace fs = std::filesystem;
+namespace {
+
+struct RenderOptions {
+  std::string model, scene, output, aov_list, aov_out, size = "800x600";
+  std::string eye, target, up, light, backend = "cpu", eval = "direct";
+  double fov = NAN, ortho = NAN;
+  bool world_light = false, flat = false, verbose = false;
+  int spp = 1;
+  std::string study_type = "line", study_at;
+  double study_orient = NAN, study_tilt = 4.0;
+  long long seed = -1;
+  ShadingOptions shading;
+};
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+std::vector<render::Aov> parse_aovs(const std::string& list) {
+  std::vector<render::Aov> out;
+  std::stringstream ss(list);
+  for (std::string name; std::getline(ss, name, ',');) {
+    const auto a = render::aov_from_string(name);
+    if (!a) throw std::invalid_argument("--aov: unknown channel '" + name + "' (" + join(render::aov_names()) + ")");
+    out.push_back(*a);
+  }
+  if (out.empty()) throw std::invalid_argument("--aov: no channels given");
+  return out;
+}
+
+geom::Scene make_scene(const RenderOptions& o) {
+  if (!o.model.empty())
+    throw std::invalid_argument(o.model + ": model files are not supported by this build yet; use --scene");
+  const std::string name = o.scene.empty() ? geom::kDefaultScene : o.scene;
+  geom::SceneOptions so;
+  geom::Imperfection type;
+  if (o.study_type == "line") type = geom::Imperfection::Line;
+  else if (o.study_type == "triangle") type = geom::Imperfection::Triangle;
+  else throw std::invalid_argument("--study-type: expected line or triangle, got '" + o.study_type + "'");
+  if (!(o.study_tilt > 0 && o.study_tilt < 90))
+    throw std::invalid_argument("--study-tilt: must be between 0 and 90 degrees");
+  if (o.seed >= 0) {
+    so.study = geom::random_study_patch(type, core::radians(o.study_tilt), static_cast<std::uint64_t>(o.seed));
+  } else {
+    so.study.type = type;
+    so.study.tilt = core::radians(o.study_tilt);
+  }
+  if (!o.study_at.empty()) {
+    const auto [lat, lon] = parse_pair("--study-at", o.study_at);
+    so.study.latitude = core::radians(lat);
+    so.study.longitude = core::radians(lon);
+  }
+  if (!std::isnan(o.study_orient)) so.study.orientation = core::radians(o.study_orient);
+  auto scene = geom::builtin_scene(name, so);
+  if (!scene)
+    throw std::invalid_argument("--scene: unknown scene '" + name + "' (" + join(geom::builtin_scene_names()) + ")");
+  return std::move(*scene);
+}
+
+render::RenderSettings make_settings(const RenderOptions& o, const geom::Scene& scene) {
+  render::RenderSettings s;
+  std::tie(s.width, s.height) = parse_size("--size", o.size);
+  s.spp = o.spp;
+  s.camera = scene.camera;
+  if (!o.eye.empty()) s.camera.eye = parse_vec3("--eye", o.eye);
+  if (!o.target.empty()) s.camera.target = parse_vec3("--target", o.target);
+  if (!o.up.empty()) s.camera.up = parse_vec3("--up", o.up);
+  if (!std::isnan(o.fov) && !std::isnan(o.ortho))
+    throw std::invalid_argument("--fov and --ortho exclude each other");
+  if (!std::isnan(o.fov)) s.camera.fov_y = core::radians(o.fov);
+  if (!std::isnan(o.ortho)) {
+    s.camera.projection = geom::Projection::Orthographic;
+    s.camera.view_height = o.ortho;
+  }
+  if (!o.light.empty()) s.light.direction = parse_vec3("--light", o.light);
+  s.light.world_space = o.world_light;
+  s.flat_normals = o.flat;
+  if (o.eval == "direct") s.eval = core::Eval::Direct;
+  else if (o.eval == "lut") s.eval = core::Eval::Lut;
+  else throw std::invalid_argument("--eval: expected lut or direct, got '" + o.eval + "'");
+  s.shading = o.shading.resolve();
+  if (!o.aov_list.empty()) s.aovs = parse_aovs(o.aov_list);
+  if (auto e = render::validate(s); !e.empty()) throw std::invalid_argument(e);
+  return s;
+}
+
+// Fails before any work if `file` could not be written, or is one of the inputs.
+void check_output(const std::string& option, const fs::path& file, const std::vector<std::string>& extensions,
+                  const RenderOptions& o) {
+  std::string ext = file.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  bool ok = false;
+  for (const auto& e : extensions) ok = ok || ext == e;
+  if (!ok) throw std::invalid_argument(option + ": " + file.string() + ": expected a file ending in " + join(extensions));
+  const fs::path dir = file.has_parent_path() ? file.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw io::IoError(file, "directory does not exist");
+  if (::access(dir.c_str(), W_OK) != 0) throw io::IoError(file, "directory is not writable");
+  if (fs::is_directory(file, ec)) throw io::IoError(file, "is a directory");
+  if (!o.model.empty()) io::ensure_not_same_file(file, o.model);
+  if (o.shading.preset_is_file()) io::ensure_not_same_file(file, o.shading.preset);
+}
+
+// Prints a progress line on a terminal, at most every few percent.
+std::function<void(double)> progress_printer(bool enabled) {
+  if (!enabled) return {};
+  auto mutex = std::make_shared<std::mutex>();
+  auto last = std::make_shared<int>(-1);
+  return [mutex, last](double f) {
+    const int percent = static_cast<int>(f * 100);
+    std::lock_guard lock(*mutex);
+    if (percent / 5 == *last / 5 && percent < 100) return;
+    *last = percent;
+    std::fprintf(stderr, "\rrendering %3d%%%s", percent, percent >= 100 ? "\n" : "");
+  };
+}
+
+void run_render(const RenderOptions& o) {
+  const fs::path output = o.output.empty() ? fs::path((o.scene.empty() ? geom::kDefaultScene : o.scene) + std::string(".png")) : fs::path(o.output);
+  check_output("-o", output, {".png"}, o);
+  if (o.aov_list.empty() != o.aov_out.empty())
+    throw std::invalid_argument("--aov and --aov-out go together");
+  if (!o.aov_out.empty()) check_output("--aov-out", o.aov_out, {".npy", ".exr"}, o);
+  if (!o.shading.save_preset.empty()) check_output("--save-preset", o.shading.save_preset, {".json"}, o);
+
+  const geom::Scene scene = make_scene(o);
+  render::RenderSettings settings = make_settings(o, scene);
+  settings.progress = progress_printer(o.verbose || ::isatty(STDERR_FILENO));
+  auto renderer = render::make_renderer(o.backend);
+  const auto start = std::chrono::steady_clock::now();
+  const render::Frame frame = renderer->render(scene, settings);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (o.verbose)
+    std::fprintf(stderr, "%s (%s): %dx%d, %d spp, %.3f s\n", renderer->backend().c_str(),
+                 renderer->device().c_str(), frame.width, frame.height, settings.spp, seconds);
+
+  io::write_png(output, frame.width, frame.height, frame.rgb);
+  std::cout << output.string() << "\n";
+  if (!o.aov_out.empty()) {
+    const fs::path aov(o.aov_out);
+    if (aov.extension() == ".exr") {
+      std::vector<std::string> names;
+      for (render::Aov a : frame.aovs) names.push_back(render::to_string(a));
+      io::write_exr(aov, frame.width, frame.height, names, frame.aov_data);
+    } else {
+      io::write_npy(aov, frame.width, frame.height, static_cast<int>(frame.aovs.size()), frame.aov_data);
+    }
+    std::cout << aov.string() << "\n";
+  }
+  if (!o.shading.save_preset.empty()) {
+    io::write_preset_file(o.shading.save_preset, settings.shading);
+    std::cout << o.shading.save_preset << "\n";
+  }
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& parent) {
+  auto o = std::make_shared<RenderOptions>();
+  CLI::App* cmd = parent.add_subcommand("render", "Render a model or a built-in scene to PNG (and AOVs)");
+  cmd->add_option("MODEL", o->model, "A model file (not yet supported by this build)");
+  cmd->add_option("--scene", o->scene, "Built-in scene: " + join(geom::builtin_scene_names()) +
+                                           " (default " + geom::kDefaultScene + ")");
+  cmd->add_option("-o,--output", o->output, "Output PNG (default SCENE.png); written atomically");
+  cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT in pixels")->capture_default_str();
+  cmd->add_option("--eye", o->eye, "Camera position x,y,z (world units; default frames the scene)");
+  cmd->add_option("--target", o->target, "Point looked at x,y,z (world units)");
+  cmd->add_option("--up", o->up, "Camera up vector x,y,z");
+  cmd->add_option("--fov", o->fov, "Perspective: vertical field of view, degrees");
+  cmd->add_option("--ortho", o->ortho, "Orthographic projection: view height in world units");
+  cmd->add_option("--light", o->light,
+                  "Direction towards the light x,y,z; camera space (x right, y up, z to the viewer) "
+                  "unless --world-light; default 0.5,0.7,1 (top right)");
+  cmd->add_flag("--world-light", o->world_light, "--light is in world space");
+  cmd->add_option("--spp", o->spp, "Samples per pixel (1 .. 4096; the first at the pixel centre)")
+      ->capture_default_str();
+  cmd->add_flag("--flat", o->flat, "Meshes: flat (face) normals instead of interpolated ones");
+  cmd->add_option("--backend", o->backend, "Renderer: " + join(render::backend_names()))->capture_default_str();
+  cmd->add_option("--eval", o->eval, "Mapping functions: direct (summed) or lut (tables)")->capture_default_str();
+  cmd->add_option("--aov", o->aov_list, "Float channels to write, comma-separated: " + join(render::aov_names()));
+  cmd->add_option("--aov-out", o->aov_out, "AOV file: .npy (H, W, C float32) or .exr (named channels)");
+  cmd->add_option("--study-type", o->study_type, "Study scene: imperfection line | triangle")->capture_default_str();
+  cmd->add_option("--study-at", o->study_at, "Study scene: patch centre LAT,LON in degrees");
+  cmd->add_option("--study-orient", o->study_orient, "Study scene: patch rotation, degrees");
+  cmd->add_option("--study-tilt", o->study_tilt, "Study scene: normal tilt in the patch, degrees")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Study scene: draw the patch's place and orientation from this seed");
+  cmd->add_flag("-v,--verbose", o->verbose, "Report the renderer and timing");
+  o->shading.add_to(*cmd);
+  cmd->callback([o] { run_render(*o); });
+}
+
+}  // namespace cs::app

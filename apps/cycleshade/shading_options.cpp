@@ -1,0 +1,112 @@
+#include "shading_options.h"
+
+#include <stdexcept>
+
+#include <cs/core/presets.h>
+#include <cs/io/preset_json.h>
+
+namespace cs::app {
+
+void ShadingOptions::add_to(CLI::App& app) {
+  std::string names;
+  for (const auto& n : core::preset_names()) names += (names.empty() ? "" : ", ") + n;
+  app.add_option("--preset", preset, "Parameter set: a built-in name (" + names +
+                                         ") or a FILE.json (see docs/cli.md)")
+      ->capture_default_str();
+  app.add_option("--mode", mode,
+                 "phong | coolwarm (plain illumination) | cycle | hatched (the pattern over the "
+                 "preset's base illumination)");
+  app.add_option("--base", base, "Illumination under the pattern: none | phong | coolwarm");
+  app.add_option("--highlights", highlights, "Phong specular highlights on top: on | off");
+  app.add_option("--spacing", spacing, "Spacing of the cycle maxima, degrees (0.01 .. 180)");
+  app.add_option("--width", width, "Width of the cycle prototype, degrees (0.01 .. 180)");
+  app.add_option("--profile", profile, "Cycle prototype: gauss | hat | box | ramp");
+  app.add_option("--hspacing", hspacing, "Spacing of the hatching maxima, degrees");
+  app.add_option("--hwidth", hwidth, "Width of the hatching prototype, degrees");
+  app.add_option("--hprofile", hprofile, "Hatching prototype: gauss | hat | box | ramp");
+  app.add_option("--strength", strength, "Weight kc of the cycle pattern (0 .. 10)");
+  app.add_option("--hstrength", hstrength, "Weight kh of the hatching (0 .. 10)");
+  app.add_option("--combine", combine, "How hatching joins the cycles: modulate | add");
+  app.add_option("--arccos", arccos,
+                 "on: alpha = arccos(R.V), equidistant stripes (default); off: (1 - R.V) pi/2");
+  app.add_flag("--silhouettes", silhouettes, "Draw silhouette lines");
+  app.add_option("--save-preset", save_preset, "Also write the effective parameters as JSON");
+}
+
+bool ShadingOptions::preset_is_file() const {
+  return preset.find('/') != std::string::npos ||
+         (preset.size() > 5 && preset.ends_with(".json"));
+}
+
+namespace {
+
+bool on_off(const std::string& option, const std::string& v) {
+  if (v == "on") return true;
+  if (v == "off") return false;
+  throw std::invalid_argument(option + ": expected on or off, got '" + v + "'");
+}
+
+core::ProfileKind profile_kind(const std::string& option, const std::string& v) {
+  if (auto k = core::profile_kind_from_string(v)) return *k;
+  throw std::invalid_argument(option + ": unknown profile '" + v + "' (gauss, hat, box, ramp)");
+}
+
+void set_angle(double& target, double degrees) {
+  // Out-of-range values are kept so that core::validate names them.
+  if (!std::isnan(degrees)) target = core::radians(degrees);
+}
+
+}  // namespace
+
+core::ShadingParams ShadingOptions::resolve() const {
+  core::ShadingParams p;
+  if (preset_is_file()) {
+    p = io::read_preset_file(preset);
+  } else if (auto named = core::preset(preset)) {
+    p = *named;
+  } else {
+    std::string names;
+    for (const auto& n : core::preset_names()) names += (names.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("--preset: unknown preset '" + preset + "' (" + names +
+                                ", or a FILE.json)");
+  }
+  if (!mode.empty()) {
+    if (mode == "phong" || mode == "coolwarm") {
+      p.pattern = core::Pattern::None;
+      p.base = mode == "phong" ? core::Base::Phong : core::Base::CoolWarm;
+      p.highlights = true;
+    } else if (mode == "cycle") {
+      p.pattern = core::Pattern::Cycle;
+    } else if (mode == "hatched") {
+      p.pattern = core::Pattern::Hatched;
+    } else {
+      throw std::invalid_argument("--mode: unknown mode '" + mode +
+                                  "' (phong, coolwarm, cycle, hatched)");
+    }
+  }
+  if (!base.empty()) {
+    const auto b = core::base_from_string(base);
+    if (!b) throw std::invalid_argument("--base: unknown base '" + base + "' (none, phong, coolwarm)");
+    p.base = *b;
+  }
+  if (!highlights.empty()) p.highlights = on_off("--highlights", highlights);
+  if (!arccos.empty()) p.cycle.arccos = on_off("--arccos", arccos);
+  if (!profile.empty()) p.cycle.g.profile.kind = profile_kind("--profile", profile);
+  if (!hprofile.empty()) p.hatch.g.profile.kind = profile_kind("--hprofile", hprofile);
+  if (!combine.empty()) {
+    const auto c = core::hatch_combine_from_string(combine);
+    if (!c) throw std::invalid_argument("--combine: expected modulate or add, got '" + combine + "'");
+    p.hatch.combine = *c;
+  }
+  set_angle(p.cycle.g.spacing, spacing);
+  set_angle(p.cycle.g.profile.width, width);
+  set_angle(p.hatch.g.spacing, hspacing);
+  set_angle(p.hatch.g.profile.width, hwidth);
+  if (!std::isnan(strength)) p.cycle.strength = strength;
+  if (!std::isnan(hstrength)) p.hatch.strength = hstrength;
+  if (silhouettes) p.silhouette.enabled = true;
+  if (auto e = core::validate(p); !e.empty()) throw std::invalid_argument(e);
+  return p;
+}
+
+}  // namespace cs::app

@@ -1,0 +1,27 @@
+#pragma once
+// The shading options shared by `render` and `plot`: a preset, then overrides.
+#include <cmath>
+#include <string>
+
+#include <CLI/App.hpp>
+
+#include <cs/core/shading_params.h>
+
+namespace cs::app {
+
+struct ShadingOptions {
+  std::string preset = "default";
+  std::string mode, base, profile, hprofile, arccos, highlights, combine;
+  double spacing = NAN, width = NAN, hspacing = NAN, hwidth = NAN;
+  double strength = NAN, hstrength = NAN;
+  bool silhouettes = false;
+  std::string save_preset;
+
+  void add_to(CLI::App& app);
+  // The preset with the overrides applied; throws std::invalid_argument or IoError.
+  [[nodiscard]] core::ShadingParams resolve() const;
+  // True if `preset` names a file rather than a built-in preset.
+  [[nodiscard]] bool preset_is_file() const;
+};
+
+}  // namespace cs::app

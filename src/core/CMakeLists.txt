@@ -1,0 +1,18 @@
+# cs::core: the shading model as plain C++. No OpenGL, no file formats.
+add_library(cs_core
+  profile.cpp
+  mapping_function.cpp
+  mapping_table.cpp
+  reflection.cpp
+  hatching.cpp
+  illumination.cpp
+  shading_params.cpp
+  presets.cpp
+  shading_model.cpp)
+add_library(cs::core ALIAS cs_core)
+target_include_directories(cs_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cs_core PUBLIC glm::glm)
+# Poison the desktop GL headers: with these defined, <epoxy/gl.h> stops with #error and
+# <GL/gl.h> declares nothing, so a stray GL include in core fails to compile.
+target_compile_definitions(cs_core PRIVATE __gl_h_ __glext_h_ __gl_glext_h_)
+cs_set_warnings(cs_core)

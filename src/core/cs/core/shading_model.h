@@ -1,0 +1,73 @@
+#pragma once
+// Shading one point of a surface: all terms of the model from N, L, V and the image axes.
+#include <memory>
+
+#include "cs/core/mapping_table.h"
+#include "cs/core/shading_params.h"
+
+namespace cs::core {
+
+// How the mapping functions are evaluated: summed on the fly, or looked up in tables.
+enum class Eval { Direct, Lut };
+
+// Everything known at a surface point, as unit vectors in world space.
+struct SurfacePoint {
+  Vec3 normal;     // N, turned to face the viewer (N.V >= 0)
+  Vec3 to_light;   // L
+  Vec3 to_viewer;  // V
+  Vec3 up;         // U, the image's up vector
+};
+
+// The arguments of g_c and g_h at a point, before any table or level.
+struct PatternArguments {
+  double r_dot_v = 1;  // R.V
+  double cycle = 0;    // argument of g_c: arccos(R.V), or (1 - R.V) pi/2 with arccos off
+  double hatch = 0;    // argument of g_h, from Eq. 5 likewise; 0 where undefined
+  bool hatch_defined = false;  // false at perfect and opposite reflection
+};
+
+// Anti-aliasing levels (spec section 4); 0 is the unfiltered function.
+struct Levels {
+  double cycle = 0;
+  double hatch = 0;
+};
+
+// The shaded colour and the intermediate terms (the renderer's AOVs).
+struct ShadingTerms {
+  Rgb colour{0};    // final colour, clamped to [0, 1]
+  double s_c = 0;   // g_c at the cycle argument: raw sum (filtered when a level is given)
+  double s_h = 0;   // g_h at the hatch argument, before fading (filtered likewise)
+  double fade = 0;  // hatch fading weight, 0 at perfect and opposite reflection
+  double alpha = 0; // arccos(R.V), radians
+  double n_dot_l = 0;
+};
+
+class ShadingModel {
+ public:
+  // `params` must pass validate(). With Eval::Lut the 1D and 2D tables are built here.
+  ShadingModel(ShadingParams params, Eval eval);
+  ~ShadingModel();
+  ShadingModel(ShadingModel&&) noexcept;
+  ShadingModel& operator=(ShadingModel&&) noexcept;
+
+  [[nodiscard]] PatternArguments arguments(const SurfacePoint& p) const;
+  [[nodiscard]] ShadingTerms shade(const SurfacePoint& p, const Levels& levels = {}) const;
+
+  // g_c and g_h at an argument and level, by the chosen evaluation.
+  [[nodiscard]] MappingValue cycle_value(double argument, double level) const;
+  [[nodiscard]] MappingValue hatch_value(double argument, double level) const;
+
+  [[nodiscard]] const ShadingParams& params() const { return params_; }
+  [[nodiscard]] Eval eval() const { return eval_; }
+
+ private:
+  struct Tables;
+  ShadingParams params_;
+  Eval eval_;
+  std::unique_ptr<Tables> tables_;
+};
+
+// The argument of a mapping function for a cosine d: arccos(d), or (1 - d) pi / 2.
+[[nodiscard]] double pattern_argument(double cosine, bool arccos);
+
+}  // namespace cs::core

@@ -1,0 +1,71 @@
+#pragma once
+// The one parameter struct of the shading model: core evaluates it, the renderers pass it
+// on unchanged. Angles in radians. See docs/model.md for how the terms combine.
+#include <optional>
+#include <string>
+
+#include "cs/core/illumination.h"
+#include "cs/core/mapping_function.h"
+
+namespace cs::core {
+
+// What replaces (or joins) the specular term.
+enum class Pattern {
+  None,     // plain illumination (Phong or cool/warm)
+  Cycle,    // cycle shading, Eq. 2-3
+  Hatched,  // cycle shading plus hatching, Eq. 4-5
+};
+
+// Ordinary illumination underneath the pattern.
+enum class Base { None, Phong, CoolWarm };
+
+// How the hatched pattern joins the cycle pattern.
+enum class HatchCombine {
+  Modulate,  // P_c * lerp(1, P_h, kh * fade): one pattern as colour, the other as luminance (Fig. 10)
+  Add,       // gap + (P_c - gap) + kh * fade * (P_h - gap): both around a grey gap (Fig. 9d)
+};
+
+struct CycleParams {
+  MappingFunction g;           // g_c
+  bool arccos = true;          // alpha = arccos(R.V) (Eq. 2); off: alpha = (1 - R.V) pi / 2 (Fig. 4)
+  double strength = 0.6;       // kc: weight of the pattern added to the base
+  double lambert_weight = 0.75;  // wt of w(d) = wt d + (1 - wt)
+};
+
+struct HatchParams {
+  MappingFunction g;  // g_h, over the angle of Eq. 4/5 (same arccos setting as the cycle term)
+  double strength = 0.6;  // kh
+  HatchCombine combine = HatchCombine::Modulate;
+};
+
+// Silhouette lines: where the (viewer-facing) normal is nearly perpendicular to V.
+struct SilhouetteParams {
+  bool enabled = false;
+  double threshold = 0.2;  // line where N.V < threshold
+  Rgb colour{0.0};
+};
+
+struct ShadingParams {
+  Pattern pattern = Pattern::Cycle;
+  Base base = Base::Phong;
+  bool highlights = false;  // add the Phong specular term (ks) on top
+  PhongParams phong;
+  CoolWarmParams cool_warm;
+  CycleParams cycle;
+  HatchParams hatch;
+  SilhouetteParams silhouette;
+};
+
+// Names for the enums (CLI, JSON); nullopt for an unknown name.
+[[nodiscard]] std::string to_string(Pattern p);
+[[nodiscard]] std::string to_string(Base b);
+[[nodiscard]] std::string to_string(HatchCombine c);
+[[nodiscard]] std::optional<Pattern> pattern_from_string(const std::string& s);
+[[nodiscard]] std::optional<Base> base_from_string(const std::string& s);
+[[nodiscard]] std::optional<HatchCombine> hatch_combine_from_string(const std::string& s);
+
+// Empty if the parameters can be evaluated, else one line naming the first bad value.
+// Limits keep tables and sums bounded: spacing and widths in [0.01 deg, 180 deg].
+[[nodiscard]] std::string validate(const ShadingParams& p);
+
+}  // namespace cs::core

@@ -1,0 +1,102 @@
+#include "cs/core/shading_model.h"
+
+#include <cmath>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+#include "cs/core/hatching.h"
+#include "cs/core/reflection.h"
+
+namespace cs::core {
+
+// Rows per octave of the 2D tables: fine enough that bilinear lookup in lambda stays
+// within the bound the tests state.
+constexpr int kRowsPerLevel = 16;
+
+struct ShadingModel::Tables {
+  MappingTable1D cycle_1d, hatch_1d;
+  MappingTable2D cycle_2d, hatch_2d;
+  Tables(const ShadingParams& p)
+      : cycle_1d(p.cycle.g, recommended_samples(p.cycle.g)),
+        hatch_1d(p.hatch.g, recommended_samples(p.hatch.g)),
+        cycle_2d(p.cycle.g, recommended_samples(p.cycle.g), kRowsPerLevel),
+        hatch_2d(p.hatch.g, recommended_samples(p.hatch.g), kRowsPerLevel) {}
+};
+
+ShadingModel::ShadingModel(ShadingParams params, Eval eval)
+    : params_(std::move(params)), eval_(eval) {
+  if (eval_ == Eval::Lut) tables_ = std::make_unique<Tables>(params_);
+}
+ShadingModel::~ShadingModel() = default;
+ShadingModel::ShadingModel(ShadingModel&&) noexcept = default;
+ShadingModel& ShadingModel::operator=(ShadingModel&&) noexcept = default;
+
+double pattern_argument(double cosine, bool arccos) {
+  const double d = std::clamp(cosine, -1.0, 1.0);
+  return arccos ? std::acos(d) : (1.0 - d) * kPi / 2.0;
+}
+
+MappingValue ShadingModel::cycle_value(double argument, double level) const {
+  if (tables_) return level > 0 ? tables_->cycle_2d.lookup(argument, level)
+                                : tables_->cycle_1d.lookup(argument);
+  return level > 0 ? evaluate_at_level(params_.cycle.g, argument, level)
+                   : evaluate(params_.cycle.g, argument);
+}
+
+MappingValue ShadingModel::hatch_value(double argument, double level) const {
+  if (tables_) return level > 0 ? tables_->hatch_2d.lookup(argument, level)
+                                : tables_->hatch_1d.lookup(argument);
+  return level > 0 ? evaluate_at_level(params_.hatch.g, argument, level)
+                   : evaluate(params_.hatch.g, argument);
+}
+
+PatternArguments ShadingModel::arguments(const SurfacePoint& p) const {
+  PatternArguments a;
+  const Vec3 r = mirror_reflection(p.normal, p.to_light);
+  a.r_dot_v = std::clamp(glm::dot(r, p.to_viewer), -1.0, 1.0);
+  a.cycle = pattern_argument(a.r_dot_v, params_.cycle.arccos);
+  if (const auto c = hatch_cosine_3d(r, a.r_dot_v, p.to_viewer, p.up)) {
+    a.hatch = pattern_argument(*c, params_.cycle.arccos);
+    a.hatch_defined = true;
+  }
+  return a;
+}
+
+ShadingTerms ShadingModel::shade(const SurfacePoint& p, const Levels& levels) const {
+  const ShadingParams& q = params_;
+  ShadingTerms t;
+  t.n_dot_l = glm::dot(p.normal, p.to_light);
+  const PatternArguments a = arguments(p);
+  t.alpha = std::acos(a.r_dot_v);
+
+  const MappingValue c = cycle_value(a.cycle, levels.cycle);
+  const MappingValue h = hatch_value(a.hatch, levels.hatch);
+  t.s_c = c.sum;
+  t.s_h = h.sum;
+  t.fade = a.hatch_defined ? hatch_fade(q.cycle.g, a.cycle) : 0.0;
+
+  Rgb colour{0.0};
+  if (q.base == Base::Phong) colour += phong_diffuse(q.phong, t.n_dot_l);
+  if (q.base == Base::CoolWarm) colour += cool_warm(q.cool_warm, t.n_dot_l);
+  if (q.highlights)
+    colour += Rgb{phong_specular(q.phong, t.n_dot_l, a.r_dot_v)};
+
+  if (q.pattern != Pattern::None) {
+    Rgb pattern = c.rgb;
+    if (q.pattern == Pattern::Hatched) {
+      const double k = q.hatch.strength * t.fade;
+      if (q.hatch.combine == HatchCombine::Modulate)
+        pattern = c.rgb * (Rgb{1.0} + k * (h.rgb - Rgb{1.0}));
+      else
+        pattern = c.rgb + k * (h.rgb - q.hatch.g.gap);
+    }
+    colour += q.cycle.strength * lambert_weight(q.cycle.lambert_weight, t.n_dot_l) * pattern;
+  }
+  if (q.silhouette.enabled && glm::dot(p.normal, p.to_viewer) < q.silhouette.threshold)
+    colour = q.silhouette.colour;
+  t.colour = glm::clamp(colour, Rgb{0.0}, Rgb{1.0});
+  return t;
+}
+
+}  // namespace cs::core

@@ -1,0 +1,110 @@
+#include "cs/core/shading_params.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace cs::core {
+
+std::string to_string(Pattern p) {
+  switch (p) {
+    case Pattern::None: return "none";
+    case Pattern::Cycle: return "cycle";
+    case Pattern::Hatched: return "hatched";
+  }
+  return "?";
+}
+
+std::string to_string(Base b) {
+  switch (b) {
+    case Base::None: return "none";
+    case Base::Phong: return "phong";
+    case Base::CoolWarm: return "coolwarm";
+  }
+  return "?";
+}
+
+std::string to_string(HatchCombine c) {
+  return c == HatchCombine::Modulate ? "modulate" : "add";
+}
+
+std::optional<Pattern> pattern_from_string(const std::string& s) {
+  if (s == "none") return Pattern::None;
+  if (s == "cycle") return Pattern::Cycle;
+  if (s == "hatched") return Pattern::Hatched;
+  return std::nullopt;
+}
+
+std::optional<Base> base_from_string(const std::string& s) {
+  if (s == "none") return Base::None;
+  if (s == "phong") return Base::Phong;
+  if (s == "coolwarm") return Base::CoolWarm;
+  return std::nullopt;
+}
+
+std::optional<HatchCombine> hatch_combine_from_string(const std::string& s) {
+  if (s == "modulate") return HatchCombine::Modulate;
+  if (s == "add") return HatchCombine::Add;
+  return std::nullopt;
+}
+
+namespace {
+
+constexpr double kMinAngle = radians(0.01);
+constexpr double kMaxAngle = kPi;
+constexpr int kMaxIndex = 100000;
+
+bool finite(const Rgb& c) { return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b); }
+
+std::string check_angle(const char* name, double v) {
+  if (!std::isfinite(v) || v < kMinAngle || v > kMaxAngle) {
+    std::ostringstream s;
+    s << name << " must be between 0.01 and 180 degrees, got " << degrees(v);
+    return s.str();
+  }
+  return {};
+}
+
+std::string check_mapping(const char* which, const MappingFunction& g) {
+  const std::string prefix = std::string(which) + " ";
+  if (auto e = check_angle((prefix + "spacing").c_str(), g.spacing); !e.empty()) return e;
+  if (auto e = check_angle((prefix + "width").c_str(), g.profile.width); !e.empty()) return e;
+  if (g.imax && (*g.imax < 0 || *g.imax > kMaxIndex))
+    return prefix + "imax must be between 0 and " + std::to_string(kMaxIndex);
+  for (double w : g.weights)
+    if (!std::isfinite(w)) return prefix + "weights must be finite numbers";
+  for (const Rgb& c : g.colours)
+    if (!finite(c)) return prefix + "colours must be finite numbers";
+  if (!finite(g.gap)) return prefix + "gap colour must be finite";
+  return {};
+}
+
+std::string check_range(const char* name, double v, double lo, double hi) {
+  if (!std::isfinite(v) || v < lo || v > hi) {
+    std::ostringstream s;
+    s << name << " must be between " << lo << " and " << hi << ", got " << v;
+    return s.str();
+  }
+  return {};
+}
+
+}  // namespace
+
+std::string validate(const ShadingParams& p) {
+  if (auto e = check_mapping("cycle", p.cycle.g); !e.empty()) return e;
+  if (auto e = check_mapping("hatch", p.hatch.g); !e.empty()) return e;
+  if (auto e = check_range("cycle strength", p.cycle.strength, 0, 10); !e.empty()) return e;
+  if (auto e = check_range("hatch strength", p.hatch.strength, 0, 10); !e.empty()) return e;
+  if (auto e = check_range("lambert weight", p.cycle.lambert_weight, 0, 1); !e.empty()) return e;
+  if (auto e = check_range("ka", p.phong.ka, 0, 10); !e.empty()) return e;
+  if (auto e = check_range("kd", p.phong.kd, 0, 10); !e.empty()) return e;
+  if (auto e = check_range("ks", p.phong.ks, 0, 10); !e.empty()) return e;
+  if (auto e = check_range("ns", p.phong.ns, 0, 100000); !e.empty()) return e;
+  if (auto e = check_range("silhouette threshold", p.silhouette.threshold, 0, 1); !e.empty())
+    return e;
+  if (!finite(p.phong.colour) || !finite(p.silhouette.colour) || !finite(p.cool_warm.cool) ||
+      !finite(p.cool_warm.warm) || !finite(p.cool_warm.object))
+    return "colours must be finite numbers";
+  return {};
+}
+
+}  // namespace cs::core

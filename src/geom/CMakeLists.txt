@@ -1,0 +1,13 @@
+# cs::geom: cameras, rays, analytic surfaces, triangle meshes and the built-in scenes.
+add_library(cs_geom
+  camera.cpp
+  sphere.cpp
+  torus.cpp
+  height_field.cpp
+  study_sphere.cpp
+  triangle_mesh.cpp
+  builtin_scenes.cpp)
+add_library(cs::geom ALIAS cs_geom)
+target_include_directories(cs_geom PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cs_geom PUBLIC cs::core)
+cs_set_warnings(cs_geom)

@@ -1,0 +1,39 @@
+#pragma once
+// Pinhole (perspective) and orthographic cameras. Pixel (i, j), i from the left and j
+// from the top, covers [i, i+1) x [j, j+1); its centre is (i + 0.5, j + 0.5).
+#include <string>
+
+#include "cs/geom/ray.h"
+
+namespace cs::geom {
+
+enum class Projection { Perspective, Orthographic };
+
+struct Camera {
+  Projection projection = Projection::Perspective;
+  Vec3 eye{0, 0, 4};
+  Vec3 target{0, 0, 0};
+  Vec3 up{0, 1, 0};
+  double fov_y = core::radians(40);  // perspective: vertical field of view, radians
+  double view_height = 2.5;          // orthographic: height of the view in world units
+};
+
+// The camera's orthonormal frame: x right, y up, z towards the viewer (backwards).
+struct CameraFrame {
+  Vec3 right, up, back;
+  // A camera-space direction (x right, y up, z towards the viewer) in world space.
+  [[nodiscard]] Vec3 to_world(const Vec3& camera_space) const {
+    return camera_space.x * right + camera_space.y * up + camera_space.z * back;
+  }
+};
+
+// Empty if the camera is usable, else one line naming the problem.
+[[nodiscard]] std::string validate(const Camera& camera);
+[[nodiscard]] CameraFrame camera_frame(const Camera& camera);
+
+// The ray through image point (x, y) in pixel units (x from the left, y from the top) of a
+// width x height image.
+[[nodiscard]] Ray primary_ray(const Camera& camera, const CameraFrame& frame, int width,
+                              int height, double x, double y);
+
+}  // namespace cs::geom

@@ -1,0 +1,37 @@
+#pragma once
+#include <functional>
+
+#include "cs/geom/analytic_surface.h"
+
+namespace cs::geom {
+
+// Height and its gradient at (x, y).
+struct HeightSample {
+  double z = 0, dz_dx = 0, dz_dy = 0;
+};
+using HeightFunction = std::function<HeightSample(double x, double y)>;
+
+// The surface z = f(x, y) over [x0, x1] x [y0, y1]. The ray is marched in steps that cannot
+// pass the surface (|F| / Lipschitz bound of F(t) = z(t) - f(x(t), y(t))), then polished by
+// Newton's method; the normal is the exact one, normalize(-f_x, -f_y, 1).
+class HeightField : public AnalyticSurface {
+ public:
+  // `max_slope` bounds |grad f| over the domain.
+  HeightField(HeightFunction f, double x0, double x1, double y0, double y1, double z_lo,
+              double z_hi, double max_slope);
+  [[nodiscard]] std::optional<SurfaceHit> intersect(const Ray& ray, double t_min,
+                                                    double t_max) const override;
+  [[nodiscard]] Bounds bounds() const override { return bounds_; }
+  [[nodiscard]] HeightSample sample(double x, double y) const { return f_(x, y); }
+
+ private:
+  HeightFunction f_;
+  Bounds bounds_;
+  double max_slope_;
+};
+
+// Largest |grad f| on an n x n grid over the domain: an estimate for HeightField's bound.
+[[nodiscard]] double sampled_max_slope(const HeightFunction& f, double x0, double x1, double y0,
+                                       double y1, int n = 512);
+
+}  // namespace cs::geom

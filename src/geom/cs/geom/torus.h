@@ -1,0 +1,22 @@
+#pragma once
+#include "cs/geom/analytic_surface.h"
+
+namespace cs::geom {
+
+// A torus about the z axis through the origin: major radius R, minor radius r.
+// Intersected by sphere tracing its exact distance function down to 1e-12, then the
+// normal is the exact gradient at the hit.
+class Torus : public AnalyticSurface {
+ public:
+  Torus(double major = 1.0, double minor = 0.4) : major_(major), minor_(minor) {}
+  [[nodiscard]] std::optional<SurfaceHit> intersect(const Ray& ray, double t_min,
+                                                    double t_max) const override;
+  [[nodiscard]] Bounds bounds() const override;
+  [[nodiscard]] double distance(const Vec3& p) const;
+  [[nodiscard]] Vec3 normal(const Vec3& p) const;
+
+ private:
+  double major_, minor_;
+};
+
+}  // namespace cs::geom

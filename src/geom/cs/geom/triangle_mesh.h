@@ -1,0 +1,33 @@
+#pragma once
+// An indexed triangle mesh (32-bit indices), single precision as renderers want it.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "cs/geom/ray.h"
+
+namespace cs::geom {
+
+struct TriangleMesh {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;   // per vertex, unit; empty: flat shading only
+  std::vector<std::uint32_t> indices;  // three per triangle, counter-clockwise seen from outside
+
+  [[nodiscard]] std::size_t triangle_count() const { return indices.size() / 3; }
+  [[nodiscard]] Bounds bounds() const;
+};
+
+// Empty if the mesh can be rendered, else one line naming the problem (no triangles, an
+// index out of range, a non-finite position or normal, normals of the wrong count).
+[[nodiscard]] std::string validate(const TriangleMesh& mesh);
+
+// Area-weighted vertex normals from the faces (for meshes that come without normals).
+void compute_vertex_normals(TriangleMesh& mesh);
+
+// A UV sphere with `stacks` x `slices` quads and exact per-vertex normals.
+[[nodiscard]] TriangleMesh tessellate_sphere(const Vec3& centre, double radius, int stacks,
+                                             int slices);
+
+}  // namespace cs::geom

@@ -1,0 +1,11 @@
+# cs::io: files in and out. Image writers take plain buffers, so io needs no renderer.
+add_library(cs_io
+  atomic_write.cpp
+  png_image.cpp
+  npy_image.cpp
+  exr_image.cpp
+  preset_json.cpp)
+add_library(cs::io ALIAS cs_io)
+target_include_directories(cs_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cs_io PUBLIC cs::core PRIVATE PNG::PNG OpenEXR::OpenEXR nlohmann_json::nlohmann_json)
+cs_set_warnings(cs_io)

@@ -1,0 +1,19 @@
+#pragma once
+// The reference renderer: rays cast through every pixel, analytic surfaces intersected
+// exactly, meshes through Embree, rows in parallel with TBB, every sample shaded by core.
+#include "cs/render/renderer.h"
+
+namespace cs::render {
+
+class CpuRenderer : public Renderer {
+ public:
+  [[nodiscard]] Frame render(const geom::Scene& scene, const RenderSettings& settings) override;
+  [[nodiscard]] std::string backend() const override { return "cpu"; }
+  [[nodiscard]] std::string device() const override { return "embree"; }
+};
+
+// Sub-pixel offset of sample s in [0, 1)^2: the centre for s = 0, then the R2
+// low-discrepancy sequence, which covers the pixel evenly for any sample count.
+[[nodiscard]] std::pair<double, double> sample_offset(int s);
+
+}  // namespace cs::render

@@ -1,0 +1,33 @@
+#pragma once
+// The scene's triangle meshes in an Embree BVH. Embree stays inside this file pair.
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <cs/geom/ray.h>
+#include <cs/geom/triangle_mesh.h>
+
+namespace cs::render {
+
+class EmbreeMeshes {
+ public:
+  // Builds one BVH over all meshes; throws std::runtime_error if Embree fails. The meshes
+  // must outlive this object (their buffers are shared, not copied).
+  EmbreeMeshes(const std::vector<geom::TriangleMesh>& meshes, bool flat_normals);
+  ~EmbreeMeshes();
+  EmbreeMeshes(const EmbreeMeshes&) = delete;
+  EmbreeMeshes& operator=(const EmbreeMeshes&) = delete;
+
+  // The nearest hit in (t_min, t_max); thread-safe.
+  [[nodiscard]] std::optional<geom::SurfaceHit> intersect(const geom::Ray& ray, double t_min,
+                                                          double t_max) const;
+  [[nodiscard]] bool empty() const { return meshes_.empty(); }
+
+ private:
+  struct Handles;
+  std::unique_ptr<Handles> handles_;
+  const std::vector<geom::TriangleMesh>& meshes_;
+  bool flat_normals_;
+};
+
+}  // namespace cs::render

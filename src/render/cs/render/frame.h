@@ -1,0 +1,27 @@
+#pragma once
+// A rendered image: RGB plus the requested AOV channels, row 0 at the top.
+#include <cstddef>
+#include <vector>
+
+#include "cs/render/aov.h"
+
+namespace cs::render {
+
+struct Frame {
+  int width = 0, height = 0;
+  std::vector<float> rgb;  // width * height * 3, linear values in [0, 1]
+  std::vector<Aov> aovs;   // channel order as requested
+  std::vector<float> aov_data;  // width * height * aovs.size(), channels interleaved
+
+  Frame() = default;
+  Frame(int w, int h, std::vector<Aov> channels);
+  [[nodiscard]] std::size_t pixel(int x, int y) const {
+    return static_cast<std::size_t>(y) * width + x;
+  }
+  // Value of channel c (index into aovs) at pixel (x, y).
+  [[nodiscard]] float aov(int x, int y, std::size_t c) const {
+    return aov_data[pixel(x, y) * aovs.size() + c];
+  }
+};
+
+}  // namespace cs::render

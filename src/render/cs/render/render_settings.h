@@ -1,0 +1,46 @@
+#pragma once
+// Everything a renderer needs besides the scene.
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <cs/core/shading_model.h>
+#include <cs/geom/camera.h>
+
+#include "cs/render/aov.h"
+
+namespace cs::render {
+
+struct Light {
+  core::Vec3 direction{0.5, 0.7, 1.0};  // towards the light (any length > 0)
+  bool world_space = false;  // false: camera space (x right, y up, z towards the viewer)
+};
+
+struct RenderSettings {
+  int width = 800, height = 600;
+  int spp = 1;  // samples per pixel; the first at the pixel centre
+  geom::Camera camera;
+  Light light;
+  core::ShadingParams shading;
+  core::Eval eval = core::Eval::Direct;
+  bool flat_normals = false;  // meshes: the face normal instead of interpolated vertex normals
+  core::Rgb background{0.16, 0.17, 0.2};  // dark, so that bright surfaces stand out
+  std::vector<Aov> aovs;
+  // Called with the fraction done (0..1) from worker threads, at most once per row; may be empty.
+  std::function<void(double)> progress;
+};
+
+// Bytes a frame of these settings takes (colour and AOVs, float32).
+[[nodiscard]] std::size_t frame_bytes(const RenderSettings& s);
+// The most a frame may take: 4 GiB.
+inline constexpr std::size_t kFrameBudgetBytes = std::size_t{4} << 30;
+inline constexpr int kMaxSpp = 4096;
+
+// Empty if the settings can be rendered, else one line naming the first problem.
+[[nodiscard]] std::string validate(const RenderSettings& s);
+
+// The light direction in world space, unit length, for a camera frame.
+[[nodiscard]] core::Vec3 world_light(const Light& light, const geom::CameraFrame& frame);
+
+}  // namespace cs::render

@@ -1,0 +1,44 @@
+#include "cs/render/render_settings.h"
+
+#include <cmath>
+#include <sstream>
+
+#include <glm/geometric.hpp>
+
+namespace cs::render {
+
+std::size_t frame_bytes(const RenderSettings& s) {
+  const std::size_t pixels = static_cast<std::size_t>(std::max(s.width, 0)) * std::max(s.height, 0);
+  return pixels * (3 + s.aovs.size()) * sizeof(float);
+}
+
+std::string validate(const RenderSettings& s) {
+  if (s.width <= 0 || s.height <= 0) {
+    std::ostringstream m;
+    m << "image size must be positive, got " << s.width << "x" << s.height;
+    return m.str();
+  }
+  if (frame_bytes(s) > kFrameBudgetBytes) {
+    std::ostringstream m;
+    m << "image size " << s.width << "x" << s.height << " needs "
+      << frame_bytes(s) / (1 << 20) << " MiB, over the budget of "
+      << kFrameBudgetBytes / (1 << 20) << " MiB";
+    return m.str();
+  }
+  if (s.spp < 1 || s.spp > kMaxSpp)
+    return "samples per pixel must be between 1 and " + std::to_string(kMaxSpp) + ", got " +
+           std::to_string(s.spp);
+  const core::Vec3& l = s.light.direction;
+  if (!std::isfinite(l.x) || !std::isfinite(l.y) || !std::isfinite(l.z))
+    return "light direction must be finite";
+  if (glm::length(l) < 1e-12) return "light direction is the zero vector";
+  if (auto e = geom::validate(s.camera); !e.empty()) return e;
+  return core::validate(s.shading);
+}
+
+core::Vec3 world_light(const Light& light, const geom::CameraFrame& frame) {
+  const core::Vec3 d = glm::normalize(light.direction);
+  return light.world_space ? d : glm::normalize(frame.to_world(d));
+}
+
+}  // namespace cs::render
