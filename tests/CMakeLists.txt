@@ -1,1 +1,52 @@
+include(GoogleTest)
 
+# cs_test(NAME LABEL SOURCES... LIBS ...): one GoogleTest executable, its cases registered
+# with CTest under LABEL (unit: CPU only; integration: runs the cycleshade program).
+function(cs_test name label)
+  cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${T_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    CS_CYCLESHADE_EXE="$<TARGET_FILE:cycleshade>"
+    CS_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
+  cs_set_warnings(${name})
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test-output)
+
+cs_test(core_test unit
+  core/profile_test.cpp
+  core/mapping_function_test.cpp
+  core/mapping_table_test.cpp
+  core/reflection_test.cpp
+  core/hatching_test.cpp
+  core/illumination_test.cpp
+  core/shading_model_test.cpp
+  core/presets_test.cpp
+  LIBS cs::core)
+
+cs_test(geom_test unit
+  geom/camera_test.cpp
+  geom/analytic_surfaces_test.cpp
+  geom/builtin_scenes_test.cpp
+  geom/triangle_mesh_test.cpp
+  LIBS cs::geom)
+
+cs_test(io_test unit
+  io/image_writers_test.cpp
+  io/preset_json_test.cpp
+  LIBS cs::io)
+
+cs_test(render_test unit
+  render/cpu_renderer_test.cpp
+  render/mapping_plot_test.cpp
+  LIBS cs::render)
+
+cs_test(cli_test integration
+  integration/cli_aov_test.cpp
+  integration/cli_errors_test.cpp
+  integration/cli_run.cpp
+  LIBS cs::io cs::core)
+add_dependencies(cli_test cycleshade)

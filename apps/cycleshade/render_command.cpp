@@ -9,6 +9,7 @@
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -29,11 +30,12 @@ namespace {
 struct RenderOptions {
   std::string model, scene, output, aov_list, aov_out, size = "800x600";
   std::string eye, target, up, light, backend = "cpu", eval = "direct";
-  double fov = NAN, ortho = NAN;
+  std::optional<double> fov, ortho;  // only when given, so a NaN reaches validation
   bool world_light = false, flat = false, verbose = false;
   int spp = 1;
   std::string study_type = "line", study_at;
-  double study_orient = NAN, study_tilt = 4.0;
+  std::optional<double> study_orient;
+  double study_tilt = 4.0;
   long long seed = -1;
   ShadingOptions shading;
 };
@@ -78,7 +80,7 @@ geom::Scene make_scene(const RenderOptions& o) {
     so.study.latitude = core::radians(lat);
     so.study.longitude = core::radians(lon);
   }
-  if (!std::isnan(o.study_orient)) so.study.orientation = core::radians(o.study_orient);
+  if (o.study_orient) so.study.orientation = core::radians(*o.study_orient);
   auto scene = geom::builtin_scene(name, so);
   if (!scene)
     throw std::invalid_argument("--scene: unknown scene '" + name + "' (" + join(geom::builtin_scene_names()) + ")");
@@ -93,12 +95,11 @@ render::RenderSettings make_settings(const RenderOptions& o, const geom::Scene& 
   if (!o.eye.empty()) s.camera.eye = parse_vec3("--eye", o.eye);
   if (!o.target.empty()) s.camera.target = parse_vec3("--target", o.target);
   if (!o.up.empty()) s.camera.up = parse_vec3("--up", o.up);
-  if (!std::isnan(o.fov) && !std::isnan(o.ortho))
-    throw std::invalid_argument("--fov and --ortho exclude each other");
-  if (!std::isnan(o.fov)) s.camera.fov_y = core::radians(o.fov);
-  if (!std::isnan(o.ortho)) {
+  if (o.fov && o.ortho) throw std::invalid_argument("--fov and --ortho exclude each other");
+  if (o.fov) s.camera.fov_y = core::radians(*o.fov);
+  if (o.ortho) {
     s.camera.projection = geom::Projection::Orthographic;
-    s.camera.view_height = o.ortho;
+    s.camera.view_height = *o.ortho;
   }
   if (!o.light.empty()) s.light.direction = parse_vec3("--light", o.light);
   s.light.world_space = o.world_light;

@@ -51,9 +51,9 @@ core::ProfileKind profile_kind(const std::string& option, const std::string& v) 
   throw std::invalid_argument(option + ": unknown profile '" + v + "' (gauss, hat, box, ramp)");
 }
 
-void set_angle(double& target, double degrees) {
+void set_angle(double& target, const std::optional<double>& degrees) {
   // Out-of-range values are kept so that core::validate names them.
-  if (!std::isnan(degrees)) target = core::radians(degrees);
+  if (degrees) target = core::radians(*degrees);
 }
 
 }  // namespace
@@ -102,8 +102,8 @@ core::ShadingParams ShadingOptions::resolve() const {
   set_angle(p.cycle.g.profile.width, width);
   set_angle(p.hatch.g.spacing, hspacing);
   set_angle(p.hatch.g.profile.width, hwidth);
-  if (!std::isnan(strength)) p.cycle.strength = strength;
-  if (!std::isnan(hstrength)) p.hatch.strength = hstrength;
+  if (strength) p.cycle.strength = *strength;
+  if (hstrength) p.hatch.strength = *hstrength;
   if (silhouettes) p.silhouette.enabled = true;
   if (auto e = core::validate(p); !e.empty()) throw std::invalid_argument(e);
   return p;

@@ -1,6 +1,6 @@
 #pragma once
 // The shading options shared by `render` and `plot`: a preset, then overrides.
-#include <cmath>
+#include <optional>
 #include <string>
 
 #include <CLI/App.hpp>
@@ -12,8 +12,8 @@ namespace cs::app {
 struct ShadingOptions {
   std::string preset = "default";
   std::string mode, base, profile, hprofile, arccos, highlights, combine;
-  double spacing = NAN, width = NAN, hspacing = NAN, hwidth = NAN;
-  double strength = NAN, hstrength = NAN;
+  // Numbers count only when given (a NaN given on the command line must reach validation).
+  std::optional<double> spacing, width, hspacing, hwidth, strength, hstrength;
   bool silhouettes = false;
   std::string save_preset;
 

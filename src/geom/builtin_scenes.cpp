@@ -105,7 +105,8 @@ std::optional<Scene> builtin_scene(const std::string& name, const SceneOptions& 
   const double fov = core::radians(40);
   if (name == "sphere") {
     s.surfaces.push_back(std::make_shared<Sphere>());
-    s.camera = framing_camera(s.bounds(), Vec3{0, 0, 1}, fov);
+    s.camera.eye = Vec3{0, 0, 3.5};  // the sphere fills 80% of the height
+    s.camera.fov_y = fov;
   } else if (name == "torus") {
     s.surfaces.push_back(std::make_shared<Torus>(1.0, 0.4));
     s.camera = framing_camera(s.bounds(), Vec3{0, -1.2, 1}, fov);

@@ -1,0 +1,149 @@
+#include <cs/core/presets.h>
+#include <cs/core/reflection.h>
+#include <cs/core/shading_model.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include <glm/geometric.hpp>
+
+#include "support/reference_model.h"
+
+namespace cs::core {
+namespace {
+
+Vec3 random_unit(std::mt19937& rng) {
+  std::normal_distribution<double> d;
+  return glm::normalize(Vec3{d(rng), d(rng), d(rng)});
+}
+
+// A random point seen by an orthographic camera looking down -z, normal facing the viewer.
+SurfacePoint random_point(std::mt19937& rng) {
+  Vec3 n = random_unit(rng);
+  if (n.z < 0) n = -n;
+  return {n, random_unit(rng), Vec3{0, 0, 1}, Vec3{0, 1, 0}};
+}
+
+TEST(ShadingModel, PhongModeIsThePhongFormula) {
+  ShadingParams p = *preset("phong");
+  const ShadingModel m(p, Eval::Direct);
+  std::mt19937 rng(21);
+  for (int k = 0; k < 500; ++k) {
+    const SurfacePoint s = random_point(rng);
+    const double nl = glm::dot(s.normal, s.to_light);
+    const Vec3 r = 2 * nl * s.normal - s.to_light;
+    const double rv = glm::dot(r, s.to_viewer);
+    double expected = p.phong.ka;
+    if (nl > 0) expected += p.phong.kd * nl + (rv > 0 ? p.phong.ks * std::pow(rv, p.phong.ns) : 0.0);
+    EXPECT_NEAR(m.shade(s).colour.g, std::min(expected, 1.0), 1e-12);
+  }
+}
+
+TEST(ShadingModel, CycleTermIsLambertModulatedGcOfArccosRdotV) {
+  ShadingParams p = *preset("fig8c");
+  const ShadingModel m(p, Eval::Direct);
+  std::mt19937 rng(22);
+  for (int k = 0; k < 500; ++k) {
+    const SurfacePoint s = random_point(rng);
+    const double nl = glm::dot(s.normal, s.to_light);
+    const Vec3 r = 2 * nl * s.normal - s.to_light;
+    const double alpha = std::acos(std::clamp(glm::dot(r, s.to_viewer), -1.0, 1.0));
+    const double sc = test::ref_mapping(p.cycle.g, alpha);
+    const double w = p.cycle.lambert_weight * std::max(0.0, nl) + 1 - p.cycle.lambert_weight;
+    const double expected = p.phong.ka + p.phong.kd * std::max(0.0, nl) + p.cycle.strength * w * sc;
+    const ShadingTerms t = m.shade(s);
+    EXPECT_NEAR(t.s_c, sc, 1e-10);
+    EXPECT_NEAR(t.alpha, alpha, 1e-10);
+    EXPECT_NEAR(t.colour.r, std::clamp(expected, 0.0, 1.0), 1e-10);
+  }
+}
+
+TEST(ShadingModel, ArccosOffUsesTheCosineLinearly) {
+  ShadingParams p = *preset("default");
+  p.cycle.arccos = false;
+  const ShadingModel m(p, Eval::Direct);
+  std::mt19937 rng(23);
+  for (int k = 0; k < 200; ++k) {
+    const SurfacePoint s = random_point(rng);
+    const double rv = glm::dot(mirror_reflection(s.normal, s.to_light), s.to_viewer);
+    EXPECT_NEAR(m.shade(s).s_c, test::ref_mapping(p.cycle.g, (1 - rv) * kPi / 2), 1e-10);
+  }
+}
+
+TEST(ShadingModel, TablesAgreeWithDirectEvaluation) {
+  for (const std::string& name : preset_names()) {
+    const ShadingParams p = *preset(name);
+    const ShadingModel direct(p, Eval::Direct), lut(p, Eval::Lut);
+    std::mt19937 rng(24);
+    for (int k = 0; k < 300; ++k) {
+      const SurfacePoint s = random_point(rng);
+      const ShadingTerms a = direct.shade(s), b = lut.shade(s);
+      // Box and ramp profiles jump: within one texel of a jump linear interpolation is off
+      // by up to the jump, so such points are left out (where g differs a texel either side).
+      const PatternArguments args = direct.arguments(s);
+      const double texel_c = kPi / (recommended_samples(p.cycle.g) - 1);
+      const double texel_h = kPi / (recommended_samples(p.hatch.g) - 1);
+      const auto near_jump = [](const MappingFunction& g, double x, double h) {
+        return std::abs(evaluate(g, x - h).sum - evaluate(g, x + h).sum) > 0.25;
+      };
+      if (near_jump(p.cycle.g, args.cycle, texel_c) || near_jump(p.hatch.g, args.hatch, texel_h)) continue;
+      // 16 texels per prototype width keep linear interpolation within ~0.5% of a peak.
+      EXPECT_NEAR(a.s_c, b.s_c, 5e-3) << name;
+      EXPECT_NEAR(a.s_h, b.s_h, 5e-3) << name;
+      EXPECT_NEAR(a.colour.g, b.colour.g, 5e-3) << name;
+    }
+  }
+}
+
+TEST(ShadingModel, HatchingFadesOutAtPerfectReflection) {
+  ShadingParams hatched = *preset("hatched");
+  ShadingParams cycle = hatched;
+  cycle.pattern = Pattern::Cycle;
+  const ShadingModel mh(hatched, Eval::Direct), mc(cycle, Eval::Direct);
+  // Headlight on a normal along the view: perfect reflection, fade 0, hatching invisible.
+  const SurfacePoint s{Vec3{0, 0, 1}, Vec3{0, 0, 1}, Vec3{0, 0, 1}, Vec3{0, 1, 0}};
+  EXPECT_EQ(mh.shade(s).fade, 0.0);
+  EXPECT_EQ(mh.shade(s).colour, mc.shade(s).colour);
+  // Away from it, hatching modulates the colour.
+  const SurfacePoint t{glm::normalize(Vec3{0.3, 0.5, 1}), Vec3{0, 0, 1}, Vec3{0, 0, 1}, Vec3{0, 1, 0}};
+  EXPECT_GT(mh.shade(t).fade, 0.99);
+  EXPECT_NE(mh.shade(t).colour, mc.shade(t).colour);
+}
+
+TEST(ShadingModel, HatchTermIsGhOfEq5Angle) {
+  const ShadingParams p = *preset("hatched");
+  const ShadingModel m(p, Eval::Direct);
+  std::mt19937 rng(25);
+  for (int k = 0; k < 300; ++k) {
+    const SurfacePoint s = random_point(rng);
+    const Vec3 r = mirror_reflection(s.normal, s.to_light);
+    using namespace cs::test;
+    const V3 v{0, 0, 1}, u{0, 1, 0}, rr{r.x, r.y, r.z};
+    const double d = ref_dot(ref_unit(ref_cross(v, rr)), ref_unit(ref_cross(v, u)));
+    EXPECT_NEAR(m.shade(s).s_h, ref_mapping(p.hatch.g, std::acos(std::clamp(d, -1.0, 1.0))), 1e-9);
+  }
+}
+
+TEST(ShadingModel, SilhouettesDrawWhereNormalIsPerpendicularToView) {
+  ShadingParams p = *preset("default");
+  p.silhouette.enabled = true;
+  p.silhouette.colour = Rgb{0.0};
+  const ShadingModel m(p, Eval::Direct);
+  const SurfacePoint edge{glm::normalize(Vec3{1, 0, 0.1}), Vec3{0, 0, 1}, Vec3{0, 0, 1}, Vec3{0, 1, 0}};
+  const SurfacePoint centre{Vec3{0, 0, 1}, Vec3{0, 0, 1}, Vec3{0, 0, 1}, Vec3{0, 1, 0}};
+  EXPECT_EQ(m.shade(edge).colour, Rgb{0.0});
+  EXPECT_NE(m.shade(centre).colour, Rgb{0.0});
+}
+
+TEST(ShadingModel, FilteredLevelsFollowTheExplicitConstruction) {
+  const ShadingParams p = *preset("default");
+  const ShadingModel m(p, Eval::Direct);
+  const SurfacePoint s{glm::normalize(Vec3{0.2, 0.1, 1}), Vec3{0, 0, 1}, Vec3{0, 0, 1}, Vec3{0, 1, 0}};
+  const PatternArguments a = m.arguments(s);
+  EXPECT_NEAR(m.shade(s, {2.5, 0}).s_c, evaluate_at_level(p.cycle.g, a.cycle, 2.5).sum, 1e-12);
+  EXPECT_NEAR(m.shade(s, {0, 0}).s_c, evaluate(p.cycle.g, a.cycle).sum, 1e-12);
+}
+
+}  // namespace
+}  // namespace cs::core

@@ -1,0 +1,46 @@
+#include <cs/geom/triangle_mesh.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace cs::geom {
+namespace {
+
+TEST(TriangleMesh, TessellatedSphereIsValidClosedAndOutwardFacing) {
+  const TriangleMesh m = tessellate_sphere(Vec3{0}, 1.0, 32, 64);
+  EXPECT_EQ(validate(m), "");
+  EXPECT_EQ(m.triangle_count(), static_cast<std::size_t>(2 * 32 * 64 - 2 * 64));
+  double volume = 0;  // divergence theorem: positive for outward-facing triangles
+  for (std::size_t t = 0; t < m.indices.size(); t += 3) {
+    const glm::vec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]], c = m.positions[m.indices[t + 2]];
+    volume += glm::dot(a, glm::cross(b, c)) / 6.0;
+  }
+  EXPECT_NEAR(volume, 4.0 / 3.0 * M_PI, 0.02);
+}
+
+TEST(TriangleMesh, ComputedNormalsApproximateTheSphere) {
+  TriangleMesh m = tessellate_sphere(Vec3{0}, 1.0, 32, 64);
+  m.normals.clear();
+  compute_vertex_normals(m);
+  for (std::uint32_t i : m.indices)  // vertices that no triangle uses get no normal
+    EXPECT_GT(glm::dot(m.normals[i], glm::normalize(m.positions[i])), 0.99f) << i;
+}
+
+TEST(TriangleMesh, ValidateNamesTheProblem) {
+  TriangleMesh m;
+  EXPECT_NE(validate(m).find("no triangles"), std::string::npos);
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  m.indices = {0, 1, 3};
+  EXPECT_NE(validate(m).find("out of range"), std::string::npos);
+  m.indices = {0, 1, 2};
+  m.positions[1].x = NAN;
+  EXPECT_NE(validate(m).find("non-finite"), std::string::npos);
+  m.positions[1].x = 1;
+  m.normals = {{0, 0, 1}};
+  EXPECT_NE(validate(m).find("normals"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace cs::geom

@@ -1,0 +1,149 @@
+// Bad input: one line naming the problem, a non-zero exit, no crash, no output file.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include "integration/cli_run.h"
+#include "support/temp_dir.h"
+
+namespace cs::test {
+namespace {
+namespace fs = std::filesystem;
+
+struct BadCase {
+  std::vector<std::string> args;
+  std::string expected;  // a piece of the error line
+};
+
+void expect_clean_failure(const BadCase& c, const fs::path& dir) {
+  std::vector<std::string> args{"render", "-o", (dir / "out.png").string()};
+  if (std::find(c.args.begin(), c.args.end(), "--size") == c.args.end()) args.insert(args.end(), {"--size", "16x16"});
+  args.insert(args.end(), c.args.begin(), c.args.end());
+  const CliResult r = run_cycleshade(args);
+  std::string joined;
+  for (const auto& a : c.args) joined += a + " ";
+  EXPECT_NE(r.exit_code, 0) << joined;
+  EXPECT_LT(r.exit_code, 128) << joined << ": crashed";
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << joined << ": " << r.err;
+  EXPECT_NE(r.err.find(c.expected), std::string::npos) << joined << ": " << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out.png")) << joined;
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 0) << joined << ": left files";
+}
+
+TEST(CliErrors, BadValuesAreNamed) {
+  const std::vector<BadCase> cases{
+      {{"--frobnicate"}, "frobnicate"},
+      {{"--scene", "teapot"}, "unknown scene 'teapot'"},
+      {{"--preset", "fig9z"}, "unknown preset 'fig9z'"},
+      {{"--mode", "zebra"}, "unknown mode 'zebra'"},
+      {{"--profile", "sinc"}, "unknown profile 'sinc'"},
+      {{"--spacing", "abc"}, "spacing"},
+      {{"--spacing", "0"}, "cycle spacing must be between"},
+      {{"--spacing", "-3"}, "cycle spacing must be between"},
+      {{"--spacing", "nan"}, "cycle spacing"},
+      {{"--width", "0"}, "cycle width must be between"},
+      {{"--hspacing", "1e9"}, "hatch spacing"},
+      {{"--size", "0x10"}, "--size"},
+      {{"--size", "12"}, "--size"},
+      {{"--size", "90000x90000"}, "over the budget"},
+      {{"--light", "0,0,0"}, "light direction is the zero vector"},
+      {{"--light", "1,2"}, "--light: expected x,y,z"},
+      {{"--up", "0,0,0"}, "up vector is zero"},
+      {{"--eye", "nan,0,1"}, "--eye"},
+      {{"--eye", "0,0,0", "--target", "0,0,0"}, "coincide"},
+      {{"--fov", "0"}, "field of view"},
+      {{"--fov", "nan"}, "field of view"},
+      {{"--fov", "30", "--ortho", "2"}, "exclude each other"},
+      {{"--ortho", "-1"}, "view height"},
+      {{"--spp", "0"}, "samples per pixel"},
+      {{"--aov", "colour", "--aov-out", "x.npy"}, "unknown channel 'colour'"},
+      {{"--aov", "s_c"}, "go together"},
+      {{"--backend", "vulkan"}, "unknown backend 'vulkan'"},
+      {{"--eval", "fast"}, "--eval"},
+      {{"--study-type", "blob"}, "--study-type"},
+      {{"some/model.obj"}, "model.obj"},
+  };
+  for (const BadCase& c : cases) expect_clean_failure(c, temp_dir());
+}
+
+TEST(CliErrors, UnwritableOutputFailsBeforeRendering) {
+  const fs::path dir = temp_dir();
+  const CliResult r = run_cycleshade({"render", "--size", "16x16", "-o", (dir / "no" / "such" / "x.png").string()});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("directory does not exist"), std::string::npos) << r.err;
+  const CliResult wrong = run_cycleshade({"render", "--size", "16x16", "-o", (dir / "x.jpg").string()});
+  EXPECT_NE(wrong.exit_code, 0);
+  EXPECT_NE(wrong.err.find(".png"), std::string::npos) << wrong.err;
+  EXPECT_FALSE(fs::exists(dir / "x.jpg"));
+}
+
+TEST(CliErrors, MalformedPresetFileIsNamed) {
+  const fs::path dir = temp_dir();
+  const fs::path preset = dir / "broken.json";
+  std::ofstream(preset) << "{\"cycle\": {\"mapping\": ";
+  const CliResult r = run_cycleshade({"render", "--size", "16x16", "--preset", preset.string(), "-o", (dir / "x.png").string()});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("broken.json: malformed JSON"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
+}
+
+TEST(CliErrors, InputPresetIsNeverOverwritten) {
+  const fs::path dir = temp_dir();
+  const fs::path preset = dir / "mine.json";
+  const std::string text = "{\"from_preset\": \"kinks\"}";
+  std::ofstream(preset) << text;
+  const CliResult r = run_cycleshade({"render", "--size", "16x16", "--preset", preset.string(), "--save-preset",
+                                      preset.string(), "-o", (dir / "x.png").string()});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("refusing to overwrite"), std::string::npos) << r.err;
+  std::ifstream in(preset);
+  std::string back((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_EQ(back, text);
+}
+
+TEST(CliErrors, HelpDocumentsUnits) {
+  const CliResult r = run_cycleshade({"render", "--help"});
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* option : {"--spacing", "--width", "--hspacing", "--fov", "--ortho", "--light", "--aov", "--spp"})
+    EXPECT_NE(r.out.find(option), std::string::npos) << option;
+  EXPECT_NE(r.out.find("degrees"), std::string::npos);
+  EXPECT_NE(r.out.find("world units"), std::string::npos);
+}
+
+TEST(Cli, SavedPresetReproducesTheRender) {
+  const fs::path dir = temp_dir();
+  const CliResult a = run_cycleshade({"render", "--scene", "torus", "--size", "48x32", "--preset", "fig8b",
+                                      "--spacing", "7", "--save-preset", (dir / "p.json").string(), "-o",
+                                      (dir / "a.png").string()});
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const CliResult b = run_cycleshade({"render", "--scene", "torus", "--size", "48x32", "--preset",
+                                      (dir / "p.json").string(), "-o", (dir / "b.png").string()});
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  std::ifstream fa(dir / "a.png", std::ios::binary), fb(dir / "b.png", std::ios::binary);
+  const std::string da((std::istreambuf_iterator<char>(fa)), {}), db((std::istreambuf_iterator<char>(fb)), {});
+  EXPECT_EQ(da, db);
+}
+
+TEST(Cli, EveryPresetModeAndSceneRenders) {
+  const fs::path dir = temp_dir();
+  for (const char* scene : {"sphere", "torus", "heightfield", "study", "blend"})
+    for (const char* mode : {"phong", "coolwarm", "cycle", "hatched"}) {
+      const CliResult r = run_cycleshade({"render", "--scene", scene, "--mode", mode, "--size", "24x16",
+                                          "--silhouettes", "-o", (dir / "x.png").string()});
+      EXPECT_EQ(r.exit_code, 0) << scene << " " << mode << ": " << r.err;
+    }
+  for (const char* preset : {"default", "phong", "fig8a", "fig8b", "fig8c", "fig8d", "assessment", "kinks",
+                             "visualization", "hatched"}) {
+    const CliResult r = run_cycleshade({"render", "--preset", preset, "--eval", "lut", "--size", "24x16", "-o",
+                                        (dir / "x.png").string()});
+    EXPECT_EQ(r.exit_code, 0) << preset << ": " << r.err;
+    const CliResult p = run_cycleshade({"plot", "--preset", preset, "-o", (dir / "plot.png").string()});
+    EXPECT_EQ(p.exit_code, 0) << preset << ": " << p.err;
+  }
+}
+
+}  // namespace
+}  // namespace cs::test

@@ -1,0 +1,16 @@
+#pragma once
+// Running the cycleshade program from a test.
+#include <string>
+#include <vector>
+
+namespace cs::test {
+
+struct CliResult {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+// Runs the built cycleshade with `args` (no shell quoting needed for plain words).
+CliResult run_cycleshade(const std::vector<std::string>& args);
+
+}  // namespace cs::test
