@@ -55,7 +55,9 @@ MappingTable2D::MappingTable2D(const MappingFunction& g, int alpha_samples, int 
 }
 
 MappingValue MappingTable2D::lookup(double alpha, double lambda) const {
-  const auto [k, t] = texel_position(alpha, alpha_samples_);
+  const auto position = texel_position(alpha, alpha_samples_);
+  const int k = position.first;
+  const double t = position.second;
   const double y = std::clamp(lambda, 0.0, max_lambda_) * rows_per_level_;
   const int row = std::min(static_cast<int>(y), std::max(rows_ - 2, 0));
   const double s = rows_ > 1 ? y - row : 0.0;

@@ -72,8 +72,9 @@ ShadingParams make(const std::string& name) {
     // Wide, slightly overlapping coloured maxima (almost isoluminant) carry the cycles;
     // narrow luminance hatching runs across them.
     p.pattern = Pattern::Hatched;
-    p.base = Base::None;
-    p.cycle.strength = 1.0;
+    p.phong.ka = 0.15;
+    p.phong.kd = 0.3;
+    p.cycle.strength = 0.9;
     p.cycle.g = gaussians(10, 3.5);
     p.cycle.g.colours = paper_cycle_colours();
     p.hatch.g = gaussians(12, 1.5);

@@ -110,11 +110,13 @@ std::optional<Scene> builtin_scene(const std::string& name, const SceneOptions& 
   } else if (name == "torus") {
     s.surfaces.push_back(std::make_shared<Torus>(1.0, 0.4));
     s.camera = framing_camera(s.bounds(), Vec3{0, -1.2, 1}, fov);
+    s.camera.eye = Vec3{0, -3.0, 2.6};  // closer than the bounding sphere asks: the torus is flat
   } else if (name == "heightfield") {
     constexpr double e = 3.0;
     const double slope = sampled_max_slope(decaying_sinusoid, -e, e, -e, e);
     s.surfaces.push_back(std::make_shared<HeightField>(decaying_sinusoid, -e, e, -e, e, -0.21, 0.21, slope));
     s.camera = framing_camera(s.bounds(), Vec3{0, -1.4, 1}, fov);
+    s.camera.eye = Vec3{0, -6.0, 4.4};
   } else if (name == "study") {
     s.surfaces.push_back(std::make_shared<StudySphere>(options.study));
     // The sphere fills most of the screen.

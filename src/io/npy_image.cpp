@@ -1,7 +1,8 @@
 #include <bit>
+#include <charconv>
+#include <limits>
 #include <cstring>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "cs/io/atomic_write.h"
@@ -56,17 +57,32 @@ NpyArray read_npy(const std::filesystem::path& file) {
     throw IoError(file, "truncated NPY header");
   if (header.find("'descr': '<f4'") == std::string::npos || header.find("'fortran_order': False") == std::string::npos)
     throw IoError(file, "NPY data is not C-ordered little-endian float32");
-  std::smatch m;
-  static const std::regex shape_re(R"('shape': \(([0-9, ]*)\))");
-  if (!std::regex_search(header, m, shape_re)) throw IoError(file, "NPY header has no shape");
+  const std::size_t open = header.find("'shape': (");
+  const std::size_t close = open == std::string::npos ? open : header.find(')', open);
+  if (close == std::string::npos) throw IoError(file, "NPY header has no shape");
+  const std::size_t first = open + 10;
+  const std::string shape = header.substr(first, close - first);
+  if (shape.find_first_not_of("0123456789, ") != std::string::npos) throw IoError(file, "NPY shape is malformed");
   NpyArray a;
   std::size_t count = 1;
-  std::istringstream dims(m[1].str());
+  std::istringstream dims(shape);
   for (std::string d; std::getline(dims, d, ',');) {
-    if (d.find_first_not_of(' ') == std::string::npos) continue;
-    a.shape.push_back(std::stoull(d));
-    count *= a.shape.back();
+    const std::size_t b = d.find_first_not_of(' '), e = d.find_last_not_of(' ');
+    if (b == std::string::npos) continue;
+    std::size_t n = 0;
+    const auto [ptr, ec] = std::from_chars(d.data() + b, d.data() + e + 1, n);
+    if (ec != std::errc() || ptr != d.data() + e + 1) throw IoError(file, "NPY shape is malformed");
+    if (n != 0 && count > std::numeric_limits<std::size_t>::max() / sizeof(float) / n)
+      throw IoError(file, "NPY shape is too large");
+    a.shape.push_back(n);
+    count *= n;
   }
+  // The data must be there before anything is allocated for it.
+  const std::streamoff data_start = in.tellg();
+  in.seekg(0, std::ios::end);
+  const auto available = static_cast<std::size_t>(in.tellg() - data_start);
+  if (available < count * sizeof(float)) throw IoError(file, "truncated NPY data");
+  in.seekg(data_start);
   a.data.resize(count);
   if (!in.read(reinterpret_cast<char*>(a.data.data()), static_cast<std::streamsize>(count * sizeof(float))))
     throw IoError(file, "truncated NPY data");

@@ -61,8 +61,9 @@ void read_mapping(const json& j, const std::string& where, core::MappingFunction
     else if (k == "spacing_deg") g.spacing = core::radians(number(v, w));
     else if (k == "imax") {
       if (v.is_null()) g.imax.reset();
-      else if (v.is_number_integer()) g.imax = v.get<int>();
-      else bad(w, "expected an integer or null");
+      else if (v.is_number_integer() && v.get<long long>() >= 0 && v.get<long long>() <= 100000)
+        g.imax = static_cast<int>(v.get<long long>());
+      else bad(w, "expected an integer from 0 to 100000, or null");
     } else if (k == "weights") {
       if (!v.is_array()) bad(w, "expected a list of numbers");
       g.weights.clear();
@@ -97,7 +98,7 @@ core::ShadingParams preset_from_json(const std::string& text) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse errors, and numbers beyond double's range
     throw std::runtime_error(std::string("malformed JSON: ") + e.what());
   }
   if (!j.is_object()) bad("preset", "expected a JSON object");

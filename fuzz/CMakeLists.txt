@@ -1,0 +1,22 @@
+# Fuzz targets for the parsers. Each target is one LLVMFuzzerTestOneInput. They are built
+# twice over: with a deterministic mutation driver as a CTest test (label "fuzz", so every
+# test run and the sanitizer run in CI exercise them), and, with CS_LIBFUZZER=ON under
+# clang, as real libFuzzer binaries (scripts/fuzz runs them).
+option(CS_LIBFUZZER "Build libFuzzer binaries (clang only)" OFF)
+
+function(cs_fuzz_target name source)
+  add_executable(${name}_replay ${source} mutation_driver.cpp)
+  target_link_libraries(${name}_replay PRIVATE ${ARGN})
+  cs_set_warnings(${name}_replay)
+  add_test(NAME ${name} COMMAND ${name}_replay 4000)
+  set_tests_properties(${name} PROPERTIES LABELS fuzz)
+  if(CS_LIBFUZZER)
+    add_executable(${name} ${source})
+    target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(${name} PRIVATE ${ARGN})
+  endif()
+endfunction()
+
+cs_fuzz_target(preset_json_fuzz preset_json_fuzz.cpp cs::io)
+cs_fuzz_target(npy_fuzz npy_fuzz.cpp cs::io)
