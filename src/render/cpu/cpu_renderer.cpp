@@ -37,7 +37,8 @@ Hit nearest_hit(const geom::Scene& scene, const EmbreeMeshes& meshes, const geom
 
 void write_aovs(Frame& f, std::size_t pixel, const core::ShadingTerms& t, const geom::Vec3& n,
                 double depth) {
-  float* out = &f.aov_data[pixel * f.aovs.size()];
+  if (f.aovs.empty()) return;
+  float* out = f.aov_data.data() + pixel * f.aovs.size();
   for (std::size_t c = 0; c < f.aovs.size(); ++c) {
     double v = 0;
     switch (f.aovs[c]) {
