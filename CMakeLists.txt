@@ -24,6 +24,7 @@ find_package(PNG REQUIRED)
 find_package(OpenEXR REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(assimp REQUIRED)
 
 add_subdirectory(src/core)
 add_subdirectory(src/geom)

@@ -37,6 +37,7 @@ cs_test(geom_test unit
 cs_test(io_test unit
   io/image_writers_test.cpp
   io/preset_json_test.cpp
+  io/mesh_import_test.cpp
   LIBS cs::io)
 
 cs_test(render_test unit

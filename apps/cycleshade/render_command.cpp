@@ -17,6 +17,7 @@
 #include <cs/io/atomic_write.h>
 #include <cs/io/image_writers.h>
 #include <cs/io/io_error.h>
+#include <cs/io/mesh_import.h>
 #include <cs/io/preset_json.h>
 #include <cs/render/renderer.h>
 
@@ -58,9 +59,22 @@ std::vector<render::Aov> parse_aovs(const std::string& list) {
   return out;
 }
 
+// A model file framed from the front-right-above, with --up (default y) as its up axis.
+geom::Scene model_scene(const RenderOptions& o) {
+  if (!o.scene.empty()) throw std::invalid_argument("give either MODEL or --scene, not both");
+  geom::Scene scene;
+  scene.name = fs::path(o.model).stem().string();
+  scene.meshes.push_back(io::import_mesh(o.model));
+  const core::Vec3 up = o.up.empty() ? core::Vec3{0, 1, 0} : parse_vec3("--up", o.up);
+  const bool z_up = std::abs(up.z) > std::abs(up.y);
+  scene.camera = geom::framing_camera(scene.bounds(), z_up ? core::Vec3{1.2, -1.6, 1.0} : core::Vec3{1.2, 1.0, 1.6},
+                                      core::radians(40));
+  scene.camera.up = up;
+  return scene;
+}
+
 geom::Scene make_scene(const RenderOptions& o) {
-  if (!o.model.empty())
-    throw std::invalid_argument(o.model + ": model files are not supported by this build yet; use --scene");
+  if (!o.model.empty()) return model_scene(o);
   const std::string name = o.scene.empty() ? geom::kDefaultScene : o.scene;
   geom::SceneOptions so;
   geom::Imperfection type;
@@ -145,7 +159,9 @@ std::function<void(double)> progress_printer(bool enabled) {
 }
 
 void run_render(const RenderOptions& o) {
-  const fs::path output = o.output.empty() ? fs::path((o.scene.empty() ? geom::kDefaultScene : o.scene) + std::string(".png")) : fs::path(o.output);
+  const std::string stem = !o.model.empty() ? fs::path(o.model).stem().string()
+                           : o.scene.empty() ? std::string(geom::kDefaultScene) : o.scene;
+  const fs::path output = o.output.empty() ? fs::path(stem + ".png") : fs::path(o.output);
   check_output("-o", output, {".png"}, o);
   if (o.aov_list.empty() != o.aov_out.empty())
     throw std::invalid_argument("--aov and --aov-out go together");
@@ -187,7 +203,7 @@ void run_render(const RenderOptions& o) {
 void add_render_command(CLI::App& parent) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* cmd = parent.add_subcommand("render", "Render a model or a built-in scene to PNG (and AOVs)");
-  cmd->add_option("MODEL", o->model, "A model file (not yet supported by this build)");
+  cmd->add_option("MODEL", o->model, "A mesh file (OBJ, STL, PLY, glTF, OFF, FBX, ... through assimp)");
   cmd->add_option("--scene", o->scene, "Built-in scene: " + join(geom::builtin_scene_names()) +
                                            " (default " + geom::kDefaultScene + ")");
   cmd->add_option("-o,--output", o->output, "Output PNG (default SCENE.png); written atomically");

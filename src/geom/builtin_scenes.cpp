@@ -30,8 +30,8 @@ Camera framing_camera(const Bounds& bounds, const Vec3& from, double fov_y) {
   Camera c;
   c.fov_y = fov_y;
   c.target = bounds.centre();
-  // Far enough that the bounding sphere fits the vertical field of view, with 10% margin.
-  const double distance = 1.1 * bounds.radius() / std::sin(0.5 * fov_y);
+  // The bounding sphere nearly fills the view: its box corners are rarely all in view.
+  const double distance = 0.9 * bounds.radius() / std::tan(0.5 * fov_y);
   c.eye = c.target + distance * glm::normalize(from);
   c.up = std::abs(glm::normalize(from).z) > 0.99 ? Vec3{0, 1, 0} : Vec3{0, 0, 1};
   c.view_height = 2.2 * bounds.radius();

@@ -4,8 +4,10 @@ add_library(cs_io
   png_image.cpp
   npy_image.cpp
   exr_image.cpp
-  preset_json.cpp)
+  preset_json.cpp
+  mesh_import.cpp)
 add_library(cs::io ALIAS cs_io)
 target_include_directories(cs_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cs_io PUBLIC cs::core PRIVATE PNG::PNG OpenEXR::OpenEXR nlohmann_json::nlohmann_json)
+target_link_libraries(cs_io PUBLIC cs::core cs::geom
+  PRIVATE PNG::PNG OpenEXR::OpenEXR nlohmann_json::nlohmann_json assimp::assimp)
 cs_set_warnings(cs_io)

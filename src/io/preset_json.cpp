@@ -94,13 +94,40 @@ json rgb(const Rgb& c) { return {c.r, c.g, c.b}; }
 
 }  // namespace
 
-core::ShadingParams preset_from_json(const std::string& text) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::exception& e) {  // parse errors, and numbers beyond double's range
-    throw std::runtime_error(std::string("malformed JSON: ") + e.what());
+namespace {
+
+// A syntax check that reports the first error without throwing: nlohmann's throwing path
+// for some errors (a number beyond double's range) escaped every handler in the sanitizer
+// build, so the document is parsed without exceptions and this handler names the problem.
+class SyntaxCheck : public nlohmann::json_sax<json> {
+ public:
+  std::string error;
+  bool null() override { return true; }
+  bool boolean(bool) override { return true; }
+  bool number_integer(number_integer_t) override { return true; }
+  bool number_unsigned(number_unsigned_t) override { return true; }
+  bool number_float(number_float_t, const string_t&) override { return true; }
+  bool string(string_t&) override { return true; }
+  bool binary(binary_t&) override { return true; }
+  bool start_object(std::size_t) override { return true; }
+  bool key(string_t&) override { return true; }
+  bool end_object() override { return true; }
+  bool start_array(std::size_t) override { return true; }
+  bool end_array() override { return true; }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) override {
+    error = e.what();
+    return false;
   }
+};
+
+}  // namespace
+
+core::ShadingParams preset_from_json(const std::string& text) {
+  SyntaxCheck check;
+  if (!json::sax_parse(text, &check) || !check.error.empty())
+    throw std::runtime_error("malformed JSON: " + (check.error.empty() ? std::string("not a JSON document") : check.error));
+  const json j = json::parse(text, nullptr, false);
+  if (j.is_discarded()) throw std::runtime_error("malformed JSON");
   if (!j.is_object()) bad("preset", "expected a JSON object");
   core::ShadingParams p = *core::preset("default");
   if (j.contains("from_preset")) {

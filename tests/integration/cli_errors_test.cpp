@@ -63,7 +63,8 @@ TEST(CliErrors, BadValuesAreNamed) {
       {{"--backend", "vulkan"}, "unknown backend 'vulkan'"},
       {{"--eval", "fast"}, "--eval"},
       {{"--study-type", "blob"}, "--study-type"},
-      {{"some/model.obj"}, "model.obj"},
+      {{"some/model.obj"}, "some/model.obj: no such file"},
+      {{"some/model.obj", "--scene", "torus"}, "not both"},
   };
   for (const BadCase& c : cases) expect_clean_failure(c, temp_dir());
 }
@@ -143,6 +144,29 @@ TEST(Cli, EveryPresetModeAndSceneRenders) {
     const CliResult p = run_cycleshade({"plot", "--preset", preset, "-o", (dir / "plot.png").string()});
     EXPECT_EQ(p.exit_code, 0) << preset << ": " << p.err;
   }
+}
+
+}  // namespace
+}  // namespace cs::test
+
+namespace cs::test {
+namespace {
+
+TEST(Cli, RendersAMeshFileAndNeverOverwritesIt) {
+  const fs::path dir = temp_dir();
+  const fs::path model = dir / "tet.obj";
+  std::ofstream(model) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+  const CliResult r = run_cycleshade({"render", model.string(), "--size", "64x64", "--aov", "mask", "--aov-out",
+                                      (dir / "m.npy").string(), "-o", (dir / "tet.png").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "tet.png"));
+  // A model that happens to be named like the output is refused before anything is written.
+  fs::copy_file(model, dir / "weird.png");
+  const auto before = fs::file_size(dir / "weird.png");
+  const CliResult same = run_cycleshade({"render", (dir / "weird.png").string(), "-o", (dir / "weird.png").string()});
+  EXPECT_NE(same.exit_code, 0);
+  EXPECT_NE(same.err.find("refusing to overwrite"), std::string::npos) << same.err;
+  EXPECT_EQ(fs::file_size(dir / "weird.png"), before);
 }
 
 }  // namespace
