@@ -171,7 +171,9 @@ void run_render(const RenderOptions& o) {
   const geom::Scene scene = make_scene(o);
   render::RenderSettings settings = make_settings(o, scene);
   settings.progress = progress_printer(o.verbose || ::isatty(STDERR_FILENO));
-  auto renderer = render::make_renderer(o.backend);
+  std::string note;
+  auto renderer = render::make_renderer(o.backend, &note);
+  if (!note.empty()) std::fprintf(stderr, "cycleshade: note: %s\n", note.c_str());
   const auto start = std::chrono::steady_clock::now();
   const render::Frame frame = renderer->render(scene, settings);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -220,7 +222,10 @@ void add_render_command(CLI::App& parent) {
   cmd->add_option("--spp", o->spp, "Samples per pixel (1 .. 4096; the first at the pixel centre)")
       ->capture_default_str();
   cmd->add_flag("--flat", o->flat, "Meshes: flat (face) normals instead of interpolated ones");
-  cmd->add_option("--backend", o->backend, "Renderer: " + join(render::backend_names()))->capture_default_str();
+  cmd->add_option("--backend", o->backend,
+                  "Renderer: " + join(render::backend_names()) +
+                      " (auto: gl where an OpenGL 4.5 context can be made, else cpu; --verbose names it)")
+      ->capture_default_str();
   cmd->add_option("--eval", o->eval, "Mapping functions: direct (summed) or lut (tables)")->capture_default_str();
   cmd->add_option("--aov", o->aov_list, "Float channels to write, comma-separated: " + join(render::aov_names()));
   cmd->add_option("--aov-out", o->aov_out, "AOV file: .npy (H, W, C float32) or .exr (named channels)");

@@ -10,9 +10,6 @@
 
 namespace cs::core {
 
-// Rows per octave of the 2D tables: fine enough that bilinear lookup in lambda stays
-// within the bound the tests state.
-constexpr int kRowsPerLevel = 16;
 
 struct ShadingModel::Tables {
   MappingTable1D cycle_1d, hatch_1d;
@@ -20,8 +17,8 @@ struct ShadingModel::Tables {
   Tables(const ShadingParams& p)
       : cycle_1d(p.cycle.g, recommended_samples(p.cycle.g)),
         hatch_1d(p.hatch.g, recommended_samples(p.hatch.g)),
-        cycle_2d(p.cycle.g, recommended_samples(p.cycle.g), kRowsPerLevel),
-        hatch_2d(p.hatch.g, recommended_samples(p.hatch.g), kRowsPerLevel) {}
+        cycle_2d(p.cycle.g, recommended_samples(p.cycle.g), kTableRowsPerLevel),
+        hatch_2d(p.hatch.g, recommended_samples(p.hatch.g), kTableRowsPerLevel) {}
 };
 
 ShadingModel::ShadingModel(ShadingParams params, Eval eval)

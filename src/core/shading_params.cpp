@@ -1,5 +1,7 @@
 #include "cs/core/shading_params.h"
 
+#include "cs/core/mapping_table.h"
+
 #include <cmath>
 #include <sstream>
 
@@ -70,6 +72,9 @@ std::string check_mapping(const char* which, const MappingFunction& g) {
   if (auto e = check_angle((prefix + "width").c_str(), g.profile.width); !e.empty()) return e;
   if (g.imax && (*g.imax < 0 || *g.imax > kMaxIndex))
     return prefix + "imax must be between 0 and " + std::to_string(kMaxIndex);
+  if (g.weights.size() > static_cast<std::size_t>(kMaxListLength) ||
+      g.colours.size() > static_cast<std::size_t>(kMaxListLength))
+    return prefix + "weight and colour lists may have at most " + std::to_string(kMaxListLength) + " entries";
   for (double w : g.weights)
     if (!std::isfinite(w)) return prefix + "weights must be finite numbers";
   for (const Rgb& c : g.colours)

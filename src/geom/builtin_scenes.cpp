@@ -85,8 +85,12 @@ Profile1D blend_profile_g2(double x) {
   return {kBlendRise * s.z, kBlendRise * s.dz / w, kBlendRise * s.d2z / (w * w)};
 }
 
+namespace {
+constexpr double kSinusoidAmplitude = 0.2, kSinusoidOmega = 3.0, kSinusoidSigma = 1.5;
+}  // namespace
+
 HeightSample decaying_sinusoid(double x, double y) {
-  constexpr double a = 0.2, omega = 3.0, sigma = 1.5;
+  constexpr double a = kSinusoidAmplitude, omega = kSinusoidOmega, sigma = kSinusoidSigma;
   const double e = std::exp(-(x * x + y * y) / (2 * sigma * sigma));
   const double sx = std::sin(omega * x), sy = std::sin(omega * y);
   const double cx = std::cos(omega * x), cy = std::cos(omega * y);
@@ -114,7 +118,12 @@ std::optional<Scene> builtin_scene(const std::string& name, const SceneOptions& 
   } else if (name == "heightfield") {
     constexpr double e = 3.0;
     const double slope = sampled_max_slope(decaying_sinusoid, -e, e, -e, e);
-    s.surfaces.push_back(std::make_shared<HeightField>(decaying_sinusoid, -e, e, -e, e, -0.21, 0.21, slope));
+    auto hf = std::make_shared<HeightField>(decaying_sinusoid, -e, e, -e, e, -0.21, 0.21, slope);
+    ShaderForm form;
+    form.kind = ShaderForm::Kind::DecayingSinusoid;
+    form.params[1] = glm::dvec4(kSinusoidAmplitude, kSinusoidOmega, kSinusoidSigma, 0);
+    hf->set_shader_form(form);
+    s.surfaces.push_back(hf);
     s.camera = framing_camera(s.bounds(), Vec3{0, -1.4, 1}, fov);
     s.camera.eye = Vec3{0, -6.0, 4.4};
   } else if (name == "study") {
@@ -125,8 +134,12 @@ std::optional<Scene> builtin_scene(const std::string& name, const SceneOptions& 
   } else if (name == "blend") {
     constexpr double e = kBlendExtent;
     const double slope = sampled_max_slope(blend_height, -e, e, -e, e);
-    s.surfaces.push_back(
-        std::make_shared<HeightField>(blend_height, -e, e, -e, e, -0.01, kBlendRise + 0.01, slope));
+    auto hf = std::make_shared<HeightField>(blend_height, -e, e, -e, e, -0.01, kBlendRise + 0.01, slope);
+    ShaderForm form;
+    form.kind = ShaderForm::Kind::Blend;
+    form.params[1] = glm::dvec4(kBlendRise, kBlendHalfWidth, kBlendSeam, 0);
+    hf->set_shader_form(form);
+    s.surfaces.push_back(hf);
     s.camera.target = Vec3{0, 0, 0.2};
     // From the G1 half (front) along the step, so the G2 half lies behind it.
     s.camera.eye = Vec3{-2.2, -2.6, 2.4};

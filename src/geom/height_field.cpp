@@ -17,6 +17,12 @@ HeightField::HeightField(HeightFunction f, double x0, double x1, double y0, doub
     : f_(std::move(f)), bounds_{Vec3{x0, y0, z_lo}, Vec3{x1, y1, z_hi}},
       max_slope_(max_slope * kSlopeMargin) {}
 
+void HeightField::set_shader_form(ShaderForm form) {
+  form.params[2] = glm::dvec4(bounds_.lo, max_slope_);
+  form.params[3] = glm::dvec4(bounds_.hi, 0);
+  form_ = form;
+}
+
 double sampled_max_slope(const HeightFunction& f, double x0, double x1, double y0, double y1, int n) {
   double m = 0;
   for (int i = 0; i <= n; ++i)

@@ -61,6 +61,18 @@ Vec3 StudySphere::normal(const Vec3& p) const {
   return c * p + s * glm::cross(e1_, p) + (1.0 - c) * glm::dot(e1_, p) * e1_;
 }
 
+std::optional<ShaderForm> StudySphere::shader_form() const {
+  ShaderForm f;
+  f.kind = ShaderForm::Kind::StudySphere;
+  f.params[0] = glm::dvec4(0, 0, 0, 1);
+  f.params[1] = glm::dvec4(centre_, 0);
+  f.params[2] = glm::dvec4(e1_, 0);
+  f.params[3] = glm::dvec4(e2_, 0);
+  f.params[4] = glm::dvec4(patch_.type == Imperfection::Line ? 0 : 1, patch_.length, patch_.line_width, patch_.side);
+  f.params[5] = glm::dvec4(patch_.tilt, 0, 0, 0);
+  return f;
+}
+
 std::optional<SurfaceHit> StudySphere::intersect(const Ray& ray, double t_min, double t_max) const {
   const auto t = intersect_sphere(ray, Vec3{0}, 1.0, t_min, t_max);
   if (!t) return std::nullopt;

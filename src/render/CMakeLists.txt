@@ -1,4 +1,5 @@
-# cs::render: the renderer interface and its backends (cpu/ here; gl/ in its own folder).
+# cs::render: the renderer interface and its backends: cpu/ (Embree + TBB) and gl/
+# (OpenGL 4.5 through libepoxy; EGL headless). Only gl/ includes GL or EGL headers.
 add_library(cs_render
   aov.cpp
   frame.cpp
@@ -11,3 +12,28 @@ add_library(cs::render ALIAS cs_render)
 target_include_directories(cs_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cs_render PUBLIC cs::core cs::geom PRIVATE embree TBB::tbb)
 cs_set_warnings(cs_render)
+
+option(CS_WITH_GL "Build the OpenGL 4.5 backend (libepoxy, EGL)" ON)
+if(CS_WITH_GL)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(EPOXY IMPORTED_TARGET epoxy)
+  if(NOT EPOXY_FOUND)
+    message(STATUS "libepoxy not found: the OpenGL backend is off (apt-get install libepoxy-dev)")
+    set(CS_WITH_GL OFF)
+  endif()
+endif()
+if(CS_WITH_GL)
+  set(shader_dir ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders)
+  file(GLOB shader_files CONFIGURE_DEPENDS ${shader_dir}/*.glsl ${shader_dir}/*.vert ${shader_dir}/*.frag)
+  include(EmbedShaders)
+  cs_embed_shaders(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp FILES ${shader_files})
+  target_sources(cs_render PRIVATE
+    gl/egl_context.cpp
+    gl/gl_program.cpp
+    gl/gpu_params.cpp
+    gl/gl_renderer.cpp
+    ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
+  target_link_libraries(cs_render PRIVATE PkgConfig::EPOXY)
+  target_compile_definitions(cs_render PRIVATE CS_HAVE_GL=1)
+endif()
+set(CS_WITH_GL ${CS_WITH_GL} PARENT_SCOPE)

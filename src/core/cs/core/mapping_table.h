@@ -48,6 +48,12 @@ class MappingTable2D {
   std::vector<MappingTexel> texels_;
 };
 
+// Rows per level of the 2D tables the renderers build: fine enough that bilinear lookup in
+// lambda stays within the bound the tests state.
+inline constexpr int kTableRowsPerLevel = 16;
+// The most entries a weight or colour list may have (the GL backend keeps them in a texture).
+inline constexpr int kMaxListLength = 4096;
+
 // Sample count for a 1D table that resolves the prototype: at least 16 texels per
 // prototype width, at least 1024 and at most 65536.
 [[nodiscard]] int recommended_samples(const MappingFunction& g);

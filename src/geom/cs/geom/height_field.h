@@ -23,11 +23,16 @@ class HeightField : public AnalyticSurface {
                                                     double t_max) const override;
   [[nodiscard]] Bounds bounds() const override { return bounds_; }
   [[nodiscard]] HeightSample sample(double x, double y) const { return f_(x, y); }
+  // Marks f as one a shader knows: `form` holds its kind and params[1]; the box and slope
+  // bound (params[2], params[3]) are filled in here.
+  void set_shader_form(ShaderForm form);
+  [[nodiscard]] std::optional<ShaderForm> shader_form() const override { return form_; }
 
  private:
   HeightFunction f_;
   Bounds bounds_;
   double max_slope_;
+  std::optional<ShaderForm> form_;
 };
 
 // Largest |grad f| on an n x n grid over the domain: an estimate for HeightField's bound.

@@ -10,6 +10,11 @@ class Sphere : public AnalyticSurface {
   [[nodiscard]] std::optional<SurfaceHit> intersect(const Ray& ray, double t_min,
                                                     double t_max) const override;
   [[nodiscard]] Bounds bounds() const override;
+  [[nodiscard]] std::optional<ShaderForm> shader_form() const override {
+    ShaderForm f;
+    f.params[0] = glm::dvec4(centre_, radius_);
+    return f;
+  }
 
  private:
   Vec3 centre_;

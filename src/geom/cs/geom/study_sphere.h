@@ -38,6 +38,7 @@ class StudySphere : public AnalyticSurface {
   // The shading normal at a point of the unit sphere.
   [[nodiscard]] Vec3 normal(const Vec3& p) const;
   [[nodiscard]] bool inside_patch(const Vec3& p) const;
+  [[nodiscard]] std::optional<ShaderForm> shader_form() const override;
 
  private:
   StudyPatch patch_;

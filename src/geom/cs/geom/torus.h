@@ -14,6 +14,12 @@ class Torus : public AnalyticSurface {
   [[nodiscard]] Bounds bounds() const override;
   [[nodiscard]] double distance(const Vec3& p) const;
   [[nodiscard]] Vec3 normal(const Vec3& p) const;
+  [[nodiscard]] std::optional<ShaderForm> shader_form() const override {
+    ShaderForm f;
+    f.kind = ShaderForm::Kind::Torus;
+    f.params[0] = glm::dvec4(major_, minor_, 0, 0);
+    return f;
+  }
 
  private:
   double major_, minor_;

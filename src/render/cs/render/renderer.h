@@ -22,8 +22,10 @@ class Renderer {
   [[nodiscard]] virtual std::string device() const = 0;
 };
 
-// "cpu"; throws std::runtime_error naming the backends that exist for anything else.
-[[nodiscard]] std::unique_ptr<Renderer> make_renderer(const std::string& backend);
+// "cpu", "gl" (OpenGL 4.5, headless through EGL) or "auto" (gl where a context can be made,
+// else cpu, saying why in `note`). Throws std::runtime_error with one line for an unknown
+// name or an unavailable backend.
+[[nodiscard]] std::unique_ptr<Renderer> make_renderer(const std::string& backend, std::string* note = nullptr);
 [[nodiscard]] std::vector<std::string> backend_names();
 
 }  // namespace cs::render

@@ -1,0 +1,332 @@
+#include "gl_renderer.h"
+
+#include <epoxy/gl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/mat4x4.hpp>
+
+#include <cs/core/mapping_table.h>
+
+#include "../cpu/cpu_renderer.h"
+#include "gl_context.h"
+#include "gl_program.h"
+#include "gpu_params.h"
+
+namespace cs::render::gl {
+namespace {
+
+constexpr int kAttachments = 4;  // colour+mask, terms, normal, depth (see outputs.glsl)
+const std::vector<std::string> kFragmentCommon{"shading_params.glsl", "frame_params.glsl", "mapping.glsl",
+                                                "shading.glsl", "outputs.glsl"};
+
+std::string defines() { return "#define ROWS_PER_LEVEL " + std::to_string(core::kTableRowsPerLevel) + "\n"; }
+
+// A texture of RGBA float texels, linear filtering, clamped at the edges.
+GLuint make_texture(int width, int height, const float* data, bool linear) {
+  GLuint t = 0;
+  glCreateTextures(GL_TEXTURE_2D, 1, &t);
+  glTextureStorage2D(t, 1, GL_RGBA32F, width, height);
+  glTextureSubImage2D(t, 0, 0, 0, width, height, GL_RGBA, GL_FLOAT, data);
+  const GLint filter = linear ? GL_LINEAR : GL_NEAREST;
+  glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, filter);
+  glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, filter);
+  glTextureParameteri(t, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTextureParameteri(t, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  return t;
+}
+
+// Row 0 the 1D table, then the rows of the 2D table (as mapping.glsl's lookup expects).
+GLuint make_lut(const core::MappingFunction& g, int max_width) {
+  const int n = std::min(core::recommended_samples(g), max_width);
+  const core::MappingTable1D t1(g, n);
+  const core::MappingTable2D t2(g, n, core::kTableRowsPerLevel);
+  std::vector<float> data;
+  data.reserve(static_cast<std::size_t>(n) * (1 + t2.rows()) * 4);
+  const auto append = [&](const core::MappingTexel& t) { data.insert(data.end(), {t.sum, t.r, t.g, t.b}); };
+  for (const auto& t : t1.texels()) append(t);
+  for (const auto& t : t2.texels()) append(t);
+  return make_texture(n, 1 + t2.rows(), data.data(), true);
+}
+
+// g_c's weights (row 0) and colours (row 1), g_h's in rows 2 and 3.
+GLuint make_lists(const core::ShadingParams& p) {
+  const std::size_t width = std::max<std::size_t>(
+      {1, p.cycle.g.weights.size(), p.cycle.g.colours.size(), p.hatch.g.weights.size(), p.hatch.g.colours.size()});
+  std::vector<float> data(width * 4 * 4, 0.0f);
+  const auto put = [&](int row, std::size_t i, float r, float g, float b) {
+    float* t = &data[(row * width + i) * 4];
+    t[0] = r, t[1] = g, t[2] = b;
+  };
+  int row = 0;
+  for (const core::MappingFunction* g : {&p.cycle.g, &p.hatch.g}) {
+    for (std::size_t i = 0; i < g->weights.size(); ++i) put(row, i, static_cast<float>(g->weights[i]), 0, 0);
+    for (std::size_t i = 0; i < g->colours.size(); ++i)
+      put(row + 1, i, static_cast<float>(g->colours[i].r), static_cast<float>(g->colours[i].g),
+          static_cast<float>(g->colours[i].b));
+    row += 2;
+  }
+  return make_texture(static_cast<int>(width), 4, data.data(), false);
+}
+
+// The scene's extent along the view axis, for the depth buffer.
+std::pair<double, double> depth_range(const geom::Scene& scene, const geom::Camera& c, const geom::CameraFrame& f) {
+  const geom::Bounds b = scene.bounds();
+  double lo = INFINITY, hi = -INFINITY;
+  for (int k = 0; k < 8; ++k) {
+    const core::Vec3 corner{k & 1 ? b.hi.x : b.lo.x, k & 2 ? b.hi.y : b.lo.y, k & 4 ? b.hi.z : b.lo.z};
+    const double z = glm::dot(corner - c.eye, -f.back);
+    lo = std::min(lo, z), hi = std::max(hi, z);
+  }
+  const double margin = 0.01 * (hi - lo) + 1e-3;
+  return {std::max(lo - margin, 1e-4), hi + margin};
+}
+
+glm::mat4 view_projection(const geom::Camera& c, const geom::CameraFrame& f, int width, int height, double sx,
+                          double sy, double near, double far) {
+  const glm::dmat4 view = glm::lookAt(c.eye, c.eye - f.back, f.up);
+  const double aspect = static_cast<double>(width) / height;
+  glm::dmat4 proj;
+  if (c.projection == geom::Projection::Orthographic) {
+    const double h = 0.5 * c.view_height;
+    proj = glm::ortho(-h * aspect, h * aspect, -h, h, near, far);
+  } else {
+    proj = glm::perspective(c.fov_y, aspect, near, far);
+  }
+  // Sub-pixel jitter for supersampling, as the CPU renderer's sample offsets.
+  const glm::dmat4 jitter = glm::translate(glm::dmat4(1.0), {2.0 * (sx - 0.5) / width, 2.0 * (0.5 - sy) / height, 0.0});
+  return glm::mat4(jitter * proj * view);
+}
+
+struct MeshBuffers {
+  GLuint vao = 0, positions = 0, normals = 0, indices = 0;
+  GLsizei count = 0;
+  bool has_normals = false;
+};
+
+MeshBuffers upload(const geom::TriangleMesh& m) {
+  MeshBuffers b;
+  glCreateVertexArrays(1, &b.vao);
+  glCreateBuffers(1, &b.positions);
+  glNamedBufferStorage(b.positions, static_cast<GLsizeiptr>(m.positions.size() * sizeof(glm::vec3)),
+                       m.positions.data(), 0);
+  glVertexArrayVertexBuffer(b.vao, 0, b.positions, 0, sizeof(glm::vec3));
+  glEnableVertexArrayAttrib(b.vao, 0);
+  glVertexArrayAttribFormat(b.vao, 0, 3, GL_FLOAT, GL_FALSE, 0);
+  glVertexArrayAttribBinding(b.vao, 0, 0);
+  b.has_normals = !m.normals.empty();
+  if (b.has_normals) {
+    glCreateBuffers(1, &b.normals);
+    glNamedBufferStorage(b.normals, static_cast<GLsizeiptr>(m.normals.size() * sizeof(glm::vec3)),
+                         m.normals.data(), 0);
+    glVertexArrayVertexBuffer(b.vao, 1, b.normals, 0, sizeof(glm::vec3));
+    glEnableVertexArrayAttrib(b.vao, 1);
+    glVertexArrayAttribFormat(b.vao, 1, 3, GL_FLOAT, GL_FALSE, 0);
+    glVertexArrayAttribBinding(b.vao, 1, 1);
+  }
+  glCreateBuffers(1, &b.indices);
+  glNamedBufferStorage(b.indices, static_cast<GLsizeiptr>(m.indices.size() * sizeof(std::uint32_t)),
+                       m.indices.data(), 0);
+  glVertexArrayElementBuffer(b.vao, b.indices);
+  b.count = static_cast<GLsizei>(m.indices.size());
+  if (glGetError() == GL_OUT_OF_MEMORY) throw std::runtime_error("mesh does not fit into GPU memory");
+  return b;
+}
+
+void release(MeshBuffers& b) {
+  const GLuint buffers[] = {b.positions, b.normals, b.indices};
+  glDeleteBuffers(3, buffers);
+  glDeleteVertexArrays(1, &b.vao);
+}
+
+}  // namespace
+
+struct GlRenderer::State {
+  GlProgram raycast{"raycast", {"fullscreen.vert"}, [] {
+                      auto f = kFragmentCommon;
+                      f.insert(f.end(), {"surfaces.glsl", "raycast.frag"});
+                      return f;
+                    }(), defines()};
+  GlProgram mesh{"mesh", {"mesh.vert"}, [] {
+                   auto f = kFragmentCommon;
+                   f.push_back("mesh.frag");
+                   return f;
+                 }(), defines()};
+  GLuint empty_vao = 0;
+  State() { glCreateVertexArrays(1, &empty_vao); }
+  ~State() { glDeleteVertexArrays(1, &empty_vao); }
+};
+
+GlRenderer::GlRenderer() : context_(create_headless_context()) { state_ = std::make_unique<State>(); }
+GlRenderer::~GlRenderer() {
+  if (context_) context_->make_current();
+  state_.reset();
+}
+
+std::string GlRenderer::device() const { return context_->renderer(); }
+
+Frame GlRenderer::render(const geom::Scene& scene, const RenderSettings& s) {
+  if (auto e = validate(s); !e.empty()) throw std::runtime_error(e);
+  context_->make_current();
+  GLint max_size = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+  if (s.width > max_size || s.height > max_size)
+    throw std::runtime_error("image size " + std::to_string(s.width) + "x" + std::to_string(s.height) +
+                             " exceeds the GL limit of " + std::to_string(max_size) + " (use --backend cpu)");
+  std::vector<geom::ShaderForm> forms;
+  for (const auto& surface : scene.surfaces) {
+    auto f = surface->shader_form();
+    if (!f) throw std::runtime_error("the GL backend cannot draw scene '" + scene.name + "' (use --backend cpu)");
+    forms.push_back(*f);
+  }
+
+  const geom::CameraFrame cf = camera_frame(s.camera);
+  const core::Vec3 light = world_light(s.light, cf);
+  const auto [near, far] = depth_range(scene, s.camera, cf);
+  const bool lut = s.eval == core::Eval::Lut;
+
+  // Parameters, tables and the frame's attachments.
+  GLuint ubo[2];
+  glCreateBuffers(2, ubo);
+  const GpuShadingParams shading = pack_shading(s.shading, lut);
+  glNamedBufferStorage(ubo[0], sizeof shading, &shading, 0);
+  glNamedBufferStorage(ubo[1], sizeof(GpuFrameParams), nullptr, GL_DYNAMIC_STORAGE_BIT);
+  glBindBufferBase(GL_UNIFORM_BUFFER, 0, ubo[0]);
+  glBindBufferBase(GL_UNIFORM_BUFFER, 1, ubo[1]);
+  const GLuint lists = make_lists(s.shading);
+  const GLuint cycle_lut = lut ? make_lut(s.shading.cycle.g, max_size) : make_texture(1, 1, std::vector<float>(4).data(), false);
+  const GLuint hatch_lut = lut ? make_lut(s.shading.hatch.g, max_size) : make_texture(1, 1, std::vector<float>(4).data(), false);
+  glBindTextureUnit(0, lists);
+  glBindTextureUnit(1, cycle_lut);
+  glBindTextureUnit(2, hatch_lut);
+
+  GLuint targets[kAttachments], depth = 0, fbo = 0;
+  glCreateTextures(GL_TEXTURE_2D, kAttachments, targets);
+  glCreateFramebuffers(1, &fbo);
+  GLenum draw_buffers[kAttachments];
+  for (int i = 0; i < kAttachments; ++i) {
+    glTextureStorage2D(targets[i], 1, GL_RGBA32F, s.width, s.height);
+    glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0 + i, targets[i], 0);
+    draw_buffers[i] = GL_COLOR_ATTACHMENT0 + i;
+  }
+  glCreateRenderbuffers(1, &depth);
+  glNamedRenderbufferStorage(depth, GL_DEPTH_COMPONENT32F, s.width, s.height);
+  glNamedFramebufferRenderbuffer(fbo, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+  glNamedFramebufferDrawBuffers(fbo, kAttachments, draw_buffers);
+  if (glGetError() == GL_OUT_OF_MEMORY || glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("cannot allocate a " + std::to_string(s.width) + "x" + std::to_string(s.height) +
+                             " frame on the GPU");
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  glViewport(0, 0, s.width, s.height);
+  glEnable(GL_DEPTH_TEST);
+
+  std::vector<MeshBuffers> meshes;
+  for (const auto& m : scene.meshes) meshes.push_back(upload(m));
+
+  Frame frame(s.width, s.height, s.aovs);
+  std::vector<float> pixels(static_cast<std::size_t>(s.width) * s.height * 4);
+  std::vector<double> sum(static_cast<std::size_t>(s.width) * s.height * 3, 0.0);
+  const auto read = [&](int attachment) {
+    glNamedFramebufferReadBuffer(fbo, GL_COLOR_ATTACHMENT0 + attachment);
+    glReadPixels(0, 0, s.width, s.height, GL_RGBA, GL_FLOAT, pixels.data());
+  };
+  // Rows come bottom-up from GL; the frame's row 0 is the top.
+  const auto texel = [&](int x, int y, int c) {
+    return pixels[(static_cast<std::size_t>(s.height - 1 - y) * s.width + x) * 4 + c];
+  };
+
+  for (int k = 0; k < s.spp; ++k) {
+    const auto [ox, oy] = sample_offset(k);
+    const GpuFrameParams fp = pack_frame(s.camera, cf, light, s.width, s.height, ox, oy, near, far);
+    glNamedBufferSubData(ubo[1], 0, sizeof fp, &fp);
+    const float background[4] = {static_cast<float>(s.background.r), static_cast<float>(s.background.g),
+                                 static_cast<float>(s.background.b), 0.0f};
+    const float zero[4] = {0, 0, 0, 0};
+    glClearNamedFramebufferfv(fbo, GL_COLOR, 0, background);
+    for (int i = 1; i < kAttachments; ++i) glClearNamedFramebufferfv(fbo, GL_COLOR, i, zero);
+    glClearNamedFramebufferfi(fbo, GL_DEPTH_STENCIL, 0, 1.0f, 0);
+
+    glUseProgram(state_->raycast.id());
+    glUniform1i(state_->raycast.uniform("lists"), 0);
+    glUniform1i(state_->raycast.uniform("cycle_lut"), 1);
+    glUniform1i(state_->raycast.uniform("hatch_lut"), 2);
+    glBindVertexArray(state_->empty_vao);
+    for (const geom::ShaderForm& f : forms) {
+      glUniform1i(state_->raycast.uniform("surface_kind"), static_cast<int>(f.kind));
+      float params[24];
+      for (int i = 0; i < 6; ++i)
+        for (int c = 0; c < 4; ++c) params[4 * i + c] = static_cast<float>(f.params[i][c]);
+      glUniform4fv(state_->raycast.uniform("surface_params"), 6, params);
+      glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
+    if (!meshes.empty()) {
+      glUseProgram(state_->mesh.id());
+      glUniform1i(state_->mesh.uniform("lists"), 0);
+      glUniform1i(state_->mesh.uniform("cycle_lut"), 1);
+      glUniform1i(state_->mesh.uniform("hatch_lut"), 2);
+      const glm::mat4 vp = view_projection(s.camera, cf, s.width, s.height, ox, oy, near, far);
+      glUniformMatrix4fv(state_->mesh.uniform("view_projection"), 1, GL_FALSE, &vp[0][0]);
+      for (const MeshBuffers& b : meshes) {
+        glUniform1i(state_->mesh.uniform("flat_normals"), s.flat_normals || !b.has_normals ? 1 : 0);
+        glBindVertexArray(b.vao);
+        glDrawElements(GL_TRIANGLES, b.count, GL_UNSIGNED_INT, nullptr);
+      }
+    }
+
+    read(0);
+    for (int y = 0; y < s.height; ++y)
+      for (int x = 0; x < s.width; ++x)
+        for (int c = 0; c < 3; ++c) sum[frame.pixel(x, y) * 3 + c] += texel(x, y, c);
+    if (k == 0 && !s.aovs.empty()) {
+      // Channel -> (attachment, component), as written by outputs.glsl.
+      const auto where = [](Aov a) -> std::pair<int, int> {
+        switch (a) {
+          case Aov::Mask: return {0, 3};
+          case Aov::SC: return {1, 0};
+          case Aov::SH: return {1, 1};
+          case Aov::Fade: return {1, 2};
+          case Aov::Alpha: return {1, 3};
+          case Aov::NdotL: return {2, 0};
+          case Aov::NX: return {2, 1};
+          case Aov::NY: return {2, 2};
+          case Aov::NZ: return {2, 3};
+          case Aov::Depth: return {3, 0};
+        }
+        return {0, 3};
+      };
+      for (int attachment = 0; attachment < kAttachments; ++attachment) {
+        bool needed = false;
+        for (Aov a : s.aovs) needed = needed || where(a).first == attachment;
+        if (!needed) continue;
+        read(attachment);
+        for (std::size_t c = 0; c < s.aovs.size(); ++c) {
+          const auto [att, comp] = where(s.aovs[c]);
+          if (att != attachment) continue;
+          for (int y = 0; y < s.height; ++y)
+            for (int x = 0; x < s.width; ++x)
+              frame.aov_data[frame.pixel(x, y) * s.aovs.size() + c] = texel(x, y, comp);
+        }
+      }
+    }
+    if (s.progress) s.progress(static_cast<double>(k + 1) / s.spp);
+  }
+  for (std::size_t i = 0; i < sum.size(); ++i) frame.rgb[i] = static_cast<float>(sum[i] / s.spp);
+
+  for (MeshBuffers& b : meshes) release(b);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glDeleteFramebuffers(1, &fbo);
+  glDeleteRenderbuffers(1, &depth);
+  glDeleteTextures(kAttachments, targets);
+  const GLuint textures[] = {lists, cycle_lut, hatch_lut};
+  glDeleteTextures(3, textures);
+  glDeleteBuffers(2, ubo);
+  if (const GLenum e = glGetError(); e != GL_NO_ERROR)
+    throw std::runtime_error("OpenGL error " + std::to_string(e) + " while rendering");
+  return frame;
+}
+
+}  // namespace cs::render::gl

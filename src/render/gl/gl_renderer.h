@@ -1,0 +1,27 @@
+#pragma once
+// The OpenGL 4.5 backend: analytic surfaces as ray-cast impostors in a full-screen pass,
+// meshes rasterised, both shaded per pixel by the GLSL twin of core.
+#include <memory>
+
+#include "cs/render/renderer.h"
+
+namespace cs::render::gl {
+
+class GlContext;
+
+class GlRenderer : public Renderer {
+ public:
+  // Makes its own headless context; throws std::runtime_error (see create_headless_context).
+  GlRenderer();
+  ~GlRenderer() override;
+  [[nodiscard]] Frame render(const geom::Scene& scene, const RenderSettings& settings) override;
+  [[nodiscard]] std::string backend() const override { return "gl"; }
+  [[nodiscard]] std::string device() const override;
+
+ private:
+  struct State;
+  std::unique_ptr<GlContext> context_;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace cs::render::gl

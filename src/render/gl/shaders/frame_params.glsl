@@ -1,0 +1,24 @@
+// Camera, light and viewport of one frame (std140; C++ twin GpuFrameParams in gpu_params.h).
+layout(std140, binding = 1) uniform FrameBlock {
+  vec4 eye;         // world
+  vec4 right, up, back;  // camera frame, world
+  vec4 projection;  // x: 1 orthographic, y: tan(fov/2) or half view height, z: aspect
+  vec4 viewport;    // width, height, sample offset from the pixel centre x, y (pixels, y up)
+  vec4 light;       // towards the light, world, unit
+  vec4 depth_range; // near, far (for gl_FragDepth of ray-cast hits)
+} F;
+
+// The primary ray through window position `frag` (pixels, y up as gl_FragCoord), as the
+// CPU renderer's primary_ray: image plane [-aspect, aspect] x [-1, 1].
+void primary_ray(vec2 frag, out vec3 origin, out vec3 dir) {
+  vec2 p = (frag + F.viewport.zw) / F.viewport.xy;  // sample position in [0, 1]^2, y up
+  float u = (2.0 * p.x - 1.0) * F.projection.z;
+  float v = 2.0 * p.y - 1.0;
+  if (F.projection.x > 0.5) {
+    origin = F.eye.xyz + F.projection.y * (u * F.right.xyz + v * F.up.xyz);
+    dir = -F.back.xyz;
+  } else {
+    origin = F.eye.xyz;
+    dir = normalize(F.projection.y * (u * F.right.xyz + v * F.up.xyz) - F.back.xyz);
+  }
+}

@@ -1,0 +1,66 @@
+// GLSL twin of core/mapping_function.cpp and mapping_table.cpp.
+uniform sampler2D lists;      // per-index weights (r) and colours (rgb), rows per Mapping.lists.z
+uniform sampler2D cycle_lut;  // row 0: 1D table of g_c; then the anti-aliasing table (x: alpha, y: level)
+uniform sampler2D hatch_lut;
+
+const float PI = 3.14159265358979;
+
+float prototype(int kind, float width, float x) {
+  if (kind == 0) return max(0.0, 1.0 - abs(x) / width);
+  if (kind == 1) return abs(x) < width ? 1.0 : 0.0;
+  if (kind == 2) return exp(-x * x / (2.0 * width * width));
+  return (x >= 0.0 && x < width) ? 1.0 - x / width : 0.0;
+}
+
+float list_weight(Mapping g, int i) {
+  return g.lists.x == 0 ? 1.0 : texelFetch(lists, ivec2(i % g.lists.x, g.lists.z), 0).r;
+}
+vec3 list_colour(Mapping g, int i) {
+  return g.lists.y == 0 ? vec3(1.0) : texelFetch(lists, ivec2(i % g.lists.y, g.lists.z + 1), 0).rgb;
+}
+
+// x: raw sum, yzw: pattern colour (core's MappingValue), at hierarchy stride and width.
+vec4 evaluate_strided(Mapping g, float alpha, int stride, float width) {
+  float spacing = g.shape.z * float(stride);
+  float reach = g.shape.x == 2.0 ? g.gap.w * width / g.shape.y : width;
+  int last = int(g.shape.w) / stride;
+  int first = max(0, int(floor((alpha - reach) / spacing)));
+  int stop = min(last, int(ceil((alpha + reach) / spacing)));
+  float sum = 0.0;
+  vec3 colour = vec3(0.0);
+  for (int i = first; i <= stop; ++i) {
+    float w = list_weight(g, i * stride) * prototype(int(g.shape.x), width, alpha - float(i) * spacing);
+    sum += w;
+    colour += w * (list_colour(g, i * stride) - g.gap.rgb);
+  }
+  return vec4(sum, g.gap.rgb + colour);
+}
+
+// The explicit non-integer level lambda (core::evaluate_at_level).
+vec4 evaluate_at_level(Mapping g, float alpha, float lambda) {
+  lambda = clamp(lambda, 0.0, float(g.lists.w));
+  int l = int(floor(lambda));
+  float t = lambda - float(l);
+  float width = g.shape.y * exp2(lambda);
+  vec4 lo = evaluate_strided(g, alpha, 1 << l, width);
+  if (t == 0.0) return lo;
+  return mix(lo, evaluate_strided(g, alpha, 1 << (l + 1), width), t);
+}
+
+// Texture lookup matching core's MappingTable lerp: texel k at alpha = k pi / (n - 1).
+vec4 lookup(sampler2D table, float alpha, float lambda, int max_level) {
+  ivec2 size = textureSize(table, 0);
+  float x = clamp(alpha, 0.0, PI) / PI * float(size.x - 1);
+  // Row 0: the 1D table; rows 1..: the 2D table, ROWS_PER_LEVEL rows per level.
+  float y = lambda > 0.0 ? 1.0 + clamp(lambda, 0.0, float(max_level)) * float(ROWS_PER_LEVEL) : 0.0;
+  return texture(table, (vec2(x, y) + 0.5) / vec2(size));
+}
+
+vec4 cycle_value(float alpha, float lambda) {
+  if (P.flags.z == 1) return lookup(cycle_lut, alpha, lambda, P.g_c.lists.w);
+  return lambda > 0.0 ? evaluate_at_level(P.g_c, alpha, lambda) : evaluate_strided(P.g_c, alpha, 1, P.g_c.shape.y);
+}
+vec4 hatch_value(float alpha, float lambda) {
+  if (P.flags.z == 1) return lookup(hatch_lut, alpha, lambda, P.g_h.lists.w);
+  return lambda > 0.0 ? evaluate_at_level(P.g_h, alpha, lambda) : evaluate_strided(P.g_h, alpha, 1, P.g_h.shape.y);
+}

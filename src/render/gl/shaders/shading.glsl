@@ -1,0 +1,63 @@
+// GLSL twin of core/shading_model.cpp, hatching.cpp and illumination.cpp.
+struct Terms {
+  vec3 colour;
+  float s_c, s_h, fade, alpha, n_dot_l;
+};
+
+float pattern_argument(float cosine, bool use_arccos) {
+  float d = clamp(cosine, -1.0, 1.0);
+  return use_arccos ? acos(d) : (1.0 - d) * PI / 2.0;
+}
+
+// The arguments of g_c and g_h (core::ShadingModel::arguments); w: 1 where the hatch is defined.
+vec4 pattern_arguments(vec3 n, vec3 l, vec3 v, vec3 u) {
+  vec3 r = 2.0 * dot(n, l) * n - l;
+  float rv = clamp(dot(r, v), -1.0, 1.0);
+  bool use_arccos = P.flags.x == 1;
+  float vu = dot(v, u);
+  float denom = sqrt(max(0.0, 1.0 - rv * rv)) * sqrt(max(0.0, 1.0 - vu * vu));
+  float hatch = 0.0, defined = 0.0;
+  if (denom > 1e-12) {
+    hatch = pattern_argument(clamp((dot(r, u) - vu * rv) / denom, -1.0, 1.0), use_arccos);
+    defined = 1.0;
+  }
+  return vec4(rv, pattern_argument(rv, use_arccos), hatch, defined);
+}
+
+Terms shade(vec3 n, vec3 l, vec3 v, vec3 u, vec2 levels) {
+  Terms t;
+  t.n_dot_l = dot(n, l);
+  vec4 a = pattern_arguments(n, l, v, u);
+  float rv = a.x;
+  t.alpha = acos(rv);
+  vec4 c = cycle_value(a.y, levels.x);
+  vec4 h = hatch_value(a.z, levels.y);
+  t.s_c = c.x;
+  t.s_h = h.x;
+  float ends = prototype(int(P.g_c.shape.x), P.g_c.shape.y, a.y) +
+               prototype(int(P.g_c.shape.x), P.g_c.shape.y, a.y - P.g_c.shape.w * P.g_c.shape.z);
+  t.fade = a.w > 0.5 ? 1.0 - clamp(ends, 0.0, 1.0) : 0.0;
+
+  float d = max(0.0, t.n_dot_l);
+  vec3 colour = vec3(0.0);
+  if (P.modes.y == 1) colour += (P.phong.x + P.phong.y * d) * P.phong_colour.rgb;
+  if (P.modes.y == 2) {
+    vec3 k_cool = P.cool.rgb + P.cool_warm_ab.x * P.object.rgb;
+    vec3 k_warm = P.warm.rgb + P.cool_warm_ab.y * P.object.rgb;
+    float s = 0.5 * (1.0 + clamp(t.n_dot_l, -1.0, 1.0));
+    colour += s * k_warm + (1.0 - s) * k_cool;
+  }
+  if (P.modes.z == 1 && t.n_dot_l > 0.0 && rv > 0.0) colour += vec3(P.phong.z * pow(rv, P.phong.w));
+  if (P.modes.x != 0) {
+    vec3 pattern = c.yzw;
+    if (P.modes.x == 2) {
+      float k = P.hatch_terms.x * t.fade;
+      pattern = P.modes.w == 0 ? c.yzw * (vec3(1.0) + k * (h.yzw - vec3(1.0))) : c.yzw + k * (h.yzw - P.g_h.gap.rgb);
+    }
+    float w = P.cycle_terms.y * d + (1.0 - P.cycle_terms.y);
+    colour += P.cycle_terms.x * w * pattern;
+  }
+  if (P.flags.y == 1 && dot(n, v) < P.silhouette.w) colour = P.silhouette.rgb;
+  t.colour = clamp(colour, 0.0, 1.0);
+  return t;
+}
