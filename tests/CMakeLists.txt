@@ -45,6 +45,10 @@ cs_test(render_test unit
   render/mapping_plot_test.cpp
   LIBS cs::render)
 
+if(CS_WITH_GL)
+  cs_test(render_gltest gltest render/gl_parity_gltest.cpp LIBS cs::render)
+endif()
+
 cs_test(cli_test integration
   integration/cli_aov_test.cpp
   integration/cli_errors_test.cpp

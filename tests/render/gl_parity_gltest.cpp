@@ -1,0 +1,159 @@
+// The GL backend against the CPU reference on the same scenes (needs an EGL context; CI
+// runs it on Mesa's llvmpipe). Silhouette pixels (where the object mask differs within
+// one pixel) are left out: one backend may hit where the other just misses.
+#include <cs/core/presets.h>
+#include <cs/geom/builtin_scenes.h>
+#include <cs/render/renderer.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "support/temp_dir.h"
+
+namespace cs::render {
+namespace {
+
+struct Stats {
+  double mean = 0, max = 0, bad_fraction = 0;  // bad: difference above 0.05
+  int pixels = 0;
+};
+
+// Writes a and b side by side with their difference (x10) as a PPM, for a failing test.
+void write_diff(const std::filesystem::path& file, const Frame& a, const Frame& b) {
+  std::ofstream out(file, std::ios::binary);
+  out << "P6\n" << 3 * a.width << " " << a.height << "\n255\n";
+  for (int y = 0; y < a.height; ++y)
+    for (int part = 0; part < 3; ++part)
+      for (int x = 0; x < a.width; ++x)
+        for (int c = 0; c < 3; ++c) {
+          const std::size_t i = a.pixel(x, y) * 3 + c;
+          const float v = part == 0 ? a.rgb[i] : part == 1 ? b.rgb[i] : 10 * std::abs(a.rgb[i] - b.rgb[i]);
+          out.put(static_cast<char>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255)));
+        }
+}
+
+class GlParity : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { gl_ = make_renderer("gl").release(); }
+  static void TearDownTestSuite() { delete gl_; }
+  static Renderer* gl_;
+
+  // Compares channel `c` (AOV index, or -1..-3 for RGB) on interior pixels.
+  static Stats compare(const Frame& a, const Frame& b, int c, std::size_t mask_channel) {
+    Stats s;
+    for (int y = 1; y + 1 < a.height; ++y)
+      for (int x = 1; x + 1 < a.width; ++x) {
+        bool edge = false;
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx)
+            edge = edge || a.aov(x + dx, y + dy, mask_channel) != a.aov(x, y, mask_channel) ||
+                   b.aov(x + dx, y + dy, mask_channel) != a.aov(x, y, mask_channel);
+        if (edge) continue;
+        const double d = c >= 0 ? std::abs(a.aov(x, y, c) - b.aov(x, y, c))
+                                : std::abs(a.rgb[a.pixel(x, y) * 3 + (-c - 1)] - b.rgb[b.pixel(x, y) * 3 + (-c - 1)]);
+        s.mean += d, s.max = std::max(s.max, d), s.bad_fraction += d > 0.05, ++s.pixels;
+      }
+    s.mean /= std::max(s.pixels, 1);
+    s.bad_fraction /= std::max(s.pixels, 1);
+    return s;
+  }
+
+  static void check(const std::string& name, const geom::Scene& scene, RenderSettings s) {
+    s.aovs = {Aov::SC, Aov::SH, Aov::Mask, Aov::Alpha};
+    const Frame cpu = make_renderer("cpu")->render(scene, s);
+    const Frame gpu = gl_->render(scene, s);
+    // Tolerances: the shaders work in float32, the CPU in double. Near perfect reflection
+    // acos(R.V) in float loses up to ~3e-4 rad, and a 1-degree Gaussian has slopes up to
+    // 35/rad, so single pixels may differ by a few 0.01; on average the channels agree to
+    // well under 1/255, and fewer than 1% of the pixels differ by more than 0.05 (grazing
+    // rays, where the float intersection lands a pixel's worth elsewhere on the surface).
+    const Stats sc = compare(cpu, gpu, 0, 2), sh = compare(cpu, gpu, 1, 2);
+    Stats rgb[3] = {compare(cpu, gpu, -1, 2), compare(cpu, gpu, -2, 2), compare(cpu, gpu, -3, 2)};
+    bool ok = sc.mean < 2e-3 && sh.mean < 2e-3 && sc.bad_fraction < 0.01 && sh.bad_fraction < 0.01;
+    for (const Stats& r : rgb) ok = ok && r.mean < 1.0 / 255 && r.bad_fraction < 0.01;
+    EXPECT_GT(sc.pixels, s.width * s.height / 10) << name;
+    EXPECT_TRUE(ok) << name << ": s_c mean " << sc.mean << " max " << sc.max << " bad " << sc.bad_fraction
+                    << "; s_h mean " << sh.mean << " bad " << sh.bad_fraction << "; rgb mean " << rgb[1].mean
+                    << " bad " << rgb[1].bad_fraction;
+    // The object masks agree except on the rim.
+    int mask_diff = 0;
+    for (int y = 0; y < s.height; ++y)
+      for (int x = 0; x < s.width; ++x) mask_diff += cpu.aov(x, y, 2) != gpu.aov(x, y, 2);
+    EXPECT_LT(mask_diff, s.width + s.height) << name;
+    if (!ok) {
+      const auto file = std::filesystem::path(CS_TEST_OUTPUT_DIR) / ("gl-parity-" + name + ".ppm");
+      write_diff(file, cpu, gpu);
+      std::printf("cpu | gl | 10 x difference written to %s\n", file.c_str());
+    }
+  }
+
+  static RenderSettings settings(const geom::Scene& scene, const std::string& preset) {
+    RenderSettings s;
+    s.width = 120, s.height = 90;
+    s.camera = scene.camera;
+    s.shading = *core::preset(preset);
+    return s;
+  }
+};
+Renderer* GlParity::gl_ = nullptr;
+
+TEST_F(GlParity, AnalyticScenesInEveryPreset) {
+  for (const std::string& scene_name : geom::builtin_scene_names())
+    for (const char* preset : {"default", "hatched", "fig8d", "assessment", "kinks"}) {
+      const geom::Scene scene = *geom::builtin_scene(scene_name);
+      check(scene_name + "-" + preset, scene, settings(scene, preset));
+    }
+}
+
+TEST_F(GlParity, LookupTablesAndOrthographicCamera) {
+  const geom::Scene scene = *geom::builtin_scene("torus");
+  RenderSettings s = settings(scene, "fig8b");
+  s.eval = core::Eval::Lut;
+  check("torus-lut", scene, s);
+  s.camera.projection = geom::Projection::Orthographic;
+  s.camera.view_height = 3.5;
+  s.eval = core::Eval::Direct;
+  check("torus-ortho", scene, s);
+}
+
+TEST_F(GlParity, TessellatedMeshSmoothAndFlat) {
+  geom::Scene scene;
+  scene.name = "mesh";
+  scene.meshes.push_back(geom::tessellate_sphere(core::Vec3{0}, 1.0, 24, 48));
+  scene.camera = geom::builtin_scene("sphere")->camera;
+  RenderSettings s = settings(scene, "visualization");
+  check("mesh-smooth", scene, s);
+  s.flat_normals = true;
+  check("mesh-flat", scene, s);
+}
+
+TEST_F(GlParity, SupersamplingAveragesLikeTheCpu) {
+  const geom::Scene scene = *geom::builtin_scene("sphere");
+  RenderSettings s = settings(scene, "default");
+  s.spp = 4;
+  check("sphere-spp4", scene, s);
+}
+
+TEST(GlBackend, ReportsItsRendererAndRejectsUnknownSurfaces) {
+  auto gl = make_renderer("gl");
+  EXPECT_EQ(gl->backend(), "gl");
+  EXPECT_FALSE(gl->device().empty());
+  geom::Scene scene;
+  scene.name = "custom";
+  scene.surfaces.push_back(std::make_shared<geom::HeightField>(
+      [](double, double) { return geom::HeightSample{}; }, -1, 1, -1, 1, -0.1, 0.1, 0.0));
+  RenderSettings s;
+  s.width = s.height = 8;
+  try {
+    (void)gl->render(scene, s);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot draw scene 'custom'"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace cs::render
