@@ -29,7 +29,8 @@ namespace fs = std::filesystem;
 namespace {
 
 struct RenderOptions {
-  std::string model, scene, output, aov_list, aov_out, size = "800x600";
+  std::string model, scene, output, aov_list, aov_out, size = "800x600", aa = "on";
+  double aa_spacing = 4.0;
   std::string eye, target, up, light, backend = "cpu", eval = "direct";
   std::optional<double> fov, ortho;  // only when given, so a NaN reaches validation
   bool world_light = false, flat = false, verbose = false;
@@ -118,6 +119,9 @@ render::RenderSettings make_settings(const RenderOptions& o, const geom::Scene& 
   if (!o.light.empty()) s.light.direction = parse_vec3("--light", o.light);
   s.light.world_space = o.world_light;
   s.flat_normals = o.flat;
+  if (o.aa != "on" && o.aa != "off") throw std::invalid_argument("--aa: expected on or off, got '" + o.aa + "'");
+  s.aa = o.aa == "on";
+  s.aa_min_spacing_px = o.aa_spacing;
   if (o.eval == "direct") s.eval = core::Eval::Direct;
   else if (o.eval == "lut") s.eval = core::Eval::Lut;
   else throw std::invalid_argument("--eval: expected lut or direct, got '" + o.eval + "'");
@@ -222,6 +226,13 @@ void add_render_command(CLI::App& parent) {
   cmd->add_option("--spp", o->spp, "Samples per pixel (1 .. 4096; the first at the pixel centre)")
       ->capture_default_str();
   cmd->add_flag("--flat", o->flat, "Meshes: flat (face) normals instead of interpolated ones");
+  cmd->add_option("--aa", o->aa,
+                  "Anti-aliasing of the patterns: on (coarser levels where stripes crowd) | off (the "
+                  "unfiltered formulas)")
+      ->capture_default_str();
+  cmd->add_option("--aa-spacing", o->aa_spacing,
+                  "With --aa on: the closest the maxima may come on screen, pixels (1 .. 1000)")
+      ->capture_default_str();
   cmd->add_option("--backend", o->backend,
                   "Renderer: " + join(render::backend_names()) +
                       " (auto: gl where an OpenGL 4.5 context can be made, else cpu; --verbose names it)")

@@ -7,7 +7,8 @@ add_library(cs_render
   render_settings.cpp
   renderer_registry.cpp
   cpu/cpu_renderer.cpp
-  cpu/embree_meshes.cpp)
+  cpu/embree_meshes.cpp
+  cpu/pattern_levels.cpp)
 add_library(cs::render ALIAS cs_render)
 target_include_directories(cs_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cs_render PUBLIC cs::core cs::geom PRIVATE embree TBB::tbb)

@@ -67,7 +67,7 @@ void check_scene(const std::vector<std::string>& scene_args, const std::function
   const auto dir = temp_dir();
   std::vector<std::string> args{"render", "--size", std::to_string(kW) + "x" + std::to_string(kH),
                                 "--eye", "0.4,0.3,3.2", "--target", "0,0,0", "--up", "0,1,0",
-                                "--fov", "45", "--light", "0.5,0.7,1", "--preset", preset,
+                                "--fov", "45", "--light", "0.5,0.7,1", "--preset", preset, "--aa", "off",
                                 "--aov", "s_c,s_h,fade,alpha,ndotl,nx,ny,nz,depth,mask",
                                 "--aov-out", (dir / "aov.npy").string(), "-o", (dir / "img.png").string()};
   args.insert(args.end(), scene_args.begin(), scene_args.end());
@@ -152,7 +152,7 @@ std::vector<double> alpha_at_maxima(const std::string& arccos, double& worst_ste
   const CliResult r = run_cycleshade({"render", "--scene", "sphere", "--ortho", "2.2", "--eye", "0,0,5",
                                       "--size", std::to_string(n) + "x" + std::to_string(n), "--light", "0,0,1",
                                       "--spacing", "10", "--width", "1.5", "--profile", "gauss",
-                                      "--arccos", arccos, "--aov", "s_c,alpha", "--aov-out",
+                                      "--arccos", arccos, "--aa", "off", "--aov", "s_c,alpha", "--aov-out",
                                       (dir / "a.npy").string(), "-o", (dir / "a.png").string()});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   const io::NpyArray a = io::read_npy(dir / "a.npy");

@@ -62,6 +62,8 @@ TEST(CliErrors, BadValuesAreNamed) {
       {{"--aov", "s_c"}, "go together"},
       {{"--backend", "vulkan"}, "unknown backend 'vulkan'"},
       {{"--eval", "fast"}, "--eval"},
+      {{"--aa", "maybe"}, "--aa: expected on or off"},
+      {{"--aa-spacing", "0"}, "anti-aliasing spacing"},
       {{"--study-type", "blob"}, "--study-type"},
       {{"some/model.obj"}, "some/model.obj: no such file"},
       {{"some/model.obj", "--scene", "torus"}, "not both"},

@@ -25,6 +25,7 @@ RenderSettings ortho_sphere_settings(int size) {
   s.light.direction = {0, 0, 1};
   s.shading = *core::preset("fig8c");
   s.aovs = {Aov::SC, Aov::Alpha, Aov::NX, Aov::NY, Aov::NZ, Aov::Mask, Aov::Depth, Aov::NdotL};
+  s.aa = false;  // compared with the unfiltered closed form
   return s;
 }
 

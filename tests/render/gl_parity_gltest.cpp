@@ -41,8 +41,9 @@ class GlParity : public ::testing::Test {
   static void TearDownTestSuite() { delete gl_; }
   static Renderer* gl_;
 
-  // Compares channel `c` (AOV index, or -1..-3 for RGB) on interior pixels.
-  static Stats compare(const Frame& a, const Frame& b, int c, std::size_t mask_channel) {
+  // Compares channel `c` (AOV index, or -1..-3 for RGB) on interior pixels; with
+  // `faded_out_below`, only where the fade AOV (channel 4) reaches it.
+  static Stats compare(const Frame& a, const Frame& b, int c, std::size_t mask_channel, float faded_out_below = -1) {
     Stats s;
     for (int y = 1; y + 1 < a.height; ++y)
       for (int x = 1; x + 1 < a.width; ++x) {
@@ -51,7 +52,7 @@ class GlParity : public ::testing::Test {
           for (int dx = -1; dx <= 1; ++dx)
             edge = edge || a.aov(x + dx, y + dy, mask_channel) != a.aov(x, y, mask_channel) ||
                    b.aov(x + dx, y + dy, mask_channel) != a.aov(x, y, mask_channel);
-        if (edge) continue;
+        if (edge || a.aov(x, y, 4) < faded_out_below) continue;
         const double d = c >= 0 ? std::abs(a.aov(x, y, c) - b.aov(x, y, c))
                                 : std::abs(a.rgb[a.pixel(x, y) * 3 + (-c - 1)] - b.rgb[b.pixel(x, y) * 3 + (-c - 1)]);
         s.mean += d, s.max = std::max(s.max, d), s.bad_fraction += d > 0.05, ++s.pixels;
@@ -61,8 +62,11 @@ class GlParity : public ::testing::Test {
     return s;
   }
 
-  static void check(const std::string& name, const geom::Scene& scene, RenderSettings s) {
-    s.aovs = {Aov::SC, Aov::SH, Aov::Mask, Aov::Alpha};
+  // `facets`: flat-shaded facets, where a pixel centre on an edge may go to either facet
+  // (Embree's and the rasteriser's tie-breaking differ) and so take a wholly other normal;
+  // the share of such pixels and the mean grow with the number of edges on screen.
+  static void check(const std::string& name, const geom::Scene& scene, RenderSettings s, bool facets = false) {
+    s.aovs = {Aov::SC, Aov::SH, Aov::Mask, Aov::Alpha, Aov::Fade};
     const Frame cpu = make_renderer("cpu")->render(scene, s);
     const Frame gpu = gl_->render(scene, s);
     // Tolerances: the shaders work in float32, the CPU in double. Near perfect reflection
@@ -70,10 +74,13 @@ class GlParity : public ::testing::Test {
     // 35/rad, so single pixels may differ by a few 0.01; on average the channels agree to
     // well under 1/255, and fewer than 1% of the pixels differ by more than 0.05 (grazing
     // rays, where the float intersection lands a pixel's worth elsewhere on the surface).
-    const Stats sc = compare(cpu, gpu, 0, 2), sh = compare(cpu, gpu, 1, 2);
+    // s_h is compared where the hatching shows (fade >= 0.5): next to perfect reflection its
+    // angle is ill-conditioned, and so is its anti-aliasing level.
+    const Stats sc = compare(cpu, gpu, 0, 2), sh = compare(cpu, gpu, 1, 2, 0.5f);
     Stats rgb[3] = {compare(cpu, gpu, -1, 2), compare(cpu, gpu, -2, 2), compare(cpu, gpu, -3, 2)};
-    bool ok = sc.mean < 2e-3 && sh.mean < 2e-3 && sc.bad_fraction < 0.01 && sh.bad_fraction < 0.01;
-    for (const Stats& r : rgb) ok = ok && r.mean < 1.0 / 255 && r.bad_fraction < 0.01;
+    const double mean = facets ? 1e-2 : 2e-3, bad = facets ? 0.02 : 0.01;
+    bool ok = sc.mean < mean && sh.mean < mean && sc.bad_fraction < bad && sh.bad_fraction < bad;
+    for (const Stats& r : rgb) ok = ok && r.mean < 1.0 / 255 && r.bad_fraction < bad;
     EXPECT_GT(sc.pixels, s.width * s.height / 10) << name;
     EXPECT_TRUE(ok) << name << ": s_c mean " << sc.mean << " max " << sc.max << " bad " << sc.bad_fraction
                     << "; s_h mean " << sh.mean << " bad " << sh.bad_fraction << "; rgb mean " << rgb[1].mean
@@ -127,7 +134,7 @@ TEST_F(GlParity, TessellatedMeshSmoothAndFlat) {
   RenderSettings s = settings(scene, "visualization");
   check("mesh-smooth", scene, s);
   s.flat_normals = true;
-  check("mesh-flat", scene, s);
+  check("mesh-flat", scene, s, true);
 }
 
 TEST_F(GlParity, SupersamplingAveragesLikeTheCpu) {

@@ -9,6 +9,7 @@
 #include <tbb/parallel_for.h>
 
 #include "embree_meshes.h"
+#include "pattern_levels.h"
 
 namespace cs::render {
 
@@ -25,15 +26,20 @@ namespace {
 struct Hit {
   double t = INFINITY;
   geom::Vec3 normal{0};
+  int mesh = -1;  // which mesh, if a mesh was hit
+  unsigned triangle = 0;
 };
 
 Hit nearest_hit(const geom::Scene& scene, const EmbreeMeshes& meshes, const geom::Ray& ray) {
   Hit best;
   for (const auto& s : scene.surfaces)
     if (auto h = s->intersect(ray, 0.0, best.t)) best = {h->t, h->normal};
-  if (auto h = meshes.intersect(ray, 0.0, best.t)) best = {h->t, h->normal};
+  if (auto h = meshes.intersect(ray, 0.0, best.t))
+    best = {h->hit.t, h->hit.normal, static_cast<int>(h->mesh), h->triangle};
   return best;
 }
+
+geom::Vec3 facing(const geom::Vec3& n, const geom::Vec3& to_viewer) { return glm::dot(n, to_viewer) < 0 ? -n : n; }
 
 void write_aovs(Frame& f, std::size_t pixel, const core::ShadingTerms& t, const geom::Vec3& n,
                 double depth) {
@@ -68,11 +74,33 @@ Frame CpuRenderer::render(const geom::Scene& scene, const RenderSettings& s) {
   const EmbreeMeshes meshes(scene.meshes, s.flat_normals);
   std::atomic<int> rows_done{0};
 
+  // The pattern arguments through pixel (x, y)'s centre on the surface `like` was found on:
+  // for a mesh, its triangle's plane (as a GPU's helper pixel); else whatever the ray hits.
+  const auto arguments_through = [&](int x, int y, const Hit& like) -> std::optional<core::PatternArguments> {
+    const geom::Ray ray = primary_ray(s.camera, cf, s.width, s.height, x + 0.5, y + 0.5);
+    std::optional<geom::Vec3> n;
+    if (like.mesh >= 0) {
+      n = meshes.extrapolated_normal(static_cast<unsigned>(like.mesh), like.triangle, ray);
+    } else if (const Hit h = nearest_hit(scene, meshes, ray); std::isfinite(h.t)) {
+      n = h.normal;
+    }
+    if (!n) return std::nullopt;
+    return model.arguments({facing(*n, -ray.direction), light, -ray.direction, cf.up});
+  };
+  const auto levels_at = [&](int x, int y, const Hit& hit, const core::PatternArguments& own) {
+    const QuadPartners q = quad_partners(x, y, s.width, s.height);
+    auto ax = arguments_through(q.x, y, hit), ay = arguments_through(x, q.y, hit);
+    if (!ax) ax = arguments_through(q.other_x, y, hit);
+    if (!ay) ay = arguments_through(x, q.other_y, hit);
+    return pixel_levels(own, ax, ay, s.shading, s.aa_min_spacing_px);
+  };
+
   tbb::parallel_for(tbb::blocked_range<int>(0, s.height), [&](const tbb::blocked_range<int>& rows) {
     for (int y = rows.begin(); y < rows.end(); ++y)
       for (int x = 0; x < s.width; ++x) {
         const std::size_t pixel = frame.pixel(x, y);
         core::Rgb sum{0};
+        core::Levels levels;  // from the centre sample, for all samples of the pixel
         for (int k = 0; k < s.spp; ++k) {
           const auto [ox, oy] = sample_offset(k);
           const geom::Ray ray = primary_ray(s.camera, cf, s.width, s.height, x + ox, y + oy);
@@ -82,9 +110,10 @@ Frame CpuRenderer::render(const geom::Scene& scene, const RenderSettings& s) {
             continue;
           }
           const core::Vec3 to_viewer = -ray.direction;
-          // Shade the side that faces the viewer.
-          const core::Vec3 n = glm::dot(hit.normal, to_viewer) < 0 ? -hit.normal : hit.normal;
-          const core::ShadingTerms t = model.shade({n, light, to_viewer, cf.up});
+          const core::Vec3 n = facing(hit.normal, to_viewer);  // shade the side facing the viewer
+          const core::SurfacePoint point{n, light, to_viewer, cf.up};
+          if (k == 0 && s.aa) levels = levels_at(x, y, hit, model.arguments(point));
+          const core::ShadingTerms t = model.shade(point, levels);
           sum += t.colour;
           if (k == 0) write_aovs(frame, pixel, t, n, hit.t * glm::dot(ray.direction, -cf.back));
         }

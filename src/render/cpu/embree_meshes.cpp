@@ -6,6 +6,8 @@
 #include <embree3/rtcore.h>
 #include <glm/geometric.hpp>
 
+#include <cmath>
+
 namespace cs::render {
 
 struct EmbreeMeshes::Handles {
@@ -57,8 +59,8 @@ EmbreeMeshes::EmbreeMeshes(const std::vector<geom::TriangleMesh>& meshes, bool f
 
 EmbreeMeshes::~EmbreeMeshes() = default;
 
-std::optional<geom::SurfaceHit> EmbreeMeshes::intersect(const geom::Ray& ray, double t_min,
-                                                        double t_max) const {
+std::optional<EmbreeMeshes::MeshHit> EmbreeMeshes::intersect(const geom::Ray& ray, double t_min,
+                                                             double t_max) const {
   if (meshes_.empty()) return std::nullopt;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
@@ -85,7 +87,28 @@ std::optional<geom::SurfaceHit> EmbreeMeshes::intersect(const geom::Ray& ray, do
         v * geom::Vec3{m.normals[tri[2]]};
   }
   const double len = glm::length(n);
-  return geom::SurfaceHit{rh.ray.tfar, len > 0 ? n / len : geom::Vec3{0, 0, 1}};
+  return MeshHit{{rh.ray.tfar, len > 0 ? n / len : geom::Vec3{0, 0, 1}}, rh.hit.geomID, rh.hit.primID};
+}
+
+std::optional<geom::Vec3> EmbreeMeshes::extrapolated_normal(unsigned mesh, unsigned triangle,
+                                                            const geom::Ray& ray) const {
+  const geom::TriangleMesh& m = meshes_[mesh];
+  const std::uint32_t* tri = &m.indices[3 * std::size_t{triangle}];
+  const geom::Vec3 a{m.positions[tri[0]]}, b{m.positions[tri[1]]}, c{m.positions[tri[2]]};
+  const geom::Vec3 face = glm::cross(b - a, c - a);
+  if (flat_normals_ || m.normals.empty()) return glm::normalize(face);
+  const double denom = glm::dot(face, ray.direction);
+  if (std::abs(denom) < 1e-300) return std::nullopt;
+  const geom::Vec3 p = ray.at(glm::dot(face, a - ray.origin) / denom);
+  // Barycentric coordinates of p in the plane (any sign).
+  const double area = glm::dot(face, face);
+  const double u = glm::dot(glm::cross(p - a, c - a), face) / area;  // weight of b
+  const double v = glm::dot(glm::cross(b - a, p - a), face) / area;  // weight of c
+  const geom::Vec3 n = (1.0 - u - v) * geom::Vec3{m.normals[tri[0]]} + u * geom::Vec3{m.normals[tri[1]]} +
+                       v * geom::Vec3{m.normals[tri[2]]};
+  const double len = glm::length(n);
+  if (len == 0) return std::nullopt;
+  return n / len;
 }
 
 }  // namespace cs::render

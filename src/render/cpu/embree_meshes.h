@@ -18,9 +18,17 @@ class EmbreeMeshes {
   EmbreeMeshes(const EmbreeMeshes&) = delete;
   EmbreeMeshes& operator=(const EmbreeMeshes&) = delete;
 
+  struct MeshHit {
+    geom::SurfaceHit hit;
+    unsigned mesh = 0, triangle = 0;
+  };
   // The nearest hit in (t_min, t_max); thread-safe.
-  [[nodiscard]] std::optional<geom::SurfaceHit> intersect(const geom::Ray& ray, double t_min,
-                                                          double t_max) const;
+  [[nodiscard]] std::optional<MeshHit> intersect(const geom::Ray& ray, double t_min, double t_max) const;
+  // The normal where `ray` meets the plane of the given triangle, interpolated with the
+  // barycentric coordinates there even outside the triangle: what a GPU's helper pixel
+  // computes for a derivative. nullopt if the ray runs parallel to the plane.
+  [[nodiscard]] std::optional<geom::Vec3> extrapolated_normal(unsigned mesh, unsigned triangle,
+                                                              const geom::Ray& ray) const;
   [[nodiscard]] bool empty() const { return meshes_.empty(); }
 
  private:

@@ -241,7 +241,8 @@ Frame GlRenderer::render(const geom::Scene& scene, const RenderSettings& s) {
 
   for (int k = 0; k < s.spp; ++k) {
     const auto [ox, oy] = sample_offset(k);
-    const GpuFrameParams fp = pack_frame(s.camera, cf, light, s.width, s.height, ox, oy, near, far);
+    const GpuFrameParams fp =
+        pack_frame(s.camera, cf, light, s.width, s.height, ox, oy, near, far, s.aa ? s.aa_min_spacing_px : 0.0);
     glNamedBufferSubData(ubo[1], 0, sizeof fp, &fp);
     const float background[4] = {static_cast<float>(s.background.r), static_cast<float>(s.background.g),
                                  static_cast<float>(s.background.b), 0.0f};

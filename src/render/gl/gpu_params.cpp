@@ -43,7 +43,8 @@ GpuShadingParams pack_shading(const core::ShadingParams& p, bool lut) {
 }
 
 GpuFrameParams pack_frame(const geom::Camera& c, const geom::CameraFrame& f, const core::Vec3& light, int width,
-                          int height, double sample_x, double sample_y, double near, double far) {
+                          int height, double sample_x, double sample_y, double near, double far,
+                          double aa_min_spacing_px) {
   GpuFrameParams g;
   g.eye = v4(c.eye);
   g.right = v4(f.right);
@@ -55,7 +56,7 @@ GpuFrameParams pack_frame(const geom::Camera& c, const geom::CameraFrame& f, con
   // Sample offsets from the pixel centre; the CPU's y runs down, the window's up.
   g.viewport = v4(width, height, sample_x - 0.5, 0.5 - sample_y);
   g.light = v4(light);
-  g.depth_range = v4(near, far);
+  g.depth_range = v4(near, far, aa_min_spacing_px);
   return g;
 }
 

@@ -39,6 +39,7 @@ static_assert(sizeof(GpuFrameParams) == 8 * 16);
 [[nodiscard]] GpuShadingParams pack_shading(const core::ShadingParams& p, bool lut);
 [[nodiscard]] GpuFrameParams pack_frame(const geom::Camera& camera, const geom::CameraFrame& frame,
                                         const core::Vec3& light, int width, int height, double sample_x,
-                                        double sample_y, double near, double far);
+                                        double sample_y, double near, double far,
+                                        double aa_min_spacing_px);
 
 }  // namespace cs::render::gl

@@ -24,7 +24,12 @@ struct RenderSettings {
   Light light;
   core::ShadingParams shading;
   core::Eval eval = core::Eval::Direct;
-  bool flat_normals = false;  // meshes: the face normal instead of interpolated vertex normals
+  bool flat_normals = false;
+  // Anti-aliasing of the patterns (spec section 4): each pixel takes its level of the
+  // hierarchy from the screen-space rate of its pattern arguments, so that maxima stay at
+  // least `aa_min_spacing_px` pixels apart. Off: the unfiltered formulas.
+  bool aa = true;
+  double aa_min_spacing_px = 4.0;  // meshes: the face normal instead of interpolated vertex normals
   core::Rgb background{0.16, 0.17, 0.2};  // dark, so that bright surfaces stand out
   std::vector<Aov> aovs;
   // Called with the fraction done (0..1) from worker threads, at most once per row; may be empty.

@@ -4,11 +4,28 @@ layout(location = 1) out vec4 out_terms;   // s_c, s_h, fade, alpha
 layout(location = 2) out vec4 out_normal;  // ndotl, nx, ny, nz
 layout(location = 3) out vec4 out_depth;   // depth along the view direction
 
+// The normal turned to face the viewer.
+vec3 facing(vec3 n, vec3 dir) { return dot(n, dir) > 0.0 ? -n : n; }
+
+float level_from_rate(Mapping g, float rate) {
+  if (!(rate > 0.0)) return 0.0;
+  return clamp(log2(rate * F.depth_range.z / g.shape.z), 0.0, float(g.lists.w));
+}
+
+// Anti-aliasing levels of g_c and g_h from the screen-space rate of their arguments
+// (core::level_from_rate; the CPU renderer takes the same fine differences). Must be
+// called in uniform control flow: before any discard.
+vec2 aa_levels(vec3 n, vec3 dir, bool hit) {
+  if (F.depth_range.z <= 0.0) return vec2(0.0);
+  vec2 a = hit ? pattern_arguments(facing(n, dir), F.light.xyz, -dir, F.up.xyz).yz : vec2(0.0);
+  vec2 rate = max(abs(dFdxFine(a)), abs(dFdyFine(a)));
+  return vec2(level_from_rate(P.g_c, rate.x), level_from_rate(P.g_h, rate.y));
+}
+
 // Shades a hit with normal `n` (any orientation) seen along `dir` at parameter t.
-void write_hit(vec3 n, vec3 dir, float t) {
+void write_hit(vec3 n, vec3 dir, float t, vec2 levels) {
   vec3 v = -dir;
-  if (dot(n, v) < 0.0) n = -n;  // the side facing the viewer
-  vec2 levels = vec2(0.0);
+  n = facing(n, dir);
   Terms s = shade(n, F.light.xyz, v, F.up.xyz, levels);
   out_colour = vec4(s.colour, 1.0);
   out_terms = vec4(s.s_c, s.s_h, s.fade, s.alpha);
