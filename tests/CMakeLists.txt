@@ -43,6 +43,7 @@ cs_test(io_test unit
 cs_test(render_test unit
   render/cpu_renderer_test.cpp
   render/mapping_plot_test.cpp
+  render/antialiasing_test.cpp
   LIBS cs::render)
 
 if(CS_WITH_GL)

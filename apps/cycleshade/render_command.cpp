@@ -30,7 +30,7 @@ namespace {
 
 struct RenderOptions {
   std::string model, scene, output, aov_list, aov_out, size = "800x600", aa = "on";
-  double aa_spacing = 4.0;
+  double aa_spacing = 8.0;
   std::string eye, target, up, light, backend = "cpu", eval = "direct";
   std::optional<double> fov, ortho;  // only when given, so a NaN reaches validation
   bool world_light = false, flat = false, verbose = false;

@@ -11,13 +11,17 @@
 #include <filesystem>
 #include <fstream>
 
+#include "support/shimmer.h"
 #include "support/temp_dir.h"
 
 namespace cs::render {
 namespace {
 
+// Outliers (a difference above 0.05: a pixel whose hit or level landed elsewhere) are
+// counted in bad_fraction; mean is the typical difference over the other pixels, so that a
+// handful of outliers neither hides nor dominates it.
 struct Stats {
-  double mean = 0, max = 0, bad_fraction = 0;  // bad: difference above 0.05
+  double mean = 0, max = 0, bad_fraction = 0;
   int pixels = 0;
 };
 
@@ -55,9 +59,14 @@ class GlParity : public ::testing::Test {
         if (edge || a.aov(x, y, 4) < faded_out_below) continue;
         const double d = c >= 0 ? std::abs(a.aov(x, y, c) - b.aov(x, y, c))
                                 : std::abs(a.rgb[a.pixel(x, y) * 3 + (-c - 1)] - b.rgb[b.pixel(x, y) * 3 + (-c - 1)]);
-        s.mean += d, s.max = std::max(s.max, d), s.bad_fraction += d > 0.05, ++s.pixels;
+        s.max = std::max(s.max, d), ++s.pixels;
+        if (d > 0.05) {
+          s.bad_fraction += 1;
+        } else {
+          s.mean += d;
+        }
       }
-    s.mean /= std::max(s.pixels, 1);
+    s.mean /= std::max(s.pixels - s.bad_fraction, 1.0);
     s.bad_fraction /= std::max(s.pixels, 1);
     return s;
   }
@@ -132,6 +141,9 @@ TEST_F(GlParity, TessellatedMeshSmoothAndFlat) {
   scene.meshes.push_back(geom::tessellate_sphere(core::Vec3{0}, 1.0, 24, 48));
   scene.camera = geom::builtin_scene("sphere")->camera;
   RenderSettings s = settings(scene, "visualization");
+  s.aa = false;
+  check("mesh-smooth-noaa", scene, s);
+  s.aa = true;
   check("mesh-smooth", scene, s);
   s.flat_normals = true;
   check("mesh-flat", scene, s, true);
@@ -142,6 +154,29 @@ TEST_F(GlParity, SupersamplingAveragesLikeTheCpu) {
   RenderSettings s = settings(scene, "default");
   s.spp = 4;
   check("sphere-spp4", scene, s);
+}
+
+TEST_F(GlParity, AntialiasingRemovesShimmerAndSparesCloseViews) {
+  RenderSettings s = test::distant_heightfield();
+  s.aa = false;
+  const double off = test::shimmer(*gl_, s);
+  s.aa = true;
+  const double on = test::shimmer(*gl_, s);
+  std::printf("GL shimmer: aa off %.4f, aa on %.4f, ratio %.2f\n", off, on, off / on);
+  EXPECT_GE(off / on, 3.0);
+  RenderSettings c = test::close_heightfield();
+  ASSERT_GE(test::closest_maxima_px(*gl_, c), 8.0);
+  c.aa = false;
+  const Frame unfiltered = gl_->render(*geom::builtin_scene("heightfield"), c);
+  c.aa = true;
+  EXPECT_LE(test::mean_abs_difference(unfiltered, gl_->render(*geom::builtin_scene("heightfield"), c)), 1.0 / 255);
+}
+
+TEST_F(GlParity, FilteredPatternsMatchTheCpu) {
+  const geom::Scene scene = *geom::builtin_scene("heightfield");
+  RenderSettings s = test::distant_heightfield();
+  s.aovs.clear();
+  check("heightfield-aa", scene, s);
 }
 
 TEST(GlBackend, ReportsItsRendererAndRejectsUnknownSurfaces) {

@@ -23,12 +23,15 @@ QuadPartners quad_partners(int x, int y, int width, int height) {
 core::Levels pixel_levels(const core::PatternArguments& at, const std::optional<core::PatternArguments>& along_x,
                           const std::optional<core::PatternArguments>& along_y, const core::ShadingParams& params,
                           double min_spacing_px) {
+  // The length of the screen-space gradient: maxima spacing / |grad| is their distance on
+  // screen across the stripes, whatever the stripes' direction.
   double rate_c = 0, rate_h = 0;
   for (const auto& n : {along_x, along_y}) {
     if (!n) continue;
-    rate_c = std::max(rate_c, std::abs(n->cycle - at.cycle));
-    rate_h = std::max(rate_h, std::abs(n->hatch - at.hatch));
+    rate_c += (n->cycle - at.cycle) * (n->cycle - at.cycle);
+    rate_h += (n->hatch - at.hatch) * (n->hatch - at.hatch);
   }
+  rate_c = std::sqrt(rate_c), rate_h = std::sqrt(rate_h);
   return {core::level_from_rate(params.cycle.g, rate_c, min_spacing_px),
           core::level_from_rate(params.hatch.g, rate_h, min_spacing_px)};
 }

@@ -59,7 +59,7 @@ inline constexpr int kMaxListLength = 4096;
 [[nodiscard]] int recommended_samples(const MappingFunction& g);
 
 // The level of the hierarchy for a pixel whose alpha changes by `alpha_per_pixel`
-// (radians per pixel, e.g. max(|dFdx|, |dFdy|)): 0 while the maxima are at least
+// (radians per pixel: the length of its screen-space gradient): 0 while the maxima are at least
 // `min_spacing_px` pixels apart, then one level per halving of that distance, at most
 // max_level(g). lambda = clamp(log2(alpha_per_pixel * min_spacing_px / spacing), 0, max).
 [[nodiscard]] double level_from_rate(const MappingFunction& g, double alpha_per_pixel,

@@ -29,7 +29,7 @@ struct RenderSettings {
   // hierarchy from the screen-space rate of its pattern arguments, so that maxima stay at
   // least `aa_min_spacing_px` pixels apart. Off: the unfiltered formulas.
   bool aa = true;
-  double aa_min_spacing_px = 4.0;  // meshes: the face normal instead of interpolated vertex normals
+  double aa_min_spacing_px = 8.0;  // meshes: the face normal instead of interpolated vertex normals
   core::Rgb background{0.16, 0.17, 0.2};  // dark, so that bright surfaces stand out
   std::vector<Aov> aovs;
   // Called with the fraction done (0..1) from worker threads, at most once per row; may be empty.

@@ -18,7 +18,8 @@ float level_from_rate(Mapping g, float rate) {
 vec2 aa_levels(vec3 n, vec3 dir, bool hit) {
   if (F.depth_range.z <= 0.0) return vec2(0.0);
   vec2 a = hit ? pattern_arguments(facing(n, dir), F.light.xyz, -dir, F.up.xyz).yz : vec2(0.0);
-  vec2 rate = max(abs(dFdxFine(a)), abs(dFdyFine(a)));
+  vec2 dx = dFdxFine(a), dy = dFdyFine(a);
+  vec2 rate = sqrt(dx * dx + dy * dy);  // gradient length per argument, as pattern_levels.cpp
   return vec2(level_from_rate(P.g_c, rate.x), level_from_rate(P.g_h, rate.y));
 }
 
