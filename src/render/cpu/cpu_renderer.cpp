@@ -1,6 +1,7 @@
 #include "cpu_renderer.h"
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -65,13 +66,14 @@ void write_aovs(Frame& f, std::size_t pixel, const core::ShadingTerms& t, const 
 
 }  // namespace
 
-Frame CpuRenderer::render(const geom::Scene& scene, const RenderSettings& s) {
-  if (auto e = validate(s); !e.empty()) throw std::runtime_error(e);
+namespace {
+
+// One frame with the scene's BVH and the shading model already built.
+Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const EmbreeMeshes& meshes,
+                   const core::ShadingModel& model) {
   Frame frame(s.width, s.height, s.aovs);
   const geom::CameraFrame cf = camera_frame(s.camera);
   const core::Vec3 light = world_light(s.light, cf);
-  const core::ShadingModel model(s.shading, s.eval);
-  const EmbreeMeshes meshes(scene.meshes, s.flat_normals);
   std::atomic<int> rows_done{0};
 
   // The pattern arguments through pixel (x, y)'s centre on the surface `like` was found on:
@@ -124,6 +126,28 @@ Frame CpuRenderer::render(const geom::Scene& scene, const RenderSettings& s) {
     if (s.progress) s.progress(static_cast<double>(done) / s.height);
   });
   return frame;
+}
+
+}  // namespace
+
+Frame CpuRenderer::render(const geom::Scene& scene, const RenderSettings& s) {
+  if (auto e = validate(s); !e.empty()) throw std::runtime_error(e);
+  const EmbreeMeshes meshes(scene.meshes, s.flat_normals);
+  return render_frame(scene, s, meshes, core::ShadingModel(s.shading, s.eval));
+}
+
+double CpuRenderer::seconds_per_frame(const geom::Scene& scene, const RenderSettings& settings, int warmup,
+                                      int frames) {
+  if (auto e = validate(settings); !e.empty()) throw std::runtime_error(e);
+  RenderSettings s = settings;
+  s.spp = 1;
+  s.progress = {};
+  const EmbreeMeshes meshes(scene.meshes, s.flat_normals);
+  const core::ShadingModel model(s.shading, s.eval);
+  for (int k = 0; k < warmup; ++k) (void)render_frame(scene, s, meshes, model);
+  const auto start = std::chrono::steady_clock::now();
+  for (int k = 0; k < frames; ++k) (void)render_frame(scene, s, meshes, model);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / std::max(frames, 1);
 }
 
 }  // namespace cs::render

@@ -10,6 +10,8 @@ class CpuRenderer : public Renderer {
   [[nodiscard]] Frame render(const geom::Scene& scene, const RenderSettings& settings) override;
   [[nodiscard]] std::string backend() const override { return "cpu"; }
   [[nodiscard]] std::string device() const override { return "embree"; }
+  [[nodiscard]] double seconds_per_frame(const geom::Scene& scene, const RenderSettings& settings, int warmup,
+                                         int frames) override;
 };
 
 // Sub-pixel offset of sample s in [0, 1)^2: the centre for s = 0, then the R2

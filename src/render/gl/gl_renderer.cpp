@@ -3,6 +3,7 @@
 #include <epoxy/gl.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -169,165 +170,200 @@ GlRenderer::~GlRenderer() {
 
 std::string GlRenderer::device() const { return context_->renderer(); }
 
-Frame GlRenderer::render(const geom::Scene& scene, const RenderSettings& s) {
-  if (auto e = validate(s); !e.empty()) throw std::runtime_error(e);
-  context_->make_current();
-  GLint max_size = 0;
-  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
-  if (s.width > max_size || s.height > max_size)
-    throw std::runtime_error("image size " + std::to_string(s.width) + "x" + std::to_string(s.height) +
-                             " exceeds the GL limit of " + std::to_string(max_size) + " (use --backend cpu)");
-  std::vector<geom::ShaderForm> forms;
-  for (const auto& surface : scene.surfaces) {
-    auto f = surface->shader_form();
-    if (!f) throw std::runtime_error("the GL backend cannot draw scene '" + scene.name + "' (use --backend cpu)");
-    forms.push_back(*f);
-  }
-
-  const geom::CameraFrame cf = camera_frame(s.camera);
-  const core::Vec3 light = world_light(s.light, cf);
-  const auto [near, far] = depth_range(scene, s.camera, cf);
-  const bool lut = s.eval == core::Eval::Lut;
-
-  // Parameters, tables and the frame's attachments.
-  GLuint ubo[2];
-  glCreateBuffers(2, ubo);
-  const GpuShadingParams shading = pack_shading(s.shading, lut);
-  glNamedBufferStorage(ubo[0], sizeof shading, &shading, 0);
-  glNamedBufferStorage(ubo[1], sizeof(GpuFrameParams), nullptr, GL_DYNAMIC_STORAGE_BIT);
-  glBindBufferBase(GL_UNIFORM_BUFFER, 0, ubo[0]);
-  glBindBufferBase(GL_UNIFORM_BUFFER, 1, ubo[1]);
-  const GLuint lists = make_lists(s.shading);
-  const GLuint cycle_lut = lut ? make_lut(s.shading.cycle.g, max_size) : make_texture(1, 1, std::vector<float>(4).data(), false);
-  const GLuint hatch_lut = lut ? make_lut(s.shading.hatch.g, max_size) : make_texture(1, 1, std::vector<float>(4).data(), false);
-  glBindTextureUnit(0, lists);
-  glBindTextureUnit(1, cycle_lut);
-  glBindTextureUnit(2, hatch_lut);
-
-  GLuint targets[kAttachments], depth = 0, fbo = 0;
-  glCreateTextures(GL_TEXTURE_2D, kAttachments, targets);
-  glCreateFramebuffers(1, &fbo);
-  GLenum draw_buffers[kAttachments];
-  for (int i = 0; i < kAttachments; ++i) {
-    glTextureStorage2D(targets[i], 1, GL_RGBA32F, s.width, s.height);
-    glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0 + i, targets[i], 0);
-    draw_buffers[i] = GL_COLOR_ATTACHMENT0 + i;
-  }
-  glCreateRenderbuffers(1, &depth);
-  glNamedRenderbufferStorage(depth, GL_DEPTH_COMPONENT32F, s.width, s.height);
-  glNamedFramebufferRenderbuffer(fbo, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
-  glNamedFramebufferDrawBuffers(fbo, kAttachments, draw_buffers);
-  if (glGetError() == GL_OUT_OF_MEMORY || glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw std::runtime_error("cannot allocate a " + std::to_string(s.width) + "x" + std::to_string(s.height) +
-                             " frame on the GPU");
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-  glViewport(0, 0, s.width, s.height);
-  glEnable(GL_DEPTH_TEST);
-
-  std::vector<MeshBuffers> meshes;
-  for (const auto& m : scene.meshes) meshes.push_back(upload(m));
-
-  Frame frame(s.width, s.height, s.aovs);
-  std::vector<float> pixels(static_cast<std::size_t>(s.width) * s.height * 4);
-  std::vector<double> sum(static_cast<std::size_t>(s.width) * s.height * 3, 0.0);
-  const auto read = [&](int attachment) {
-    glNamedFramebufferReadBuffer(fbo, GL_COLOR_ATTACHMENT0 + attachment);
-    glReadPixels(0, 0, s.width, s.height, GL_RGBA, GL_FLOAT, pixels.data());
-  };
-  // Rows come bottom-up from GL; the frame's row 0 is the top.
-  const auto texel = [&](int x, int y, int c) {
-    return pixels[(static_cast<std::size_t>(s.height - 1 - y) * s.width + x) * 4 + c];
-  };
-
-  for (int k = 0; k < s.spp; ++k) {
-    const auto [ox, oy] = sample_offset(k);
-    const GpuFrameParams fp =
-        pack_frame(s.camera, cf, light, s.width, s.height, ox, oy, near, far, s.aa ? s.aa_min_spacing_px : 0.0);
-    glNamedBufferSubData(ubo[1], 0, sizeof fp, &fp);
-    const float background[4] = {static_cast<float>(s.background.r), static_cast<float>(s.background.g),
-                                 static_cast<float>(s.background.b), 0.0f};
-    const float zero[4] = {0, 0, 0, 0};
-    glClearNamedFramebufferfv(fbo, GL_COLOR, 0, background);
-    for (int i = 1; i < kAttachments; ++i) glClearNamedFramebufferfv(fbo, GL_COLOR, i, zero);
-    glClearNamedFramebufferfi(fbo, GL_DEPTH_STENCIL, 0, 1.0f, 0);
-
-    glUseProgram(state_->raycast.id());
-    glUniform1i(state_->raycast.uniform("lists"), 0);
-    glUniform1i(state_->raycast.uniform("cycle_lut"), 1);
-    glUniform1i(state_->raycast.uniform("hatch_lut"), 2);
-    glBindVertexArray(state_->empty_vao);
-    for (const geom::ShaderForm& f : forms) {
-      glUniform1i(state_->raycast.uniform("surface_kind"), static_cast<int>(f.kind));
-      float params[24];
-      for (int i = 0; i < 6; ++i)
-        for (int c = 0; c < 4; ++c) params[4 * i + c] = static_cast<float>(f.params[i][c]);
-      glUniform4fv(state_->raycast.uniform("surface_params"), 6, params);
-      glDrawArrays(GL_TRIANGLES, 0, 3);
+// Everything one frame needs on the GPU, made once per render() or benchmark() call:
+// parameters, tables, attachments and the scene's meshes (uploaded once, drawn as often
+// as asked).
+class GlRenderer::Prepared {
+ public:
+  Prepared(State& state, const geom::Scene& scene, const RenderSettings& s) : state_(state), s_(s) {
+    GLint max_size = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+    if (s.width > max_size || s.height > max_size)
+      throw std::runtime_error("image size " + std::to_string(s.width) + "x" + std::to_string(s.height) +
+                               " exceeds the GL limit of " + std::to_string(max_size) + " (use --backend cpu)");
+    for (const auto& surface : scene.surfaces) {
+      auto f = surface->shader_form();
+      if (!f) throw std::runtime_error("the GL backend cannot draw scene '" + scene.name + "' (use --backend cpu)");
+      forms_.push_back(*f);
     }
-    if (!meshes.empty()) {
-      glUseProgram(state_->mesh.id());
-      glUniform1i(state_->mesh.uniform("lists"), 0);
-      glUniform1i(state_->mesh.uniform("cycle_lut"), 1);
-      glUniform1i(state_->mesh.uniform("hatch_lut"), 2);
-      const glm::mat4 vp = view_projection(s.camera, cf, s.width, s.height, ox, oy, near, far);
-      glUniformMatrix4fv(state_->mesh.uniform("view_projection"), 1, GL_FALSE, &vp[0][0]);
-      for (const MeshBuffers& b : meshes) {
-        glUniform1i(state_->mesh.uniform("flat_normals"), s.flat_normals || !b.has_normals ? 1 : 0);
+    cf_ = camera_frame(s.camera);
+    light_ = world_light(s.light, cf_);
+    std::tie(near_, far_) = depth_range(scene, s.camera, cf_);
+    const bool lut = s.eval == core::Eval::Lut;
+
+    glCreateBuffers(2, ubo_);
+    const GpuShadingParams shading = pack_shading(s.shading, lut);
+    glNamedBufferStorage(ubo_[0], sizeof shading, &shading, 0);
+    glNamedBufferStorage(ubo_[1], sizeof(GpuFrameParams), nullptr, GL_DYNAMIC_STORAGE_BIT);
+    const std::vector<float> none(4, 0.0f);
+    textures_[0] = make_lists(s.shading);
+    textures_[1] = lut ? make_lut(s.shading.cycle.g, max_size) : make_texture(1, 1, none.data(), false);
+    textures_[2] = lut ? make_lut(s.shading.hatch.g, max_size) : make_texture(1, 1, none.data(), false);
+
+    glCreateTextures(GL_TEXTURE_2D, kAttachments, targets_);
+    glCreateFramebuffers(1, &fbo_);
+    GLenum draw_buffers[kAttachments];
+    for (int i = 0; i < kAttachments; ++i) {
+      glTextureStorage2D(targets_[i], 1, GL_RGBA32F, s.width, s.height);
+      glNamedFramebufferTexture(fbo_, GL_COLOR_ATTACHMENT0 + i, targets_[i], 0);
+      draw_buffers[i] = GL_COLOR_ATTACHMENT0 + i;
+    }
+    glCreateRenderbuffers(1, &depth_);
+    glNamedRenderbufferStorage(depth_, GL_DEPTH_COMPONENT32F, s.width, s.height);
+    glNamedFramebufferRenderbuffer(fbo_, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+    glNamedFramebufferDrawBuffers(fbo_, kAttachments, draw_buffers);
+    if (glGetError() == GL_OUT_OF_MEMORY || glCheckNamedFramebufferStatus(fbo_, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw std::runtime_error("cannot allocate a " + std::to_string(s.width) + "x" + std::to_string(s.height) +
+                               " frame on the GPU");
+    for (const auto& m : scene.meshes) meshes_.push_back(upload(m));
+  }
+
+  ~Prepared() {
+    for (MeshBuffers& b : meshes_) release(b);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glDeleteFramebuffers(1, &fbo_);
+    glDeleteRenderbuffers(1, &depth_);
+    glDeleteTextures(kAttachments, targets_);
+    glDeleteTextures(3, textures_);
+    glDeleteBuffers(2, ubo_);
+  }
+  Prepared(const Prepared&) = delete;
+  Prepared& operator=(const Prepared&) = delete;
+
+  // Draws sample k (sample_offset(k) within each pixel) into the attachments.
+  void draw(int k) {
+    const auto [ox, oy] = sample_offset(k);
+    const GpuFrameParams fp = pack_frame(s_.camera, cf_, light_, s_.width, s_.height, ox, oy, near_, far_,
+                                         s_.aa ? s_.aa_min_spacing_px : 0.0);
+    glNamedBufferSubData(ubo_[1], 0, sizeof fp, &fp);
+    glBindBufferBase(GL_UNIFORM_BUFFER, 0, ubo_[0]);
+    glBindBufferBase(GL_UNIFORM_BUFFER, 1, ubo_[1]);
+    for (int unit = 0; unit < 3; ++unit) glBindTextureUnit(static_cast<GLuint>(unit), textures_[unit]);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glViewport(0, 0, s_.width, s_.height);
+    glEnable(GL_DEPTH_TEST);
+    const float background[4] = {static_cast<float>(s_.background.r), static_cast<float>(s_.background.g),
+                                 static_cast<float>(s_.background.b), 0.0f};
+    const float zero[4] = {0, 0, 0, 0};
+    glClearNamedFramebufferfv(fbo_, GL_COLOR, 0, background);
+    for (int i = 1; i < kAttachments; ++i) glClearNamedFramebufferfv(fbo_, GL_COLOR, i, zero);
+    glClearNamedFramebufferfi(fbo_, GL_DEPTH_STENCIL, 0, 1.0f, 0);
+
+    const auto bind_samplers = [](const GlProgram& p) {
+      glUseProgram(p.id());
+      glUniform1i(p.uniform("lists"), 0);
+      glUniform1i(p.uniform("cycle_lut"), 1);
+      glUniform1i(p.uniform("hatch_lut"), 2);
+    };
+    if (!forms_.empty()) {
+      bind_samplers(state_.raycast);
+      glBindVertexArray(state_.empty_vao);
+      for (const geom::ShaderForm& f : forms_) {
+        glUniform1i(state_.raycast.uniform("surface_kind"), static_cast<int>(f.kind));
+        float params[24];
+        for (int i = 0; i < 6; ++i)
+          for (int c = 0; c < 4; ++c) params[4 * i + c] = static_cast<float>(f.params[i][c]);
+        glUniform4fv(state_.raycast.uniform("surface_params"), 6, params);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+      }
+    }
+    if (!meshes_.empty()) {
+      bind_samplers(state_.mesh);
+      const glm::mat4 vp = view_projection(s_.camera, cf_, s_.width, s_.height, ox, oy, near_, far_);
+      glUniformMatrix4fv(state_.mesh.uniform("view_projection"), 1, GL_FALSE, &vp[0][0]);
+      for (const MeshBuffers& b : meshes_) {
+        glUniform1i(state_.mesh.uniform("flat_normals"), s_.flat_normals || !b.has_normals ? 1 : 0);
         glBindVertexArray(b.vao);
         glDrawElements(GL_TRIANGLES, b.count, GL_UNSIGNED_INT, nullptr);
       }
     }
+  }
 
-    read(0);
+  // Attachment `i` as RGBA floats, rows bottom-up as GL gives them.
+  const std::vector<float>& read(int attachment) {
+    pixels_.resize(static_cast<std::size_t>(s_.width) * s_.height * 4);
+    glNamedFramebufferReadBuffer(fbo_, GL_COLOR_ATTACHMENT0 + attachment);
+    glReadPixels(0, 0, s_.width, s_.height, GL_RGBA, GL_FLOAT, pixels_.data());
+    return pixels_;
+  }
+
+ private:
+  State& state_;
+  const RenderSettings& s_;
+  std::vector<geom::ShaderForm> forms_;
+  geom::CameraFrame cf_;
+  core::Vec3 light_;
+  double near_ = 0, far_ = 1;
+  GLuint ubo_[2]{}, textures_[3]{}, targets_[kAttachments]{}, depth_ = 0, fbo_ = 0;
+  std::vector<MeshBuffers> meshes_;
+  std::vector<float> pixels_;
+};
+
+Frame GlRenderer::render(const geom::Scene& scene, const RenderSettings& s) {
+  if (auto e = validate(s); !e.empty()) throw std::runtime_error(e);
+  context_->make_current();
+  Prepared prepared(*state_, scene, s);
+  Frame frame(s.width, s.height, s.aovs);
+  std::vector<double> sum(static_cast<std::size_t>(s.width) * s.height * 3, 0.0);
+  // GL rows run bottom-up; the frame's row 0 is the top.
+  const auto texel = [&](const std::vector<float>& pixels, int x, int y, int c) {
+    return pixels[(static_cast<std::size_t>(s.height - 1 - y) * s.width + x) * 4 + c];
+  };
+  // Channel -> (attachment, component), as written by outputs.glsl.
+  const auto where = [](Aov a) -> std::pair<int, int> {
+    switch (a) {
+      case Aov::Mask: return {0, 3};
+      case Aov::SC: return {1, 0};
+      case Aov::SH: return {1, 1};
+      case Aov::Fade: return {1, 2};
+      case Aov::Alpha: return {1, 3};
+      case Aov::NdotL: return {2, 0};
+      case Aov::NX: return {2, 1};
+      case Aov::NY: return {2, 2};
+      case Aov::NZ: return {2, 3};
+      case Aov::Depth: return {3, 0};
+    }
+    return {0, 3};
+  };
+  for (int k = 0; k < s.spp; ++k) {
+    prepared.draw(k);
+    const std::vector<float>& colour = prepared.read(0);
     for (int y = 0; y < s.height; ++y)
       for (int x = 0; x < s.width; ++x)
-        for (int c = 0; c < 3; ++c) sum[frame.pixel(x, y) * 3 + c] += texel(x, y, c);
-    if (k == 0 && !s.aovs.empty()) {
-      // Channel -> (attachment, component), as written by outputs.glsl.
-      const auto where = [](Aov a) -> std::pair<int, int> {
-        switch (a) {
-          case Aov::Mask: return {0, 3};
-          case Aov::SC: return {1, 0};
-          case Aov::SH: return {1, 1};
-          case Aov::Fade: return {1, 2};
-          case Aov::Alpha: return {1, 3};
-          case Aov::NdotL: return {2, 0};
-          case Aov::NX: return {2, 1};
-          case Aov::NY: return {2, 2};
-          case Aov::NZ: return {2, 3};
-          case Aov::Depth: return {3, 0};
-        }
-        return {0, 3};
-      };
-      for (int attachment = 0; attachment < kAttachments; ++attachment) {
-        bool needed = false;
-        for (Aov a : s.aovs) needed = needed || where(a).first == attachment;
-        if (!needed) continue;
-        read(attachment);
-        for (std::size_t c = 0; c < s.aovs.size(); ++c) {
-          const auto [att, comp] = where(s.aovs[c]);
-          if (att != attachment) continue;
-          for (int y = 0; y < s.height; ++y)
-            for (int x = 0; x < s.width; ++x)
-              frame.aov_data[frame.pixel(x, y) * s.aovs.size() + c] = texel(x, y, comp);
-        }
+        for (int c = 0; c < 3; ++c) sum[frame.pixel(x, y) * 3 + c] += texel(colour, x, y, c);
+    for (int attachment = 0; k == 0 && attachment < kAttachments; ++attachment) {
+      bool needed = false;
+      for (Aov a : s.aovs) needed = needed || where(a).first == attachment;
+      if (!needed) continue;
+      const std::vector<float>& pixels = prepared.read(attachment);
+      for (std::size_t c = 0; c < s.aovs.size(); ++c) {
+        const auto [att, comp] = where(s.aovs[c]);
+        if (att != attachment) continue;
+        for (int y = 0; y < s.height; ++y)
+          for (int x = 0; x < s.width; ++x) frame.aov_data[frame.pixel(x, y) * s.aovs.size() + c] = texel(pixels, x, y, comp);
       }
     }
     if (s.progress) s.progress(static_cast<double>(k + 1) / s.spp);
   }
   for (std::size_t i = 0; i < sum.size(); ++i) frame.rgb[i] = static_cast<float>(sum[i] / s.spp);
-
-  for (MeshBuffers& b : meshes) release(b);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glDeleteFramebuffers(1, &fbo);
-  glDeleteRenderbuffers(1, &depth);
-  glDeleteTextures(kAttachments, targets);
-  const GLuint textures[] = {lists, cycle_lut, hatch_lut};
-  glDeleteTextures(3, textures);
-  glDeleteBuffers(2, ubo);
   if (const GLenum e = glGetError(); e != GL_NO_ERROR)
     throw std::runtime_error("OpenGL error " + std::to_string(e) + " while rendering");
   return frame;
+}
+
+double GlRenderer::seconds_per_frame(const geom::Scene& scene, const RenderSettings& s, int warmup, int frames) {
+  if (auto e = validate(s); !e.empty()) throw std::runtime_error(e);
+  context_->make_current();
+  Prepared prepared(*state_, scene, s);
+  for (int k = 0; k < warmup; ++k) prepared.draw(0);
+  glFinish();
+  const auto start = std::chrono::steady_clock::now();
+  for (int k = 0; k < frames; ++k) prepared.draw(0);
+  glFinish();  // the GPU's work, not just its submission
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (const GLenum e = glGetError(); e != GL_NO_ERROR)
+    throw std::runtime_error("OpenGL error " + std::to_string(e) + " while rendering");
+  return seconds / std::max(frames, 1);
 }
 
 }  // namespace cs::render::gl

@@ -17,9 +17,12 @@ class GlRenderer : public Renderer {
   [[nodiscard]] Frame render(const geom::Scene& scene, const RenderSettings& settings) override;
   [[nodiscard]] std::string backend() const override { return "gl"; }
   [[nodiscard]] std::string device() const override;
+  [[nodiscard]] double seconds_per_frame(const geom::Scene& scene, const RenderSettings& settings, int warmup,
+                                         int frames) override;
 
  private:
   struct State;
+  class Prepared;
   std::unique_ptr<GlContext> context_;
   std::unique_ptr<State> state_;
 };

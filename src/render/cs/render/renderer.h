@@ -20,6 +20,10 @@ class Renderer {
   // The backend's name ("cpu") and what actually renders ("embree", a GL_RENDERER string).
   [[nodiscard]] virtual std::string backend() const = 0;
   [[nodiscard]] virtual std::string device() const = 0;
+  // Mean wall-clock seconds for one frame (sample 0, no read-back) over `frames` frames,
+  // after `warmup` untimed ones; scene set-up (uploads, BVH builds) happens once, outside.
+  [[nodiscard]] virtual double seconds_per_frame(const geom::Scene& scene, const RenderSettings& settings,
+                                                 int warmup, int frames) = 0;
 };
 
 // "cpu", "gl" (OpenGL 4.5, headless through EGL) or "auto" (gl where a context can be made,
