@@ -3,6 +3,7 @@ add_executable(cycleshade
   cli_values.cpp
   shading_options.cpp
   render_command.cpp
-  plot_command.cpp)
+  plot_command.cpp
+  bench_command.cpp)
 target_link_libraries(cycleshade PRIVATE cs::core cs::geom cs::io cs::render CLI11::CLI11)
 cs_set_warnings(cycleshade)

@@ -5,7 +5,8 @@ add_library(cs_io
   npy_image.cpp
   exr_image.cpp
   preset_json.cpp
-  mesh_import.cpp)
+  mesh_import.cpp
+  bench_report.cpp)
 add_library(cs::io ALIAS cs_io)
 target_include_directories(cs_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cs_io PUBLIC cs::core cs::geom

@@ -3,6 +3,7 @@
 #include <epoxy/gl.h>
 
 #include <algorithm>
+#include <cctype>
 #include <sstream>
 #include <stdexcept>
 
@@ -14,22 +15,29 @@ struct Piece {
   int first_line, lines;
 };
 
-// Turns "0(123) : error ..." (Mesa) or "0(123) : error" (NVIDIA) into the piece and its line.
+// Finds the line number in the first line of a compile log: Mesa writes "0:LINE(COLUMN):
+// error ...", NVIDIA "0(LINE) : error ...". Returns the line and where the message starts.
+std::pair<int, std::size_t> log_line(const std::string& first) {
+  std::size_t i = 0;
+  while (i < first.size() && std::isdigit(static_cast<unsigned char>(first[i]))) ++i;
+  if (i == 0 || i >= first.size() || (first[i] != ':' && first[i] != '(')) return {0, 0};
+  const std::size_t start = ++i;
+  while (i < first.size() && std::isdigit(static_cast<unsigned char>(first[i]))) ++i;
+  if (i == start) return {0, 0};
+  const int line = std::stoi(first.substr(start, i - start));
+  const std::size_t colon = first.find(':', i);
+  return {line, colon == std::string::npos ? i : colon + 1};
+}
+
+// The log's first line with the concatenated line number turned into piece and line.
 std::string locate(const std::string& log, const std::vector<Piece>& pieces) {
   std::istringstream in(log);
   std::string first;
   std::getline(in, first);
-  const auto open = first.find('('), close = first.find(')');
-  if (open == std::string::npos || close == std::string::npos || close < open) return first;
-  int line = 0;
-  try {
-    line = std::stoi(first.substr(open + 1, close - open - 1));
-  } catch (...) {
-    return first;
-  }
+  const auto [line, message] = log_line(first);
   for (const Piece& p : pieces)
     if (line >= p.first_line && line < p.first_line + p.lines)
-      return p.name + " line " + std::to_string(line - p.first_line + 1) + first.substr(close + 1);
+      return p.name + " line " + std::to_string(line - p.first_line + 1) + ":" + first.substr(message);
   return first;
 }
 

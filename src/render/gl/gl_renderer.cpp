@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <cmath>
 #include <stdexcept>
 
@@ -146,23 +147,35 @@ void release(MeshBuffers& b) {
 
 }  // namespace
 
+// Programs by variant (see shading.glsl), compiled on first use.
 struct GlRenderer::State {
-  GlProgram raycast{"raycast", {"fullscreen.vert"}, [] {
-                      auto f = kFragmentCommon;
-                      f.insert(f.end(), {"surfaces.glsl", "raycast.frag"});
-                      return f;
-                    }(), defines()};
-  GlProgram mesh{"mesh", {"mesh.vert"}, [] {
-                   auto f = kFragmentCommon;
-                   f.push_back("mesh.frag");
-                   return f;
-                 }(), defines()};
+  struct Programs {
+    std::unique_ptr<GlProgram> raycast, mesh;
+  };
+  std::map<std::pair<int, bool>, Programs> variants;
   GLuint empty_vao = 0;
   State() { glCreateVertexArrays(1, &empty_vao); }
   ~State() { glDeleteVertexArrays(1, &empty_vao); }
+
+  Programs& programs(core::Pattern pattern, bool aovs) {
+    Programs& p = variants[{static_cast<int>(pattern), aovs}];
+    if (!p.raycast) {
+      const std::string d = defines() + "#define CS_PATTERN " + std::to_string(static_cast<int>(pattern)) +
+                            "\n#define CS_AOVS " + (aovs ? "1" : "0") + "\n";
+      auto raycast = kFragmentCommon, mesh = kFragmentCommon;
+      raycast.insert(raycast.end(), {"surfaces.glsl", "raycast.frag"});
+      mesh.push_back("mesh.frag");
+      p.raycast = std::make_unique<GlProgram>("raycast", std::vector<std::string>{"fullscreen.vert"}, raycast, d);
+      p.mesh = std::make_unique<GlProgram>("mesh", std::vector<std::string>{"mesh.vert"}, mesh, d);
+    }
+    return p;
+  }
 };
 
-GlRenderer::GlRenderer() : context_(create_headless_context()) { state_ = std::make_unique<State>(); }
+GlRenderer::GlRenderer() : context_(create_headless_context()) {
+  state_ = std::make_unique<State>();
+  (void)state_->programs(core::Pattern::Cycle, true);  // shader errors show at start-up
+}
 GlRenderer::~GlRenderer() {
   if (context_) context_->make_current();
   state_.reset();
@@ -175,7 +188,8 @@ std::string GlRenderer::device() const { return context_->renderer(); }
 // as asked).
 class GlRenderer::Prepared {
  public:
-  Prepared(State& state, const geom::Scene& scene, const RenderSettings& s) : state_(state), s_(s) {
+  Prepared(State& state, const geom::Scene& scene, const RenderSettings& s)
+      : programs_(state.programs(s.shading.pattern, !s.aovs.empty())), empty_vao_(state.empty_vao), s_(s) {
     GLint max_size = 0;
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
     if (s.width > max_size || s.height > max_size)
@@ -211,7 +225,8 @@ class GlRenderer::Prepared {
     glCreateRenderbuffers(1, &depth_);
     glNamedRenderbufferStorage(depth_, GL_DEPTH_COMPONENT32F, s.width, s.height);
     glNamedFramebufferRenderbuffer(fbo_, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
-    glNamedFramebufferDrawBuffers(fbo_, kAttachments, draw_buffers);
+    // Without AOVs only the colour is written (the shader variant writes nothing else).
+    glNamedFramebufferDrawBuffers(fbo_, s.aovs.empty() ? 1 : kAttachments, draw_buffers);
     if (glGetError() == GL_OUT_OF_MEMORY || glCheckNamedFramebufferStatus(fbo_, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw std::runtime_error("cannot allocate a " + std::to_string(s.width) + "x" + std::to_string(s.height) +
                                " frame on the GPU");
@@ -256,23 +271,23 @@ class GlRenderer::Prepared {
       glUniform1i(p.uniform("hatch_lut"), 2);
     };
     if (!forms_.empty()) {
-      bind_samplers(state_.raycast);
-      glBindVertexArray(state_.empty_vao);
+      bind_samplers(*programs_.raycast);
+      glBindVertexArray(empty_vao_);
       for (const geom::ShaderForm& f : forms_) {
-        glUniform1i(state_.raycast.uniform("surface_kind"), static_cast<int>(f.kind));
+        glUniform1i(programs_.raycast->uniform("surface_kind"), static_cast<int>(f.kind));
         float params[24];
         for (int i = 0; i < 6; ++i)
           for (int c = 0; c < 4; ++c) params[4 * i + c] = static_cast<float>(f.params[i][c]);
-        glUniform4fv(state_.raycast.uniform("surface_params"), 6, params);
+        glUniform4fv(programs_.raycast->uniform("surface_params"), 6, params);
         glDrawArrays(GL_TRIANGLES, 0, 3);
       }
     }
     if (!meshes_.empty()) {
-      bind_samplers(state_.mesh);
+      bind_samplers(*programs_.mesh);
       const glm::mat4 vp = view_projection(s_.camera, cf_, s_.width, s_.height, ox, oy, near_, far_);
-      glUniformMatrix4fv(state_.mesh.uniform("view_projection"), 1, GL_FALSE, &vp[0][0]);
+      glUniformMatrix4fv(programs_.mesh->uniform("view_projection"), 1, GL_FALSE, &vp[0][0]);
       for (const MeshBuffers& b : meshes_) {
-        glUniform1i(state_.mesh.uniform("flat_normals"), s_.flat_normals || !b.has_normals ? 1 : 0);
+        glUniform1i(programs_.mesh->uniform("flat_normals"), s_.flat_normals || !b.has_normals ? 1 : 0);
         glBindVertexArray(b.vao);
         glDrawElements(GL_TRIANGLES, b.count, GL_UNSIGNED_INT, nullptr);
       }
@@ -288,7 +303,8 @@ class GlRenderer::Prepared {
   }
 
  private:
-  State& state_;
+  State::Programs& programs_;
+  GLuint empty_vao_;
   const RenderSettings& s_;
   std::vector<geom::ShaderForm> forms_;
   geom::CameraFrame cf_;

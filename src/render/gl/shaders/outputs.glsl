@@ -16,6 +16,9 @@ float level_from_rate(Mapping g, float rate) {
 // (core::level_from_rate; the CPU renderer takes the same fine differences). Must be
 // called in uniform control flow: before any discard.
 vec2 aa_levels(vec3 n, vec3 dir, bool hit) {
+#if !CS_NEEDS_CYCLE
+  return vec2(0.0);
+#endif
   if (F.depth_range.z <= 0.0) return vec2(0.0);
   vec2 a = hit ? pattern_arguments(facing(n, dir), F.light.xyz, -dir, F.up.xyz).yz : vec2(0.0);
   vec2 dx = dFdxFine(a), dy = dFdyFine(a);
@@ -29,7 +32,9 @@ void write_hit(vec3 n, vec3 dir, float t, vec2 levels) {
   n = facing(n, dir);
   Terms s = shade(n, F.light.xyz, v, F.up.xyz, levels);
   out_colour = vec4(s.colour, 1.0);
+#if CS_AOVS
   out_terms = vec4(s.s_c, s.s_h, s.fade, s.alpha);
   out_normal = vec4(s.n_dot_l, n);
   out_depth = vec4(t * dot(dir, -F.back.xyz), 0.0, 0.0, 0.0);
+#endif
 }

@@ -1,4 +1,8 @@
 // GLSL twin of core/shading_model.cpp, hatching.cpp and illumination.cpp.
+// Variants (set by gl_renderer.cpp): CS_PATTERN is the pattern (0 none, 1 cycle,
+// 2 hatched); with CS_AOVS 0 the terms nobody reads are not evaluated.
+#define CS_NEEDS_CYCLE (CS_PATTERN != 0 || CS_AOVS)
+#define CS_NEEDS_HATCH (CS_PATTERN == 2 || CS_AOVS)
 struct Terms {
   vec3 colour;
   float s_c, s_h, fade, alpha, n_dot_l;
@@ -14,13 +18,15 @@ vec4 pattern_arguments(vec3 n, vec3 l, vec3 v, vec3 u) {
   vec3 r = 2.0 * dot(n, l) * n - l;
   float rv = clamp(dot(r, v), -1.0, 1.0);
   bool use_arccos = P.flags.x == 1;
+  float hatch = 0.0, defined = 0.0;
+#if CS_NEEDS_HATCH
   float vu = dot(v, u);
   float denom = sqrt(max(0.0, 1.0 - rv * rv)) * sqrt(max(0.0, 1.0 - vu * vu));
-  float hatch = 0.0, defined = 0.0;
   if (denom > 1e-12) {
     hatch = pattern_argument(clamp((dot(r, u) - vu * rv) / denom, -1.0, 1.0), use_arccos);
     defined = 1.0;
   }
+#endif
   return vec4(rv, pattern_argument(rv, use_arccos), hatch, defined);
 }
 
@@ -29,14 +35,25 @@ Terms shade(vec3 n, vec3 l, vec3 v, vec3 u, vec2 levels) {
   t.n_dot_l = dot(n, l);
   vec4 a = pattern_arguments(n, l, v, u);
   float rv = a.x;
-  t.alpha = acos(rv);
+  t.alpha = P.flags.x == 1 ? a.y : acos(rv);  // with arccos on, the cycle argument is alpha
+#if CS_NEEDS_CYCLE
   vec4 c = cycle_value(a.y, levels.x);
+#else
+  vec4 c = vec4(0.0);
+#endif
+#if CS_NEEDS_HATCH
   vec4 h = hatch_value(a.z, levels.y);
+#else
+  vec4 h = vec4(0.0);
+#endif
   t.s_c = c.x;
   t.s_h = h.x;
+  t.fade = 0.0;
+#if CS_NEEDS_HATCH
   float ends = prototype(int(P.g_c.shape.x), P.g_c.shape.y, a.y) +
                prototype(int(P.g_c.shape.x), P.g_c.shape.y, a.y - P.g_c.shape.w * P.g_c.shape.z);
-  t.fade = a.w > 0.5 ? 1.0 - clamp(ends, 0.0, 1.0) : 0.0;
+  if (a.w > 0.5) t.fade = 1.0 - clamp(ends, 0.0, 1.0);
+#endif
 
   float d = max(0.0, t.n_dot_l);
   vec3 colour = vec3(0.0);

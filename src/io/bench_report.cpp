@@ -1,0 +1,35 @@
+#include "cs/io/bench_report.h"
+
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cs/io/atomic_write.h"
+#include "cs/io/io_error.h"
+
+namespace cs::io {
+
+std::string bench_json(const std::vector<BenchRecord>& records) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const BenchRecord& r : records)
+    list.push_back({{"scenario", r.scenario},       {"mode", r.mode},
+                    {"eval", r.eval},               {"aa", r.aa},
+                    {"backend", r.backend},         {"renderer", r.renderer},
+                    {"width", r.width},             {"height", r.height},
+                    {"triangles", r.triangles},     {"frames", r.frames},
+                    {"ms_per_frame", r.ms_per_frame}, {"fps", r.fps},
+                    {"mpixel_per_s", r.mpixel_per_s}, {"mtriangle_per_s", r.mtriangle_per_s},
+                    {"peak_rss_mb", r.peak_rss_mb}});
+  return list.dump(2) + "\n";
+}
+
+void write_bench_json(const std::filesystem::path& file, const std::vector<BenchRecord>& records) {
+  const std::string text = bench_json(records);
+  write_atomically(file, [&](const std::filesystem::path& tmp) {
+    std::ofstream out(tmp);
+    out << text;
+    if (!out.flush()) throw IoError(file, "cannot write benchmark results");
+  });
+}
+
+}  // namespace cs::io
