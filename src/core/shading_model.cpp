@@ -60,18 +60,20 @@ PatternArguments ShadingModel::arguments(const SurfacePoint& p) const {
   return a;
 }
 
-ShadingTerms ShadingModel::shade(const SurfacePoint& p, const Levels& levels) const {
+ShadingTerms ShadingModel::shade(const SurfacePoint& p, const Levels& levels, bool all_terms) const {
   const ShadingParams& q = params_;
   ShadingTerms t;
   t.n_dot_l = glm::dot(p.normal, p.to_light);
   const PatternArguments a = arguments(p);
   t.alpha = std::acos(a.r_dot_v);
 
-  const MappingValue c = cycle_value(a.cycle, levels.cycle);
-  const MappingValue h = hatch_value(a.hatch, levels.hatch);
+  const bool need_cycle = all_terms || q.pattern != Pattern::None;
+  const bool need_hatch = all_terms || q.pattern == Pattern::Hatched;
+  const MappingValue c = need_cycle ? cycle_value(a.cycle, levels.cycle) : MappingValue{};
+  const MappingValue h = need_hatch ? hatch_value(a.hatch, levels.hatch) : MappingValue{};
   t.s_c = c.sum;
   t.s_h = h.sum;
-  t.fade = a.hatch_defined ? hatch_fade(q.cycle.g, a.cycle) : 0.0;
+  t.fade = need_hatch && a.hatch_defined ? hatch_fade(q.cycle.g, a.cycle) : 0.0;
 
   Rgb colour{0.0};
   if (q.base == Base::Phong) colour += phong_diffuse(q.phong, t.n_dot_l);

@@ -173,3 +173,45 @@ TEST(Cli, RendersAMeshFileAndNeverOverwritesIt) {
 
 }  // namespace
 }  // namespace cs::test
+
+namespace cs::test {
+namespace {
+
+TEST(CliBench, WritesRecordsForEveryRow) {
+  const fs::path dir = temp_dir();
+  const CliResult r = run_cycleshade({"bench", "--backend", "cpu", "--scenario", "quad", "--size", "64x48", "--frames",
+                                      "2", "--warmup", "0", "--json", (dir / "b.json").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(dir / "b.json");
+  const std::string json((std::istreambuf_iterator<char>(in)), {});
+  for (const char* key : {"\"scenario\"", "\"mode\"", "\"eval\"", "\"aa\"", "\"backend\"", "\"renderer\"", "\"width\"",
+                          "\"height\"", "\"triangles\"", "\"frames\"", "\"ms_per_frame\"", "\"fps\"", "\"peak_rss_mb\""})
+    EXPECT_NE(json.find(key), std::string::npos) << key;
+  EXPECT_EQ(std::count(json.begin(), json.end(), '{'), 5);  // phong, cycle lut, cycle direct, hatched, cycle+aa
+  EXPECT_NE(r.out.find("x Phong"), std::string::npos);
+}
+
+TEST(CliBench, BadValuesAreNamed) {
+  for (const auto& [args, expected] : std::vector<std::pair<std::vector<std::string>, std::string>>{
+           {{"--scenario", "teapot"}, "unknown scenario 'teapot'"},
+           {{"--frames", "-1"}, "--frames"},
+           {{"--size", "0x0"}, "--size"},
+           {{"--big-triangles", "1"}, "--big-triangles"}}) {
+    std::vector<std::string> full{"bench", "--backend", "cpu"};
+    full.insert(full.end(), args.begin(), args.end());
+    const CliResult r = run_cycleshade(full);
+    EXPECT_NE(r.exit_code, 0) << expected;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
+  }
+}
+
+TEST(CliBackend, AutoNamesItsRendererWithVerbose) {
+  const fs::path dir = temp_dir();
+  const CliResult r = run_cycleshade({"render", "--backend", "auto", "--size", "32x24", "-v", "-o", (dir / "a.png").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // Either the GL renderer's name, or the CPU fallback with a note saying why.
+  EXPECT_TRUE(r.err.find("gl (") != std::string::npos || r.err.find("note:") != std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace cs::test

@@ -149,6 +149,14 @@ TEST_F(GlParity, TessellatedMeshSmoothAndFlat) {
   check("mesh-flat", scene, s, true);
 }
 
+TEST_F(GlParity, MeshesAndAnalyticSurfacesOccludeEachOther) {
+  // A tessellated sphere pushed half into the analytic one: wherever either is in front,
+  // both backends must show the same one (the depths of both passes are consistent).
+  geom::Scene scene = *geom::builtin_scene("sphere");
+  scene.meshes.push_back(geom::tessellate_sphere(core::Vec3{0.7, 0.2, 0.4}, 0.6, 64, 128));
+  check("mixed", scene, settings(scene, "fig8b"));
+}
+
 TEST_F(GlParity, SupersamplingAveragesLikeTheCpu) {
   const geom::Scene scene = *geom::builtin_scene("sphere");
   RenderSettings s = settings(scene, "default");

@@ -115,7 +115,7 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
           const core::Vec3 n = facing(hit.normal, to_viewer);  // shade the side facing the viewer
           const core::SurfacePoint point{n, light, to_viewer, cf.up};
           if (k == 0 && s.aa) levels = levels_at(x, y, hit, model.arguments(point));
-          const core::ShadingTerms t = model.shade(point, levels);
+          const core::ShadingTerms t = model.shade(point, levels, !s.aovs.empty());
           sum += t.colour;
           if (k == 0) write_aovs(frame, pixel, t, n, hit.t * glm::dot(ray.direction, -cf.back));
         }

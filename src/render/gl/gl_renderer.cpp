@@ -270,8 +270,10 @@ class GlRenderer::Prepared {
       glUniform1i(p.uniform("cycle_lut"), 1);
       glUniform1i(p.uniform("hatch_lut"), 2);
     };
+    const glm::mat4 vp = view_projection(s_.camera, cf_, s_.width, s_.height, ox, oy, near_, far_);
     if (!forms_.empty()) {
       bind_samplers(*programs_.raycast);
+      glUniformMatrix4fv(programs_.raycast->uniform("view_projection"), 1, GL_FALSE, &vp[0][0]);
       glBindVertexArray(empty_vao_);
       for (const geom::ShaderForm& f : forms_) {
         glUniform1i(programs_.raycast->uniform("surface_kind"), static_cast<int>(f.kind));
@@ -284,7 +286,6 @@ class GlRenderer::Prepared {
     }
     if (!meshes_.empty()) {
       bind_samplers(*programs_.mesh);
-      const glm::mat4 vp = view_projection(s_.camera, cf_, s_.width, s_.height, ox, oy, near_, far_);
       glUniformMatrix4fv(programs_.mesh->uniform("view_projection"), 1, GL_FALSE, &vp[0][0]);
       for (const MeshBuffers& b : meshes_) {
         glUniform1i(programs_.mesh->uniform("flat_normals"), s_.flat_normals || !b.has_normals ? 1 : 0);

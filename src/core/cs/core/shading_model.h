@@ -51,7 +51,9 @@ class ShadingModel {
   ShadingModel& operator=(ShadingModel&&) noexcept;
 
   [[nodiscard]] PatternArguments arguments(const SurfacePoint& p) const;
-  [[nodiscard]] ShadingTerms shade(const SurfacePoint& p, const Levels& levels = {}) const;
+  // With `all_terms` false only what the colour needs is evaluated: s_c and s_h stay 0
+  // where the pattern does not use them (faster, for frames without AOVs).
+  [[nodiscard]] ShadingTerms shade(const SurfacePoint& p, const Levels& levels = {}, bool all_terms = true) const;
 
   // g_c and g_h at an argument and level, by the chosen evaluation.
   [[nodiscard]] MappingValue cycle_value(double argument, double level) const;

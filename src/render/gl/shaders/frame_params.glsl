@@ -5,7 +5,7 @@ layout(std140, binding = 1) uniform FrameBlock {
   vec4 projection;  // x: 1 orthographic, y: tan(fov/2) or half view height, z: aspect
   vec4 viewport;    // width, height, sample offset from the pixel centre x, y (pixels, y up)
   vec4 light;       // towards the light, world, unit
-  vec4 depth_range; // near, far (for gl_FragDepth), z: anti-aliasing spacing in pixels (0: off)
+  vec4 depth_range; // near, far planes, z: anti-aliasing spacing in pixels (0: off)
 } F;
 
 // The primary ray through window position `frag` (pixels, y up as gl_FragCoord), as the

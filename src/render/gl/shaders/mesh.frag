@@ -8,7 +8,4 @@ void main() {
   vec3 n = flat_normals == 1 ? cross(dFdx(world_position), dFdy(world_position)) : world_normal;
   n = normalize(n);
   write_hit(n, d, t, aa_levels(n, d, true));
-  // The same linear depth as raycast.frag, so meshes and analytic surfaces occlude each other.
-  float z = t * dot(d, -F.back.xyz);
-  gl_FragDepth = clamp((z - F.depth_range.x) / (F.depth_range.y - F.depth_range.x), 0.0, 1.0);
 }

@@ -1,4 +1,5 @@
 // Ray casting of an analytic surface: one exact hit per pixel, then the shading of core.
+uniform mat4 view_projection;
 void main() {
   vec3 o, d;
   primary_ray(gl_FragCoord.xy, o, d);
@@ -8,7 +9,8 @@ void main() {
   vec2 levels = aa_levels(n, d, hit);
   if (!hit) discard;
   write_hit(n, d, t, levels);
-  // Depth for compositing with meshes: distance along the view axis mapped to [0, 1].
-  float z = t * dot(d, -F.back.xyz);
-  gl_FragDepth = clamp((z - F.depth_range.x) / (F.depth_range.y - F.depth_range.x), 0.0, 1.0);
+  // The depth the rasteriser would give this point, so meshes and analytic surfaces
+  // occlude each other while meshes keep early depth testing.
+  vec4 clip = view_projection * vec4(o + t * d, 1.0);
+  gl_FragDepth = clamp(0.5 * clip.z / clip.w + 0.5, 0.0, 1.0);
 }
