@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <fstream>
 #include <random>
 
 #include "cs/io/io_error.h"
@@ -28,6 +29,14 @@ void write_atomically(const fs::path& target, const std::function<void(const fs:
     fs::remove(tmp, ec);
     throw IoError(target, "cannot be replaced: " + ec.message());
   }
+}
+
+void write_text_atomically(const fs::path& target, const std::string& text, const std::string& what) {
+  write_atomically(target, [&](const fs::path& tmp) {
+    std::ofstream out(tmp);
+    out << text;
+    if (!out.flush()) throw IoError(target, "cannot write " + what);
+  });
 }
 
 void ensure_not_same_file(const fs::path& output, const fs::path& input) {

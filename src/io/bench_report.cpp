@@ -1,11 +1,8 @@
 #include "cs/io/bench_report.h"
 
-#include <fstream>
-
 #include <nlohmann/json.hpp>
 
 #include "cs/io/atomic_write.h"
-#include "cs/io/io_error.h"
 
 namespace cs::io {
 
@@ -24,12 +21,7 @@ std::string bench_json(const std::vector<BenchRecord>& records) {
 }
 
 void write_bench_json(const std::filesystem::path& file, const std::vector<BenchRecord>& records) {
-  const std::string text = bench_json(records);
-  write_atomically(file, [&](const std::filesystem::path& tmp) {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out.flush()) throw IoError(file, "cannot write benchmark results");
-  });
+  write_text_atomically(file, bench_json(records), "benchmark results");
 }
 
 }  // namespace cs::io

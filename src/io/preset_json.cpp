@@ -232,12 +232,7 @@ core::ShadingParams read_preset_file(const std::filesystem::path& file) {
 }
 
 void write_preset_file(const std::filesystem::path& file, const core::ShadingParams& p) {
-  const std::string text = preset_to_json(p);
-  write_atomically(file, [&](const std::filesystem::path& tmp) {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out.flush()) throw IoError(file, "cannot write preset file");
-  });
+  write_text_atomically(file, preset_to_json(p), "preset file");
 }
 
 }  // namespace cs::io

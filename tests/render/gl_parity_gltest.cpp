@@ -164,21 +164,7 @@ TEST_F(GlParity, SupersamplingAveragesLikeTheCpu) {
   check("sphere-spp4", scene, s);
 }
 
-TEST_F(GlParity, AntialiasingRemovesShimmerAndSparesCloseViews) {
-  RenderSettings s = test::distant_heightfield();
-  s.aa = false;
-  const double off = test::shimmer(*gl_, s);
-  s.aa = true;
-  const double on = test::shimmer(*gl_, s);
-  std::printf("GL shimmer: aa off %.4f, aa on %.4f, ratio %.2f\n", off, on, off / on);
-  EXPECT_GE(off / on, 3.0);
-  RenderSettings c = test::close_heightfield();
-  ASSERT_GE(test::closest_maxima_px(*gl_, c), 8.0);
-  c.aa = false;
-  const Frame unfiltered = gl_->render(*geom::builtin_scene("heightfield"), c);
-  c.aa = true;
-  EXPECT_LE(test::mean_abs_difference(unfiltered, gl_->render(*geom::builtin_scene("heightfield"), c)), 1.0 / 255);
-}
+TEST_F(GlParity, AntialiasingRemovesShimmerAndSparesCloseViews) { test::check_antialiasing(*gl_); }
 
 TEST_F(GlParity, FilteredPatternsMatchTheCpu) {
   const geom::Scene scene = *geom::builtin_scene("heightfield");

@@ -2,6 +2,9 @@
 // The anti-aliasing checks of issue 3, shared by the CPU and GL tests: shimmer is the mean
 // absolute difference of two frames whose camera moves sideways by half a pixel.
 #include <cmath>
+#include <cstdio>
+
+#include <gtest/gtest.h>
 
 #include <cs/core/math.h>
 #include <cs/geom/builtin_scenes.h>
@@ -86,6 +89,29 @@ inline double closest_maxima_px(render::Renderer& r, render::RenderSettings s) {
       worst = std::max(worst, std::hypot(gx, gy));
     }
   return s.shading.cycle.g.spacing / worst;
+}
+
+}  // namespace cs::test
+
+namespace cs::test {
+
+// The two checks of issue 3 on any backend: shimmer on the distant heightfield drops at
+// least threefold with --aa on, and the close view is left as it is (within 1/255).
+inline void check_antialiasing(render::Renderer& r) {
+  render::RenderSettings s = distant_heightfield();
+  s.aa = false;
+  const double off = shimmer(r, s);
+  s.aa = true;
+  const double on = shimmer(r, s);
+  std::printf("%s shimmer: aa off %.4f, aa on %.4f, ratio %.2f\n", r.backend().c_str(), off, on, off / on);
+  EXPECT_GE(off / on, 3.0);
+
+  render::RenderSettings c = close_heightfield();
+  ASSERT_GE(closest_maxima_px(r, c), 8.0) << "the close view must keep maxima 8 pixels apart";
+  c.aa = false;
+  const render::Frame unfiltered = r.render(*geom::builtin_scene("heightfield"), c);
+  c.aa = true;
+  EXPECT_LE(mean_abs_difference(unfiltered, r.render(*geom::builtin_scene("heightfield"), c)), 1.0 / 255);
 }
 
 }  // namespace cs::test

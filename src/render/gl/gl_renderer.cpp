@@ -110,26 +110,24 @@ struct MeshBuffers {
   bool has_normals = false;
 };
 
+// A buffer of vec3 as vertex attribute `location` of the VAO.
+GLuint vec3_attribute(GLuint vao, GLuint location, const std::vector<glm::vec3>& data) {
+  GLuint buffer = 0;
+  glCreateBuffers(1, &buffer);
+  glNamedBufferStorage(buffer, static_cast<GLsizeiptr>(data.size() * sizeof(glm::vec3)), data.data(), 0);
+  glVertexArrayVertexBuffer(vao, location, buffer, 0, sizeof(glm::vec3));
+  glEnableVertexArrayAttrib(vao, location);
+  glVertexArrayAttribFormat(vao, location, 3, GL_FLOAT, GL_FALSE, 0);
+  glVertexArrayAttribBinding(vao, location, location);
+  return buffer;
+}
+
 MeshBuffers upload(const geom::TriangleMesh& m) {
   MeshBuffers b;
   glCreateVertexArrays(1, &b.vao);
-  glCreateBuffers(1, &b.positions);
-  glNamedBufferStorage(b.positions, static_cast<GLsizeiptr>(m.positions.size() * sizeof(glm::vec3)),
-                       m.positions.data(), 0);
-  glVertexArrayVertexBuffer(b.vao, 0, b.positions, 0, sizeof(glm::vec3));
-  glEnableVertexArrayAttrib(b.vao, 0);
-  glVertexArrayAttribFormat(b.vao, 0, 3, GL_FLOAT, GL_FALSE, 0);
-  glVertexArrayAttribBinding(b.vao, 0, 0);
+  b.positions = vec3_attribute(b.vao, 0, m.positions);  // locations as in mesh.vert
   b.has_normals = !m.normals.empty();
-  if (b.has_normals) {
-    glCreateBuffers(1, &b.normals);
-    glNamedBufferStorage(b.normals, static_cast<GLsizeiptr>(m.normals.size() * sizeof(glm::vec3)),
-                         m.normals.data(), 0);
-    glVertexArrayVertexBuffer(b.vao, 1, b.normals, 0, sizeof(glm::vec3));
-    glEnableVertexArrayAttrib(b.vao, 1);
-    glVertexArrayAttribFormat(b.vao, 1, 3, GL_FLOAT, GL_FALSE, 0);
-    glVertexArrayAttribBinding(b.vao, 1, 1);
-  }
+  if (b.has_normals) b.normals = vec3_attribute(b.vao, 1, m.normals);
   glCreateBuffers(1, &b.indices);
   glNamedBufferStorage(b.indices, static_cast<GLsizeiptr>(m.indices.size() * sizeof(std::uint32_t)),
                        m.indices.data(), 0);

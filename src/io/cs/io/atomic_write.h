@@ -3,6 +3,7 @@
 // goes to a temporary file beside the target, which is then renamed over it.
 #include <filesystem>
 #include <functional>
+#include <string>
 
 namespace cs::io {
 
@@ -11,6 +12,9 @@ namespace cs::io {
 // Throws IoError if the directory does not exist or is not writable.
 void write_atomically(const std::filesystem::path& target,
                       const std::function<void(const std::filesystem::path&)>& write);
+
+// Writes `text` to `target` atomically; `what` names the content in an error ("preset file").
+void write_text_atomically(const std::filesystem::path& target, const std::string& text, const std::string& what);
 
 // Throws IoError if `output` is the same file as `input` (so an input is never overwritten).
 void ensure_not_same_file(const std::filesystem::path& output, const std::filesystem::path& input);
