@@ -49,6 +49,11 @@ cs_test(render_test unit
 if(CS_WITH_GL)
   cs_test(render_gltest gltest render/gl_parity_gltest.cpp LIBS cs::render)
 endif()
+if(CS_WITH_GLFW)
+  # Without a display (as in CI) the windowed context must fail in one clear line.
+  cs_test(glfw_context_test unit render/glfw_context_test.cpp LIBS cs::render)
+  target_include_directories(glfw_context_test PRIVATE ${PROJECT_SOURCE_DIR}/src/render)
+endif()
 
 cs_test(cli_test integration
   integration/cli_aov_test.cpp

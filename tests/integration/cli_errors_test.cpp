@@ -205,6 +205,24 @@ TEST(CliBench, BadValuesAreNamed) {
   }
 }
 
+// With no EGL vendor to load, there is no OpenGL: gl fails in one line pointing to the CPU
+// backend, auto falls back to it with a note.
+TEST(CliBackend, MissingOpenGlIsReportedAndAutoFallsBack) {
+  const fs::path dir = temp_dir();
+  const std::vector<std::string> no_gl{"__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json",
+                                       "__EGL_VENDOR_LIBRARY_DIRS=/nonexistent"};
+  const CliResult gl = run_cycleshade({"render", "--backend", "gl", "--size", "16x16", "-o", (dir / "a.png").string()}, no_gl);
+  EXPECT_NE(gl.exit_code, 0);
+  EXPECT_EQ(std::count(gl.err.begin(), gl.err.end(), '\n'), 1) << gl.err;
+  EXPECT_NE(gl.err.find("use --backend cpu"), std::string::npos) << gl.err;
+  EXPECT_FALSE(fs::exists(dir / "a.png"));
+  const CliResult autob = run_cycleshade({"render", "--backend", "auto", "--size", "16x16", "-o", (dir / "b.png").string()}, no_gl);
+  EXPECT_EQ(autob.exit_code, 0) << autob.err;
+  EXPECT_NE(autob.err.find("note:"), std::string::npos) << autob.err;
+  EXPECT_NE(autob.err.find("using the CPU renderer"), std::string::npos) << autob.err;
+  EXPECT_TRUE(fs::exists(dir / "b.png"));
+}
+
 TEST(CliBackend, AutoNamesItsRendererWithVerbose) {
   const fs::path dir = temp_dir();
   const CliResult r = run_cycleshade({"render", "--backend", "auto", "--size", "32x24", "-v", "-o", (dir / "a.png").string()});

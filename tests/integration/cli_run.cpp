@@ -24,11 +24,13 @@ std::string slurp(const std::filesystem::path& p) {
 }
 }  // namespace
 
-CliResult run_cycleshade(const std::vector<std::string>& args) {
+CliResult run_cycleshade(const std::vector<std::string>& args, const std::vector<std::string>& env) {
   static int counter = 0;
   const auto base = std::filesystem::path(CS_TEST_OUTPUT_DIR) /
                     ("cli-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-  std::string cmd = quote(CS_CYCLESHADE_EXE);
+  std::string cmd = "env";
+  for (const auto& e : env) cmd += " " + quote(e);
+  cmd += " " + quote(CS_CYCLESHADE_EXE);
   for (const auto& a : args) cmd += " " + quote(a);
   cmd += " >" + quote(base.string() + ".out") + " 2>" + quote(base.string() + ".err") + " </dev/null";
   const int status = std::system(cmd.c_str());

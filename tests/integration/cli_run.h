@@ -10,7 +10,8 @@ struct CliResult {
   std::string out, err;
 };
 
-// Runs the built cycleshade with `args` (no shell quoting needed for plain words).
-CliResult run_cycleshade(const std::vector<std::string>& args);
+// Runs the built cycleshade with `args` (no shell quoting needed for plain words), with
+// the environment variables `env` ("NAME=value") set for it.
+CliResult run_cycleshade(const std::vector<std::string>& args, const std::vector<std::string>& env = {});
 
 }  // namespace cs::test
