@@ -3,7 +3,7 @@ include(GoogleTest)
 # cs_test(NAME LABEL SOURCES... LIBS ...): one GoogleTest executable, its cases registered
 # with CTest under LABEL (unit: CPU only; integration: runs the cycleshade program).
 function(cs_test name label)
-  cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "" "LIBS;ENVIRONMENT" ${ARGN})
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -11,7 +11,11 @@ function(cs_test name label)
     CS_CYCLESHADE_EXE="$<TARGET_FILE:cycleshade>"
     CS_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
   cs_set_warnings(${name})
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  if(T_ENVIRONMENT)
+    gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT "${T_ENVIRONMENT}" DISCOVERY_TIMEOUT 60)
+  else()
+    gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test-output)
@@ -47,7 +51,10 @@ cs_test(render_test unit
   LIBS cs::render)
 
 if(CS_WITH_GL)
-  cs_test(render_gltest gltest render/gl_parity_gltest.cpp LIBS cs::render)
+  # Mesa's llvmpipe keeps allocations to process exit that LeakSanitizer reports (in the
+  # driver, not here): leak checks are off for the GL tests; address checks stay on.
+  cs_test(render_gltest gltest render/gl_parity_gltest.cpp LIBS cs::render
+          ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endif()
 if(CS_WITH_GLFW)
   # Without a display (as in CI) the windowed context must fail in one clear line.

@@ -225,7 +225,9 @@ TEST(CliBackend, MissingOpenGlIsReportedAndAutoFallsBack) {
 
 TEST(CliBackend, AutoNamesItsRendererWithVerbose) {
   const fs::path dir = temp_dir();
-  const CliResult r = run_cycleshade({"render", "--backend", "auto", "--size", "32x24", "-v", "-o", (dir / "a.png").string()});
+  // Mesa's driver keeps allocations to exit, which a sanitizer build would report as leaks.
+  const CliResult r = run_cycleshade({"render", "--backend", "auto", "--size", "32x24", "-v", "-o", (dir / "a.png").string()},
+                                     {"ASAN_OPTIONS=detect_leaks=0"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // Either the GL renderer's name, or the CPU fallback with a note saying why.
   EXPECT_TRUE(r.err.find("gl (") != std::string::npos || r.err.find("note:") != std::string::npos) << r.err;
