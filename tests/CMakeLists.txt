@@ -36,6 +36,7 @@ cs_test(geom_test unit
   geom/analytic_surfaces_test.cpp
   geom/builtin_scenes_test.cpp
   geom/triangle_mesh_test.cpp
+  geom/smooth_normals_test.cpp
   LIBS cs::geom)
 
 cs_test(io_test unit

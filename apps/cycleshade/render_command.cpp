@@ -31,6 +31,7 @@ namespace {
 struct RenderOptions {
   std::string model, scene, output, aov_list, aov_out, size = "800x600", aa = "on";
   double aa_spacing = 8.0;
+  double crease = 40.0;
   std::string eye, target, up, light, backend = "cpu", eval = "direct";
   std::optional<double> fov, ortho;  // only when given, so a NaN reaches validation
   bool world_light = false, flat = false, verbose = false;
@@ -65,7 +66,10 @@ geom::Scene model_scene(const RenderOptions& o) {
   if (!o.scene.empty()) throw std::invalid_argument("give either MODEL or --scene, not both");
   geom::Scene scene;
   scene.name = fs::path(o.model).stem().string();
-  scene.meshes.push_back(io::import_mesh(o.model));
+  io::MeshImportOptions import;
+  if (!(o.crease >= 0 && o.crease <= 180)) throw std::invalid_argument("--crease: must be between 0 and 180 degrees");
+  import.crease = core::radians(o.crease);
+  scene.meshes = io::import_meshes(o.model, import);
   const core::Vec3 up = o.up.empty() ? core::Vec3{0, 1, 0} : parse_vec3("--up", o.up);
   const bool z_up = std::abs(up.z) > std::abs(up.y);
   scene.camera = geom::framing_camera(scene.bounds(), z_up ? core::Vec3{1.2, -1.6, 1.0} : core::Vec3{1.2, 1.0, 1.6},
@@ -226,6 +230,9 @@ void add_render_command(CLI::App& parent) {
   cmd->add_option("--spp", o->spp, "Samples per pixel (1 .. 4096; the first at the pixel centre)")
       ->capture_default_str();
   cmd->add_flag("--flat", o->flat, "Meshes: flat (face) normals instead of interpolated ones");
+  cmd->add_option("--crease", o->crease,
+                  "Meshes without normals: crease angle of the computed smooth normals, degrees")
+      ->capture_default_str();
   cmd->add_option("--aa", o->aa,
                   "Anti-aliasing of the patterns: on (coarser levels where stripes crowd) | off (the "
                   "unfiltered formulas)")

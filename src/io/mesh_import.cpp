@@ -10,6 +10,8 @@
 
 #include "cs/io/io_error.h"
 
+#include <cs/geom/smooth_normals.h>
+
 namespace cs::io {
 
 namespace {
@@ -27,7 +29,53 @@ void check_ply_header(const std::filesystem::path& file) {
 
 }  // namespace
 
-geom::TriangleMesh import_mesh(const std::filesystem::path& file) {
+namespace {
+
+// One aiMesh under a node's world transform, as a TriangleMesh (normals empty if the file has none).
+geom::TriangleMesh convert(const std::filesystem::path& file, const aiMesh& in, const aiMatrix4x4& transform) {
+  if (in.mNumVertices > std::numeric_limits<std::uint32_t>::max()) throw IoError(file, "more than 2^32 - 1 vertices");
+  aiMatrix3x3 normal_matrix(transform);
+  normal_matrix.Inverse().Transpose();
+  geom::TriangleMesh mesh;
+  mesh.positions.reserve(in.mNumVertices);
+  for (unsigned v = 0; v < in.mNumVertices; ++v) {
+    const aiVector3D p = transform * in.mVertices[v];
+    mesh.positions.emplace_back(p.x, p.y, p.z);
+    if (in.mNormals) {
+      aiVector3D n = normal_matrix * in.mNormals[v];
+      n.NormalizeSafe();
+      mesh.normals.emplace_back(n.x, n.y, n.z);
+    }
+  }
+  for (unsigned f = 0; f < in.mNumFaces; ++f) {
+    const aiFace& face = in.mFaces[f];
+    if (face.mNumIndices != 3) continue;
+    for (int k = 0; k < 3; ++k) mesh.indices.push_back(face.mIndices[k]);
+  }
+  return mesh;
+}
+
+void collect(const std::filesystem::path& file, const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
+             std::vector<geom::TriangleMesh>& out) {
+  const aiMatrix4x4 transform = parent * node.mTransformation;
+  for (unsigned i = 0; i < node.mNumMeshes; ++i) {
+    const aiMesh& m = *scene.mMeshes[node.mMeshes[i]];
+    if (m.mPrimitiveTypes & aiPrimitiveType_TRIANGLE) out.push_back(convert(file, m, transform));
+  }
+  for (unsigned i = 0; i < node.mNumChildren; ++i) collect(file, scene, *node.mChildren[i], transform, out);
+}
+
+bool usable_normals(const geom::TriangleMesh& m) {
+  if (m.normals.size() != m.positions.size()) return false;
+  for (const glm::vec3& n : m.normals)
+    if (!std::isfinite(n.x) || !std::isfinite(n.y) || !std::isfinite(n.z) || (n.x == 0 && n.y == 0 && n.z == 0))
+      return false;
+  return true;
+}
+
+}  // namespace
+
+std::vector<geom::TriangleMesh> import_meshes(const std::filesystem::path& file, const MeshImportOptions& options) {
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) throw IoError(file, "no such file");
   if (std::filesystem::is_directory(file, ec)) throw IoError(file, "is a directory");
@@ -35,37 +83,22 @@ geom::TriangleMesh import_mesh(const std::filesystem::path& file) {
   Assimp::Importer importer;
   // Points and lines are removed rather than kept as degenerate triangles.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const aiScene* scene = importer.ReadFile(
-      file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
-                         aiProcess_SortByPType | aiProcess_GenSmoothNormals | aiProcess_FindInvalidData);
-  if (!scene) throw IoError(file, std::string("cannot import: ") + importer.GetErrorString());
+  const aiScene* scene = importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                                              aiProcess_SortByPType | aiProcess_FindInvalidData);
+  if (!scene || !scene->mRootNode) throw IoError(file, std::string("cannot import: ") + importer.GetErrorString());
 
-  geom::TriangleMesh mesh;
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-    const aiMesh* in = scene->mMeshes[m];
-    if (!(in->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
-    const std::size_t base = mesh.positions.size();
-    if (base + in->mNumVertices > std::numeric_limits<std::uint32_t>::max())
-      throw IoError(file, "more than 2^32 - 1 vertices");
-    for (unsigned v = 0; v < in->mNumVertices; ++v) {
-      const aiVector3D& p = in->mVertices[v];
-      mesh.positions.emplace_back(p.x, p.y, p.z);
-      const aiVector3D n = in->mNormals ? in->mNormals[v] : aiVector3D(0, 0, 0);
-      mesh.normals.emplace_back(n.x, n.y, n.z);
+  std::vector<geom::TriangleMesh> meshes;
+  collect(file, *scene, *scene->mRootNode, aiMatrix4x4(), meshes);
+  std::erase_if(meshes, [](const geom::TriangleMesh& m) { return m.indices.empty(); });
+  if (meshes.empty()) throw IoError(file, "has no triangles");
+  for (geom::TriangleMesh& m : meshes) {
+    if (!usable_normals(m)) {
+      m.normals.clear();
+      geom::smooth_normals(m, options.crease);
     }
-    for (unsigned f = 0; f < in->mNumFaces; ++f) {
-      const aiFace& face = in->mFaces[f];
-      if (face.mNumIndices != 3) continue;
-      for (int k = 0; k < 3; ++k) mesh.indices.push_back(static_cast<std::uint32_t>(base + face.mIndices[k]));
-    }
+    if (auto e = geom::validate(m); !e.empty()) throw IoError(file, e);
   }
-  if (mesh.indices.empty()) throw IoError(file, "has no triangles");
-  // Normals assimp could not make (degenerate faces) are recomputed from the faces.
-  bool usable = true;
-  for (const glm::vec3& n : mesh.normals) usable = usable && std::isfinite(n.x) && (n.x != 0 || n.y != 0 || n.z != 0);
-  if (!usable) geom::compute_vertex_normals(mesh);
-  if (auto e = geom::validate(mesh); !e.empty()) throw IoError(file, e);
-  return mesh;
+  return meshes;
 }
 
 }  // namespace cs::io

@@ -1,15 +1,25 @@
 #pragma once
-// Triangle meshes from files through assimp (OBJ, STL, PLY, glTF, FBX, OFF, 3DS, ...).
+// Triangle meshes from files through assimp (OBJ, STL, PLY, OFF, glTF 2.0, 3MF, FBX, 3DS, ...).
 #include <filesystem>
+#include <vector>
 
+#include <cs/core/math.h>
 #include <cs/geom/triangle_mesh.h>
 
 namespace cs::io {
 
-// All meshes of the file, with their node transforms applied, merged into one mesh of
-// triangles (polygons are triangulated; points and lines dropped). Normals come from the
-// file, or are computed smooth when it has none. Throws IoError naming the file and the
-// problem (missing, unreadable, no triangles, more than 2^32 - 1 vertices, non-finite data).
-[[nodiscard]] geom::TriangleMesh import_mesh(const std::filesystem::path& file);
+struct MeshImportOptions {
+  // For meshes without normals: the crease angle of the angle-weighted smooth normals
+  // (radians; geom::smooth_normals). Edges sharper than this stay sharp.
+  double crease = core::radians(40);
+};
+
+// Every mesh of the file as a separate object, with its node transforms applied (normals
+// by the inverse transpose), polygons triangulated, points and lines dropped, coincident
+// vertices welded. The file's normals are kept where it has them. Throws IoError naming
+// the file and the problem (missing, unreadable, no triangles, more than 2^32 - 1 vertices
+// in a mesh, non-finite data).
+[[nodiscard]] std::vector<geom::TriangleMesh> import_meshes(const std::filesystem::path& file,
+                                                           const MeshImportOptions& options = {});
 
 }  // namespace cs::io
