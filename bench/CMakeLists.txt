@@ -1,0 +1,5 @@
+# Google Benchmark micro-benchmarks of core (never run by CI's tests; see docs/benchmarks.md).
+find_package(benchmark REQUIRED)
+add_executable(core_benchmark core_benchmark.cpp)
+target_link_libraries(core_benchmark PRIVATE cs::core benchmark::benchmark_main)
+cs_set_warnings(core_benchmark)
