@@ -41,6 +41,16 @@ std::string locate(const std::string& log, const std::vector<Piece>& pieces) {
   return first;
 }
 
+// The info log of a shader or program (glGetShaderiv/glGetShaderInfoLog or the Program pair).
+template <class GetIv, class GetLog>
+std::string info_log(GLuint id, GetIv get_iv, GetLog get_log) {
+  GLint length = 0;
+  get_iv(id, GL_INFO_LOG_LENGTH, &length);
+  std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
+  get_log(id, length, nullptr, log.data());
+  return log;
+}
+
 GLuint compile(GLenum stage, const std::string& program, const std::vector<std::string>& names,
                const std::string& preamble) {
   std::string text = preamble;
@@ -61,10 +71,7 @@ GLuint compile(GLenum stage, const std::string& program, const std::vector<std::
   GLint ok = 0;
   glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
   if (!ok) {
-    GLint length = 0;
-    glGetShaderiv(s, GL_INFO_LOG_LENGTH, &length);
-    std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
-    glGetShaderInfoLog(s, length, nullptr, log.data());
+    const std::string log = info_log(s, glGetShaderiv, glGetShaderInfoLog);
     glDeleteShader(s);
     throw std::runtime_error("shader compile error in " + program + ": " + locate(log, pieces));
   }
@@ -87,10 +94,7 @@ GlProgram::GlProgram(const std::string& name, const std::vector<std::string>& ve
   GLint ok = 0;
   glGetProgramiv(id_, GL_LINK_STATUS, &ok);
   if (!ok) {
-    GLint length = 0;
-    glGetProgramiv(id_, GL_INFO_LOG_LENGTH, &length);
-    std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
-    glGetProgramInfoLog(id_, length, nullptr, log.data());
+    const std::string log = info_log(id_, glGetProgramiv, glGetProgramInfoLog);
     glDeleteProgram(id_);
     throw std::runtime_error("shader link error in " + name + ": " + log.substr(0, log.find('\n')));
   }
