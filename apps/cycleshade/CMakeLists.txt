@@ -4,6 +4,11 @@ add_executable(cycleshade
   shading_options.cpp
   render_command.cpp
   plot_command.cpp
-  bench_command.cpp)
-target_link_libraries(cycleshade PRIVATE cs::core cs::geom cs::io cs::render CLI11::CLI11)
+  bench_command.cpp
+  cad_options.cpp)
+target_link_libraries(cycleshade PRIVATE cs::core cs::geom cs::io cs::render CLI11::CLI11
+  nlohmann_json::nlohmann_json)
+if(TARGET cs::cad)
+  target_link_libraries(cycleshade PRIVATE cs::cad)
+endif()
 cs_set_warnings(cycleshade)

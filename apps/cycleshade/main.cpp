@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "bench_command.h"
+#include "cad_options.h"
 #include "plot_command.h"
 #include "render_command.h"
 
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   cs::app::add_render_command(app);
   cs::app::add_plot_command(app);
   cs::app::add_bench_command(app);
+  cs::app::add_continuity_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -19,8 +19,10 @@
 #include <cs/io/io_error.h>
 #include <cs/io/mesh_import.h>
 #include <cs/io/preset_json.h>
+#include <cs/render/line_overlay.h>
 #include <cs/render/renderer.h>
 
+#include "cad_options.h"
 #include "cli_values.h"
 #include "shading_options.h"
 
@@ -34,7 +36,9 @@ struct RenderOptions {
   double crease = 40.0;
   std::string eye, target, up, light, backend = "cpu", eval = "direct";
   std::optional<double> fov, ortho;  // only when given, so a NaN reaches validation
-  bool world_light = false, flat = false, verbose = false;
+  bool world_light = false, flat = false, verbose = false, exact_normals = false;
+  std::string edges = "none";
+  CadOptions cad;
   int spp = 1;
   std::string study_type = "line", study_at;
   std::optional<double> study_orient;
@@ -69,7 +73,15 @@ geom::Scene model_scene(const RenderOptions& o) {
   io::MeshImportOptions import;
   if (!(o.crease >= 0 && o.crease <= 180)) throw std::invalid_argument("--crease: must be between 0 and 180 degrees");
   import.crease = core::radians(o.crease);
-  scene.meshes = io::import_meshes(o.model, import);
+  if (o.edges != "none" && o.edges != "continuity")
+    throw std::invalid_argument("--edges: expected none or continuity, got '" + o.edges + "'");
+  if (is_cad_file(o.model)) {
+    scene = load_cad_scene(o.model, o.cad, o.edges == "continuity");
+  } else {
+    if (o.edges != "none") throw std::invalid_argument("--edges: only CAD parts (STEP, IGES, BREP) have edges");
+    if (o.exact_normals) throw std::invalid_argument("--exact-normals: only CAD parts (STEP, IGES, BREP) have exact normals");
+    scene.meshes = io::import_meshes(o.model, import);
+  }
   const core::Vec3 up = o.up.empty() ? core::Vec3{0, 1, 0} : parse_vec3("--up", o.up);
   const bool z_up = std::abs(up.z) > std::abs(up.y);
   scene.camera = geom::framing_camera(scene.bounds(), z_up ? core::Vec3{1.2, -1.6, 1.0} : core::Vec3{1.2, 1.0, 1.6},
@@ -123,6 +135,9 @@ render::RenderSettings make_settings(const RenderOptions& o, const geom::Scene& 
   if (!o.light.empty()) s.light.direction = parse_vec3("--light", o.light);
   s.light.world_space = o.world_light;
   s.flat_normals = o.flat;
+  s.exact_normals = o.exact_normals;
+  if (o.exact_normals && !scene.exact_normals)
+    throw std::invalid_argument("--exact-normals: only CAD parts (STEP, IGES, BREP) have exact normals");
   if (o.aa != "on" && o.aa != "off") throw std::invalid_argument("--aa: expected on or off, got '" + o.aa + "'");
   s.aa = o.aa == "on";
   s.aa_min_spacing_px = o.aa_spacing;
@@ -150,6 +165,13 @@ void check_output(const std::string& option, const fs::path& file, const std::ve
   if (fs::is_directory(file, ec)) throw io::IoError(file, "is a directory");
   if (!o.model.empty()) io::ensure_not_same_file(file, o.model);
   if (o.shading.preset_is_file()) io::ensure_not_same_file(file, o.shading.preset);
+}
+
+// Edges lie on the faces; the tessellation may put a face up to two deflections in front.
+render::LineStyle line_style(const geom::Scene& scene) {
+  render::LineStyle style;
+  style.depth_tolerance = 4e-3 * scene.bounds().radius();
+  return style;
 }
 
 // Prints a progress line on a terminal, at most every few percent.
@@ -183,7 +205,7 @@ void run_render(const RenderOptions& o) {
   auto renderer = render::make_renderer(o.backend, &note);
   if (!note.empty()) std::fprintf(stderr, "cycleshade: note: %s\n", note.c_str());
   const auto start = std::chrono::steady_clock::now();
-  const render::Frame frame = renderer->render(scene, settings);
+  const render::Frame frame = render::render_with_lines(*renderer, scene, settings, line_style(scene));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (o.verbose)
     std::fprintf(stderr, "%s (%s): %dx%d, %d spp, %.3f s\n", renderer->backend().c_str(),
@@ -213,7 +235,9 @@ void run_render(const RenderOptions& o) {
 void add_render_command(CLI::App& parent) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* cmd = parent.add_subcommand("render", "Render a model or a built-in scene to PNG (and AOVs)");
-  cmd->add_option("MODEL", o->model, "A mesh file (OBJ, STL, PLY, glTF, OFF, FBX, ... through assimp)");
+  cmd->add_option("MODEL", o->model,
+                  "A mesh file (OBJ, STL, PLY, glTF, OFF, 3MF, ... through assimp) or a CAD part (STEP, IGES, BREP "
+                  "through Open CASCADE)");
   cmd->add_option("--scene", o->scene, "Built-in scene: " + join(geom::builtin_scene_names()) +
                                            " (default " + geom::kDefaultScene + ")");
   cmd->add_option("-o,--output", o->output, "Output PNG (default SCENE.png); written atomically");
@@ -233,6 +257,14 @@ void add_render_command(CLI::App& parent) {
   cmd->add_option("--crease", o->crease,
                   "Meshes without normals: crease angle of the computed smooth normals, degrees")
       ->capture_default_str();
+  cmd->add_flag("--exact-normals", o->exact_normals,
+                "CAD parts: shade every pixel with the exact surface normal at its hit, not interpolated "
+                "vertex normals (cpu backend)");
+  cmd->add_option("--edges", o->edges, "CAD parts: draw edges: none | continuity (G0 red, G1 yellow, G2 green, "
+                                       "open blue, seam grey)")
+      ->capture_default_str();
+  o->cad.add_tessellation_to(*cmd);
+  o->cad.add_continuity_to(*cmd);
   cmd->add_option("--aa", o->aa,
                   "Anti-aliasing of the patterns: on (coarser levels where stripes crowd) | off (the "
                   "unfiltered formulas)")

@@ -112,4 +112,11 @@ std::string validate(const ShadingParams& p) {
   return {};
 }
 
+ShadingParams tinted(const ShadingParams& p, const Rgb& tint) {
+  ShadingParams t = p;
+  t.phong.colour *= tint;
+  t.cool_warm.object *= tint;
+  return t;
+}
+
 }  // namespace cs::core

@@ -62,3 +62,26 @@ Ray primary_ray(const Camera& c, const CameraFrame& f, int width, int height, do
 }
 
 }  // namespace cs::geom
+
+namespace cs::geom {
+
+std::optional<ImagePoint> project_to_image(const Camera& c, const CameraFrame& f, int width, int height,
+                                           const Vec3& point) {
+  const Vec3 d = point - c.eye;
+  const double depth = -glm::dot(d, f.back);
+  double u = glm::dot(d, f.right), v = glm::dot(d, f.up);
+  if (c.projection == Projection::Orthographic) {
+    const double half = 0.5 * c.view_height;
+    u /= half;
+    v /= half;
+  } else {
+    if (!(depth > 0)) return std::nullopt;
+    const double t = std::tan(0.5 * c.fov_y);
+    u /= depth * t;
+    v /= depth * t;
+  }
+  const double aspect = static_cast<double>(width) / height;
+  return ImagePoint{(u / aspect + 1.0) * 0.5 * width, (1.0 - v) * 0.5 * height, depth};
+}
+
+}  // namespace cs::geom

@@ -3,6 +3,7 @@
 add_library(cs_render
   aov.cpp
   frame.cpp
+  line_overlay.cpp
   mapping_plot.cpp
   render_settings.cpp
   renderer_registry.cpp

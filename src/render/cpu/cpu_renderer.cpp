@@ -3,6 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 #include <glm/geometric.hpp>
@@ -31,12 +32,17 @@ struct Hit {
   unsigned triangle = 0;
 };
 
-Hit nearest_hit(const geom::Scene& scene, const EmbreeMeshes& meshes, const geom::Ray& ray) {
+// `exact`: where set, mesh hits take the exact surface normal (where it has one).
+Hit nearest_hit(const geom::Scene& scene, const EmbreeMeshes& meshes, const geom::Ray& ray,
+                const geom::ExactNormals* exact) {
   Hit best;
   for (const auto& s : scene.surfaces)
     if (auto h = s->intersect(ray, 0.0, best.t)) best = {h->t, h->normal};
-  if (auto h = meshes.intersect(ray, 0.0, best.t))
+  if (auto h = meshes.intersect(ray, 0.0, best.t)) {
     best = {h->hit.t, h->hit.normal, static_cast<int>(h->mesh), h->triangle};
+    if (exact)
+      if (auto n = exact->normal(h->mesh, h->triangle, h->u, h->v)) best.normal = *n;
+  }
   return best;
 }
 
@@ -69,12 +75,28 @@ void write_aovs(Frame& f, std::size_t pixel, const core::ShadingTerms& t, const 
 namespace {
 
 // One frame with the scene's BVH and the shading model already built.
+// The shading models: the frame's, and one per mesh of its own colour (nullptr: the frame's).
+struct Models {
+  core::ShadingModel frame;
+  std::vector<std::unique_ptr<core::ShadingModel>> own;
+  Models(const geom::Scene& scene, const RenderSettings& s) : frame(s.shading, s.eval) {
+    for (const geom::TriangleMesh& m : scene.meshes)
+      own.push_back(m.colour ? std::make_unique<core::ShadingModel>(core::tinted(s.shading, core::Rgb{*m.colour}), s.eval)
+                             : nullptr);
+  }
+  [[nodiscard]] const core::ShadingModel& of(int mesh) const {
+    return mesh >= 0 && own[static_cast<std::size_t>(mesh)] ? *own[static_cast<std::size_t>(mesh)] : frame;
+  }
+};
+
 Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const EmbreeMeshes& meshes,
-                   const core::ShadingModel& model) {
+                   const Models& models) {
+  const core::ShadingModel& model = models.frame;  // the pattern arguments are the same for all
   Frame frame(s.width, s.height, s.aovs);
   const geom::CameraFrame cf = camera_frame(s.camera);
   const core::Vec3 light = world_light(s.light, cf);
   std::atomic<int> rows_done{0};
+  const geom::ExactNormals* exact = s.exact_normals ? scene.exact_normals.get() : nullptr;
 
   // The pattern arguments through pixel (x, y)'s centre on the surface `like` was found on:
   // for a mesh, its triangle's plane (as a GPU's helper pixel); else whatever the ray hits.
@@ -82,8 +104,8 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
     const geom::Ray ray = primary_ray(s.camera, cf, s.width, s.height, x + 0.5, y + 0.5);
     std::optional<geom::Vec3> n;
     if (like.mesh >= 0) {
-      n = meshes.extrapolated_normal(static_cast<unsigned>(like.mesh), like.triangle, ray);
-    } else if (const Hit h = nearest_hit(scene, meshes, ray); std::isfinite(h.t)) {
+      n = meshes.extrapolated_normal(static_cast<unsigned>(like.mesh), like.triangle, ray, exact);
+    } else if (const Hit h = nearest_hit(scene, meshes, ray, exact); std::isfinite(h.t)) {
       n = h.normal;
     }
     if (!n) return std::nullopt;
@@ -106,7 +128,7 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
         for (int k = 0; k < s.spp; ++k) {
           const auto [ox, oy] = sample_offset(k);
           const geom::Ray ray = primary_ray(s.camera, cf, s.width, s.height, x + ox, y + oy);
-          const Hit hit = nearest_hit(scene, meshes, ray);
+          const Hit hit = nearest_hit(scene, meshes, ray, exact);
           if (!std::isfinite(hit.t)) {
             sum += s.background;
             continue;
@@ -115,7 +137,7 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
           const core::Vec3 n = facing(hit.normal, to_viewer);  // shade the side facing the viewer
           const core::SurfacePoint point{n, light, to_viewer, cf.up};
           if (k == 0 && s.aa) levels = levels_at(x, y, hit, model.arguments(point));
-          const core::ShadingTerms t = model.shade(point, levels, !s.aovs.empty());
+          const core::ShadingTerms t = models.of(hit.mesh).shade(point, levels, !s.aovs.empty());
           sum += t.colour;
           if (k == 0) write_aovs(frame, pixel, t, n, hit.t * glm::dot(ray.direction, -cf.back));
         }
@@ -133,7 +155,7 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
 Frame CpuRenderer::render(const geom::Scene& scene, const RenderSettings& s) {
   if (auto e = validate(s); !e.empty()) throw std::runtime_error(e);
   const EmbreeMeshes meshes(scene.meshes, s.flat_normals);
-  return render_frame(scene, s, meshes, core::ShadingModel(s.shading, s.eval));
+  return render_frame(scene, s, meshes, Models(scene, s));
 }
 
 double CpuRenderer::seconds_per_frame(const geom::Scene& scene, const RenderSettings& settings, int warmup,
@@ -143,10 +165,10 @@ double CpuRenderer::seconds_per_frame(const geom::Scene& scene, const RenderSett
   s.spp = 1;
   s.progress = {};
   const EmbreeMeshes meshes(scene.meshes, s.flat_normals);
-  const core::ShadingModel model(s.shading, s.eval);
-  for (int k = 0; k < warmup; ++k) (void)render_frame(scene, s, meshes, model);
+  const Models models(scene, s);
+  for (int k = 0; k < warmup; ++k) (void)render_frame(scene, s, meshes, models);
   const auto start = std::chrono::steady_clock::now();
-  for (int k = 0; k < frames; ++k) (void)render_frame(scene, s, meshes, model);
+  for (int k = 0; k < frames; ++k) (void)render_frame(scene, s, meshes, models);
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / std::max(frames, 1);
 }
 

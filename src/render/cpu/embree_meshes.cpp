@@ -87,16 +87,18 @@ std::optional<EmbreeMeshes::MeshHit> EmbreeMeshes::intersect(const geom::Ray& ra
         v * geom::Vec3{m.normals[tri[2]]};
   }
   const double len = glm::length(n);
-  return MeshHit{{rh.ray.tfar, len > 0 ? n / len : geom::Vec3{0, 0, 1}}, rh.hit.geomID, rh.hit.primID};
+  return MeshHit{{rh.ray.tfar, len > 0 ? n / len : geom::Vec3{0, 0, 1}}, rh.hit.geomID, rh.hit.primID,
+                 rh.hit.u, rh.hit.v};
 }
 
 std::optional<geom::Vec3> EmbreeMeshes::extrapolated_normal(unsigned mesh, unsigned triangle,
-                                                            const geom::Ray& ray) const {
+                                                            const geom::Ray& ray,
+                                                            const geom::ExactNormals* exact) const {
   const geom::TriangleMesh& m = meshes_[mesh];
   const std::uint32_t* tri = &m.indices[3 * std::size_t{triangle}];
   const geom::Vec3 a{m.positions[tri[0]]}, b{m.positions[tri[1]]}, c{m.positions[tri[2]]};
   const geom::Vec3 face = glm::cross(b - a, c - a);
-  if (flat_normals_ || m.normals.empty()) return glm::normalize(face);
+  if (!exact && (flat_normals_ || m.normals.empty())) return glm::normalize(face);
   const double denom = glm::dot(face, ray.direction);
   if (std::abs(denom) < 1e-300) return std::nullopt;
   const geom::Vec3 p = ray.at(glm::dot(face, a - ray.origin) / denom);
@@ -104,6 +106,9 @@ std::optional<geom::Vec3> EmbreeMeshes::extrapolated_normal(unsigned mesh, unsig
   const double area = glm::dot(face, face);
   const double u = glm::dot(glm::cross(p - a, c - a), face) / area;  // weight of b
   const double v = glm::dot(glm::cross(b - a, p - a), face) / area;  // weight of c
+  if (exact)
+    if (auto n = exact->normal(mesh, triangle, u, v)) return n;
+  if (m.normals.empty()) return glm::normalize(face);
   const geom::Vec3 n = (1.0 - u - v) * geom::Vec3{m.normals[tri[0]]} + u * geom::Vec3{m.normals[tri[1]]} +
                        v * geom::Vec3{m.normals[tri[2]]};
   const double len = glm::length(n);

@@ -4,6 +4,7 @@
 #include <optional>
 #include <vector>
 
+#include <cs/geom/exact_normals.h>
 #include <cs/geom/ray.h>
 #include <cs/geom/triangle_mesh.h>
 
@@ -21,14 +22,18 @@ class EmbreeMeshes {
   struct MeshHit {
     geom::SurfaceHit hit;
     unsigned mesh = 0, triangle = 0;
+    double u = 0, v = 0;  // barycentric weights of the triangle's second and third vertex
   };
   // The nearest hit in (t_min, t_max); thread-safe.
   [[nodiscard]] std::optional<MeshHit> intersect(const geom::Ray& ray, double t_min, double t_max) const;
   // The normal where `ray` meets the plane of the given triangle, interpolated with the
   // barycentric coordinates there even outside the triangle: what a GPU's helper pixel
   // computes for a derivative. nullopt if the ray runs parallel to the plane.
+  // With `exact`, the normal comes from exact->normal at those barycentric coordinates
+  // where it has one.
   [[nodiscard]] std::optional<geom::Vec3> extrapolated_normal(unsigned mesh, unsigned triangle,
-                                                              const geom::Ray& ray) const;
+                                                              const geom::Ray& ray,
+                                                              const geom::ExactNormals* exact = nullptr) const;
   [[nodiscard]] bool empty() const { return meshes_.empty(); }
 
  private:

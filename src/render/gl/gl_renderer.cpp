@@ -106,6 +106,7 @@ glm::mat4 view_projection(const geom::Camera& c, const geom::CameraFrame& f, int
 
 struct MeshBuffers {
   GLuint vao = 0, positions = 0, normals = 0, indices = 0;
+  GLuint shading_ubo = 0;  // the object's own (tinted) parameters; 0: the frame's
   GLsizei count = 0;
   bool has_normals = false;
 };
@@ -138,8 +139,8 @@ MeshBuffers upload(const geom::TriangleMesh& m) {
 }
 
 void release(MeshBuffers& b) {
-  const GLuint buffers[] = {b.positions, b.normals, b.indices};
-  glDeleteBuffers(3, buffers);
+  const GLuint buffers[] = {b.positions, b.normals, b.indices, b.shading_ubo};
+  glDeleteBuffers(4, buffers);
   glDeleteVertexArrays(1, &b.vao);
 }
 
@@ -228,7 +229,14 @@ class GlRenderer::Prepared {
     if (glGetError() == GL_OUT_OF_MEMORY || glCheckNamedFramebufferStatus(fbo_, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw std::runtime_error("cannot allocate a " + std::to_string(s.width) + "x" + std::to_string(s.height) +
                                " frame on the GPU");
-    for (const auto& m : scene.meshes) meshes_.push_back(upload(m));
+    for (const auto& m : scene.meshes) {
+      meshes_.push_back(upload(m));
+      if (m.colour) {  // an object of its own colour draws with its own parameter block
+        const GpuShadingParams own = pack_shading(core::tinted(s.shading, core::Rgb{*m.colour}), lut);
+        glCreateBuffers(1, &meshes_.back().shading_ubo);
+        glNamedBufferStorage(meshes_.back().shading_ubo, sizeof own, &own, 0);
+      }
+    }
   }
 
   ~Prepared() {
@@ -287,6 +295,7 @@ class GlRenderer::Prepared {
       glUniformMatrix4fv(programs_.mesh->uniform("view_projection"), 1, GL_FALSE, &vp[0][0]);
       for (const MeshBuffers& b : meshes_) {
         glUniform1i(programs_.mesh->uniform("flat_normals"), s_.flat_normals || !b.has_normals ? 1 : 0);
+        glBindBufferBase(GL_UNIFORM_BUFFER, 0, b.shading_ubo ? b.shading_ubo : ubo_[0]);
         glBindVertexArray(b.vao);
         glDrawElements(GL_TRIANGLES, b.count, GL_UNSIGNED_INT, nullptr);
       }
@@ -314,8 +323,17 @@ class GlRenderer::Prepared {
   std::vector<float> pixels_;
 };
 
-Frame GlRenderer::render(const geom::Scene& scene, const RenderSettings& s) {
+namespace {
+// The settings this backend renders; what only the cpu backend does is refused by name.
+void check_supported(const RenderSettings& s) {
   if (auto e = validate(s); !e.empty()) throw std::runtime_error(e);
+  if (s.exact_normals)
+    throw std::runtime_error("exact normals are evaluated by the cpu backend only (use --backend cpu)");
+}
+}  // namespace
+
+Frame GlRenderer::render(const geom::Scene& scene, const RenderSettings& s) {
+  check_supported(s);
   context_->make_current();
   Prepared prepared(*state_, scene, s);
   Frame frame(s.width, s.height, s.aovs);
@@ -367,7 +385,7 @@ Frame GlRenderer::render(const geom::Scene& scene, const RenderSettings& s) {
 }
 
 double GlRenderer::seconds_per_frame(const geom::Scene& scene, const RenderSettings& s, int warmup, int frames) {
-  if (auto e = validate(s); !e.empty()) throw std::runtime_error(e);
+  check_supported(s);
   context_->make_current();
   Prepared prepared(*state_, scene, s);
   for (int k = 0; k < warmup; ++k) prepared.draw(0);

@@ -64,6 +64,10 @@ struct ShadingParams {
 [[nodiscard]] std::optional<Base> base_from_string(const std::string& s);
 [[nodiscard]] std::optional<HatchCombine> hatch_combine_from_string(const std::string& s);
 
+// The parameters for an object of its own colour (a CAD file's colours): the surface
+// colour of Phong and the object colour of cool/warm multiplied by `tint`, the rest kept.
+[[nodiscard]] ShadingParams tinted(const ShadingParams& p, const Rgb& tint);
+
 // Empty if the parameters can be evaluated, else one line naming the first bad value.
 // Limits keep tables and sums bounded: spacing and widths in [0.01 deg, 180 deg].
 [[nodiscard]] std::string validate(const ShadingParams& p);

@@ -1,6 +1,7 @@
 #pragma once
 // Pinhole (perspective) and orthographic cameras. Pixel (i, j), i from the left and j
 // from the top, covers [i, i+1) x [j, j+1); its centre is (i + 0.5, j + 0.5).
+#include <optional>
 #include <string>
 
 #include "cs/geom/ray.h"
@@ -35,5 +36,13 @@ struct CameraFrame {
 // width x height image.
 [[nodiscard]] Ray primary_ray(const Camera& camera, const CameraFrame& frame, int width,
                               int height, double x, double y);
+
+// Where a world point appears: image x, y in pixel units (as primary_ray takes them) and
+// its depth along the view direction. nullopt behind a perspective camera's eye.
+struct ImagePoint {
+  double x, y, depth;
+};
+[[nodiscard]] std::optional<ImagePoint> project_to_image(const Camera& camera, const CameraFrame& frame,
+                                                         int width, int height, const Vec3& point);
 
 }  // namespace cs::geom

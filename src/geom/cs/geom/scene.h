@@ -7,14 +7,24 @@
 
 #include "cs/geom/analytic_surface.h"
 #include "cs/geom/camera.h"
+#include "cs/geom/exact_normals.h"
 #include "cs/geom/triangle_mesh.h"
 
 namespace cs::geom {
+
+// A line drawn over the shaded surfaces (CAD edges coloured by their continuity).
+struct Polyline {
+  std::vector<Vec3> points;
+  core::Rgb colour{1.0};
+};
 
 struct Scene {
   std::string name;
   std::vector<std::shared_ptr<const AnalyticSurface>> surfaces;
   std::vector<TriangleMesh> meshes;
+  // Where the meshes tessellate parametric surfaces: their exact normals (may be null).
+  std::shared_ptr<const ExactNormals> exact_normals;
+  std::vector<Polyline> lines;
   Camera camera;  // a view that frames the scene
 
   [[nodiscard]] Bounds bounds() const;

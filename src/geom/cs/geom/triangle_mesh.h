@@ -1,6 +1,7 @@
 #pragma once
 // An indexed triangle mesh (32-bit indices), single precision as renderers want it.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@ struct TriangleMesh {
   std::vector<glm::vec3> positions;
   std::vector<glm::vec3> normals;   // per vertex, unit; empty: flat shading only
   std::vector<std::uint32_t> indices;  // three per triangle, counter-clockwise seen from outside
+  std::optional<glm::vec3> colour;     // the file's colour (linear RGB), tints the base colour
 
   [[nodiscard]] std::size_t triangle_count() const { return indices.size() / 3; }
   [[nodiscard]] Bounds bounds() const;

@@ -25,6 +25,9 @@ struct RenderSettings {
   core::ShadingParams shading;
   core::Eval eval = core::Eval::Direct;
   bool flat_normals = false;
+  // Meshes with exact normals behind them (CAD faces): shade every pixel with the exact
+  // surface normal at its hit instead of the interpolated vertex normals (cpu backend).
+  bool exact_normals = false;
   // Anti-aliasing of the patterns (spec section 4): each pixel takes its level of the
   // hierarchy from the screen-space rate of its pattern arguments, so that maxima stay at
   // least `aa_min_spacing_px` pixels apart. Off: the unfiltered formulas.

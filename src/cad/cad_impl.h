@@ -1,0 +1,31 @@
+#pragma once
+// What a CadModel holds: the shape and the maps over its faces and edges. Private to src/cad.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopoDS_Shape.hxx>
+#include <glm/vec3.hpp>
+
+#include "cs/cad/cad_model.h"
+
+namespace cs::cad {
+
+struct CadModel::Impl {
+  std::filesystem::path file;
+  TopoDS_Shape shape;
+  TopTools_IndexedMapOfShape solids, faces, edges;  // 1-based, edges without degenerate ones
+  TopTools_IndexedDataMapOfShapeListOfShape edge_faces;
+  std::vector<std::optional<glm::vec3>> face_colour;  // per face index - 1, from XDE
+  std::vector<int> face_solid;  // per face index - 1: 1-based solid, 0 for a free face
+  geom::Bounds bounds;
+  std::vector<std::string> warnings;
+
+  // Fills the maps from `shape`; throws IoError if there are no faces.
+  void index();
+  [[nodiscard]] double diagonal() const { return 2 * bounds.radius(); }
+};
+
+}  // namespace cs::cad

@@ -1,0 +1,248 @@
+// Reading STEP and IGES through XDE (so that colours come along) and BREP directly.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+
+#include <BRepBndLib.hxx>
+#include <BRepTools.hxx>
+#include <BRep_Builder.hxx>
+#include <BRep_Tool.hxx>
+#include <Bnd_Box.hxx>
+#include <IGESCAFControl_Reader.hxx>
+#include <Message.hxx>
+#include <Message_Messenger.hxx>
+#include <Message_PrinterOStream.hxx>
+#include <Quantity_Color.hxx>
+#include <STEPCAFControl_Reader.hxx>
+#include <Standard_Failure.hxx>
+#include <TDF_LabelSequence.hxx>
+#include <TDocStd_Document.hxx>
+#include <TopExp.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Compound.hxx>
+#include <XCAFApp_Application.hxx>
+#include <XCAFDoc_ColorTool.hxx>
+#include <XCAFDoc_DocumentTool.hxx>
+#include <XCAFDoc_ShapeTool.hxx>
+
+#include <cs/io/io_error.h>
+
+#include "cad_impl.h"
+
+namespace cs::cad {
+namespace fs = std::filesystem;
+namespace {
+
+std::string lower_extension(const fs::path& file) {
+  std::string e = file.extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return e;
+}
+
+// Open CASCADE prints its own progress and statistics on stdout, where cycleshade prints
+// the files it wrote: silence it once.
+void silence_open_cascade() {
+  static const bool done = [] {
+    const Handle(Message_Messenger)& m = Message::DefaultMessenger();
+    m->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
+    return true;
+  }();
+  (void)done;
+}
+
+// The first bytes, to tell a file whose extension lies from a corrupt one.
+std::string head_of(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string s(256, '\0');
+  in.read(s.data(), static_cast<std::streamsize>(s.size()));
+  s.resize(static_cast<std::size_t>(in.gcount()));
+  return s;
+}
+
+void check_readable(const fs::path& file) {
+  std::error_code ec;
+  if (!fs::exists(file, ec)) throw io::IoError(file, "no such file");
+  if (fs::is_directory(file, ec)) throw io::IoError(file, "is a directory");
+  if (!std::ifstream(file, std::ios::binary)) throw io::IoError(file, "cannot be opened for reading");
+  if (fs::file_size(file, ec) == 0) throw io::IoError(file, "is empty");
+}
+
+std::optional<glm::vec3> colour_of(const Handle(XCAFDoc_ColorTool)& tool, const TopoDS_Shape& s) {
+  Quantity_Color c;
+  if (tool->GetColor(s, XCAFDoc_ColorSurf, c) || tool->GetColor(s, XCAFDoc_ColorGen, c)) {
+    // Quantity_Color keeps linear RGB (what the renderers shade in).
+    return glm::vec3(static_cast<float>(c.Red()), static_cast<float>(c.Green()), static_cast<float>(c.Blue()));
+  }
+  return std::nullopt;
+}
+
+struct XdeResult {
+  TopoDS_Shape shape;
+  std::vector<std::pair<TopoDS_Shape, glm::vec3>> colours;  // solids and faces with a colour
+};
+
+// The free shapes of an XDE document as one compound, with the colours of its sub-shapes.
+XdeResult shapes_of(const Handle(TDocStd_Document)& doc) {
+  XdeResult r;
+  const Handle(XCAFDoc_ShapeTool) shapes = XCAFDoc_DocumentTool::ShapeTool(doc->Main());
+  const Handle(XCAFDoc_ColorTool) colours = XCAFDoc_DocumentTool::ColorTool(doc->Main());
+  TDF_LabelSequence roots;
+  shapes->GetFreeShapes(roots);
+  BRep_Builder builder;
+  TopoDS_Compound all;
+  builder.MakeCompound(all);
+  for (Standard_Integer i = 1; i <= roots.Length(); ++i) {
+    const TopoDS_Shape s = XCAFDoc_ShapeTool::GetShape(roots.Value(i));
+    if (s.IsNull()) continue;
+    builder.Add(all, s);
+    const auto root_colour = colour_of(colours, s);
+    for (TopAbs_ShapeEnum kind : {TopAbs_SOLID, TopAbs_FACE})
+      for (TopExp_Explorer e(s, kind); e.More(); e.Next())
+        if (auto c = colour_of(colours, e.Current())) r.colours.emplace_back(e.Current(), *c);
+    if (root_colour) r.colours.emplace_back(s, *root_colour);
+  }
+  r.shape = all;
+  return r;
+}
+
+Handle(TDocStd_Document) new_document() {
+  Handle(TDocStd_Document) doc;
+  XCAFApp_Application::GetApplication()->NewDocument("MDTV-XCAF", doc);
+  return doc;
+}
+
+XdeResult read_step(const fs::path& file) {
+  STEPCAFControl_Reader reader;
+  reader.SetColorMode(true);
+  reader.SetNameMode(false);
+  reader.SetLayerMode(false);
+  if (reader.ReadFile(file.c_str()) != IFSelect_RetDone) {
+    const std::string head = head_of(file);
+    if (head.find("ISO-10303-21") == std::string::npos)
+      throw io::IoError(file, "not a STEP file (no ISO-10303-21 header)");
+    throw io::IoError(file, "corrupt or truncated STEP file (the reader gave up)");
+  }
+  Handle(TDocStd_Document) doc = new_document();
+  if (!reader.Transfer(doc)) throw io::IoError(file, "STEP file holds no shapes that could be transferred");
+  XdeResult r = shapes_of(doc);
+  doc->Close();
+  return r;
+}
+
+XdeResult read_iges(const fs::path& file) {
+  IGESCAFControl_Reader reader;
+  reader.SetColorMode(true);
+  reader.SetNameMode(false);
+  reader.SetLayerMode(false);
+  if (reader.ReadFile(file.c_str()) != IFSelect_RetDone)
+    throw io::IoError(file, "not a readable IGES file (corrupt, truncated or another format)");
+  Handle(TDocStd_Document) doc = new_document();
+  if (!reader.Transfer(doc)) throw io::IoError(file, "IGES file holds no shapes that could be transferred");
+  XdeResult r = shapes_of(doc);
+  doc->Close();
+  return r;
+}
+
+TopoDS_Shape read_brep(const fs::path& file) {
+  TopoDS_Shape shape;
+  BRep_Builder builder;
+  if (!BRepTools::Read(shape, file.c_str(), builder) || shape.IsNull()) {
+    if (head_of(file).find("CASCADE Topology") == std::string::npos)
+      throw io::IoError(file, "not a BREP file (no 'CASCADE Topology' header)");
+    throw io::IoError(file, "corrupt or truncated BREP file");
+  }
+  return shape;
+}
+
+}  // namespace
+
+bool is_cad_file(const fs::path& file) {
+  const std::string e = lower_extension(file);
+  return e == ".step" || e == ".stp" || e == ".iges" || e == ".igs" || e == ".brep" || e == ".brp";
+}
+
+void CadModel::Impl::index() {
+  TopExp::MapShapes(shape, TopAbs_SOLID, solids);
+  TopExp::MapShapes(shape, TopAbs_FACE, faces);
+  if (faces.IsEmpty()) {
+    const bool has_curves = TopExp_Explorer(shape, TopAbs_EDGE).More();
+    throw io::IoError(file, std::string("no faces: the file holds no solids, shells or surfaces, only ") +
+                                (has_curves ? "curves" : "points or nothing"));
+  }
+  TopTools_IndexedMapOfShape all_edges;
+  TopExp::MapShapes(shape, TopAbs_EDGE, all_edges);
+  for (Standard_Integer i = 1; i <= all_edges.Extent(); ++i)
+    if (!BRep_Tool::Degenerated(TopoDS::Edge(all_edges(i)))) edges.Add(all_edges(i));
+  TopExp::MapShapesAndAncestors(shape, TopAbs_EDGE, TopAbs_FACE, edge_faces);
+  face_solid.assign(static_cast<std::size_t>(faces.Extent()), 0);
+  for (Standard_Integer s = 1; s <= solids.Extent(); ++s)
+    for (TopExp_Explorer e(solids(s), TopAbs_FACE); e.More(); e.Next())
+      if (const Standard_Integer f = faces.FindIndex(e.Current()); f > 0 && face_solid[f - 1] == 0)
+        face_solid[static_cast<std::size_t>(f - 1)] = s;
+  face_colour.resize(static_cast<std::size_t>(faces.Extent()));
+
+  Bnd_Box box;
+  BRepBndLib::Add(shape, box, false);
+  if (box.IsVoid()) throw io::IoError(file, "the faces have no extent (empty or infinite bounding box)");
+  double x0, y0, z0, x1, y1, z1;
+  box.Get(x0, y0, z0, x1, y1, z1);
+  bounds = {{x0, y0, z0}, {x1, y1, z1}};
+  if (!std::isfinite(bounds.radius()) || bounds.radius() > 1e12)
+    throw io::IoError(file, "the faces are unbounded or absurdly large (infinite surfaces?)");
+}
+
+CadModel CadModel::read(const fs::path& file) {
+  check_readable(file);
+  silence_open_cascade();
+  auto impl = std::make_shared<Impl>();
+  impl->file = file;
+  const std::string ext = lower_extension(file);
+  std::vector<std::pair<TopoDS_Shape, glm::vec3>> colours;
+  try {
+    if (ext == ".step" || ext == ".stp") {
+      XdeResult r = read_step(file);
+      impl->shape = r.shape;
+      colours = std::move(r.colours);
+    } else if (ext == ".iges" || ext == ".igs") {
+      XdeResult r = read_iges(file);
+      impl->shape = r.shape;
+      colours = std::move(r.colours);
+    } else if (ext == ".brep" || ext == ".brp") {
+      impl->shape = read_brep(file);
+    } else {
+      throw io::IoError(file, "not a CAD file (expected .step, .stp, .iges, .igs or .brep)");
+    }
+    if (impl->shape.IsNull()) throw io::IoError(file, "no shapes");
+    impl->index();
+  } catch (const Standard_Failure& e) {
+    throw io::IoError(file, std::string("Open CASCADE failed: ") + e.DynamicType()->Name() + ": " +
+                                (e.GetMessageString() ? e.GetMessageString() : ""));
+  }
+  // Face colours win over solid colours, which win over the whole part's.
+  for (auto it = colours.rbegin(); it != colours.rend(); ++it) {
+    const TopoDS_Shape& s = it->first;
+    if (s.ShapeType() == TopAbs_FACE) continue;
+    for (TopExp_Explorer e(s, TopAbs_FACE); e.More(); e.Next())
+      if (const Standard_Integer f = impl->faces.FindIndex(e.Current()); f > 0)
+        impl->face_colour[static_cast<std::size_t>(f - 1)] = it->second;
+  }
+  for (const auto& [s, c] : colours)
+    if (s.ShapeType() == TopAbs_FACE)
+      if (const Standard_Integer f = impl->faces.FindIndex(s); f > 0) impl->face_colour[static_cast<std::size_t>(f - 1)] = c;
+  return CadModel(std::move(impl));
+}
+
+CadModel::CadModel(std::shared_ptr<Impl> impl) : impl_(std::move(impl)) {}
+CadModel::~CadModel() = default;
+CadModel::CadModel(CadModel&&) noexcept = default;
+CadModel& CadModel::operator=(CadModel&&) noexcept = default;
+
+int CadModel::solid_count() const { return impl_->solids.Extent(); }
+int CadModel::face_count() const { return impl_->faces.Extent(); }
+int CadModel::edge_count() const { return impl_->edges.Extent(); }
+geom::Bounds CadModel::bounds() const { return impl_->bounds; }
+const std::vector<std::string>& CadModel::warnings() const { return impl_->warnings; }
+
+}  // namespace cs::cad

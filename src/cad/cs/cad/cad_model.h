@@ -1,0 +1,96 @@
+#pragma once
+// CAD parts (STEP, IGES, BREP) through Open CASCADE: reading, tessellation with exact
+// normals, and the continuity of the edges between faces. Open CASCADE stays inside
+// src/cad; this header shows none of it.
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <cs/core/math.h>
+#include <cs/geom/exact_normals.h>
+#include <cs/geom/scene.h>
+#include <cs/geom/triangle_mesh.h>
+
+namespace cs::cad {
+
+// True for the extensions read here: .step .stp .iges .igs .brep .brp (any case).
+[[nodiscard]] bool is_cad_file(const std::filesystem::path& file);
+
+struct TessellationOptions {
+  // Largest distance between a triangle and its surface, model units; 0: 0.1% of the
+  // part's bounding-box diagonal.
+  double deflection = 0;
+  // Largest angle between the normals of neighbouring triangle vertices on a face.
+  double angular_deflection = core::radians(12);
+};
+
+struct Tessellation {
+  std::vector<geom::TriangleMesh> meshes;  // one per solid and colour; free faces together
+  std::shared_ptr<const geom::ExactNormals> exact_normals;  // the faces' surfaces, for the meshes
+  double deflection = 0;  // the linear deflection used
+  std::vector<std::string> warnings;  // faces skipped (no triangulation, failed evaluation)
+};
+
+// How two faces meet along an edge (from the largest jumps found along it).
+enum class EdgeClass {
+  G0,           // position only: a crease (the normals jump by more than the angle tolerance)
+  G1,           // tangent: normals agree, the normal curvature across the edge jumps
+  G2,           // curvature continuous
+  Boundary,     // only one face: an open edge of a shell
+  Seam,         // a face meets itself (the seam of a closed surface)
+  NonManifold,  // more than two faces
+};
+[[nodiscard]] std::string to_string(EdgeClass c);
+// The colour an edge of this class is drawn with (docs/cli.md: red, yellow, green, ...).
+[[nodiscard]] core::Rgb continuity_colour(EdgeClass c);
+
+struct ContinuityOptions {
+  double g1_angle = core::radians(1.0);  // normals closer than this are tangent
+  // Curvatures whose jump is below this fraction are continuous: |k1 - k2| / max(|k1|, |k2|, 1/L)
+  // with L the part's bounding-box diagonal (so nearly flat curvatures count as equal).
+  double g2_curvature = 0.05;
+  int samples = 16;  // points along each edge
+};
+
+struct EdgeReport {
+  int edge = 0;              // 1-based, in the order Open CASCADE explores the shape
+  int face_a = 0, face_b = 0;  // 1-based; 0 where there is no second face
+  EdgeClass continuity = EdgeClass::G2;
+  double length = 0;
+  double max_angle = 0;            // radians, largest normal jump along the edge
+  double max_curvature_jump = 0;   // relative (see ContinuityOptions::g2_curvature)
+  double max_gap = 0;              // model units, largest distance between the two faces' points
+};
+
+class CadModel {
+ public:
+  // Reads a STEP, IGES or BREP file (by extension). Throws io::IoError naming the file and
+  // the problem (missing, unreadable, not the format its extension claims, no faces).
+  [[nodiscard]] static CadModel read(const std::filesystem::path& file);
+  ~CadModel();
+  CadModel(CadModel&&) noexcept;
+  CadModel& operator=(CadModel&&) noexcept;
+
+  [[nodiscard]] int solid_count() const;
+  [[nodiscard]] int face_count() const;
+  [[nodiscard]] int edge_count() const;  // distinct edges, degenerate ones left out
+  [[nodiscard]] geom::Bounds bounds() const;
+  [[nodiscard]] const std::vector<std::string>& warnings() const;  // from reading
+
+  // Triangulates every face (in parallel) with the exact surface normal at every vertex.
+  [[nodiscard]] Tessellation tessellate(const TessellationOptions& options = {}) const;
+  // Every non-degenerate edge, classified.
+  [[nodiscard]] std::vector<EdgeReport> continuity(const ContinuityOptions& options = {}) const;
+  // The edges as polylines within `deflection`, coloured by continuity_colour.
+  [[nodiscard]] std::vector<geom::Polyline> edge_lines(const std::vector<EdgeReport>& edges,
+                                                       double deflection) const;
+
+  struct Impl;
+
+ private:
+  explicit CadModel(std::shared_ptr<Impl> impl);
+  std::shared_ptr<Impl> impl_;  // shared with the exact normals, which keep the faces alive
+};
+
+}  // namespace cs::cad

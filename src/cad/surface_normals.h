@@ -1,0 +1,25 @@
+#pragma once
+// Exact normals of Open CASCADE faces at parameter points. Private to src/cad.
+#include <optional>
+
+#include <Geom_Surface.hxx>
+#include <TopoDS_Face.hxx>
+
+#include <cs/geom/ray.h>
+
+namespace cs::cad {
+
+// One face's surface, in world space, with the face's orientation.
+struct FaceSurface {
+  Handle(Geom_Surface) surface;
+  bool reversed = false;
+
+  // The unit normal at (u, v), pointing out of the face's material side; nullopt where the
+  // surface has none (a pole, an apex) or its evaluation fails.
+  [[nodiscard]] std::optional<geom::Vec3> normal(double u, double v) const;
+};
+
+// nullopt if the face has no surface.
+[[nodiscard]] std::optional<FaceSurface> face_surface(const TopoDS_Face& face);
+
+}  // namespace cs::cad

@@ -1,0 +1,24 @@
+#pragma once
+// Exact surface normals for meshes that tessellate parametric surfaces (CAD faces). A
+// renderer asks this interface instead of interpolating vertex normals, so that what it
+// shows no longer depends on the tessellation. The CAD module implements it; geom and the
+// renderers never see the CAD kernel.
+#include <optional>
+
+#include "cs/geom/ray.h"
+
+namespace cs::geom {
+
+class ExactNormals {
+ public:
+  virtual ~ExactNormals() = default;
+  // The unit normal of the surface that triangle `triangle` of mesh `mesh` tessellates, at
+  // the point whose barycentric weights on the triangle are (1 - u - v, u, v) (any sign:
+  // points just outside the triangle are asked for by anti-aliasing). Oriented like the
+  // triangle's winding. nullopt where the surface has no normal (a pole, a cone's apex)
+  // or where the mesh or triangle has no surface behind it.
+  [[nodiscard]] virtual std::optional<Vec3> normal(unsigned mesh, unsigned triangle, double u,
+                                                   double v) const = 0;
+};
+
+}  // namespace cs::geom

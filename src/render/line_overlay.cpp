@@ -1,0 +1,75 @@
+#include "cs/render/line_overlay.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace cs::render {
+
+void draw_lines(Frame& frame, const geom::Camera& camera, const std::vector<geom::Polyline>& lines,
+                const LineStyle& style) {
+  const auto depth_channel = std::find(frame.aovs.begin(), frame.aovs.end(), Aov::Depth);
+  if (depth_channel == frame.aovs.end()) throw std::invalid_argument("drawing lines needs the depth channel");
+  const std::size_t dc = static_cast<std::size_t>(depth_channel - frame.aovs.begin());
+  const geom::CameraFrame cf = geom::camera_frame(camera);
+  const double half = 0.5 * style.width_px;
+  // Per pixel the strongest coverage of any line and that line's colour, blended at the
+  // end, so that the joints of a polyline are not drawn twice.
+  std::vector<float> coverage(static_cast<std::size_t>(frame.width) * frame.height, 0.0f);
+  std::vector<core::Rgb> colour(coverage.size());
+
+  for (const geom::Polyline& line : lines)
+    for (std::size_t i = 0; i + 1 < line.points.size(); ++i) {
+      const auto a = geom::project_to_image(camera, cf, frame.width, frame.height, line.points[i]);
+      const auto b = geom::project_to_image(camera, cf, frame.width, frame.height, line.points[i + 1]);
+      if (!a || !b) continue;
+      const double dx = b->x - a->x, dy = b->y - a->y, len2 = dx * dx + dy * dy;
+      const int x0 = std::max(0, static_cast<int>(std::floor(std::min(a->x, b->x) - half - 1)));
+      const int x1 = std::min(frame.width - 1, static_cast<int>(std::ceil(std::max(a->x, b->x) + half + 1)));
+      const int y0 = std::max(0, static_cast<int>(std::floor(std::min(a->y, b->y) - half - 1)));
+      const int y1 = std::min(frame.height - 1, static_cast<int>(std::ceil(std::max(a->y, b->y) + half + 1)));
+      for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) {
+          const double px = x + 0.5 - a->x, py = y + 0.5 - a->y;
+          const double s = len2 > 0 ? std::clamp((px * dx + py * dy) / len2, 0.0, 1.0) : 0.0;
+          const double dist = std::hypot(px - s * dx, py - s * dy);
+          const double c = std::clamp(half + 0.5 - dist, 0.0, 1.0);
+          if (c <= 0) continue;
+          const float surface = frame.aov(x, y, dc);
+          const double depth = a->depth + s * (b->depth - a->depth);
+          if (surface > 0 && depth > surface + style.depth_tolerance + 1e-4 * surface) continue;
+          const std::size_t p = frame.pixel(x, y);
+          if (c > coverage[p]) {
+            coverage[p] = static_cast<float>(c);
+            colour[p] = line.colour;
+          }
+        }
+    }
+  for (std::size_t p = 0; p < coverage.size(); ++p)
+    for (int ch = 0; ch < 3; ++ch) {
+      float& v = frame.rgb[3 * p + ch];
+      v = static_cast<float>(v + coverage[p] * (colour[p][ch] - v));
+    }
+}
+
+Frame render_with_lines(Renderer& renderer, const geom::Scene& scene, RenderSettings settings,
+                        const LineStyle& style) {
+  if (scene.lines.empty()) return renderer.render(scene, settings);
+  const bool had_depth = std::find(settings.aovs.begin(), settings.aovs.end(), Aov::Depth) != settings.aovs.end();
+  if (!had_depth) settings.aovs.push_back(Aov::Depth);
+  Frame frame = renderer.render(scene, settings);
+  draw_lines(frame, settings.camera, scene.lines, style);
+  if (had_depth) return frame;
+  // Drop the depth channel (the last) again.
+  const std::size_t n = frame.aovs.size(), pixels = static_cast<std::size_t>(frame.width) * frame.height;
+  std::vector<float> kept;
+  kept.reserve(pixels * (n - 1));
+  for (std::size_t p = 0; p < pixels; ++p)
+    kept.insert(kept.end(), frame.aov_data.begin() + static_cast<std::ptrdiff_t>(p * n),
+                frame.aov_data.begin() + static_cast<std::ptrdiff_t>(p * n + n - 1));
+  frame.aov_data = std::move(kept);
+  frame.aovs.pop_back();
+  return frame;
+}
+
+}  // namespace cs::render
