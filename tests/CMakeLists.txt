@@ -63,6 +63,15 @@ if(CS_WITH_GLFW)
   target_include_directories(glfw_context_test PRIVATE ${PROJECT_SOURCE_DIR}/src/render)
 endif()
 
+if(TARGET cs::cad)
+  # The parts are made with Open CASCADE in the test itself; the module under test only
+  # sees the files they are written to.
+  cs_test(cad_test unit cad/cad_model_test.cpp cad/exact_normals_render_test.cpp cad/test_parts.cpp LIBS cs::cad cs::render
+          TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo TKPrim
+          TKXSBase TKSTEP TKXCAF TKCDF TKLCAF TKCAF TKXDESTEP)
+  target_include_directories(cad_test SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+endif()
+
 cs_test(cli_test integration
   integration/cli_aov_test.cpp
   integration/cli_errors_test.cpp

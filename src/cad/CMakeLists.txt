@@ -10,6 +10,6 @@ target_include_directories(cs_cad PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(cs_cad SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(cs_cad PUBLIC cs::geom cs::io PRIVATE
   TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo TKMesh
-  TKXSBase TKSTEP TKIGES TKXCAF TKLCAF TKCAF TKXDESTEP TKXDEIGES)
+  TKXSBase TKSTEP TKIGES TKXCAF TKCDF TKLCAF TKCAF TKXDESTEP TKXDEIGES)
 target_compile_definitions(cs_cad PUBLIC CS_HAVE_CAD=1)
 cs_set_warnings(cs_cad)

@@ -146,13 +146,20 @@ XdeResult read_iges(const fs::path& file) {
 }
 
 TopoDS_Shape read_brep(const fs::path& file) {
+  if (head_of(file).find("CASCADE Topology") == std::string::npos)
+    throw io::IoError(file, "not a BREP file (no 'CASCADE Topology' header)");
+  std::ifstream in(file, std::ios::binary);
+  // Open CASCADE's BREP reader loops forever on a truncated file (it ignores a failed
+  // stream): make the stream throw at the first read that fails instead.
+  in.exceptions(std::ios::failbit | std::ios::badbit);
   TopoDS_Shape shape;
   BRep_Builder builder;
-  if (!BRepTools::Read(shape, file.c_str(), builder) || shape.IsNull()) {
-    if (head_of(file).find("CASCADE Topology") == std::string::npos)
-      throw io::IoError(file, "not a BREP file (no 'CASCADE Topology' header)");
-    throw io::IoError(file, "corrupt or truncated BREP file");
+  try {
+    BRepTools::Read(shape, in, builder);
+  } catch (const std::ios_base::failure&) {
+    throw io::IoError(file, "truncated or corrupt BREP file (it ends before its shapes do)");
   }
+  if (shape.IsNull()) throw io::IoError(file, "corrupt or truncated BREP file");
   return shape;
 }
 

@@ -17,6 +17,9 @@ struct FaceSurface {
   // The unit normal at (u, v), pointing out of the face's material side; nullopt where the
   // surface has none (a pole, an apex) or its evaluation fails.
   [[nodiscard]] std::optional<geom::Vec3> normal(double u, double v) const;
+  // The normal where `ray` meets the surface, by Newton's method from (u, v); nullopt if
+  // it does not converge near there.
+  [[nodiscard]] std::optional<geom::Vec3> normal_along(const geom::Ray& ray, double u, double v) const;
 };
 
 // nullopt if the face has no surface.

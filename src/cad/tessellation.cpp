@@ -37,13 +37,17 @@ class CadExactNormals final : public geom::ExactNormals {
   std::vector<FaceSurface> faces_;
   std::vector<MeshParameters> meshes_;
 
-  std::optional<geom::Vec3> normal(unsigned mesh, unsigned triangle, double u, double v) const override {
+  std::optional<geom::Vec3> normal(unsigned mesh, unsigned triangle, double u, double v,
+                                   const geom::Ray* ray) const override {
     if (mesh >= meshes_.size()) return std::nullopt;
     const MeshParameters& m = meshes_[mesh];
     if (triangle >= m.triangle_face.size() || m.triangle_face[triangle] == kNoFace) return std::nullopt;
     const std::uint32_t* t = &m.indices[3 * std::size_t{triangle}];
     const glm::dvec2 p = (1.0 - u - v) * m.uv[t[0]] + u * m.uv[t[1]] + v * m.uv[t[2]];
-    return faces_[m.triangle_face[triangle]].normal(p.x, p.y);
+    const FaceSurface& face = faces_[m.triangle_face[triangle]];
+    if (ray)
+      if (auto n = face.normal_along(*ray, p.x, p.y)) return n;
+    return face.normal(p.x, p.y);
   }
 };
 
@@ -59,7 +63,14 @@ Tessellation CadModel::tessellate(const TessellationOptions& options) const {
     throw std::invalid_argument("angular deflection must be between 0 and 180 degrees");
   try {
     BRepTools::Clean(impl.shape);  // a new deflection must not keep an older, finer mesh
-    BRepMesh_IncrementalMesh mesher(impl.shape, out.deflection, false, options.angular_deflection, true);
+    IMeshTools_Parameters p;
+    p.Deflection = out.deflection;
+    p.Angle = options.angular_deflection;
+    p.InParallel = true;
+    // Checking the deflection inside B-spline faces again after meshing costs minutes on
+    // large noisy faces (a terrain) and buys little: the exact normals carry the shape.
+    p.ControlSurfaceDeflection = options.control_surface_deflection;
+    BRepMesh_IncrementalMesh mesher(impl.shape, p);
     (void)mesher;
   } catch (const Standard_Failure& e) {
     throw io::IoError(impl.file, std::string("tessellation failed: ") + e.DynamicType()->Name());

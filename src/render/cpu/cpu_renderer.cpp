@@ -41,7 +41,7 @@ Hit nearest_hit(const geom::Scene& scene, const EmbreeMeshes& meshes, const geom
   if (auto h = meshes.intersect(ray, 0.0, best.t)) {
     best = {h->hit.t, h->hit.normal, static_cast<int>(h->mesh), h->triangle};
     if (exact)
-      if (auto n = exact->normal(h->mesh, h->triangle, h->u, h->v)) best.normal = *n;
+      if (auto n = exact->normal(h->mesh, h->triangle, h->u, h->v, &ray)) best.normal = *n;
   }
   return best;
 }

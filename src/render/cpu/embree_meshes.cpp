@@ -107,7 +107,7 @@ std::optional<geom::Vec3> EmbreeMeshes::extrapolated_normal(unsigned mesh, unsig
   const double u = glm::dot(glm::cross(p - a, c - a), face) / area;  // weight of b
   const double v = glm::dot(glm::cross(b - a, p - a), face) / area;  // weight of c
   if (exact)
-    if (auto n = exact->normal(mesh, triangle, u, v)) return n;
+    if (auto n = exact->normal(mesh, triangle, u, v, &ray)) return n;
   if (m.normals.empty()) return glm::normalize(face);
   const geom::Vec3 n = (1.0 - u - v) * geom::Vec3{m.normals[tri[0]]} + u * geom::Vec3{m.normals[tri[1]]} +
                        v * geom::Vec3{m.normals[tri[2]]};

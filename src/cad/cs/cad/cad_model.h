@@ -23,6 +23,9 @@ struct TessellationOptions {
   double deflection = 0;
   // Largest angle between the normals of neighbouring triangle vertices on a face.
   double angular_deflection = core::radians(12);
+  // Refine faces until the deflection also holds inside them, not only along their edges
+  // (slow on large B-spline faces).
+  bool control_surface_deflection = false;
 };
 
 struct Tessellation {

@@ -14,11 +14,13 @@ class ExactNormals {
   virtual ~ExactNormals() = default;
   // The unit normal of the surface that triangle `triangle` of mesh `mesh` tessellates, at
   // the point whose barycentric weights on the triangle are (1 - u - v, u, v) (any sign:
-  // points just outside the triangle are asked for by anti-aliasing). Oriented like the
-  // triangle's winding. nullopt where the surface has no normal (a pole, a cone's apex)
-  // or where the mesh or triangle has no surface behind it.
-  [[nodiscard]] virtual std::optional<Vec3> normal(unsigned mesh, unsigned triangle, double u,
-                                                   double v) const = 0;
+  // points just outside the triangle are asked for by anti-aliasing). With `ray`, the
+  // normal where that ray meets the surface itself, found from there (the triangle may lie
+  // a deflection away from the surface). Oriented like the triangle's winding. nullopt
+  // where the surface has no normal (a pole, a cone's apex) or where the mesh or triangle
+  // has no surface behind it.
+  [[nodiscard]] virtual std::optional<Vec3> normal(unsigned mesh, unsigned triangle, double u, double v,
+                                                   const Ray* ray) const = 0;
 };
 
 }  // namespace cs::geom
