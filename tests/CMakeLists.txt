@@ -9,7 +9,8 @@ function(cs_test name label)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     CS_CYCLESHADE_EXE="$<TARGET_FILE:cycleshade>"
-    CS_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
+    CS_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
+    CS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   cs_set_warnings(${name})
   if(T_ENVIRONMENT)
     gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT "${T_ENVIRONMENT}" DISCOVERY_TIMEOUT 60)
@@ -77,4 +78,9 @@ cs_test(cli_test integration
   integration/cli_errors_test.cpp
   integration/cli_run.cpp
   LIBS cs::io cs::core)
+if(TARGET cs::cad)
+  cs_test(cli_cad_test integration integration/cli_cad_test.cpp integration/cli_run.cpp
+          LIBS cs::io nlohmann_json::nlohmann_json)
+  add_dependencies(cli_cad_test cycleshade)
+endif()
 add_dependencies(cli_test cycleshade)

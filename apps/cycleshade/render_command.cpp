@@ -73,6 +73,9 @@ geom::Scene model_scene(const RenderOptions& o) {
   io::MeshImportOptions import;
   if (!(o.crease >= 0 && o.crease <= 180)) throw std::invalid_argument("--crease: must be between 0 and 180 degrees");
   import.crease = core::radians(o.crease);
+  import.warning = [file = o.model](const std::string& w) {
+    std::fprintf(stderr, "cycleshade: warning: %s: %s\n", file.c_str(), w.c_str());
+  };
   if (o.edges != "none" && o.edges != "continuity")
     throw std::invalid_argument("--edges: expected none or continuity, got '" + o.edges + "'");
   if (is_cad_file(o.model)) {

@@ -131,7 +131,25 @@ XdeResult read_step(const fs::path& file) {
   return r;
 }
 
+// An IGES file ends with its Terminate record ('T' in column 73); the reader accepts a
+// file cut short and returns what it got, which would show a part with pieces missing.
+void check_iges_complete(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  in.seekg(std::max<std::streamoff>(0, size - 400));
+  std::string tail(400, '\0');
+  in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
+  tail.resize(static_cast<std::size_t>(in.gcount()));
+  while (!tail.empty() && (tail.back() == '\n' || tail.back() == '\r' || tail.back() == ' ')) tail.pop_back();
+  const std::size_t line_start = tail.find_last_of('\n') + 1;  // npos + 1 == 0
+  const std::string last = tail.substr(line_start);
+  if (last.size() < 73 || last[72] != 'T')
+    throw io::IoError(file, "truncated or not an IGES file (it does not end with a Terminate record)");
+}
+
 XdeResult read_iges(const fs::path& file) {
+  check_iges_complete(file);
   IGESCAFControl_Reader reader;
   reader.SetColorMode(true);
   reader.SetNameMode(false);

@@ -3,10 +3,15 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <assimp/DefaultLogger.hpp>
 #include <assimp/Importer.hpp>
+#include <assimp/LogStream.hpp>
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <mutex>
+
+#include <glm/geometric.hpp>
 
 #include "cs/io/io_error.h"
 
@@ -27,12 +32,38 @@ void check_ply_header(const std::filesystem::path& file) {
     throw IoError(file, "PLY header has no end_header");
 }
 
+// What assimp's readers report as errors while they go on (an index out of range, NaNs):
+// collected, so that a failure names the cause and a recovery becomes a warning.
+class AssimpErrors : public Assimp::LogStream {
+ public:
+  static AssimpErrors& instance() {
+    static AssimpErrors* errors = [] {
+      auto* e = new AssimpErrors;  // owned by assimp's logger from here on
+      Assimp::DefaultLogger::create("", Assimp::Logger::NORMAL, 0u);  // no default streams
+      Assimp::DefaultLogger::get()->attachStream(e, Assimp::Logger::Err);
+      return e;
+    }();
+    return *errors;
+  }
+  void write(const char* message) override {
+    std::string m(message);
+    // "Error, T0: OFF: Vertex index is out of range\n" -> "OFF: Vertex index is out of range"
+    if (const auto colon = m.find(": "); m.rfind("Error", 0) == 0 && colon != std::string::npos) m.erase(0, colon + 2);
+    while (!m.empty() && (m.back() == '\n' || m.back() == '\r')) m.pop_back();
+    messages.push_back(m);
+  }
+  std::vector<std::string> messages;
+};
+
+std::mutex import_mutex;  // assimp's logger is global
+
 }  // namespace
 
 namespace {
 
 // One aiMesh under a node's world transform, as a TriangleMesh (normals empty if the file has none).
-geom::TriangleMesh convert(const std::filesystem::path& file, const aiMesh& in, const aiMatrix4x4& transform) {
+geom::TriangleMesh convert(const std::filesystem::path& file, const aiMesh& in, const aiMatrix4x4& transform,
+                           std::size_t& degenerate) {
   if (in.mNumVertices > std::numeric_limits<std::uint32_t>::max()) throw IoError(file, "more than 2^32 - 1 vertices");
   aiMatrix3x3 normal_matrix(transform);
   normal_matrix.Inverse().Transpose();
@@ -50,19 +81,27 @@ geom::TriangleMesh convert(const std::filesystem::path& file, const aiMesh& in, 
   for (unsigned f = 0; f < in.mNumFaces; ++f) {
     const aiFace& face = in.mFaces[f];
     if (face.mNumIndices != 3) continue;
-    for (int k = 0; k < 3; ++k) mesh.indices.push_back(face.mIndices[k]);
+    const unsigned a = face.mIndices[0], b = face.mIndices[1], c = face.mIndices[2];
+    if (a < in.mNumVertices && b < in.mNumVertices && c < in.mNumVertices) {
+      const glm::dvec3 pa(mesh.positions[a]), pb(mesh.positions[b]), pc(mesh.positions[c]);
+      if (glm::length(glm::cross(pb - pa, pc - pa)) == 0.0) {  // repeated or collinear corners
+        ++degenerate;
+        continue;
+      }
+    }
+    mesh.indices.insert(mesh.indices.end(), {a, b, c});
   }
   return mesh;
 }
 
 void collect(const std::filesystem::path& file, const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
-             std::vector<geom::TriangleMesh>& out) {
+             std::vector<geom::TriangleMesh>& out, std::size_t& degenerate) {
   const aiMatrix4x4 transform = parent * node.mTransformation;
   for (unsigned i = 0; i < node.mNumMeshes; ++i) {
     const aiMesh& m = *scene.mMeshes[node.mMeshes[i]];
-    if (m.mPrimitiveTypes & aiPrimitiveType_TRIANGLE) out.push_back(convert(file, m, transform));
+    if (m.mPrimitiveTypes & aiPrimitiveType_TRIANGLE) out.push_back(convert(file, m, transform, degenerate));
   }
-  for (unsigned i = 0; i < node.mNumChildren; ++i) collect(file, scene, *node.mChildren[i], transform, out);
+  for (unsigned i = 0; i < node.mNumChildren; ++i) collect(file, scene, *node.mChildren[i], transform, out, degenerate);
 }
 
 bool usable_normals(const geom::TriangleMesh& m) {
@@ -80,17 +119,32 @@ std::vector<geom::TriangleMesh> import_meshes(const std::filesystem::path& file,
   if (!std::filesystem::exists(file, ec)) throw IoError(file, "no such file");
   if (std::filesystem::is_directory(file, ec)) throw IoError(file, "is a directory");
   check_ply_header(file);
+  const std::lock_guard lock(import_mutex);
+  AssimpErrors& errors = AssimpErrors::instance();
+  errors.messages.clear();
   Assimp::Importer importer;
   // Points and lines are removed rather than kept as degenerate triangles.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const aiScene* scene = importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                                                               aiProcess_SortByPType | aiProcess_FindInvalidData);
-  if (!scene || !scene->mRootNode) throw IoError(file, std::string("cannot import: ") + importer.GetErrorString());
+  if (!scene || !scene->mRootNode) {
+    for (const std::string& m : errors.messages)
+      if (m.find("INF/NAN") != std::string::npos)
+        throw IoError(file, "non-finite coordinates (NaN or infinity): " + m);
+    throw IoError(file, std::string("cannot import: ") + importer.GetErrorString());
+  }
+  if (options.warning)
+    for (const std::string& m : errors.messages) options.warning("the reader recovered from: " + m);
 
   std::vector<geom::TriangleMesh> meshes;
-  collect(file, *scene, *scene->mRootNode, aiMatrix4x4(), meshes);
+  std::size_t degenerate = 0;
+  collect(file, *scene, *scene->mRootNode, aiMatrix4x4(), meshes, degenerate);
   std::erase_if(meshes, [](const geom::TriangleMesh& m) { return m.indices.empty(); });
-  if (meshes.empty()) throw IoError(file, "has no triangles");
+  if (meshes.empty())
+    throw IoError(file, degenerate > 0 ? "no triangles (all " + std::to_string(degenerate) + " are degenerate)"
+                                       : std::string("has no triangles"));
+  if (degenerate > 0 && options.warning)
+    options.warning(std::to_string(degenerate) + " degenerate (zero-area) triangles skipped");
   for (geom::TriangleMesh& m : meshes) {
     if (!usable_normals(m)) {
       m.normals.clear();

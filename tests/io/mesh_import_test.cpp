@@ -107,7 +107,7 @@ TEST(MeshImport, ComputedNormalsKeepCreasesAndFileNormalsAreKept) {
   // The cube without normals: its edges are 90 degrees, sharper than the 40-degree crease.
   const auto cube = import_meshes(write_cube(test::temp_dir()));
   EXPECT_EQ(cube[0].positions.size(), 24u);
-  const auto smooth = import_meshes(write_cube(test::temp_dir()), {core::radians(180)});
+  const auto smooth = import_meshes(write_cube(test::temp_dir()), {core::radians(180), {}});
   EXPECT_EQ(smooth[0].positions.size(), 8u);
   // A file's own normals win.
   const auto given = load("n.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0.6 0 0.8\nf 1//1 2//1 3//1\n");

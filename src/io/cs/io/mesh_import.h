@@ -1,6 +1,8 @@
 #pragma once
 // Triangle meshes from files through assimp (OBJ, STL, PLY, OFF, glTF 2.0, 3MF, FBX, 3DS, ...).
 #include <filesystem>
+#include <functional>
+#include <string>
 #include <vector>
 
 #include <cs/core/math.h>
@@ -12,11 +14,14 @@ struct MeshImportOptions {
   // For meshes without normals: the crease angle of the angle-weighted smooth normals
   // (radians; geom::smooth_normals). Edges sharper than this stay sharp.
   double crease = core::radians(40);
+  // Told about what was skipped or repaired while the rest loads (degenerate triangles, the
+  // errors assimp's readers recovered from); may be empty.
+  std::function<void(const std::string&)> warning;
 };
 
 // Every mesh of the file as a separate object, with its node transforms applied (normals
 // by the inverse transpose), polygons triangulated, points and lines dropped, coincident
-// vertices welded. The file's normals are kept where it has them. Throws IoError naming
+// vertices welded, degenerate (zero-area) triangles dropped. The file's normals are kept where it has them. Throws IoError naming
 // the file and the problem (missing, unreadable, no triangles, more than 2^32 - 1 vertices
 // in a mesh, non-finite data).
 [[nodiscard]] std::vector<geom::TriangleMesh> import_meshes(const std::filesystem::path& file,

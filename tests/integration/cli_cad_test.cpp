@@ -1,0 +1,179 @@
+// CAD parts and bad files through the program: Debian's occt-misc corpus renders, the
+// bad-input corpus (tests/data/make-bad-inputs) fails cleanly, continuity and edges work.
+#include <cs/io/image_writers.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "integration/cli_run.h"
+#include "support/temp_dir.h"
+
+namespace cs::test {
+namespace {
+namespace fs = std::filesystem;
+
+const fs::path kOcctData = "/usr/share/opencascade/data";
+
+// occt-misc is installed by scripts/install-deps, so CI always has it; elsewhere the
+// corpus tests are skipped when it is missing.
+#define REQUIRE_OCCT_DATA()                                                          \
+  do {                                                                               \
+    if (!fs::is_directory(kOcctData)) {                                              \
+      if (std::getenv("CI")) FAIL() << kOcctData << " missing: run scripts/install-deps"; \
+      GTEST_SKIP() << kOcctData << " missing (apt-get install occt-misc)";          \
+    }                                                                                \
+  } while (0)
+
+int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+TEST(CliCad, EveryPartOfTheOcctCorpusRenders) {
+  REQUIRE_OCCT_DATA();
+  const fs::path dir = temp_dir();
+  int rendered = 0;
+  for (const char* sub : {"step", "iges", "stl", "occ"})
+    for (const auto& entry : fs::directory_iterator(kOcctData / sub)) {
+      const fs::path f = entry.path();
+      const std::string ext = f.extension().string();
+      if (ext != ".step" && ext != ".iges" && ext != ".stl" && ext != ".brep") continue;
+      // Left out: three files of curves only (they fail, by name: see BadInputCorpus) and
+      // a terrain whose one noisy face takes BRepMesh a minute (docs/benchmarks.md).
+      const std::string name = f.filename().string();
+      if (name == "edge.brep" || name == "asahi.brep" || name == "terrain.brep") continue;
+      const fs::path out = dir / (name + ".png");
+      const CliResult r = run_cycleshade({"render", f.string(), "-o", out.string(), "--size", "64x48"});
+      EXPECT_EQ(r.exit_code, 0) << name << ": " << r.err;
+      EXPECT_TRUE(fs::exists(out)) << name;
+      ++rendered;
+    }
+  EXPECT_GE(rendered, 2 + 2 + 10 + 30);
+}
+
+TEST(CliCad, BadInputCorpusFailsInOneLineOrWarns) {
+  const fs::path dir = temp_dir();
+  const fs::path corpus = dir / "corpus";
+  ASSERT_EQ(std::system(("bash " CS_SOURCE_DIR "/tests/data/make-bad-inputs " + corpus.string()).c_str()), 0);
+  std::ifstream manifest(corpus / "manifest.tsv");
+  int cases = 0;
+  for (std::string line; std::getline(manifest, line);) {
+    std::istringstream fields(line);
+    std::string file, kind, text;
+    std::getline(fields, file, '\t');
+    std::getline(fields, kind, '\t');
+    std::getline(fields, text, '\t');
+    const fs::path input = fs::path(file).is_absolute() ? fs::path(file) : corpus / file;
+    const fs::path out = dir / "out.png";
+    const auto before = fs::last_write_time(input);
+    const CliResult r = run_cycleshade({"render", input.string(), "-o", out.string(), "--size", "24x24"});
+    SCOPED_TRACE(file + ": " + r.err);
+    EXPECT_LT(r.exit_code, 128) << "crashed";
+    EXPECT_NE(r.err.find(text), std::string::npos);
+    EXPECT_NE(r.err.find(input.filename().string()), std::string::npos) << "the message must name the file";
+    EXPECT_EQ(fs::last_write_time(input), before) << "the input was touched";
+    if (kind == "error") {
+      EXPECT_NE(r.exit_code, 0);
+      EXPECT_EQ(count_lines(r.err), 1);
+      EXPECT_EQ(r.err.rfind("cycleshade: error: ", 0), 0u);
+      EXPECT_FALSE(fs::exists(out));
+    } else {
+      EXPECT_EQ(kind, "warning");
+      EXPECT_EQ(r.exit_code, 0);
+      EXPECT_NE(r.err.find("cycleshade: warning: "), std::string::npos);
+      EXPECT_TRUE(fs::exists(out));
+    }
+    fs::remove(out);
+    ++cases;
+  }
+  EXPECT_GE(cases, 25);
+}
+
+TEST(CliCad, ContinuityOfTheBottleAsJson) {
+  REQUIRE_OCCT_DATA();
+  const CliResult r = run_cycleshade({"continuity", (kOcctData / "occ/bottle.brep").string(), "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  int total = 0;
+  for (const auto& [name, n] : j["counts"].items()) total += n.get<int>();
+  EXPECT_EQ(total, static_cast<int>(j["edges"].size()));
+  // The bottle's body is filleted: tangent edges between the fillets and the flat sides,
+  // creases where the neck meets the body.
+  EXPECT_GT(j["counts"]["G1"].get<int>(), 4);
+  EXPECT_GT(j["counts"]["G0"].get<int>(), 0);
+  for (const auto& e : j["edges"]) {
+    if (e["class"] == "G1" || e["class"] == "G2") {
+      EXPECT_LE(e["max_angle_deg"].get<double>(), 1.0);
+    } else if (e["class"] == "G0") {
+      EXPECT_GT(e["max_angle_deg"].get<double>(), 1.0);
+    }
+  }
+  // A wider angle tolerance makes no crease tangent that was not: G0 only shrinks.
+  const CliResult wide = run_cycleshade({"continuity", (kOcctData / "occ/bottle.brep").string(), "--json",
+                                         "--g1-angle", "89"});
+  ASSERT_EQ(wide.exit_code, 0) << wide.err;
+  EXPECT_LT(nlohmann::json::parse(wide.out)["counts"]["G0"].get<int>(), j["counts"]["G0"].get<int>());
+  // The table names every class.
+  const CliResult table = run_cycleshade({"continuity", (kOcctData / "occ/bottle.brep").string()});
+  ASSERT_EQ(table.exit_code, 0);
+  for (const char* c : {"G0", "G1", "G2", "boundary", "seam"}) EXPECT_NE(table.out.find(c), std::string::npos) << c;
+}
+
+// Pixels of the yellow that G1 edges are drawn in.
+int yellow_pixels(const fs::path& png) {
+  const io::RgbImage im = io::read_png(png);
+  int n = 0;
+  for (std::size_t p = 0; p + 2 < im.rgb.size(); p += 3)
+    n += im.rgb[p] > 0.8f && im.rgb[p + 1] > 0.6f && im.rgb[p + 2] < 0.3f;
+  return n;
+}
+
+TEST(CliCad, EdgesAreDrawnInTheirContinuityColours) {
+  REQUIRE_OCCT_DATA();
+  const fs::path dir = temp_dir();
+  const std::string part = (kOcctData / "occ/bottle.brep").string();
+  const CliResult plain = run_cycleshade({"render", part, "-o", (dir / "plain.png").string(), "--size", "200x150"});
+  const CliResult edges = run_cycleshade({"render", part, "-o", (dir / "edges.png").string(), "--size", "200x150",
+                                          "--edges", "continuity", "--aov", "nz", "--aov-out", (dir / "a.npy").string()});
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  ASSERT_EQ(edges.exit_code, 0) << edges.err;
+  EXPECT_LT(yellow_pixels(dir / "plain.png"), 5);
+  EXPECT_GT(yellow_pixels(dir / "edges.png"), 100);
+  // The depth channel the lines needed is not written where it was not asked for.
+  EXPECT_EQ(fs::file_size(dir / "a.npy"), 128u + 200u * 150u * 4u);
+}
+
+TEST(CliCad, BadCadOptionsAreNamed) {
+  REQUIRE_OCCT_DATA();
+  const fs::path dir = temp_dir();
+  const std::string part = (kOcctData / "occ/bottle.brep").string();
+  const std::string mesh = (kOcctData / "stl/shape.stl").string();
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
+      {{"render", part, "--deflection", "-1"}, "--deflection"},
+      {{"render", part, "--angular-deflection", "200"}, "--angular-deflection"},
+      {{"render", part, "--edges", "zebra"}, "--edges"},
+      {{"render", part, "--g1-angle", "0"}, "--g1-angle"},
+      {{"render", mesh, "--exact-normals"}, "only CAD parts"},
+      {{"render", mesh, "--edges", "continuity"}, "only CAD parts"},
+      {{"render", "--exact-normals"}, "only CAD parts"},
+      {{"render", part, "--exact-normals", "--flat"}, "exclude"},
+      {{"continuity", (dir / "missing.step").string()}, "no such file"},
+      {{"continuity", mesh}, "not a CAD file"},
+      {{"continuity", part, "--samples", "0"}, "--samples"},
+  };
+  for (auto [args, text] : cases) {
+    if (args[0] == "render") args.insert(args.end(), {"-o", (dir / "out.png").string(), "--size", "16x16"});
+    const CliResult r = run_cycleshade(args);
+    SCOPED_TRACE(args[1] + " " + (args.size() > 2 ? args[2] : "") + ": " + r.err);
+    EXPECT_NE(r.exit_code, 0);
+    EXPECT_EQ(count_lines(r.err), 1);
+    EXPECT_NE(r.err.find(text), std::string::npos);
+    EXPECT_FALSE(fs::exists(dir / "out.png"));
+  }
+}
+
+}  // namespace
+}  // namespace cs::test
