@@ -3,3 +3,7 @@ find_package(benchmark REQUIRED)
 add_executable(core_benchmark core_benchmark.cpp)
 target_link_libraries(core_benchmark PRIVATE cs::core benchmark::benchmark_main)
 cs_set_warnings(core_benchmark)
+
+add_executable(mesh_load_benchmark mesh_load_benchmark.cpp)
+target_link_libraries(mesh_load_benchmark PRIVATE cs::io assimp::assimp benchmark::benchmark_main)
+cs_set_warnings(mesh_load_benchmark)

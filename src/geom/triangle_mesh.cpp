@@ -1,5 +1,8 @@
 #include "cs/geom/triangle_mesh.h"
 
+#include <array>
+#include <cstring>
+
 #include <cmath>
 
 #include <glm/common.hpp>
@@ -69,6 +72,51 @@ TriangleMesh tessellate_sphere(const Vec3& centre, double radius, int stacks, in
       if (i != stacks - 1) m.indices.insert(m.indices.end(), {b, c, d});
     }
   return m;
+}
+
+void weld_vertices(TriangleMesh& mesh) {
+  const std::size_t n = mesh.positions.size();
+  const bool with_normals = mesh.normals.size() == n;
+  std::size_t capacity = 16;
+  while (capacity < 2 * n) capacity *= 2;
+  constexpr std::uint32_t kEmpty = 0xFFFFFFFFu;
+  std::vector<std::uint32_t> table(capacity, kEmpty);
+  std::vector<std::uint32_t> remap(n);
+  const auto bits = [](const glm::vec3& v) {
+    std::uint32_t b[3];
+    std::memcpy(b, &v, sizeof b);
+    return std::array<std::uint32_t, 3>{b[0], b[1], b[2]};
+  };
+  const auto same = [&](std::size_t a, std::size_t b) {
+    return bits(mesh.positions[a]) == bits(mesh.positions[b]) &&
+           (!with_normals || bits(mesh.normals[a]) == bits(mesh.normals[b]));
+  };
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint64_t h = 0x9E3779B97F4A7C15ull;
+    for (std::uint32_t b : bits(mesh.positions[i])) h = (h ^ b) * 0xFF51AFD7ED558CCDull;
+    if (with_normals)
+      for (std::uint32_t b : bits(mesh.normals[i])) h = (h ^ b) * 0xC4CEB9FE1A85EC53ull;
+    std::size_t slot = static_cast<std::size_t>(h ^ (h >> 29)) & (capacity - 1);
+    while (table[slot] != kEmpty && !same(table[slot], i)) slot = (slot + 1) & (capacity - 1);
+    if (table[slot] == kEmpty) {
+      // A new vertex: move it down to its final place (kept <= i, so nothing unread is overwritten).
+      mesh.positions[kept] = mesh.positions[i];
+      if (with_normals) mesh.normals[kept] = mesh.normals[i];
+      table[slot] = static_cast<std::uint32_t>(kept);
+      remap[i] = static_cast<std::uint32_t>(kept++);
+    } else {
+      remap[i] = table[slot];
+    }
+  }
+  mesh.positions.resize(kept);
+  mesh.positions.shrink_to_fit();
+  if (with_normals) {
+    mesh.normals.resize(kept);
+    mesh.normals.shrink_to_fit();
+  }
+  for (std::uint32_t& index : mesh.indices)
+    if (index < n) index = remap[index];
 }
 
 }  // namespace cs::geom

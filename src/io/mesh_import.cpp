@@ -6,6 +6,7 @@
 #include <assimp/DefaultLogger.hpp>
 #include <assimp/Importer.hpp>
 #include <assimp/LogStream.hpp>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -125,8 +126,10 @@ std::vector<geom::TriangleMesh> import_meshes(const std::filesystem::path& file,
   Assimp::Importer importer;
   // Points and lines are removed rather than kept as degenerate triangles.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const aiScene* scene = importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                                              aiProcess_SortByPType | aiProcess_FindInvalidData);
+  // No aiProcess_JoinIdenticalVertices: it takes most of the load time of a large STL, and
+  // geom::weld_vertices does the same in a fraction of it.
+  const aiScene* scene =
+      importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_FindInvalidData);
   if (!scene || !scene->mRootNode) {
     for (const std::string& m : errors.messages)
       if (m.find("INF/NAN") != std::string::npos)
@@ -145,11 +148,19 @@ std::vector<geom::TriangleMesh> import_meshes(const std::filesystem::path& file,
                                        : std::string("has no triangles"));
   if (degenerate > 0 && options.warning)
     options.warning(std::to_string(degenerate) + " degenerate (zero-area) triangles skipped");
+  // An STL's normals are its facets' (every corner of a facet has the facet's normal):
+  // they would keep every triangle apart. Smooth normals with creases are computed instead.
+  std::string ext = file.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   for (geom::TriangleMesh& m : meshes) {
-    if (!usable_normals(m)) {
-      m.normals.clear();
-      geom::smooth_normals(m, options.crease);
-    }
+    if (ext == ".stl") m.normals.clear();
+    if (!usable_normals(m)) m.normals.clear();
+    geom::weld_vertices(m);
+    if (m.normals.empty()) geom::smooth_normals(m, options.crease);
+    // What the scene keeps: no spare capacity (a 10M-triangle mesh would keep 80 MB).
+    m.positions.shrink_to_fit();
+    m.normals.shrink_to_fit();
+    m.indices.shrink_to_fit();
     if (auto e = geom::validate(m); !e.empty()) throw IoError(file, e);
   }
   return meshes;

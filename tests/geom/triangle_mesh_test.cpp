@@ -44,3 +44,43 @@ TEST(TriangleMesh, ValidateNamesTheProblem) {
 
 }  // namespace
 }  // namespace cs::geom
+
+namespace cs::geom {
+namespace {
+
+TEST(WeldVertices, MergesIdenticalCornersAndKeepsDifferentNormalsApart) {
+  // Two triangles of a unit square, every corner stored separately (as in an STL).
+  TriangleMesh m;
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  m.indices = {0, 1, 2, 3, 4, 5};
+  TriangleMesh without = m;
+  weld_vertices(without);
+  ASSERT_EQ(without.positions.size(), 4u);
+  EXPECT_EQ(without.indices, (std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3}));
+  EXPECT_EQ(without.positions[3], glm::vec3(0, 1, 0));
+  // With normals, corners meet only where the normals agree too.
+  m.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {0, 1, 0}, {0, 0, 1}};
+  weld_vertices(m);
+  EXPECT_EQ(m.positions.size(), 5u);
+  EXPECT_EQ(m.indices[3], 0u);
+  EXPECT_NE(m.indices[4], m.indices[2]);
+  EXPECT_EQ(validate(m), "");
+}
+
+TEST(WeldVertices, ManyVerticesWeldLikeAGrid) {
+  // An n x n grid stored as separate triangles: (n+1)^2 distinct corners remain.
+  const int n = 200;
+  TriangleMesh m;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (auto [di, dj] : {std::pair{0, 0}, {1, 0}, {1, 1}, {0, 0}, {1, 1}, {0, 1}}) {
+        m.indices.push_back(static_cast<std::uint32_t>(m.positions.size()));
+        m.positions.emplace_back(0.1f * static_cast<float>(i + di), 0.1f * static_cast<float>(j + dj), 0.0f);
+      }
+  weld_vertices(m);
+  EXPECT_EQ(m.positions.size(), static_cast<std::size_t>((n + 1) * (n + 1)));
+  EXPECT_EQ(validate(m), "");
+}
+
+}  // namespace
+}  // namespace cs::geom

@@ -25,6 +25,11 @@ struct TriangleMesh {
 // index out of range, a non-finite position or normal, normals of the wrong count).
 [[nodiscard]] std::string validate(const TriangleMesh& mesh);
 
+// Merges vertices with bit-identical positions (and normals, where the mesh has them) and
+// renumbers the indices; keeps the first of each. Linear time (a hash table), so that a
+// 10-million-triangle STL of 30 million corners welds in seconds.
+void weld_vertices(TriangleMesh& mesh);
+
 // Area-weighted vertex normals from the faces (for meshes that come without normals).
 void compute_vertex_normals(TriangleMesh& mesh);
 
