@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include <BRepBndLib.hxx>
+#include <BRepBuilderAPI_Sewing.hxx>
 #include <BRepTools.hxx>
 #include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
@@ -181,6 +182,27 @@ TopoDS_Shape read_brep(const fs::path& file) {
   return shape;
 }
 
+// IGES files usually hold loose faces: sewn, their common edges become shared (so that
+// continuity can be measured across them) and colours follow the faces they were on.
+void sew(TopoDS_Shape& shape, std::vector<std::pair<TopoDS_Shape, glm::vec3>>& colours) {
+  Bnd_Box box;
+  BRepBndLib::Add(shape, box, false);
+  if (box.IsVoid()) return;
+  const double diagonal = std::sqrt(box.SquareExtent());
+  std::vector<std::pair<TopoDS_Shape, glm::vec3>> face_colours;
+  for (auto it = colours.rbegin(); it != colours.rend(); ++it)  // the parts' first, faces' last
+    for (TopExp_Explorer e(it->first, TopAbs_FACE); e.More(); e.Next()) face_colours.emplace_back(e.Current(), it->second);
+  BRepBuilderAPI_Sewing sewing(std::max(1e-6, 1e-5 * diagonal));
+  sewing.Add(shape);
+  sewing.Perform();
+  const TopoDS_Shape sewn = sewing.SewedShape();
+  if (sewn.IsNull()) return;
+  for (auto& [face, colour] : face_colours)
+    if (sewing.IsModified(face)) face = sewing.Modified(face);
+  shape = sewn;
+  colours = std::move(face_colours);
+}
+
 }  // namespace
 
 bool is_cad_file(const fs::path& file) {
@@ -234,6 +256,7 @@ CadModel CadModel::read(const fs::path& file) {
       XdeResult r = read_iges(file);
       impl->shape = r.shape;
       colours = std::move(r.colours);
+      sew(impl->shape, colours);
     } else if (ext == ".brep" || ext == ".brp") {
       impl->shape = read_brep(file);
     } else {
