@@ -136,8 +136,10 @@ std::vector<geom::TriangleMesh> import_meshes(const std::filesystem::path& file,
         throw IoError(file, "non-finite coordinates (NaN or infinity): " + m);
     throw IoError(file, std::string("cannot import: ") + importer.GetErrorString());
   }
+  // Bad normals are not worth a warning: such meshes get computed normals anyway.
   if (options.warning)
-    for (const std::string& m : errors.messages) options.warning("the reader recovered from: " + m);
+    for (const std::string& m : errors.messages)
+      if (m.find("mesh normals") == std::string::npos) options.warning("the reader recovered from: " + m);
 
   std::vector<geom::TriangleMesh> meshes;
   std::size_t degenerate = 0;
