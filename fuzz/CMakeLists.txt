@@ -4,11 +4,11 @@
 # clang, as real libFuzzer binaries (scripts/fuzz runs them).
 option(CS_LIBFUZZER "Build libFuzzer binaries (clang only)" OFF)
 
-function(cs_fuzz_target name source)
+function(cs_fuzz_target name source iterations)
   add_executable(${name}_replay ${source} mutation_driver.cpp)
   target_link_libraries(${name}_replay PRIVATE ${ARGN})
   cs_set_warnings(${name}_replay)
-  add_test(NAME ${name} COMMAND ${name}_replay 4000)
+  add_test(NAME ${name} COMMAND ${name}_replay ${iterations})
   set_tests_properties(${name} PROPERTIES LABELS fuzz)
   if(CS_LIBFUZZER)
     add_executable(${name} ${source})
@@ -18,5 +18,10 @@ function(cs_fuzz_target name source)
   endif()
 endfunction()
 
-cs_fuzz_target(preset_json_fuzz preset_json_fuzz.cpp cs::io)
-cs_fuzz_target(npy_fuzz npy_fuzz.cpp cs::io)
+cs_fuzz_target(preset_json_fuzz preset_json_fuzz.cpp 4000 cs::io)
+cs_fuzz_target(npy_fuzz npy_fuzz.cpp 4000 cs::io)
+if(TARGET cs::cad)
+  # Each input is read, tessellated and measured: fewer of them. A hang fails by timeout.
+  cs_fuzz_target(brep_fuzz brep_fuzz.cpp 400 cs::cad)
+  set_tests_properties(brep_fuzz PROPERTIES TIMEOUT 300)
+endif()

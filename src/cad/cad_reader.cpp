@@ -1,8 +1,14 @@
 // Reading STEP and IGES through XDE (so that colours come along) and BREP directly.
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <csignal>
 #include <fstream>
+#include <iostream>
+#include <sstream>
 
 #include <BRepBndLib.hxx>
 #include <BRepBuilderAPI_Sewing.hxx>
@@ -52,6 +58,53 @@ void silence_open_cascade() {
   }();
   (void)done;
 }
+
+// Open CASCADE's readers crash on some corrupt files (a null curve in a BREP trimmed
+// curve) and print to std::cout. Each file is first read in a child process with a time
+// limit: if that child dies, the file is refused by name and this process never reads it.
+// (A second read for the real thing: the price of not trusting the file.)
+constexpr unsigned kReadSeconds = 600;
+template <class Read>
+void read_in_child_first(const fs::path& file, const Read& read) {
+  std::cout.flush();
+  std::cerr.flush();
+  const pid_t pid = ::fork();
+  if (pid < 0) return;  // no process to spare: read it here
+  if (pid == 0) {
+    ::alarm(kReadSeconds);
+    std::cout.rdbuf(nullptr);
+    try {
+      read();
+    } catch (...) {
+      ::_exit(1);  // an error the parent will report in its own words
+    }
+    ::_exit(0);
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFSIGNALED(status)) {
+    if (WTERMSIG(status) == SIGALRM)
+      throw io::IoError(file, "the reader did not finish in " + std::to_string(kReadSeconds) + " s (corrupt file?)");
+    throw io::IoError(file, "corrupt file: Open CASCADE's reader crashed on it (signal " +
+                                std::to_string(WTERMSIG(status)) + ")");
+  }
+}
+
+// Sends std::cout to nowhere while alive (Open CASCADE reports syntax errors there).
+class SilentCout {
+ public:
+  SilentCout() : saved_(std::cout.rdbuf(nullptr)) {}
+  ~SilentCout() {
+    std::cout.clear();
+    std::cout.rdbuf(saved_);
+  }
+  SilentCout(const SilentCout&) = delete;
+  SilentCout& operator=(const SilentCout&) = delete;
+
+ private:
+  std::streambuf* saved_;
+};
 
 // The first bytes, to tell a file whose extension lies from a corrupt one.
 std::string head_of(const fs::path& file) {
@@ -114,7 +167,8 @@ Handle(TDocStd_Document) new_document() {
   return doc;
 }
 
-XdeResult read_step(const fs::path& file) {
+XdeResult read_step_unguarded(const fs::path& file) {
+  const SilentCout quiet;
   STEPCAFControl_Reader reader;
   reader.SetColorMode(true);
   reader.SetNameMode(false);
@@ -149,8 +203,8 @@ void check_iges_complete(const fs::path& file) {
     throw io::IoError(file, "truncated or not an IGES file (it does not end with a Terminate record)");
 }
 
-XdeResult read_iges(const fs::path& file) {
-  check_iges_complete(file);
+XdeResult read_iges_unguarded(const fs::path& file) {
+  const SilentCout quiet;
   IGESCAFControl_Reader reader;
   reader.SetColorMode(true);
   reader.SetNameMode(false);
@@ -164,17 +218,35 @@ XdeResult read_iges(const fs::path& file) {
   return r;
 }
 
+XdeResult read_step(const fs::path& file) {
+  read_in_child_first(file, [&file] { (void)read_step_unguarded(file); });
+  return read_step_unguarded(file);
+}
+
+XdeResult read_iges(const fs::path& file) {
+  check_iges_complete(file);
+  read_in_child_first(file, [&file] { (void)read_iges_unguarded(file); });
+  return read_iges_unguarded(file);
+}
+
 TopoDS_Shape read_brep(const fs::path& file) {
   if (head_of(file).find("CASCADE Topology") == std::string::npos)
     throw io::IoError(file, "not a BREP file (no 'CASCADE Topology' header)");
-  std::ifstream in(file, std::ios::binary);
-  // Open CASCADE's BREP reader loops forever on a truncated file (it ignores a failed
-  // stream): make the stream throw at the first read that fails instead.
-  in.exceptions(std::ios::failbit | std::ios::badbit);
+  const auto read = [&file] {
+    std::ifstream in(file, std::ios::binary);
+    // Open CASCADE's BREP reader loops forever on a truncated file (it ignores a failed
+    // stream): make the stream throw at the first read that fails instead.
+    in.exceptions(std::ios::failbit | std::ios::badbit);
+    TopoDS_Shape s;
+    BRep_Builder builder;
+    const SilentCout quiet;
+    BRepTools::Read(s, in, builder);
+    return s;
+  };
+  read_in_child_first(file, read);
   TopoDS_Shape shape;
-  BRep_Builder builder;
   try {
-    BRepTools::Read(shape, in, builder);
+    shape = read();
   } catch (const std::ios_base::failure&) {
     throw io::IoError(file, "truncated or corrupt BREP file (it ends before its shapes do)");
   }
