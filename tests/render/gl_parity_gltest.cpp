@@ -157,6 +157,25 @@ TEST_F(GlParity, MeshesAndAnalyticSurfacesOccludeEachOther) {
   check("mixed", scene, settings(scene, "fig8b"));
 }
 
+TEST_F(GlParity, ObjectsOfTheirOwnColourAreTintedAlike) {
+  // Two meshes, one in a file's colour (a CAD part's), one without: both backends tint
+  // only the first, in Phong and in cool/warm.
+  geom::Scene scene = *geom::builtin_scene("sphere");
+  scene.surfaces.clear();
+  scene.meshes.push_back(geom::tessellate_sphere(core::Vec3{-0.5, 0, 0}, 0.6, 48, 96));
+  scene.meshes.back().colour = glm::vec3(0.9f, 0.3f, 0.1f);
+  scene.meshes.push_back(geom::tessellate_sphere(core::Vec3{0.6, 0, 0}, 0.5, 48, 96));
+  RenderSettings s = settings(scene, "default");
+  check("tinted-phong", scene, s);
+  s.shading.base = core::Base::CoolWarm;
+  check("tinted-coolwarm", scene, s);
+  // And the tint shows: the left sphere's centre is redder than the right one's.
+  s.aovs.clear();
+  const Frame f = gl_->render(scene, s);
+  const std::size_t left = f.pixel(s.width / 2 - s.width / 8, s.height / 2), right = f.pixel(s.width / 2 + s.width / 8, s.height / 2);
+  EXPECT_GT(f.rgb[3 * left] - f.rgb[3 * left + 2], f.rgb[3 * right] - f.rgb[3 * right + 2] + 0.1f);
+}
+
 TEST_F(GlParity, SupersamplingAveragesLikeTheCpu) {
   const geom::Scene scene = *geom::builtin_scene("sphere");
   RenderSettings s = settings(scene, "default");
