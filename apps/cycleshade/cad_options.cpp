@@ -1,5 +1,6 @@
 #include "cad_options.h"
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
@@ -74,8 +75,18 @@ geom::Scene load_cad_scene(const std::string& file, const CadOptions& o, bool ed
   const cad::ContinuityOptions c = continuity_options(o);
   const cad::CadModel model = cad::CadModel::read(file);
   warn(file, model.warnings());
+  if (o.report)
+    std::fprintf(stderr, "tessellating %d faces of %s ...\n", model.face_count(), file.c_str());
+  const auto start = std::chrono::steady_clock::now();
   cad::Tessellation tess = model.tessellate(t);
   warn(file, tess.warnings);
+  if (o.report) {
+    std::size_t triangles = 0;
+    for (const auto& m : tess.meshes) triangles += m.triangle_count();
+    std::fprintf(stderr, "%zu triangles in %zu objects (deflection %g, %g deg) in %.2f s\n", triangles,
+                 tess.meshes.size(), tess.deflection, o.angular_deflection,
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
   geom::Scene scene;
   scene.name = fs::path(file).stem().string();
   scene.meshes = std::move(tess.meshes);

@@ -15,6 +15,7 @@ struct CadOptions {
   double g1_angle = 1;               // degrees
   double g2_curvature = 5;           // percent
   int samples = 16;
+  bool report = false;  // say on stderr what is being tessellated, and how long it took
 
   void add_tessellation_to(CLI::App& app);
   void add_continuity_to(CLI::App& app);

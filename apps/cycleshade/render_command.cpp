@@ -79,13 +79,17 @@ geom::Scene model_scene(const RenderOptions& o) {
   if (o.edges != "none" && o.edges != "continuity")
     throw std::invalid_argument("--edges: expected none or continuity, got '" + o.edges + "'");
   if (is_cad_file(o.model)) {
-    scene = load_cad_scene(o.model, o.cad, o.edges == "continuity");
+    CadOptions cad = o.cad;
+    cad.report = o.verbose || ::isatty(STDERR_FILENO);
+    scene = load_cad_scene(o.model, cad, o.edges == "continuity");
   } else {
     if (o.edges != "none") throw std::invalid_argument("--edges: only CAD parts (STEP, IGES, BREP) have edges");
     if (o.exact_normals) throw std::invalid_argument("--exact-normals: only CAD parts (STEP, IGES, BREP) have exact normals");
     scene.meshes = io::import_meshes(o.model, import);
   }
-  const core::Vec3 up = o.up.empty() ? core::Vec3{0, 1, 0} : parse_vec3("--up", o.up);
+  // CAD parts are modelled z-up (STEP, IGES, BREP); mesh files mostly y-up (glTF, OBJ).
+  const core::Vec3 default_up = is_cad_file(o.model) ? core::Vec3{0, 0, 1} : core::Vec3{0, 1, 0};
+  const core::Vec3 up = o.up.empty() ? default_up : parse_vec3("--up", o.up);
   const bool z_up = std::abs(up.z) > std::abs(up.y);
   scene.camera = geom::framing_camera(scene.bounds(), z_up ? core::Vec3{1.2, -1.6, 1.0} : core::Vec3{1.2, 1.0, 1.6},
                                       core::radians(40));
