@@ -44,7 +44,7 @@ cs_test(io_test unit
   io/image_writers_test.cpp
   io/preset_json_test.cpp
   io/mesh_import_test.cpp
-  LIBS cs::io)
+  LIBS cs::io assimp::assimp)
 
 cs_test(render_test unit
   render/cpu_renderer_test.cpp

@@ -2,6 +2,12 @@
 #include <cs/io/mesh_import.h>
 #include <gtest/gtest.h>
 
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <assimp/Exporter.hpp>
+#include <assimp/Importer.hpp>
+
 #include <cmath>
 #include <fstream>
 
@@ -79,6 +85,22 @@ TEST(MeshImport, TheCommonFormatsLoad) {
   binary_stl.append(2, '\0');
   EXPECT_EQ(triangles(load("b.stl", binary_stl)), 1u);
   EXPECT_EQ(triangles(load("t.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n")), 2u);
+}
+
+TEST(MeshImport, ThreeMfAndGlbWrittenByAssimpLoad) {
+  // assimp's own exporters write the zipped 3MF and the binary glTF from the OBJ cube.
+  const fs::path dir = test::temp_dir();
+  Assimp::Importer importer;
+  const aiScene* cube = importer.ReadFile(write_cube(dir).string(), aiProcess_Triangulate);
+  ASSERT_TRUE(cube);
+  Assimp::Exporter exporter;
+  for (const auto& [format, name] : {std::pair{"3mf", "cube.3mf"}, {"glb2", "cube.glb"}}) {
+    ASSERT_EQ(exporter.Export(cube, format, (dir / name).string()), AI_SUCCESS) << format << exporter.GetErrorString();
+    const auto meshes = import_meshes(dir / name);
+    std::size_t n = 0;
+    for (const auto& m : meshes) n += m.triangle_count();
+    EXPECT_EQ(n, 12u) << name;
+  }
 }
 
 TEST(MeshImport, GltfNodeTransformsAreApplied) {
