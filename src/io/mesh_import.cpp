@@ -119,6 +119,7 @@ std::vector<geom::TriangleMesh> import_meshes(const std::filesystem::path& file,
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) throw IoError(file, "no such file");
   if (std::filesystem::is_directory(file, ec)) throw IoError(file, "is a directory");
+  if (std::filesystem::file_size(file, ec) == 0 && !ec) throw IoError(file, "is empty");
   check_ply_header(file);
   const std::lock_guard lock(import_mutex);
   AssimpErrors& errors = AssimpErrors::instance();
