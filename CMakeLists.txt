@@ -39,6 +39,7 @@ endif()
 
 add_subdirectory(src/core)
 add_subdirectory(src/geom)
+add_subdirectory(src/flow)
 add_subdirectory(src/io)
 add_subdirectory(src/render)
 if(CS_WITH_OCCT)

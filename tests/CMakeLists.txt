@@ -40,6 +40,10 @@ cs_test(geom_test unit
   geom/smooth_normals_test.cpp
   LIBS cs::geom)
 
+cs_test(flow_test unit
+  flow/integrate_test.cpp
+  LIBS cs::flow)
+
 cs_test(io_test unit
   io/image_writers_test.cpp
   io/preset_json_test.cpp

@@ -1,0 +1,132 @@
+#include "cs/flow/analytic_fields.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <glm/common.hpp>
+
+namespace cs::flow {
+namespace {
+bool inside(const geom::Bounds& b, const Vec3& p) {
+  return p.x >= b.lo.x && p.x <= b.hi.x && p.y >= b.lo.y && p.y <= b.hi.y && p.z >= b.lo.z && p.z <= b.hi.z;
+}
+bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+}  // namespace
+
+std::optional<Vec3> AbcFlow::at(const Vec3& p, double) const {
+  if (!inside(domain(), p)) return std::nullopt;
+  return Vec3{a_ * std::sin(p.z) + c_ * std::cos(p.y), b_ * std::sin(p.x) + a_ * std::cos(p.z),
+              c_ * std::sin(p.y) + b_ * std::cos(p.x)};
+}
+geom::Bounds AbcFlow::domain() const { return {{0, 0, 0}, {2 * core::kPi, 2 * core::kPi, 2 * core::kPi}}; }
+
+std::optional<Vec3> Tornado::at(const Vec3& p, double) const {
+  if (!inside(domain(), p)) return std::nullopt;
+  const double x = p.x, y = p.y, z = p.z;
+  const double xc = 0.5 + 0.1 * std::sin(0.04 * time_ + 10.0 * z);  // the core wanders with height
+  const double yc = 0.5 + 0.1 * std::cos(0.03 * time_ + 3.0 * z);
+  const double r = 0.1 + 0.4 * z * z + 0.1 * z * std::sin(8.0 * z);  // core radius grows upwards
+  const double r2 = 0.2 + 0.1 * z;
+  double d = std::hypot(x - xc, y - yc);
+  double scale = std::abs(r - d);
+  scale = scale > r2 ? 0.8 - scale : 1.0;
+  const double z0 = std::max(0.0, 0.1 * (0.1 - d * z));
+  d = std::sqrt(d * d + z0 * z0);
+  scale = (r + r2 - d) * scale / (d + 1e-6) / (1.0 + z);
+  return Vec3{scale * (y - yc) + 0.1 * (x - xc), -scale * (x - xc) + 0.1 * (y - yc), scale * z0};
+}
+
+std::optional<Vec3> DoubleGyre::at(const Vec3& p, double t) const {
+  if (!inside(domain(), p)) return std::nullopt;
+  const double s = eps_ * std::sin(omega_ * t);
+  const double a = s, b = 1 - 2 * s;
+  const double f = a * p.x * p.x + b * p.x, df = 2 * a * p.x + b;
+  const double pi = core::kPi;
+  return Vec3{-pi * a_ * std::sin(pi * f) * std::cos(pi * p.y), pi * a_ * std::cos(pi * f) * std::sin(pi * p.y) * df, 0};
+}
+
+GridField::GridField(const Vec3& origin, const Vec3& spacing, const glm::ivec3& dims, std::vector<Vec3> values,
+                     std::vector<unsigned char> mask, std::string name)
+    : origin_(origin), spacing_(spacing), dims_(dims), values_(std::move(values)), mask_(std::move(mask)),
+      name_(std::move(name)) {
+  if (dims.x < 2 || dims.y < 2 || dims.z < 2) throw std::invalid_argument(name_ + ": a grid needs at least 2 samples an axis");
+  if (!(spacing.x > 0 && spacing.y > 0 && spacing.z > 0)) throw std::invalid_argument(name_ + ": grid spacing must be positive");
+  const std::size_t n = static_cast<std::size_t>(dims.x) * dims.y * dims.z;
+  if (values_.size() != n)
+    throw std::invalid_argument(name_ + ": " + std::to_string(values_.size()) + " vectors for a grid of " + std::to_string(n));
+  if (!mask_.empty() && mask_.size() != n) throw std::invalid_argument(name_ + ": mask size does not match the grid");
+}
+
+GridField GridField::sample(const VectorField& field, const geom::Bounds& box, const glm::ivec3& dims) {
+  const Vec3 spacing = (box.hi - box.lo) / Vec3(dims - 1);
+  std::vector<Vec3> values;
+  std::vector<unsigned char> mask;
+  bool masked = false;
+  for (int k = 0; k < dims.z; ++k)
+    for (int j = 0; j < dims.y; ++j)
+      for (int i = 0; i < dims.x; ++i) {
+        const auto v = field.at(box.lo + Vec3(i, j, k) * spacing, 0);
+        values.push_back(v.value_or(Vec3{0}));
+        mask.push_back(v ? 1 : 0);
+        masked = masked || !v;
+      }
+  if (!masked) mask.clear();
+  return GridField(box.lo, spacing, dims, std::move(values), std::move(mask), field.name() + "-sampled");
+}
+
+geom::Bounds GridField::domain() const { return {origin_, origin_ + spacing_ * Vec3(dims_ - 1)}; }
+
+std::optional<Vec3> GridField::at(const Vec3& p, double) const {
+  const Vec3 g = (p - origin_) / spacing_;
+  if (!(g.x >= 0 && g.y >= 0 && g.z >= 0 && g.x <= dims_.x - 1 && g.y <= dims_.y - 1 && g.z <= dims_.z - 1))
+    return std::nullopt;
+  const glm::ivec3 c = glm::min(glm::ivec3(g), dims_ - 2);  // the cell, the last one on the far faces
+  const Vec3 f = g - Vec3(c);
+  Vec3 v{0};
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::ivec3 o{corner & 1, (corner >> 1) & 1, (corner >> 2) & 1};
+    const glm::ivec3 q = c + o;
+    const std::size_t index = (static_cast<std::size_t>(q.z) * dims_.y + q.y) * dims_.x + q.x;
+    if (!mask_.empty() && !mask_[index]) return std::nullopt;
+    const double w = (o.x ? f.x : 1 - f.x) * (o.y ? f.y : 1 - f.y) * (o.z ? f.z : 1 - f.z);
+    v += w * values_[index];
+  }
+  if (!finite(v)) return std::nullopt;
+  return v;
+}
+
+Vec3 ResolutionChange::smooth(const Vec3& p) {
+  // A swirl about z with a slow drift in +x, so lines cross the plane x = 0.
+  return Vec3{-p.y + 0.6, p.x, 0.2 * std::sin(2 * p.x) + 0.1};
+}
+
+namespace {
+class SmoothSwirl final : public VectorField {
+ public:
+  std::optional<Vec3> at(const Vec3& p, double) const override { return ResolutionChange::smooth(p); }
+  geom::Bounds domain() const override { return {{-1, -1, -1}, {1, 1, 1}}; }
+  std::string name() const override { return "swirl"; }
+};
+}  // namespace
+
+ResolutionChange::ResolutionChange() {
+  const SmoothSwirl swirl;
+  coarse_ = std::make_shared<GridField>(GridField::sample(swirl, {{-1, -1, -1}, {0, 1, 1}}, {9, 17, 17}));
+  fine_ = std::make_shared<GridField>(GridField::sample(swirl, {{0, -1, -1}, {1, 1, 1}}, {33, 65, 65}));
+}
+
+std::optional<Vec3> ResolutionChange::at(const Vec3& p, double t) const {
+  return p.x < 0 ? coarse_->at(p, t) : fine_->at(p, t);
+}
+
+std::shared_ptr<const VectorField> builtin_field(const std::string& name) {
+  if (name == "abc") return std::make_shared<AbcFlow>();
+  if (name == "tornado") return std::make_shared<Tornado>();
+  if (name == "double-gyre") return std::make_shared<DoubleGyre>();
+  if (name == "resolution-change") return std::make_shared<ResolutionChange>();
+  return nullptr;
+}
+
+std::vector<std::string> builtin_field_names() { return {"abc", "tornado", "double-gyre", "resolution-change"}; }
+
+}  // namespace cs::flow

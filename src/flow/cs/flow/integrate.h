@@ -1,0 +1,60 @@
+#pragma once
+// Field lines: streamlines (the field frozen at one time) and pathlines (time advances with
+// the particle), by RK4 with a fixed step or Dormand-Prince RK45 with error control.
+#include <string>
+#include <vector>
+
+#include "cs/flow/vector_field.h"
+
+namespace cs::flow {
+
+enum class Integrator { Rk4, Rk45 };
+enum class Direction { Forward, Backward, Both };
+
+// Why one end of a line ended.
+enum class Termination {
+  DomainExit,    // left the domain or entered a masked / non-finite region (the last point is on its edge)
+  MaxLength,     // reached the length limit
+  MaxSteps,      // reached the step limit
+  Stagnation,    // the speed fell below the stagnation speed
+  StepTooSmall,  // RK45 could not meet the tolerance above the smallest step
+  TimeEnd,       // pathlines: reached the end of the time range
+};
+[[nodiscard]] std::string to_string(Termination t);
+
+struct IntegrationOptions {
+  Integrator integrator = Integrator::Rk45;
+  Direction direction = Direction::Both;
+  bool pathline = false;  // false: a streamline of the field at t0
+  double t0 = 0;          // start time (pathlines), or the time of the frozen field
+  double t_end = 10;      // pathlines: the time (forward) or t0 - (t_end - t0) (backward) where they stop
+  // All lengths in the field's units; 0 picks a default from the domain's diagonal D.
+  double step = 0;        // RK4: the fixed step; RK45: the first step (in time units); 0: D / 200 / speed
+  double tolerance = 0;   // RK45: largest position error per step; 0: 1e-6 D
+  double min_step = 0;    // RK45: smallest step; 0: 1e-9 of the first step
+  double max_step = 0;    // RK45: largest step; 0: no limit
+  double max_length = 0;  // 0: 4 D
+  double max_segment = 0;  // RK45: longest distance between consecutive points (for drawing); 0: D / 100
+  int max_steps = 10000;  // per direction
+  double stagnation_speed = 1e-10;
+};
+
+// Empty if the options can be used, else one line naming the bad value.
+[[nodiscard]] std::string validate(const IntegrationOptions& o);
+
+struct FieldLine {
+  std::vector<Vec3> points;   // from the backward end through the seed to the forward end
+  std::vector<double> times;  // the integration time at each point
+  std::size_t seed_index = 0;  // where the seed is in `points`
+  Termination forward_end = Termination::MaxSteps, backward_end = Termination::MaxSteps;
+  int steps = 0;  // accepted steps, both directions
+  [[nodiscard]] double length() const;
+};
+
+// One line from `seed` (which must lie in the field's domain for the line to have length).
+[[nodiscard]] FieldLine trace(const VectorField& field, const Vec3& seed, const IntegrationOptions& options);
+// One line per seed, in parallel (TBB); the result does not depend on the thread count.
+[[nodiscard]] std::vector<FieldLine> trace_all(const VectorField& field, const std::vector<Vec3>& seeds,
+                                               const IntegrationOptions& options);
+
+}  // namespace cs::flow

@@ -1,0 +1,253 @@
+#include "cs/flow/integrate.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+namespace cs::flow {
+
+std::string to_string(Termination t) {
+  switch (t) {
+    case Termination::DomainExit: return "domain-exit";
+    case Termination::MaxLength: return "max-length";
+    case Termination::MaxSteps: return "max-steps";
+    case Termination::Stagnation: return "stagnation";
+    case Termination::StepTooSmall: return "step-too-small";
+    case Termination::TimeEnd: return "time-end";
+  }
+  return "?";
+}
+
+std::string validate(const IntegrationOptions& o) {
+  const auto bad = [](double v) { return !(v >= 0) || !std::isfinite(v); };
+  if (bad(o.step)) return "step must be positive";
+  if (bad(o.tolerance)) return "tolerance must be positive";
+  if (bad(o.min_step) || bad(o.max_step)) return "min/max step must be positive";
+  if (o.max_step > 0 && o.min_step > o.max_step) return "min step exceeds max step";
+  if (bad(o.max_length)) return "max length must be positive";
+  if (bad(o.max_segment)) return "max segment must be positive";
+  if (o.max_steps < 1 || o.max_steps > 100'000'000) return "max steps must be between 1 and 1e8";
+  if (bad(o.stagnation_speed)) return "stagnation speed must be zero or positive";
+  if (!std::isfinite(o.t0) || !std::isfinite(o.t_end)) return "times must be finite";
+  if (o.pathline && o.t_end <= o.t0) return "pathlines need an end time after the start time";
+  return "";
+}
+
+double FieldLine::length() const {
+  double l = 0;
+  for (std::size_t i = 1; i < points.size(); ++i) l += glm::length(points[i] - points[i - 1]);
+  return l;
+}
+
+namespace {
+
+// The field as the ODE dx/dtau = sign v(x, t0 + sign tau), tau >= 0 the integration time
+// (a streamline keeps the field at t0).
+struct Ode {
+  const VectorField& field;
+  const IntegrationOptions& o;
+  double sign;
+  std::optional<Vec3> operator()(const Vec3& x, double tau) const {
+    const auto v = field.at(x, o.pathline ? o.t0 + sign * tau : o.t0);
+    if (!v) return std::nullopt;
+    return sign * *v;
+  }
+};
+
+struct StepResult {
+  std::optional<Vec3> x;  // nullopt: a stage left the domain
+  double error = 0;
+};
+
+StepResult rk4(const Ode& f, const Vec3& x, double s, double h) {
+  const auto k1 = f(x, s);
+  if (!k1) return {};
+  const auto k2 = f(x + 0.5 * h * *k1, s + 0.5 * h);
+  if (!k2) return {};
+  const auto k3 = f(x + 0.5 * h * *k2, s + 0.5 * h);
+  if (!k3) return {};
+  const auto k4 = f(x + h * *k3, s + h);
+  if (!k4) return {};
+  return {x + h / 6.0 * (*k1 + 2.0 * *k2 + 2.0 * *k3 + *k4), 0};
+}
+
+// Dormand-Prince 5(4): the fifth-order solution and the size of its difference to the fourth.
+StepResult rk45(const Ode& f, const Vec3& x, double s, double h) {
+  constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
+  constexpr double a21 = 1.0 / 5;
+  constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
+  constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
+  constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561, a54 = -212.0 / 729;
+  constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
+                   a65 = -5103.0 / 18656;
+  constexpr double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192, b5 = -2187.0 / 6784, b6 = 11.0 / 84;
+  constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
+                   e6 = 22.0 / 525, e7 = -1.0 / 40;
+  const auto k1 = f(x, s);
+  if (!k1) return {};
+  const auto k2 = f(x + h * a21 * *k1, s + c2 * h);
+  if (!k2) return {};
+  const auto k3 = f(x + h * (a31 * *k1 + a32 * *k2), s + c3 * h);
+  if (!k3) return {};
+  const auto k4 = f(x + h * (a41 * *k1 + a42 * *k2 + a43 * *k3), s + c4 * h);
+  if (!k4) return {};
+  const auto k5 = f(x + h * (a51 * *k1 + a52 * *k2 + a53 * *k3 + a54 * *k4), s + c5 * h);
+  if (!k5) return {};
+  const auto k6 = f(x + h * (a61 * *k1 + a62 * *k2 + a63 * *k3 + a64 * *k4 + a65 * *k5), s + h);
+  if (!k6) return {};
+  const Vec3 y = x + h * (b1 * *k1 + b3 * *k3 + b4 * *k4 + b5 * *k5 + b6 * *k6);
+  const auto k7 = f(y, s + h);
+  if (!k7) return {};
+  const Vec3 e = h * (e1 * *k1 + e3 * *k3 + e4 * *k4 + e5 * *k5 + e6 * *k6 + e7 * *k7);
+  return {y, glm::length(e)};
+}
+
+struct HalfLine {
+  std::vector<Vec3> points;
+  std::vector<double> times;
+  Termination end = Termination::MaxSteps;
+  int steps = 0;
+};
+
+HalfLine integrate(const VectorField& field, const Vec3& seed, const IntegrationOptions& o, double sign) {
+  HalfLine out;
+  const double diagonal = 2 * field.domain().radius();
+  const Ode f{field, o, sign};
+  double tau = 0;
+  Vec3 x = seed;
+  const auto record = [&] {
+    out.points.push_back(x);
+    out.times.push_back(o.t0 + sign * tau);
+  };
+  record();
+  const auto v0 = f(x, tau);
+  if (!v0) {
+    out.end = Termination::DomainExit;
+    return out;
+  }
+  const double speed0 = glm::length(*v0);
+  if (!(speed0 > o.stagnation_speed)) {
+    out.end = Termination::Stagnation;
+    return out;
+  }
+  double h = o.step > 0 ? o.step : diagonal / 200 / speed0;
+  const double tol = o.tolerance > 0 ? o.tolerance : 1e-6 * diagonal;
+  const double h_min = o.min_step > 0 ? o.min_step : 1e-9 * h;
+  const double h_max = o.max_step > 0 ? o.max_step : INFINITY;
+  const double max_length = o.max_length > 0 ? o.max_length : 4 * diagonal;
+  const double max_segment = o.max_segment > 0 ? o.max_segment : diagonal / 100;
+  const double tau_end = o.t_end - o.t0;  // pathlines only
+  const bool adaptive = o.integrator == Integrator::Rk45;
+  double length = 0;
+  // Once a stage has left the domain the line creeps up to the edge with halved steps that
+  // never grow again, and ends when a step would move it less than this.
+  bool at_edge = false;
+  const double edge_distance = 1e-9 * diagonal;
+  while (true) {
+    if (out.steps >= o.max_steps) {
+      out.end = Termination::MaxSteps;
+      return out;
+    }
+    double step = std::min(h, h_max);
+    bool last_in_time = false;
+    if (o.pathline && tau + step >= tau_end) {
+      step = tau_end - tau;
+      last_in_time = true;
+    }
+    const StepResult r = adaptive ? rk45(f, x, tau, step) : rk4(f, x, tau, step);
+    if (!r.x) {  // a stage left the domain: creep up to its edge, then stop
+      at_edge = true;
+      h = 0.5 * step;
+      if (h * speed0 < edge_distance || h < 1e-300) {
+        out.end = Termination::DomainExit;
+        return out;
+      }
+      continue;
+    }
+    if (adaptive && r.error > tol) {
+      h = step * std::max(0.2, 0.9 * std::pow(tol / r.error, 0.2));
+      if (h < h_min) {
+        out.end = Termination::StepTooSmall;
+        return out;
+      }
+      continue;
+    }
+    const double advance = glm::length(*r.x - x);
+    if (adaptive && advance > max_segment) {  // too long a segment to draw: a shorter step
+      h = 0.9 * step * max_segment / advance;
+      continue;
+    }
+    if (length + advance > max_length) {
+      // The last step, cut to the length limit along its chord.
+      const double part = (max_length - length) / advance;
+      x += part * (*r.x - x);
+      tau += part * step;
+      record();
+      ++out.steps;
+      out.end = Termination::MaxLength;
+      return out;
+    }
+    x = *r.x;
+    tau += step;
+    length += advance;
+    ++out.steps;
+    record();
+    if (last_in_time) {
+      out.end = Termination::TimeEnd;
+      return out;
+    }
+    if (adaptive && !at_edge)
+      h = r.error > 0 ? std::clamp(step * 0.9 * std::pow(tol / r.error, 0.2), 0.2 * step, 5.0 * step) : 5.0 * step;
+    const auto v = f(x, tau);
+    if (!v) {
+      out.end = Termination::DomainExit;
+      return out;
+    }
+    if (!(glm::length(*v) > o.stagnation_speed)) {
+      out.end = Termination::Stagnation;
+      return out;
+    }
+  }
+}
+
+}  // namespace
+
+FieldLine trace(const VectorField& field, const Vec3& seed, const IntegrationOptions& o) {
+  FieldLine line;
+  HalfLine backward, forward;
+  if (o.direction != Direction::Forward) backward = integrate(field, seed, o, -1.0);
+  if (o.direction != Direction::Backward) forward = integrate(field, seed, o, +1.0);
+  if (o.direction == Direction::Forward) {
+    line.points = std::move(forward.points);
+    line.times = std::move(forward.times);
+    line.forward_end = forward.end;
+    line.steps = forward.steps;
+    return line;
+  }
+  // Backward half reversed, then the forward half without its seed.
+  line.points.assign(backward.points.rbegin(), backward.points.rend());
+  line.times.assign(backward.times.rbegin(), backward.times.rend());
+  line.seed_index = line.points.size() - 1;
+  line.backward_end = backward.end;
+  line.steps = backward.steps;
+  if (o.direction == Direction::Both) {
+    line.points.insert(line.points.end(), forward.points.begin() + 1, forward.points.end());
+    line.times.insert(line.times.end(), forward.times.begin() + 1, forward.times.end());
+    line.forward_end = forward.end;
+    line.steps += forward.steps;
+  }
+  return line;
+}
+
+std::vector<FieldLine> trace_all(const VectorField& field, const std::vector<Vec3>& seeds, const IntegrationOptions& o) {
+  std::vector<FieldLine> lines(seeds.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, seeds.size()), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i < r.end(); ++i) lines[i] = trace(field, seeds[i], o);
+  });
+  return lines;
+}
+
+}  // namespace cs::flow

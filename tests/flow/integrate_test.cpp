@@ -1,0 +1,259 @@
+// Field-line integration against closed-form solutions and independent integrations.
+#include <cs/flow/analytic_fields.h>
+#include <cs/flow/integrate.h>
+#include <cs/flow/seeding.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace cs::flow {
+namespace {
+
+// Rigid rotation about z: x(t) = (cos t, sin t, z0) from (1, 0, z0).
+class Rotation final : public VectorField {
+ public:
+  std::optional<Vec3> at(const Vec3& p, double) const override {
+    if (glm::length(p) > 10) return std::nullopt;
+    return Vec3{-p.y, p.x, 0};
+  }
+  geom::Bounds domain() const override { return {{-10, -10, -10}, {10, 10, 10}}; }
+  std::string name() const override { return "rotation"; }
+};
+
+// A constant field in a unit box.
+class Uniform final : public VectorField {
+ public:
+  explicit Uniform(Vec3 v) : v_(v) {}
+  std::optional<Vec3> at(const Vec3& p, double) const override {
+    if (p.x < 0 || p.x > 1 || p.y < 0 || p.y > 1 || p.z < 0 || p.z > 1) return std::nullopt;
+    return v_;
+  }
+  geom::Bounds domain() const override { return {{0, 0, 0}, {1, 1, 1}}; }
+  std::string name() const override { return "uniform"; }
+
+ private:
+  Vec3 v_;
+};
+
+// Error after one revolution (t = 2 pi) with RK4 and a fixed step h.
+double rk4_error(double h) {
+  IntegrationOptions o;
+  o.integrator = Integrator::Rk4;
+  o.direction = Direction::Forward;
+  o.step = h;
+  o.max_steps = static_cast<int>(std::lround(2 * core::kPi / h));
+  o.max_length = 1e9;
+  const FieldLine line = trace(Rotation(), {1, 0, 0}, o);
+  EXPECT_EQ(line.forward_end, Termination::MaxSteps);
+  const double t = line.times.back();
+  return glm::length(line.points.back() - Vec3{std::cos(t), std::sin(t), 0});
+}
+
+TEST(Integrate, Rk4ErrorFallsAsTheFourthPowerOfTheStep) {
+  const double e1 = rk4_error(2 * core::kPi / 50), e2 = rk4_error(2 * core::kPi / 100),
+               e3 = rk4_error(2 * core::kPi / 200);
+  // Global error ~ h^4: halving the step divides it by 16.
+  EXPECT_NEAR(e1 / e2, 16.0, 1.5) << e1 << " " << e2;
+  EXPECT_NEAR(e2 / e3, 16.0, 1.5) << e2 << " " << e3;
+  EXPECT_LT(e3, 1e-6);
+}
+
+TEST(Integrate, Rk45MeetsItsToleranceAndTakesFewerStepsWhenLooser) {
+  int previous_steps = 1 << 30;
+  for (double tol : {1e-10, 1e-8, 1e-6}) {
+    IntegrationOptions o;
+    o.direction = Direction::Forward;
+    o.tolerance = tol;
+    o.max_length = 2 * core::kPi;  // one revolution of the unit circle
+    const FieldLine line = trace(Rotation(), {1, 0, 0}, o);
+    EXPECT_EQ(line.forward_end, Termination::MaxLength);
+    // Every point lies on the unit circle within the accumulated local tolerance (but the
+    // last, which is cut to the length limit along its chord).
+    double worst = 0;
+    for (std::size_t i = 0; i + 1 < line.points.size(); ++i)
+      worst = std::max(worst, std::abs(glm::length(line.points[i]) - 1.0));
+    EXPECT_LT(worst, tol * line.steps + 1e-12) << tol;
+    EXPECT_NEAR(line.length(), 2 * core::kPi, 1e-3);
+    EXPECT_LT(line.steps, previous_steps) << tol;
+    previous_steps = line.steps;
+  }
+}
+
+TEST(Integrate, TerminationReasonsAreKept) {
+  IntegrationOptions o;
+  const FieldLine through = trace(Uniform({1, 0, 0}), {0.5, 0.5, 0.5}, o);
+  EXPECT_EQ(through.forward_end, Termination::DomainExit);
+  EXPECT_EQ(through.backward_end, Termination::DomainExit);
+  EXPECT_NEAR(through.points.front().x, 0.0, 1e-6);  // crept up to both walls
+  EXPECT_NEAR(through.points.back().x, 1.0, 1e-6);
+  EXPECT_NEAR(through.points[through.seed_index].x, 0.5, 1e-15);
+  EXPECT_EQ(trace(Uniform({0, 0, 0}), {0.5, 0.5, 0.5}, o).forward_end, Termination::Stagnation);
+  EXPECT_EQ(trace(Uniform({1, 0, 0}), {2, 0.5, 0.5}, o).forward_end, Termination::DomainExit);  // seed outside
+  EXPECT_EQ(trace(Uniform({std::nan(""), 0, 0}), {0.5, 0.5, 0.5}, o).forward_end, Termination::Stagnation);
+  o.max_length = 0.1;
+  const FieldLine short_line = trace(Uniform({0, 1, 0}), {0.5, 0.5, 0.5}, o);
+  EXPECT_EQ(short_line.forward_end, Termination::MaxLength);
+  EXPECT_NEAR(short_line.points.back().y - 0.5, 0.1, 1e-12);
+  o.max_length = 0;
+  o.max_steps = 3;
+  o.integrator = Integrator::Rk4;
+  o.step = 0.01;
+  EXPECT_EQ(trace(Uniform({0, 1, 0}), {0.5, 0.5, 0.5}, o).forward_end, Termination::MaxSteps);
+}
+
+TEST(Integrate, AbcStreamlineMatchesATightReference) {
+  const AbcFlow abc;
+  IntegrationOptions o;
+  o.direction = Direction::Forward;
+  o.max_length = 1.5;
+  const FieldLine line = trace(abc, {3, 3, 3}, o);  // default tolerance: 1e-6 of the diagonal
+  IntegrationOptions tight = o;
+  tight.integrator = Integrator::Rk4;
+  tight.step = 1e-4;
+  tight.max_steps = 1'000'000;
+  const FieldLine reference = trace(abc, {3, 3, 3}, tight);
+  ASSERT_EQ(line.forward_end, Termination::MaxLength);
+  ASSERT_GT(line.points.size(), 10u);
+  // Every RK45 point against the reference at the same time (its points are 1e-4 apart in
+  // time, so linear interpolation between them is good to ~1e-8); the last point is cut
+  // to the length along its chord, so it is left out.
+  double worst = 0;
+  for (std::size_t i = 1; i + 1 < line.points.size(); ++i) {
+    const double k = line.times[i] / 1e-4;
+    const std::size_t j = static_cast<std::size_t>(k);
+    ASSERT_LT(j + 1, reference.points.size());
+    const Vec3 r = reference.points[j] + (k - static_cast<double>(j)) * (reference.points[j + 1] - reference.points[j]);
+    worst = std::max(worst, glm::length(line.points[i] - r));
+  }
+  EXPECT_LT(worst, 1e-4);
+}
+
+// The double gyre's closed form, written out here, integrated with a plain RK4.
+Vec3 gyre(const Vec3& p, double t) {
+  const double pi = std::acos(-1.0), eps = 0.25, a = 0.1, omega = 2 * pi / 10;
+  const double s = eps * std::sin(omega * t), f = s * p.x * p.x + (1 - 2 * s) * p.x, df = 2 * s * p.x + 1 - 2 * s;
+  return {-pi * a * std::sin(pi * f) * std::cos(pi * p.y), pi * a * std::cos(pi * f) * std::sin(pi * p.y) * df, 0};
+}
+
+TEST(Integrate, DoubleGyrePathlineMatchesAnIndependentIntegration) {
+  IntegrationOptions o;
+  o.pathline = true;
+  o.direction = Direction::Forward;
+  o.t0 = 0;
+  o.t_end = 10;
+  o.tolerance = 1e-9;
+  const FieldLine line = trace(DoubleGyre(), {0.3, 0.4, 0}, o);
+  ASSERT_EQ(line.forward_end, Termination::TimeEnd);
+  EXPECT_NEAR(line.times.back(), 10.0, 1e-12);
+  Vec3 x{0.3, 0.4, 0};
+  const double h = 1e-3;
+  for (double t = 0; t < 10 - 1e-9; t += h) {
+    const Vec3 k1 = gyre(x, t), k2 = gyre(x + 0.5 * h * k1, t + 0.5 * h), k3 = gyre(x + 0.5 * h * k2, t + 0.5 * h),
+               k4 = gyre(x + h * k3, t + h);
+    x += h / 6 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  }
+  EXPECT_LT(glm::length(line.points.back() - x), 1e-6);
+  // A streamline of the frozen field differs from the pathline: time matters here.
+  o.pathline = false;
+  o.max_length = line.length();
+  EXPECT_GT(glm::length(trace(DoubleGyre(), {0.3, 0.4, 0}, o).points.back() - x), 1e-3);
+}
+
+TEST(Integrate, BackwardThenForwardAroundTheSeed) {
+  IntegrationOptions o;
+  o.max_length = 1.0;
+  const FieldLine line = trace(Rotation(), {1, 0, 0}, o);
+  EXPECT_EQ(line.backward_end, Termination::MaxLength);
+  EXPECT_EQ(line.forward_end, Termination::MaxLength);
+  EXPECT_GT(line.seed_index, 0u);
+  EXPECT_LT(line.points.front().y, 0);  // backward runs clockwise
+  EXPECT_GT(line.points.back().y, 0);
+  EXPECT_NEAR(line.length(), 2.0, 1e-6);
+  for (std::size_t i = 1; i < line.times.size(); ++i) EXPECT_GT(line.times[i], line.times[i - 1]);
+}
+
+TEST(Integrate, ParallelTracingIsDeterministic) {
+  const AbcFlow abc;
+  const auto seeds = random_in_box(abc.domain(), 200, 7);
+  IntegrationOptions o;
+  o.max_length = 2;
+  const auto lines = trace_all(abc, seeds, o);
+  ASSERT_EQ(lines.size(), seeds.size());
+  for (std::size_t i = 0; i < seeds.size(); i += 37) {
+    const FieldLine one = trace(abc, seeds[i], o);
+    EXPECT_EQ(one.points, lines[i].points) << i;
+  }
+  EXPECT_EQ(random_in_box(abc.domain(), 5, 7), random_in_box(abc.domain(), 5, 7));
+  EXPECT_NE(random_in_box(abc.domain(), 5, 7), random_in_box(abc.domain(), 5, 8));
+}
+
+TEST(Integrate, BadOptionsAreNamed) {
+  IntegrationOptions o;
+  o.step = -1;
+  EXPECT_NE(validate(o).find("step"), std::string::npos);
+  o = {};
+  o.max_steps = 0;
+  EXPECT_NE(validate(o).find("max steps"), std::string::npos);
+  o = {};
+  o.pathline = true;
+  o.t_end = o.t0;
+  EXPECT_NE(validate(o).find("end time"), std::string::npos);
+  EXPECT_EQ(validate(IntegrationOptions{}), "");
+}
+
+TEST(Fields, GridSamplesInterpolateTrilinearlyAndMasksEndLines) {
+  // A linear field is reproduced exactly by trilinear interpolation.
+  class Linear final : public VectorField {
+   public:
+    std::optional<Vec3> at(const Vec3& p, double) const override { return Vec3{p.y + 2 * p.z, -p.x, 0.5 * p.x + 1}; }
+    geom::Bounds domain() const override { return {{0, 0, 0}, {1, 2, 3}}; }
+    std::string name() const override { return "linear"; }
+  };
+  const Linear linear;
+  const GridField grid = GridField::sample(linear, linear.domain(), {3, 4, 5});
+  for (const Vec3& p : random_in_box(linear.domain(), 50, 3)) {
+    const auto v = grid.at(p, 0);
+    ASSERT_TRUE(v);
+    EXPECT_LT(glm::length(*v - *linear.at(p, 0)), 1e-12);
+  }
+  EXPECT_FALSE(grid.at({1.5, 0, 0}, 0));
+  std::vector<Vec3> values(8, Vec3{1, 0, 0});
+  std::vector<unsigned char> mask(8, 1);
+  mask[7] = 0;
+  EXPECT_FALSE(GridField({0, 0, 0}, {1, 1, 1}, {2, 2, 2}, values, mask).at({0.5, 0.5, 0.5}, 0));
+  EXPECT_THROW(GridField({0, 0, 0}, {1, 1, 1}, {2, 2, 2}, std::vector<Vec3>(7)), std::invalid_argument);
+}
+
+TEST(Fields, BuiltinsAreNamedAndDefinedInTheirDomains) {
+  for (const std::string& name : builtin_field_names()) {
+    const auto f = builtin_field(name);
+    ASSERT_TRUE(f) << name;
+    EXPECT_EQ(f->name(), name);
+    EXPECT_TRUE(f->at(f->domain().centre(), 0)) << name;
+    EXPECT_FALSE(f->at(f->domain().hi + Vec3{1, 1, 1}, 0)) << name;
+  }
+  EXPECT_FALSE(builtin_field("zebra"));
+  // ABC is a Beltrami field: curl v = v. Checked by central differences.
+  const AbcFlow abc;
+  const Vec3 p{1.1, 2.2, 3.3};
+  const double e = 1e-5;
+  const auto d = [&](int axis) {
+    Vec3 q = p, r = p;
+    q[axis] += e;
+    r[axis] -= e;
+    return (*abc.at(q, 0) - *abc.at(r, 0)) / (2 * e);
+  };
+  const Vec3 dx = d(0), dy = d(1), dz = d(2);
+  const Vec3 curl{dy.z - dz.y, dz.x - dx.z, dx.y - dy.x};
+  EXPECT_LT(glm::length(curl - *abc.at(p, 0)), 1e-8);
+  // The resolution-change field agrees with its smooth original at the grid points of
+  // either side and differs between them.
+  const ResolutionChange rc;
+  EXPECT_LT(glm::length(*rc.at({-0.5, 0.25, 0.5}, 0) - ResolutionChange::smooth({-0.5, 0.25, 0.5})), 1e-12);
+  EXPECT_LT(glm::length(*rc.at({0.5, 0.25, 0.5}, 0) - ResolutionChange::smooth({0.5, 0.25, 0.5})), 1e-12);
+}
+
+}  // namespace
+}  // namespace cs::flow
