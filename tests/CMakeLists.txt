@@ -80,6 +80,7 @@ endif()
 cs_test(cli_test integration
   integration/cli_aov_test.cpp
   integration/cli_errors_test.cpp
+  integration/cli_flow_test.cpp
   integration/cli_run.cpp
   LIBS cs::io cs::core)
 if(TARGET cs::cad)

@@ -5,8 +5,9 @@ add_executable(cycleshade
   render_command.cpp
   plot_command.cpp
   bench_command.cpp
-  cad_options.cpp)
-target_link_libraries(cycleshade PRIVATE cs::core cs::geom cs::io cs::render CLI11::CLI11
+  cad_options.cpp
+  streamlines_command.cpp)
+target_link_libraries(cycleshade PRIVATE cs::core cs::geom cs::flow cs::io cs::render CLI11::CLI11
   nlohmann_json::nlohmann_json)
 if(TARGET cs::cad)
   target_link_libraries(cycleshade PRIVATE cs::cad)

@@ -194,7 +194,13 @@ HalfLine integrate(const VectorField& field, const Vec3& seed, const Integration
     tau += step;
     length += advance;
     ++out.steps;
-    record();
+    // Creeping up to the domain's edge: move the end point instead of adding ones a hair apart.
+    if (at_edge && out.points.size() > 1 && advance < 1e-3 * max_segment) {
+      out.points.back() = x;
+      out.times.back() = o.t0 + sign * tau;
+    } else {
+      record();
+    }
     if (last_in_time) {
       out.end = Termination::TimeEnd;
       return out;
@@ -217,6 +223,7 @@ HalfLine integrate(const VectorField& field, const Vec3& seed, const Integration
 
 FieldLine trace(const VectorField& field, const Vec3& seed, const IntegrationOptions& o) {
   FieldLine line;
+  line.direction = o.direction;
   HalfLine backward, forward;
   if (o.direction != Direction::Forward) backward = integrate(field, seed, o, -1.0);
   if (o.direction != Direction::Backward) forward = integrate(field, seed, o, +1.0);

@@ -6,9 +6,11 @@ add_library(cs_io
   exr_image.cpp
   preset_json.cpp
   mesh_import.cpp
-  bench_report.cpp)
+  bench_report.cpp
+  line_export.cpp
+  points_csv.cpp)
 add_library(cs::io ALIAS cs_io)
 target_include_directories(cs_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cs_io PUBLIC cs::core cs::geom
+target_link_libraries(cs_io PUBLIC cs::core cs::geom cs::flow
   PRIVATE PNG::PNG OpenEXR::OpenEXR nlohmann_json::nlohmann_json assimp::assimp)
 cs_set_warnings(cs_io)

@@ -1,0 +1,122 @@
+// `cycleshade streamlines`: lines of the built-in fields written as VTP and CSV, and bad
+// options or seed files named in one line.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "integration/cli_run.h"
+#include "support/temp_dir.h"
+
+namespace cs::test {
+namespace {
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& f) {
+  std::ifstream in(f);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+std::vector<std::vector<std::string>> csv_rows(const fs::path& f) {
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream in(f);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    if (!line.empty() && line.back() == ',') cells.emplace_back();
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+TEST(CliFlow, DefaultSeedsGiveAVtpThatParaViewReads) {
+  const fs::path dir = temp_dir();
+  const CliResult r = run_cycleshade({"streamlines", "abc", "-o", (dir / "abc.vtp").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, (dir / "abc.vtp").string() + "\n");
+  const std::string vtp = slurp(dir / "abc.vtp");
+  EXPECT_NE(vtp.find("<VTKFile type=\"PolyData\""), std::string::npos);
+  EXPECT_NE(vtp.find("NumberOfLines=\"100\""), std::string::npos);
+  // The last offset is the number of points.
+  const auto points_at = vtp.find("NumberOfPoints=\"") + 16;
+  const long points = std::stol(vtp.substr(points_at));
+  const auto offsets = vtp.find("Name=\"offsets\"");
+  const auto end = vtp.find("</DataArray>", offsets);
+  const std::string block = vtp.substr(offsets, end - offsets);
+  const auto last_newline = block.find_last_of('\n', block.size() - 2);
+  EXPECT_EQ(std::stol(block.substr(last_newline + 1)), points);
+  EXPECT_GT(points, 1000);
+}
+
+TEST(CliFlow, RakeAndSeedFileAsCsvWithTheReasonsLinesEnded) {
+  const fs::path dir = temp_dir();
+  std::ofstream(dir / "seeds.csv") << "x,y,z\n# a comment\n0.5,0.5,0.2\n\n0.3,0.6,0.5\n";
+  const CliResult r = run_cycleshade({"streamlines", "tornado", "--seeds", (dir / "seeds.csv").string(), "--rake",
+                                      "0.2,0.2,0.1:0.8,0.8,0.1:4", "--direction", "forward", "--max-length", "0.5",
+                                      "-o", (dir / "t.csv").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = csv_rows(dir / "t.csv");
+  ASSERT_GT(rows.size(), 10u);
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"line", "point", "x", "y", "z", "t", "end_backward", "end_forward"}));
+  int lines = 0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    ASSERT_EQ(rows[i].size(), 8u) << i;
+    lines = std::max(lines, std::stoi(rows[i][0]) + 1);
+    EXPECT_EQ(rows[i][6], "");  // forward only
+    EXPECT_TRUE(rows[i][7] == "max-length" || rows[i][7] == "domain-exit" || rows[i][7] == "stagnation") << rows[i][7];
+  }
+  EXPECT_EQ(lines, 2 + 4);
+  EXPECT_EQ(rows[1][2] + "," + rows[1][3] + "," + rows[1][4], "0.5,0.5,0.20000000000000001");
+}
+
+TEST(CliFlow, PathlinesOfTheDoubleGyreEndAtTheEndTime) {
+  const fs::path dir = temp_dir();
+  const CliResult r = run_cycleshade({"streamlines", "double-gyre", "--pathlines", "--t1", "5", "--direction", "forward",
+                                      "--rake", "0.3,0.3,0:1.7,0.3,0:3", "-o", (dir / "p.csv").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = csv_rows(dir / "p.csv");
+  for (std::size_t i = 1; i < rows.size(); ++i) EXPECT_EQ(rows[i][7], "time-end");
+  EXPECT_NEAR(std::stod(rows.back()[5]), 5.0, 1e-9);
+}
+
+TEST(CliFlow, BadInputIsNamedInOneLine) {
+  const fs::path dir = temp_dir();
+  std::ofstream(dir / "nan.csv") << "1,2,3\nnan,0,0\n";
+  std::ofstream(dir / "short.csv") << "1,2\n3,4\n";
+  std::ofstream(dir / "empty.csv").close();
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
+      {{"zebra"}, "unknown field 'zebra'"},
+      {{"abc", "--rake", "1,2,3"}, "--rake"},
+      {{"abc", "--rake", "1,2,3:4,5,6:x"}, "seed count"},
+      {{"abc", "--seeds", (dir / "nan.csv").string()}, "line 2: non-finite"},
+      {{"abc", "--seeds", (dir / "short.csv").string()}, "line 2: expected x,y,z"},
+      {{"abc", "--seeds", (dir / "empty.csv").string()}, "holds no points"},
+      {{"abc", "--seeds", (dir / "missing.csv").string()}, "no such file"},
+      {{"abc", "--integrator", "euler"}, "--integrator"},
+      {{"abc", "--max-steps", "0"}, "max steps"},
+      {{"abc", "--step", "-1"}, "step"},
+      {{"double-gyre", "--pathlines", "--t1", "0"}, "end time"},
+      {{(dir / "nan.csv").string()}, "not read yet"},
+  };
+  for (auto [args, text] : cases) {
+    args.insert(args.begin(), "streamlines");
+    args.insert(args.end(), {"-o", (dir / "out.vtp").string()});
+    const CliResult r = run_cycleshade(args);
+    SCOPED_TRACE(args[1] + ": " + r.err);
+    EXPECT_NE(r.exit_code, 0);
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
+    EXPECT_NE(r.err.find(text), std::string::npos);
+    EXPECT_FALSE(fs::exists(dir / "out.vtp"));
+  }
+  // The seed file is never the output.
+  const CliResult same = run_cycleshade({"streamlines", "abc", "--seeds", (dir / "nan.csv").string(), "-o",
+                                         (dir / "nan.csv").string()});
+  EXPECT_NE(same.exit_code, 0);
+  EXPECT_EQ(slurp(dir / "nan.csv"), "1,2,3\nnan,0,0\n");
+}
+
+}  // namespace
+}  // namespace cs::test
