@@ -60,11 +60,34 @@ PatternArguments ShadingModel::arguments(const SurfacePoint& p) const {
   return a;
 }
 
+PatternArguments ShadingModel::curve_arguments(const CurvePoint& p) const {
+  PatternArguments a;
+  a.r_dot_v = std::clamp(curve_reflection_cosine(p.tangent, p.to_light, p.to_viewer), -1.0, 1.0);
+  a.cycle = pattern_argument(a.r_dot_v, params_.cycle.arccos);
+  if (const auto c = curve_hatch_cosine(p.tangent, p.to_viewer, p.up)) {
+    a.hatch = pattern_argument(*c, params_.cycle.arccos);
+    a.hatch_defined = true;
+  }
+  return a;
+}
+
+ShadingTerms ShadingModel::shade_curve(const CurvePoint& p, const Levels& levels, bool all_terms) const {
+  const double l_dot_t = std::clamp(glm::dot(p.to_light, p.tangent), -1.0, 1.0);
+  return terms(curve_arguments(p), std::sqrt(1.0 - l_dot_t * l_dot_t), levels, all_terms);
+}
+
 ShadingTerms ShadingModel::shade(const SurfacePoint& p, const Levels& levels, bool all_terms) const {
+  ShadingTerms t = terms(arguments(p), glm::dot(p.normal, p.to_light), levels, all_terms);
+  const SilhouetteParams& s = params_.silhouette;
+  if (s.enabled && glm::dot(p.normal, p.to_viewer) < s.threshold) t.colour = s.colour;
+  return t;
+}
+
+ShadingTerms ShadingModel::terms(const PatternArguments& a, double diffuse_cosine, const Levels& levels,
+                                 bool all_terms) const {
   const ShadingParams& q = params_;
   ShadingTerms t;
-  t.n_dot_l = glm::dot(p.normal, p.to_light);
-  const PatternArguments a = arguments(p);
+  t.n_dot_l = diffuse_cosine;
   t.alpha = std::acos(a.r_dot_v);
 
   const bool need_cycle = all_terms || q.pattern != Pattern::None;
@@ -92,8 +115,6 @@ ShadingTerms ShadingModel::shade(const SurfacePoint& p, const Levels& levels, bo
     }
     colour += q.cycle.strength * lambert_weight(q.cycle.lambert_weight, t.n_dot_l) * pattern;
   }
-  if (q.silhouette.enabled && glm::dot(p.normal, p.to_viewer) < q.silhouette.threshold)
-    colour = q.silhouette.colour;
   t.colour = glm::clamp(colour, Rgb{0.0}, Rgb{1.0});
   return t;
 }

@@ -147,3 +147,61 @@ TEST(ShadingModel, FilteredLevelsFollowTheExplicitConstruction) {
 
 }  // namespace
 }  // namespace cs::core
+
+namespace cs::core {
+namespace {
+
+TEST(CurveShading, Eq7IntoGcWithTheIlluminatedLinesDiffuseTerm) {
+  // Independent evaluation: the reflection vectors of a curve form a cone about T, and the
+  // one nearest V gives (Eq. 7) R.V = sqrt(1 - (L.T)^2) sqrt(1 - (V.T)^2) - (L.T)(V.T).
+  ShadingParams p = *preset("default");
+  p.highlights = true;
+  const ShadingModel m(p, Eval::Direct);
+  const test::V3 t3 = test::ref_unit({0.3, 0.8, -0.5}), l3 = test::ref_unit({0.5, 0.7, 1.0}),
+                 v3 = test::ref_unit({-0.2, 0.1, 1.0});
+  const CurvePoint c{{t3.x, t3.y, t3.z}, {l3.x, l3.y, l3.z}, {v3.x, v3.y, v3.z}, {0, 1, 0}};
+  const double lt = test::ref_dot(l3, t3), vt = test::ref_dot(v3, t3);
+  const double rv = std::sqrt(1 - lt * lt) * std::sqrt(1 - vt * vt) - lt * vt;
+  const ShadingTerms s = m.shade_curve(c);
+  EXPECT_NEAR(s.alpha, std::acos(rv), 1e-12);
+  EXPECT_NEAR(s.n_dot_l, std::sqrt(1 - lt * lt), 1e-12);
+  EXPECT_NEAR(s.s_c, test::ref_mapping(p.cycle.g, std::acos(rv)), 1e-9);
+  // The colour: Phong diffuse on the line's diffuse cosine, the specular on Eq. 7, the pattern.
+  const double d = std::sqrt(1 - lt * lt);
+  const double w = p.cycle.lambert_weight * d + (1 - p.cycle.lambert_weight);
+  const double spec = p.phong.ks * std::pow(std::max(rv, 0.0), p.phong.ns);
+  const MappingValue g = evaluate(p.cycle.g, std::acos(rv));
+  for (int ch = 0; ch < 3; ++ch) {
+    const double expected = (p.phong.ka + p.phong.kd * d) * p.phong.colour[ch] + spec + p.cycle.strength * w * g.rgb[ch];
+    EXPECT_NEAR(s.colour[ch], std::min(1.0, expected), 1e-9) << ch;
+  }
+  // The tangent's sign does not matter.
+  const CurvePoint flipped{-c.tangent, c.to_light, c.to_viewer, c.up};
+  EXPECT_NEAR(m.shade_curve(flipped).alpha, s.alpha, 1e-12);
+  EXPECT_NEAR(m.shade_curve(flipped).s_h, s.s_h, 1e-12);
+}
+
+TEST(CurveShading, MaximaAreEquidistantInAlphaAlongATurningTangent) {
+  // A tangent turning in a plane through L = V: at the maxima of g_c, alpha is a multiple
+  // of the spacing, so successive maxima are one spacing apart in alpha.
+  const ShadingParams p = *preset("default");
+  const ShadingModel m(p, Eval::Direct);
+  std::vector<double> maxima;
+  double prev2 = 0, prev = 0, prev_alpha = 0;
+  const int n = 20000;
+  for (int i = 0; i <= n; ++i) {
+    const double phi = 0.1 + 1.3 * i / n;  // angle between T and V
+    const CurvePoint c{{std::sin(phi), 0, std::cos(phi)}, {0, 0, 1}, {0, 0, 1}, {0, 1, 0}};
+    const ShadingTerms t = m.shade_curve(c);
+    if (i >= 2 && prev > prev2 && prev > t.s_c && prev > 0.5) maxima.push_back(prev_alpha);
+    prev2 = prev;
+    prev = t.s_c;
+    prev_alpha = t.alpha;
+  }
+  ASSERT_GE(maxima.size(), 4u);
+  for (std::size_t k = 1; k < maxima.size(); ++k)
+    EXPECT_NEAR(std::abs(maxima[k] - maxima[k - 1]), p.cycle.g.spacing, 2e-3) << k;
+}
+
+}  // namespace
+}  // namespace cs::core

@@ -18,6 +18,14 @@ struct SurfacePoint {
   Vec3 up;         // U, the image's up vector
 };
 
+// Everything known at a point of a curve (a streamline drawn as a line or ribbon).
+struct CurvePoint {
+  Vec3 tangent;    // T, unit (either sign)
+  Vec3 to_light;   // L
+  Vec3 to_viewer;  // V
+  Vec3 up;         // U, the image's up vector
+};
+
 // The arguments of g_c and g_h at a point, before any table or level.
 struct PatternArguments {
   double r_dot_v = 1;  // R.V
@@ -55,6 +63,12 @@ class ShadingModel {
   // where the pattern does not use them (faster, for frames without AOVs).
   [[nodiscard]] ShadingTerms shade(const SurfacePoint& p, const Levels& levels = {}, bool all_terms = true) const;
 
+  // Curves in R^3 (spec section 3): R.V from Eq. 7, the hatching angle from Eq. 8, and the
+  // diffuse cosine of illuminated lines (Zoeckler et al. 1996), sqrt(1 - (L.T)^2), in place
+  // of N.L (it is N.L for the normal in the plane of L and T). No silhouettes.
+  [[nodiscard]] PatternArguments curve_arguments(const CurvePoint& p) const;
+  [[nodiscard]] ShadingTerms shade_curve(const CurvePoint& p, const Levels& levels = {}, bool all_terms = true) const;
+
   // g_c and g_h at an argument and level, by the chosen evaluation.
   [[nodiscard]] MappingValue cycle_value(double argument, double level) const;
   [[nodiscard]] MappingValue hatch_value(double argument, double level) const;
@@ -63,6 +77,10 @@ class ShadingModel {
   [[nodiscard]] Eval eval() const { return eval_; }
 
  private:
+  // The terms from the pattern arguments and the diffuse cosine (surfaces and curves alike).
+  [[nodiscard]] ShadingTerms terms(const PatternArguments& a, double diffuse_cosine, const Levels& levels,
+                                   bool all_terms) const;
+
   struct Tables;
   ShadingParams params_;
   Eval eval_;
