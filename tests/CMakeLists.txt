@@ -54,6 +54,7 @@ cs_test(render_test unit
   render/cpu_renderer_test.cpp
   render/mapping_plot_test.cpp
   render/antialiasing_test.cpp
+  render/curve_pass_test.cpp
   LIBS cs::render)
 
 if(CS_WITH_GL)

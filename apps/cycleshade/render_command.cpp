@@ -13,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <cs/flow/integrate.h>
 #include <cs/geom/builtin_scenes.h>
 #include <cs/io/atomic_write.h>
 #include <cs/io/image_writers.h>
@@ -24,6 +25,7 @@
 
 #include "cad_options.h"
 #include "cli_values.h"
+#include "flow_options.h"
 #include "shading_options.h"
 
 namespace cs::app {
@@ -39,6 +41,9 @@ struct RenderOptions {
   bool world_light = false, flat = false, verbose = false, exact_normals = false;
   std::string edges = "none";
   CadOptions cad;
+  std::string field;
+  double curve_width = 2.0;
+  FlowOptions flow;
   int spp = 1;
   std::string study_type = "line", study_at;
   std::optional<double> study_orient;
@@ -97,7 +102,29 @@ geom::Scene model_scene(const RenderOptions& o) {
   return scene;
 }
 
+// The field lines of --field, as curves; with a MODEL, over its surfaces.
+geom::Scene field_scene(const RenderOptions& o) {
+  if (!o.scene.empty()) throw std::invalid_argument("--field goes with a MODEL or alone, not with --scene");
+  geom::Scene scene;
+  if (!o.model.empty()) scene = model_scene(o);
+  const auto field = field_by_name(o.field);
+  FlowOptions flow = o.flow;
+  if (o.seed >= 0) flow.seed = o.seed;
+  for (flow::FieldLine& line : flow::trace_all(*field, flow.seeds(*field), flow.integration(*field)))
+    if (line.points.size() >= 2) scene.curves.push_back(std::move(line.points));
+  if (scene.curves.empty() && scene.meshes.empty())
+    throw std::invalid_argument("--field " + o.field + ": no seed gave a line (all outside the domain or stagnant)");
+  if (o.model.empty()) {
+    scene.name = field->name();
+    const geom::Bounds b = field->domain();
+    scene.camera = geom::framing_camera(b, core::Vec3{1.2, -1.6, 1.0}, core::radians(40));
+    scene.camera.up = core::Vec3{0, 0, 1};
+  }
+  return scene;
+}
+
 geom::Scene make_scene(const RenderOptions& o) {
+  if (!o.field.empty()) return field_scene(o);
   if (!o.model.empty()) return model_scene(o);
   const std::string name = o.scene.empty() ? geom::kDefaultScene : o.scene;
   geom::SceneOptions so;
@@ -142,6 +169,7 @@ render::RenderSettings make_settings(const RenderOptions& o, const geom::Scene& 
   if (!o.light.empty()) s.light.direction = parse_vec3("--light", o.light);
   s.light.world_space = o.world_light;
   s.flat_normals = o.flat;
+  s.curve_width_px = o.curve_width;
   s.exact_normals = o.exact_normals;
   if (o.exact_normals && !scene.exact_normals)
     throw std::invalid_argument("--exact-normals: only CAD parts (STEP, IGES, BREP) have exact normals");
@@ -196,7 +224,8 @@ std::function<void(double)> progress_printer(bool enabled) {
 }
 
 void run_render(const RenderOptions& o) {
-  const std::string stem = !o.model.empty() ? fs::path(o.model).stem().string()
+  const std::string stem = !o.field.empty() && o.model.empty() ? o.field
+                           : !o.model.empty() ? fs::path(o.model).stem().string()
                            : o.scene.empty() ? std::string(geom::kDefaultScene) : o.scene;
   const fs::path output = o.output.empty() ? fs::path(stem + ".png") : fs::path(o.output);
   check_output("-o", output, {".png"}, o);
@@ -270,6 +299,11 @@ void add_render_command(CLI::App& parent) {
   cmd->add_option("--edges", o->edges, "CAD parts: draw edges: none | continuity (G0 red, G1 yellow, G2 green, "
                                        "open blue, seam grey)")
       ->capture_default_str();
+  cmd->add_option("--field", o->field,
+                  "Draw field lines of a built-in vector field (abc, tornado, double-gyre, resolution-change) as "
+                  "shaded curves (cpu backend); seeding and integration as for `streamlines`");
+  cmd->add_option("--curve-width", o->curve_width, "Width of the drawn field lines, pixels")->capture_default_str();
+  o->flow.add_to(*cmd, false);
   o->cad.add_tessellation_to(*cmd);
   o->cad.add_continuity_to(*cmd);
   cmd->add_option("--aa", o->aa,

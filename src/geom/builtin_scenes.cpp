@@ -23,6 +23,11 @@ Bounds Scene::bounds() const {
     b.lo = glm::min(b.lo, mb.lo);
     b.hi = glm::max(b.hi, mb.hi);
   }
+  for (const auto& c : curves)
+    for (const Vec3& p : c) {
+      b.lo = glm::min(b.lo, p);
+      b.hi = glm::max(b.hi, p);
+    }
   return b;
 }
 

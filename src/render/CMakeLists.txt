@@ -8,6 +8,7 @@ add_library(cs_render
   render_settings.cpp
   renderer_registry.cpp
   cpu/cpu_renderer.cpp
+  cpu/curve_pass.cpp
   cpu/embree_meshes.cpp
   cpu/pattern_levels.cpp)
 add_library(cs::render ALIAS cs_render)

@@ -34,6 +34,7 @@ std::string validate(const RenderSettings& s) {
   if (glm::length(l) < 1e-12) return "light direction is the zero vector";
   if (!(s.aa_min_spacing_px >= 1 && s.aa_min_spacing_px <= 1000))
     return "anti-aliasing spacing must be between 1 and 1000 pixels";
+  if (!(s.curve_width_px >= 0.5 && s.curve_width_px <= 100)) return "curve width must be between 0.5 and 100 pixels";
   if (s.flat_normals && s.exact_normals) return "flat normals and exact normals exclude each other";
   if (auto e = geom::validate(s.camera); !e.empty()) return e;
   return core::validate(s.shading);

@@ -10,6 +10,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "curve_pass.h"
 #include "embree_meshes.h"
 #include "pattern_levels.h"
 
@@ -91,6 +92,8 @@ struct Models {
 
 Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const EmbreeMeshes& meshes,
                    const Models& models) {
+  // The surfaces' view depth per pixel (centre sample), for the curves drawn over them.
+  std::vector<float> depth(scene.curves.empty() ? 0 : static_cast<std::size_t>(s.width) * s.height, INFINITY);
   const core::ShadingModel& model = models.frame;  // the pattern arguments are the same for all
   Frame frame(s.width, s.height, s.aovs);
   const geom::CameraFrame cf = camera_frame(s.camera);
@@ -129,6 +132,8 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
           const auto [ox, oy] = sample_offset(k);
           const geom::Ray ray = primary_ray(s.camera, cf, s.width, s.height, x + ox, y + oy);
           const Hit hit = nearest_hit(scene, meshes, ray, exact);
+          if (k == 0 && !depth.empty() && std::isfinite(hit.t))
+            depth[pixel] = static_cast<float>(hit.t * glm::dot(ray.direction, -cf.back));
           if (!std::isfinite(hit.t)) {
             sum += s.background;
             continue;
@@ -147,6 +152,7 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
     const int done = rows_done += static_cast<int>(rows.size());
     if (s.progress) s.progress(static_cast<double>(done) / s.height);
   });
+  draw_curves(frame, depth, scene, s, model);
   return frame;
 }
 

@@ -330,10 +330,15 @@ void check_supported(const RenderSettings& s) {
   if (s.exact_normals)
     throw std::runtime_error("exact normals are evaluated by the cpu backend only (use --backend cpu)");
 }
+void check_supported(const geom::Scene& scene) {
+  if (!scene.curves.empty())
+    throw std::runtime_error("curves are drawn by the cpu backend only so far (use --backend cpu)");
+}
 }  // namespace
 
 Frame GlRenderer::render(const geom::Scene& scene, const RenderSettings& s) {
   check_supported(s);
+  check_supported(scene);
   context_->make_current();
   Prepared prepared(*state_, scene, s);
   Frame frame(s.width, s.height, s.aovs);
@@ -386,6 +391,7 @@ Frame GlRenderer::render(const geom::Scene& scene, const RenderSettings& s) {
 
 double GlRenderer::seconds_per_frame(const geom::Scene& scene, const RenderSettings& s, int warmup, int frames) {
   check_supported(s);
+  check_supported(scene);
   context_->make_current();
   Prepared prepared(*state_, scene, s);
   for (int k = 0; k < warmup; ++k) prepared.draw(0);

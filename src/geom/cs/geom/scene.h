@@ -25,6 +25,9 @@ struct Scene {
   // Where the meshes tessellate parametric surfaces: their exact normals (may be null).
   std::shared_ptr<const ExactNormals> exact_normals;
   std::vector<Polyline> lines;
+  // Curves shaded by the model (spec section 3): field lines drawn as screen-aligned
+  // ribbons (RenderSettings::curve_width_px wide), each a polyline of at least 2 points.
+  std::vector<std::vector<Vec3>> curves;
   Camera camera;  // a view that frames the scene
 
   [[nodiscard]] Bounds bounds() const;

@@ -33,6 +33,7 @@ struct RenderSettings {
   // least `aa_min_spacing_px` pixels apart. Off: the unfiltered formulas.
   bool aa = true;
   double aa_min_spacing_px = 8.0;  // meshes: the face normal instead of interpolated vertex normals
+  double curve_width_px = 2.0;  // the ribbons the scene's curves are drawn as (cpu backend)
   core::Rgb background{0.16, 0.17, 0.2};  // dark, so that bright surfaces stand out
   std::vector<Aov> aovs;
   // Called with the fraction done (0..1) from worker threads, at most once per row; may be empty.

@@ -1,0 +1,94 @@
+#include "flow_options.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include <cs/flow/analytic_fields.h>
+#include <cs/flow/seeding.h>
+#include <cs/io/points_csv.h>
+
+#include "cli_values.h"
+
+namespace cs::app {
+namespace {
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+}  // namespace
+
+void FlowOptions::add_to(CLI::App& cmd, bool with_seed) {
+  cmd.add_option("--seeds", seeds_file, "Seed points, a CSV file of x,y,z lines");
+  cmd.add_option("--rake", rake, "Seeds on a line: x,y,z:x,y,z:N");
+  cmd.add_option("--random", random, "N random seeds in the field's domain (default 100 when no other seeds)");
+  if (with_seed) cmd.add_option("--seed", seed, "Random generator seed")->capture_default_str();
+  cmd.add_option("--integrator", integrator, "rk4 (fixed step) | rk45 (Dormand-Prince, error control)")
+      ->capture_default_str();
+  cmd.add_option("--step", step, "RK4 step / RK45 first step, time units (default: 1/200 of the domain at the seed's speed)");
+  cmd.add_option("--tolerance", tolerance, "RK45: position error per step (default 1e-6 of the domain's diagonal)");
+  cmd.add_option("--max-length", max_length, "Longest line per direction (default 4 diagonals)");
+  cmd.add_option("--max-steps", max_steps, "Most steps per direction")->capture_default_str();
+  cmd.add_option("--direction", direction, "forward | backward | both")->capture_default_str();
+  cmd.add_flag("--pathlines", pathlines, "Pathlines of an unsteady field from --t0 to --t1 (else streamlines at --t0)");
+  cmd.add_option("--t0", t0, "Start time")->capture_default_str();
+  cmd.add_option("--t1", t1, "Pathlines: end time")->capture_default_str();
+}
+
+std::shared_ptr<const flow::VectorField> field_by_name(const std::string& name) {
+  if (auto f = flow::builtin_field(name)) return f;
+  if (std::filesystem::exists(name))
+    throw std::invalid_argument(name + ": vector field files are not read yet; built-in fields: " +
+                                join(flow::builtin_field_names()));
+  throw std::invalid_argument("unknown field '" + name + "' (built in: " + join(flow::builtin_field_names()) + ")");
+}
+
+std::vector<flow::Vec3> FlowOptions::seeds(const flow::VectorField& field) const {
+  std::vector<flow::Vec3> out;
+  if (!seeds_file.empty()) out = io::read_points_csv(seeds_file);
+  if (!rake.empty()) {  // x,y,z:x,y,z:n
+    const auto a = rake.find(':'), b = rake.rfind(':');
+    if (a == std::string::npos || a == b) throw std::invalid_argument("--rake: expected x,y,z:x,y,z:N, got '" + rake + "'");
+    const flow::Vec3 from = parse_vec3("--rake", rake.substr(0, a)), to = parse_vec3("--rake", rake.substr(a + 1, b - a - 1));
+    int n = 0;
+    try {
+      n = std::stoi(rake.substr(b + 1));
+    } catch (const std::exception&) {
+      throw std::invalid_argument("--rake: the seed count after the last ':' is not a number");
+    }
+    if (n < 1 || n > 10'000'000) throw std::invalid_argument("--rake: between 1 and 10^7 seeds");
+    const auto r = flow::rake(from, to, n);
+    out.insert(out.end(), r.begin(), r.end());
+  }
+  // No seeds given: random ones in the domain, for a picture of any field without options.
+  const int n = random >= 0 ? random : (out.empty() ? 100 : 0);
+  if (n > 10'000'000) throw std::invalid_argument("--random: at most 10^7 seeds");
+  const auto r = flow::random_in_box(field.domain(), n, static_cast<std::uint64_t>(seed));
+  out.insert(out.end(), r.begin(), r.end());
+  if (out.empty()) throw std::invalid_argument("no seeds (--seeds, --rake or --random)");
+  return out;
+}
+
+flow::IntegrationOptions FlowOptions::integration(const flow::VectorField& field) const {
+  flow::IntegrationOptions i;
+  if (integrator == "rk4") i.integrator = flow::Integrator::Rk4;
+  else if (integrator == "rk45") i.integrator = flow::Integrator::Rk45;
+  else throw std::invalid_argument("--integrator: expected rk4 or rk45, got '" + integrator + "'");
+  if (direction == "forward") i.direction = flow::Direction::Forward;
+  else if (direction == "backward") i.direction = flow::Direction::Backward;
+  else if (direction == "both") i.direction = flow::Direction::Both;
+  else throw std::invalid_argument("--direction: expected forward, backward or both, got '" + direction + "'");
+  i.step = step;
+  i.tolerance = tolerance;
+  i.max_length = max_length;
+  i.max_steps = max_steps;
+  i.pathline = pathlines;
+  i.t0 = t0;
+  i.t_end = t1;
+  if (pathlines && field.steady())
+    std::fprintf(stderr, "cycleshade: note: %s is steady: its pathlines are its streamlines\n", field.name().c_str());
+  if (auto e = flow::validate(i); !e.empty()) throw std::invalid_argument(e);
+  return i;
+}
+
+}  // namespace cs::app

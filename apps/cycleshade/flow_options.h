@@ -1,0 +1,31 @@
+#pragma once
+// Seeding and integration options shared by `streamlines` and `render --field`.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <CLI/App.hpp>
+
+#include <cs/flow/integrate.h>
+#include <cs/flow/vector_field.h>
+
+namespace cs::app {
+
+struct FlowOptions {
+  std::string seeds_file, rake, integrator = "rk45", direction = "both";
+  int random = -1, max_steps = 10000;
+  long long seed = 1;
+  double step = 0, tolerance = 0, max_length = 0, t0 = 0, t1 = 10;
+  bool pathlines = false;
+
+  // `with_seed`: also --seed (render has its own, shared with the study scene).
+  void add_to(CLI::App& app, bool with_seed);
+  // --seeds, --rake and --random together; 100 random seeds when none is given.
+  [[nodiscard]] std::vector<flow::Vec3> seeds(const flow::VectorField& field) const;
+  [[nodiscard]] flow::IntegrationOptions integration(const flow::VectorField& field) const;
+};
+
+// The built-in field of that name; throws std::invalid_argument naming the choices.
+[[nodiscard]] std::shared_ptr<const flow::VectorField> field_by_name(const std::string& name);
+
+}  // namespace cs::app

@@ -1,0 +1,118 @@
+#include "curve_pass.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace cs::render {
+namespace {
+
+// The nearest ribbon fragment of a pixel.
+struct Fragment {
+  float depth = INFINITY;
+  float coverage = 0;
+  std::size_t curve = 0, segment = 0;
+  core::ShadingTerms terms;
+  core::Vec3 tangent{0};
+};
+
+// Per-vertex tangents: central differences inside, one-sided at the ends.
+std::vector<core::Vec3> vertex_tangents(const std::vector<core::Vec3>& c) {
+  std::vector<core::Vec3> t(c.size(), core::Vec3{0});
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const core::Vec3 d = c[std::min(i + 1, c.size() - 1)] - c[i > 0 ? i - 1 : 0];
+    const double len = glm::length(d);
+    t[i] = len > 0 ? d / len : core::Vec3{0};
+  }
+  return t;
+}
+
+}  // namespace
+
+void draw_curves(Frame& frame, const std::vector<float>& surface_depth, const geom::Scene& scene,
+                 const RenderSettings& s, const core::ShadingModel& model) {
+  if (scene.curves.empty()) return;
+  const geom::CameraFrame cf = geom::camera_frame(s.camera);
+  const core::Vec3 light = world_light(s.light, cf);
+  const double half = 0.5 * s.curve_width_px;
+  std::vector<Fragment> nearest(static_cast<std::size_t>(frame.width) * frame.height);
+
+  for (std::size_t ci = 0; ci < scene.curves.size(); ++ci) {
+    const auto& curve = scene.curves[ci];
+    if (curve.size() < 2) continue;
+    const std::vector<core::Vec3> tangents = vertex_tangents(curve);
+    for (std::size_t i = 0; i + 1 < curve.size(); ++i) {
+      const auto a = geom::project_to_image(s.camera, cf, frame.width, frame.height, curve[i]);
+      const auto b = geom::project_to_image(s.camera, cf, frame.width, frame.height, curve[i + 1]);
+      if (!a || !b) continue;
+      const double dx = b->x - a->x, dy = b->y - a->y, len2 = dx * dx + dy * dy;
+      const int x0 = std::max(0, static_cast<int>(std::floor(std::min(a->x, b->x) - half - 1)));
+      const int x1 = std::min(frame.width - 1, static_cast<int>(std::ceil(std::max(a->x, b->x) + half + 1)));
+      const int y0 = std::max(0, static_cast<int>(std::floor(std::min(a->y, b->y) - half - 1)));
+      const int y1 = std::min(frame.height - 1, static_cast<int>(std::ceil(std::max(a->y, b->y) + half + 1)));
+      for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) {
+          const double px = x + 0.5 - a->x, py = y + 0.5 - a->y;
+          const double u = len2 > 0 ? std::clamp((px * dx + py * dy) / len2, 0.0, 1.0) : 0.0;
+          const double coverage = std::clamp(half + 0.5 - std::hypot(px - u * dx, py - u * dy), 0.0, 1.0);
+          if (coverage <= 0) continue;
+          // Depth and point along the segment (linear in the image is near enough inside a pixel).
+          const double depth = a->depth + u * (b->depth - a->depth);
+          const std::size_t p = frame.pixel(x, y);
+          if (depth > surface_depth[p]) continue;
+          // Neighbouring segments of one curve meet in a pixel: the one that covers it most
+          // draws it. Otherwise the nearest fragment wins.
+          const Fragment& held = nearest[p];
+          const bool neighbours = held.coverage > 0 && held.curve == ci &&
+                                  (held.segment > i ? held.segment - i : i - held.segment) <= 2;
+          if (neighbours ? coverage <= held.coverage : depth >= held.depth) continue;
+          const core::Vec3 point = curve[i] + u * (curve[i + 1] - curve[i]);
+          core::Vec3 tangent = (1 - u) * tangents[i] + u * tangents[i + 1];
+          const double tl = glm::length(tangent);
+          if (!(tl > 0)) continue;
+          tangent /= tl;
+          const core::Vec3 to_viewer = s.camera.projection == geom::Projection::Orthographic
+                                           ? cf.back
+                                           : glm::normalize(s.camera.eye - point);
+          Fragment& f = nearest[p];
+          f.depth = static_cast<float>(depth);
+          f.coverage = static_cast<float>(coverage);
+          f.curve = ci;
+          f.segment = i;
+          f.tangent = tangent;
+          f.terms = model.shade_curve({tangent, light, to_viewer, cf.up}, {}, !frame.aovs.empty());
+        }
+    }
+  }
+  for (int y = 0; y < frame.height; ++y)
+    for (int x = 0; x < frame.width; ++x) {
+      const std::size_t p = frame.pixel(x, y);
+      const Fragment& f = nearest[p];
+      if (f.coverage <= 0) continue;
+      for (int ch = 0; ch < 3; ++ch) {
+        float& v = frame.rgb[3 * p + ch];
+        v = static_cast<float>(v + f.coverage * (f.terms.colour[ch] - v));
+      }
+      if (frame.aovs.empty() || f.coverage < 0.5f) continue;
+      float* out = frame.aov_data.data() + p * frame.aovs.size();
+      for (std::size_t c = 0; c < frame.aovs.size(); ++c) {
+        double v = 0;
+        switch (frame.aovs[c]) {
+          case Aov::SC: v = f.terms.s_c; break;
+          case Aov::SH: v = f.terms.s_h; break;
+          case Aov::Fade: v = f.terms.fade; break;
+          case Aov::Alpha: v = f.terms.alpha; break;
+          case Aov::NdotL: v = f.terms.n_dot_l; break;
+          case Aov::NX: v = f.tangent.x; break;
+          case Aov::NY: v = f.tangent.y; break;
+          case Aov::NZ: v = f.tangent.z; break;
+          case Aov::Depth: v = f.depth; break;
+          case Aov::Mask: v = 1; break;
+        }
+        out[c] = static_cast<float>(v);
+      }
+    }
+}
+
+}  // namespace cs::render

@@ -1,0 +1,21 @@
+#pragma once
+// The scene's curves as screen-aligned ribbons over the surfaces: every pixel a ribbon
+// covers is shaded by core's curve model (Eq. 7, Eq. 8) with the tangent interpolated along
+// the segment, hidden behind nearer surfaces and nearer ribbons, anti-aliased at its edges.
+#include <vector>
+
+#include <cs/core/shading_model.h>
+#include <cs/geom/scene.h>
+
+#include "cs/render/frame.h"
+#include "cs/render/render_settings.h"
+
+namespace cs::render {
+
+// `surface_depth`: per pixel the view depth of the surface there (infinity where none).
+// Writes colours and, where a ribbon covers at least half a pixel, the AOVs (NX, NY, NZ
+// hold the curve's unit tangent).
+void draw_curves(Frame& frame, const std::vector<float>& surface_depth, const geom::Scene& scene,
+                 const RenderSettings& settings, const core::ShadingModel& model);
+
+}  // namespace cs::render
