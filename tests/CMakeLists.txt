@@ -48,6 +48,7 @@ cs_test(io_test unit
   io/image_writers_test.cpp
   io/preset_json_test.cpp
   io/mesh_import_test.cpp
+  io/vtk_field_test.cpp
   LIBS cs::io assimp::assimp)
 
 cs_test(render_test unit

@@ -6,6 +6,7 @@
 #include <cs/flow/analytic_fields.h>
 #include <cs/flow/seeding.h>
 #include <cs/io/points_csv.h>
+#include <cs/io/vtk_field.h>
 
 #include "cli_values.h"
 
@@ -37,9 +38,11 @@ void FlowOptions::add_to(CLI::App& cmd, bool with_seed) {
 
 std::shared_ptr<const flow::VectorField> field_by_name(const std::string& name) {
   if (auto f = flow::builtin_field(name)) return f;
+  if (std::filesystem::path(name).extension() == ".vtk")
+    return std::make_shared<flow::GridField>(io::read_vtk_structured_points(name));
   if (std::filesystem::exists(name))
-    throw std::invalid_argument(name + ": vector field files are not read yet; built-in fields: " +
-                                join(flow::builtin_field_names()));
+    throw std::invalid_argument(name + ": only VTK legacy STRUCTURED_POINTS files (.vtk) are read so far; "
+                                "built-in fields: " + join(flow::builtin_field_names()));
   throw std::invalid_argument("unknown field '" + name + "' (built in: " + join(flow::builtin_field_names()) + ")");
 }
 

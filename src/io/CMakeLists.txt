@@ -8,7 +8,8 @@ add_library(cs_io
   mesh_import.cpp
   bench_report.cpp
   line_export.cpp
-  points_csv.cpp)
+  points_csv.cpp
+  vtk_field.cpp)
 add_library(cs::io ALIAS cs_io)
 target_include_directories(cs_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cs_io PUBLIC cs::core cs::geom cs::flow

@@ -99,7 +99,8 @@ TEST(CliFlow, BadInputIsNamedInOneLine) {
       {{"abc", "--max-steps", "0"}, "max steps"},
       {{"abc", "--step", "-1"}, "step"},
       {{"double-gyre", "--pathlines", "--t1", "0"}, "end time"},
-      {{(dir / "nan.csv").string()}, "not read yet"},
+      {{(dir / "nan.csv").string()}, "only VTK legacy"},
+      {{(dir / "missing.vtk").string()}, "no such file"},
   };
   for (auto [args, text] : cases) {
     args.insert(args.begin(), "streamlines");

@@ -1,0 +1,201 @@
+#include "cs/io/vtk_field.h"
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "cs/io/io_error.h"
+
+namespace cs::io {
+namespace {
+
+// Reads the file's tokens and binary blocks in the order the legacy format puts them.
+class Reader {
+ public:
+  Reader(const std::filesystem::path& file, std::string bytes) : file_(file), bytes_(std::move(bytes)) {}
+
+  std::string line() {
+    if (at_ >= bytes_.size()) fail("ends early");
+    const auto end = bytes_.find('\n', at_);
+    std::string l = bytes_.substr(at_, end == std::string::npos ? std::string::npos : end - at_);
+    at_ = end == std::string::npos ? bytes_.size() : end + 1;
+    if (!l.empty() && l.back() == '\r') l.pop_back();
+    return l;
+  }
+  std::string word() {
+    skip_space();
+    if (at_ >= bytes_.size()) fail("ends early");
+    const std::size_t start = at_;
+    while (at_ < bytes_.size() && !std::isspace(static_cast<unsigned char>(bytes_[at_]))) ++at_;
+    return bytes_.substr(start, at_ - start);
+  }
+  double number() {
+    const std::string w = word();
+    char* end = nullptr;
+    const double v = std::strtod(w.c_str(), &end);
+    if (end == w.c_str() || *end != '\0') fail("expected a number, got '" + w.substr(0, 40) + "'");
+    return v;
+  }
+  long long integer(long long lo, long long hi, const std::string& what) {
+    const double v = number();
+    if (!(v >= static_cast<double>(lo) && v <= static_cast<double>(hi)) || v != std::floor(v))
+      fail(what + " must be an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
+    return static_cast<long long>(v);
+  }
+  // After a keyword line: binary data starts after the line's newline.
+  void to_next_line() {
+    const auto end = bytes_.find('\n', at_);
+    at_ = end == std::string::npos ? bytes_.size() : end + 1;
+  }
+  const char* take(std::size_t n) {
+    if (bytes_.size() - at_ < n) fail("ends before its data does (truncated?)");
+    const char* p = bytes_.data() + at_;
+    at_ += n;
+    return p;
+  }
+  [[nodiscard]] std::size_t remaining() const { return bytes_.size() - at_; }
+  bool done() {
+    skip_space();
+    return at_ >= bytes_.size();
+  }
+  [[noreturn]] void fail(const std::string& what) const { throw IoError(file_, what); }
+
+ private:
+  void skip_space() {
+    while (at_ < bytes_.size() && std::isspace(static_cast<unsigned char>(bytes_[at_]))) ++at_;
+  }
+  std::filesystem::path file_;
+  std::string bytes_;
+  std::size_t at_ = 0;
+};
+
+template <class T>
+T big_endian(const char* p) {
+  T v;
+  std::memcpy(&v, p, sizeof v);
+  if constexpr (std::endian::native == std::endian::little) {
+    auto* b = reinterpret_cast<unsigned char*>(&v);
+    for (std::size_t i = 0; i < sizeof v / 2; ++i) std::swap(b[i], b[sizeof v - 1 - i]);
+  }
+  return v;
+}
+
+std::string upper(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// `count` values of `type` (float, double, unsigned_char, ...), ASCII or big-endian binary.
+std::vector<double> values(Reader& r, bool binary, const std::string& type, std::size_t count) {
+  // Every value takes at least a byte (two in ASCII): a promise the file cannot keep fails
+  // before anything is allocated.
+  if (count > r.remaining() / (binary ? 1 : 2) + 1) r.fail("data shorter than its dimensions promise (truncated?)");
+  std::vector<double> out(count);
+  if (!binary) {
+    for (double& v : out) v = r.number();
+    return out;
+  }
+  r.to_next_line();
+  const std::string t = type;
+  std::size_t size = t == "double" ? 8 : t == "float" ? 4 : (t == "unsigned_char" || t == "char") ? 1 : (t == "int" || t == "unsigned_int") ? 4 : 0;
+  if (size == 0) r.fail("unsupported data type '" + type + "'");
+  if (count > (std::size_t{1} << 40) / size) r.fail("absurdly large array");
+  const char* p = r.take(count * size);
+  for (std::size_t i = 0; i < count; ++i, p += size) {
+    if (t == "double") out[i] = big_endian<double>(p);
+    else if (t == "float") out[i] = big_endian<float>(p);
+    else if (t == "unsigned_char") out[i] = static_cast<unsigned char>(*p);
+    else if (t == "char") out[i] = static_cast<signed char>(*p);
+    else if (t == "int") out[i] = big_endian<std::int32_t>(p);
+    else out[i] = big_endian<std::uint32_t>(p);
+  }
+  return out;
+}
+
+}  // namespace
+
+flow::GridField read_vtk_structured_points(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) throw IoError(file, "no such file");
+  if (std::filesystem::is_directory(file, ec)) throw IoError(file, "is a directory");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw IoError(file, "cannot be opened for reading");
+  const auto size = std::filesystem::file_size(file, ec);
+  if (size == 0) throw IoError(file, "is empty");
+  std::string bytes(size, '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(size));
+  Reader r(file, std::move(bytes));
+
+  if (r.line().rfind("# vtk DataFile", 0) != 0) r.fail("not a VTK legacy file (no '# vtk DataFile' line)");
+  (void)r.line();  // title
+  const std::string format = upper(r.word());
+  if (format != "ASCII" && format != "BINARY") r.fail("expected ASCII or BINARY, got '" + format.substr(0, 40) + "'");
+  const bool binary = format == "BINARY";
+  if (upper(r.word()) != "DATASET") r.fail("expected DATASET");
+  const std::string dataset = upper(r.word());
+  if (dataset != "STRUCTURED_POINTS")
+    r.fail("dataset " + dataset.substr(0, 40) + " is not read yet (STRUCTURED_POINTS is)");
+  glm::ivec3 dims{0};
+  flow::Vec3 origin{0}, spacing{1};
+  bool have_dims = false;
+  std::size_t points = 0;
+  std::vector<flow::Vec3> vectors;
+  std::vector<unsigned char> mask;
+  while (!r.done()) {
+    const std::string key = upper(r.word());
+    if (key == "DIMENSIONS") {
+      for (int a = 0; a < 3; ++a) dims[a] = static_cast<int>(r.integer(2, 100000, "DIMENSIONS"));
+      have_dims = true;
+    } else if (key == "ORIGIN") {
+      origin = {r.number(), r.number(), r.number()};
+    } else if (key == "SPACING" || key == "ASPECT_RATIO") {
+      spacing = {r.number(), r.number(), r.number()};
+    } else if (key == "POINT_DATA") {
+      points = static_cast<std::size_t>(r.integer(1, 1LL << 34, "POINT_DATA"));
+      if (!have_dims) r.fail("POINT_DATA before DIMENSIONS");
+      if (points != static_cast<std::size_t>(dims.x) * dims.y * dims.z)
+        r.fail("POINT_DATA " + std::to_string(points) + " does not match DIMENSIONS");
+    } else if (key == "VECTORS") {
+      if (points == 0) r.fail("VECTORS before POINT_DATA");
+      (void)r.word();  // name
+      const std::string type = r.word();
+      const std::vector<double> v = values(r, binary, type, 3 * points);
+      vectors.resize(points);
+      for (std::size_t i = 0; i < points; ++i) {
+        vectors[i] = {v[3 * i], v[3 * i + 1], v[3 * i + 2]};
+        if (!std::isfinite(v[3 * i]) || !std::isfinite(v[3 * i + 1]) || !std::isfinite(v[3 * i + 2]))
+          r.fail("non-finite vector at point " + std::to_string(i));
+      }
+    } else if (key == "SCALARS") {
+      if (points == 0) r.fail("SCALARS before POINT_DATA");
+      const std::string name = r.word(), type = r.word();
+      // An optional component count, then LOOKUP_TABLE on its own line.
+      std::string next = r.word();
+      int components = 1;
+      if (upper(next) != "LOOKUP_TABLE") {
+        components = std::atoi(next.c_str());
+        if (components < 1 || components > 4) r.fail("SCALARS " + name + ": bad component count");
+        next = r.word();
+      }
+      if (upper(next) != "LOOKUP_TABLE") r.fail("SCALARS " + name + ": expected LOOKUP_TABLE");
+      (void)r.word();  // table name
+      const std::vector<double> v = values(r, binary, type, points * static_cast<std::size_t>(components));
+      if (name == "mask") {
+        mask.resize(points);
+        for (std::size_t i = 0; i < points; ++i) mask[i] = v[i * static_cast<std::size_t>(components)] != 0 ? 1 : 0;
+      }
+    } else {
+      r.fail("unexpected '" + key.substr(0, 40) + "' (this reader knows DIMENSIONS, ORIGIN, SPACING, POINT_DATA, VECTORS, SCALARS)");
+    }
+  }
+  if (!have_dims) r.fail("no DIMENSIONS");
+  if (vectors.empty()) r.fail("no VECTORS in the point data");
+  if (!(spacing.x > 0 && spacing.y > 0 && spacing.z > 0) || !std::isfinite(origin.x + origin.y + origin.z))
+    r.fail("SPACING must be positive and ORIGIN finite");
+  return flow::GridField(origin, spacing, dims, std::move(vectors), std::move(mask), file.stem().string());
+}
+
+}  // namespace cs::io
