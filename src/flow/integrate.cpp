@@ -12,6 +12,7 @@ namespace cs::flow {
 std::string to_string(Termination t) {
   switch (t) {
     case Termination::DomainExit: return "domain-exit";
+    case Termination::Masked: return "masked";
     case Termination::MaxLength: return "max-length";
     case Termination::MaxSteps: return "max-steps";
     case Termination::Stagnation: return "stagnation";
@@ -112,6 +113,14 @@ struct HalfLine {
   int steps = 0;
 };
 
+// Where a line that could go no further stopped: on the domain's boundary, or inside it
+// (a masked or undefined region).
+Termination stop_at(const VectorField& field, const Vec3& x, double diagonal) {
+  const geom::Bounds b = field.domain();
+  const double inside = std::min({x.x - b.lo.x, b.hi.x - x.x, x.y - b.lo.y, b.hi.y - x.y, x.z - b.lo.z, b.hi.z - x.z});
+  return inside > 1e-6 * diagonal ? Termination::Masked : Termination::DomainExit;
+}
+
 HalfLine integrate(const VectorField& field, const Vec3& seed, const IntegrationOptions& o, double sign) {
   HalfLine out;
   const double diagonal = 2 * field.domain().radius();
@@ -125,7 +134,7 @@ HalfLine integrate(const VectorField& field, const Vec3& seed, const Integration
   record();
   const auto v0 = f(x, tau);
   if (!v0) {
-    out.end = Termination::DomainExit;
+    out.end = stop_at(field, x, diagonal);
     return out;
   }
   const double speed0 = glm::length(*v0);
@@ -162,7 +171,7 @@ HalfLine integrate(const VectorField& field, const Vec3& seed, const Integration
       at_edge = true;
       h = 0.5 * step;
       if (h * speed0 < edge_distance || h < 1e-300) {
-        out.end = Termination::DomainExit;
+        out.end = stop_at(field, x, diagonal);
         return out;
       }
       continue;
@@ -209,7 +218,7 @@ HalfLine integrate(const VectorField& field, const Vec3& seed, const Integration
       h = r.error > 0 ? std::clamp(step * 0.9 * std::pow(tol / r.error, 0.2), 0.2 * step, 5.0 * step) : 5.0 * step;
     const auto v = f(x, tau);
     if (!v) {
-      out.end = Termination::DomainExit;
+      out.end = stop_at(field, x, diagonal);
       return out;
     }
     if (!(glm::length(*v) > o.stagnation_speed)) {

@@ -223,6 +223,16 @@ TEST(Fields, GridSamplesInterpolateTrilinearlyAndMasksEndLines) {
   std::vector<unsigned char> mask(8, 1);
   mask[7] = 0;
   EXPECT_FALSE(GridField({0, 0, 0}, {1, 1, 1}, {2, 2, 2}, values, mask).at({0.5, 0.5, 0.5}, 0));
+  // A line into masked cells ends "masked", one out of the grid "domain-exit".
+  std::vector<Vec3> flow_x(27, Vec3{1, 0, 0});
+  std::vector<unsigned char> wall(27, 1);
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 3; ++j) wall[static_cast<std::size_t>((k * 3 + j) * 3 + 2)] = 0;  // the x = 2 plane
+  const GridField walled({0, 0, 0}, {1, 1, 1}, {3, 3, 3}, flow_x, wall);
+  const FieldLine into_wall = trace(walled, {0.2, 1, 1}, IntegrationOptions{});
+  EXPECT_EQ(into_wall.forward_end, Termination::Masked);
+  EXPECT_NEAR(into_wall.points.back().x, 1.0, 1e-6);  // the first cell with a masked corner
+  EXPECT_EQ(into_wall.backward_end, Termination::DomainExit);
   EXPECT_THROW(GridField({0, 0, 0}, {1, 1, 1}, {2, 2, 2}, std::vector<Vec3>(7)), std::invalid_argument);
 }
 

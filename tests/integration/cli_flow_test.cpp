@@ -66,7 +66,9 @@ TEST(CliFlow, RakeAndSeedFileAsCsvWithTheReasonsLinesEnded) {
     ASSERT_EQ(rows[i].size(), 8u) << i;
     lines = std::max(lines, std::stoi(rows[i][0]) + 1);
     EXPECT_EQ(rows[i][6], "");  // forward only
-    EXPECT_TRUE(rows[i][7] == "max-length" || rows[i][7] == "domain-exit" || rows[i][7] == "stagnation") << rows[i][7];
+    EXPECT_TRUE(rows[i][7] == "max-length" || rows[i][7] == "domain-exit" || rows[i][7] == "stagnation" ||
+                rows[i][7] == "masked")
+        << rows[i][7];
   }
   EXPECT_EQ(lines, 2 + 4);
   EXPECT_EQ(rows[1][2] + "," + rows[1][3] + "," + rows[1][4], "0.5,0.5,0.20000000000000001");

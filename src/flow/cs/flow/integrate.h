@@ -13,7 +13,8 @@ enum class Direction { Forward, Backward, Both };
 
 // Why one end of a line ended.
 enum class Termination {
-  DomainExit,    // left the domain or entered a masked / non-finite region (the last point is on its edge)
+  DomainExit,    // left the domain (the last point is on its boundary)
+  Masked,        // ran into a region inside the domain without a field: masked cells (a body), NaNs
   MaxLength,     // reached the length limit
   MaxSteps,      // reached the step limit
   Stagnation,    // the speed fell below the stagnation speed
