@@ -32,6 +32,8 @@ void FlowOptions::add_to(CLI::App& cmd, bool with_seed) {
   cmd.add_option("--max-steps", max_steps, "Most steps per direction")->capture_default_str();
   cmd.add_option("--direction", direction, "forward | backward | both")->capture_default_str();
   cmd.add_flag("--pathlines", pathlines, "Pathlines of an unsteady field from --t0 to --t1 (else streamlines at --t0)");
+  cmd.add_option("--streaklines", streaklines,
+                 "Streaklines: N particles released at each seed from --t0 to --t1, where they are at --t1");
   cmd.add_option("--t0", t0, "Start time")->capture_default_str();
   cmd.add_option("--t1", t1, "Pathlines: end time")->capture_default_str();
 }
@@ -92,6 +94,18 @@ flow::IntegrationOptions FlowOptions::integration(const flow::VectorField& field
     std::fprintf(stderr, "cycleshade: note: %s is steady: its pathlines are its streamlines\n", field.name().c_str());
   if (auto e = flow::validate(i); !e.empty()) throw std::invalid_argument(e);
   return i;
+}
+
+std::vector<flow::FieldLine> FlowOptions::trace(const flow::VectorField& field) const {
+  const std::vector<flow::Vec3> s = seeds(field);
+  if (streaklines > 0) {
+    if (pathlines) throw std::invalid_argument("--streaklines and --pathlines exclude each other");
+    if (streaklines < 2 || streaklines > 1'000'000) throw std::invalid_argument("--streaklines: 2 to 10^6 releases");
+    FlowOptions p = *this;
+    p.pathlines = true;  // validated as pathlines: an end time after the start
+    return flow::streaklines(field, s, p.integration(field), streaklines);
+  }
+  return flow::trace_all(field, s, integration(field));
 }
 
 }  // namespace cs::app

@@ -17,12 +17,15 @@ struct FlowOptions {
   long long seed = 1;
   double step = 0, tolerance = 0, max_length = 0, t0 = 0, t1 = 10;
   bool pathlines = false;
+  int streaklines = 0;  // > 0: streaklines of this many releases per seed
 
   // `with_seed`: also --seed (render has its own, shared with the study scene).
   void add_to(CLI::App& app, bool with_seed);
   // --seeds, --rake and --random together; 100 random seeds when none is given.
   [[nodiscard]] std::vector<flow::Vec3> seeds(const flow::VectorField& field) const;
   [[nodiscard]] flow::IntegrationOptions integration(const flow::VectorField& field) const;
+  // The lines these options ask for: streamlines, pathlines or streaklines.
+  [[nodiscard]] std::vector<flow::FieldLine> trace(const flow::VectorField& field) const;
 };
 
 // The built-in field of that name; throws std::invalid_argument naming the choices.

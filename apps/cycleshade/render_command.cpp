@@ -110,7 +110,7 @@ geom::Scene field_scene(const RenderOptions& o) {
   const auto field = field_by_name(o.field);
   FlowOptions flow = o.flow;
   if (o.seed >= 0) flow.seed = o.seed;
-  for (flow::FieldLine& line : flow::trace_all(*field, flow.seeds(*field), flow.integration(*field)))
+  for (flow::FieldLine& line : flow.trace(*field))
     if (line.points.size() >= 2) scene.curves.push_back(std::move(line.points));
   if (scene.curves.empty() && scene.meshes.empty())
     throw std::invalid_argument("--field " + o.field + ": no seed gave a line (all outside the domain or stagnant)");

@@ -33,10 +33,8 @@ void run_streamlines(const StreamlineOptions& o) {
   const std::string ext = output.extension().string();
   if (ext != ".vtp" && ext != ".csv") throw std::invalid_argument("-o: " + output.string() + ": expected .vtp or .csv");
   if (!o.flow.seeds_file.empty()) io::ensure_not_same_file(output, o.flow.seeds_file);
-  const std::vector<flow::Vec3> seeds = o.flow.seeds(*field);
-  const flow::IntegrationOptions options = o.flow.integration(*field);
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<flow::FieldLine> lines = flow::trace_all(*field, seeds, options);
+  const std::vector<flow::FieldLine> lines = o.flow.trace(*field);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (ext == ".csv") io::write_lines_csv(output, lines);
   else io::write_lines_vtp(output, lines);
@@ -46,8 +44,8 @@ void run_streamlines(const StreamlineOptions& o) {
     long long steps = 0;
     for (const auto& l : lines) {
       steps += l.steps;
-      if (options.direction != flow::Direction::Backward) ++ends[flow::to_string(l.forward_end)];
-      if (options.direction != flow::Direction::Forward) ++ends[flow::to_string(l.backward_end)];
+      if (l.direction != flow::Direction::Backward) ++ends[flow::to_string(l.forward_end)];
+      if (l.direction != flow::Direction::Forward) ++ends[flow::to_string(l.backward_end)];
     }
     std::fprintf(stderr, "%zu lines, %lld steps in %.3f s; ends:", lines.size(), steps, seconds);
     for (const auto& [why, n] : ends) std::fprintf(stderr, " %s %d", why.c_str(), n);

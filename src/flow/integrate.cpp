@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <glm/geometric.hpp>
 #include <tbb/blocked_range.h>
@@ -262,6 +263,40 @@ std::vector<FieldLine> trace_all(const VectorField& field, const std::vector<Vec
   std::vector<FieldLine> lines(seeds.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, seeds.size()), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t i = r.begin(); i < r.end(); ++i) lines[i] = trace(field, seeds[i], o);
+  });
+  return lines;
+}
+
+std::vector<FieldLine> streaklines(const VectorField& field, const std::vector<Vec3>& seeds,
+                                   const IntegrationOptions& options, int injections) {
+  if (injections < 2 || injections > 1'000'000) throw std::invalid_argument("streaklines need 2 to 10^6 injections");
+  if (!(options.t_end > options.t0)) throw std::invalid_argument("streaklines need an end time after the start time");
+  std::vector<FieldLine> lines(seeds.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, seeds.size()), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i < r.end(); ++i) {
+      FieldLine& line = lines[i];
+      line.direction = Direction::Forward;
+      line.forward_end = Termination::TimeEnd;
+      for (int k = injections - 1; k >= 0; --k) {  // the newest particle first
+        const double release = options.t0 + (options.t_end - options.t0) * k / (injections - 1);
+        Vec3 at = seeds[i];
+        bool alive = field.at(at, release).has_value();
+        if (alive && release < options.t_end) {
+          IntegrationOptions o = options;
+          o.pathline = true;
+          o.direction = Direction::Forward;
+          o.t0 = release;
+          o.max_length = 1e300;  // particles are followed in time, however far they go
+          const FieldLine path = trace(field, seeds[i], o);
+          alive = path.forward_end == Termination::TimeEnd;
+          line.steps += path.steps;
+          at = path.points.back();
+        }
+        if (!alive) continue;
+        line.points.push_back(at);
+        line.times.push_back(release);
+      }
+    }
   });
   return lines;
 }

@@ -267,3 +267,71 @@ TEST(Fields, BuiltinsAreNamedAndDefinedInTheirDomains) {
 
 }  // namespace
 }  // namespace cs::flow
+
+namespace cs::flow {
+namespace {
+
+TEST(Streaklines, InAUniformFieldParticlesLineUpBehindTheSeed) {
+  class Drift final : public VectorField {
+   public:
+    std::optional<Vec3> at(const Vec3& p, double) const override {
+      if (p.x < 0 || p.x > 10 || std::abs(p.y) > 1 || std::abs(p.z) > 1) return std::nullopt;
+      return Vec3{2, 0, 0};
+    }
+    geom::Bounds domain() const override { return {{0, -1, -1}, {10, 1, 1}}; }
+    std::string name() const override { return "drift"; }
+  };
+  IntegrationOptions o;
+  o.t0 = 0;
+  o.t_end = 1;
+  const auto lines = streaklines(Drift(), {{1, 0, 0}}, o, 11);
+  ASSERT_EQ(lines.size(), 1u);
+  ASSERT_EQ(lines[0].points.size(), 11u);
+  // Released at t_k = k / 10, at t = 1 a particle is 2 (1 - t_k) downstream of the seed.
+  for (std::size_t j = 0; j < 11; ++j) {
+    const double release = lines[0].times[j];
+    EXPECT_NEAR(lines[0].points[j].x, 1 + 2 * (1 - release), 1e-9) << j;
+  }
+  EXPECT_NEAR(lines[0].points.front().x, 1.0, 1e-12);  // the newest is at the seed
+}
+
+TEST(Streaklines, InASteadyFieldTheyLieOnTheStreamline) {
+  // The classic identity: for a steady field streaklines, pathlines and streamlines agree.
+  const AbcFlow abc;
+  IntegrationOptions o;
+  o.t0 = 0;
+  o.t_end = 1;
+  o.tolerance = 1e-10;
+  const auto streak = streaklines(abc, {{3, 3, 3}}, o, 6);
+  IntegrationOptions s;
+  s.direction = Direction::Forward;
+  s.tolerance = 1e-10;
+  s.max_segment = 1e-3;
+  s.max_steps = 1'000'000;
+  s.max_length = 10;
+  const FieldLine stream = trace(abc, {3, 3, 3}, s);
+  for (const Vec3& p : streak[0].points) {
+    double nearest = 1e9;
+    for (const Vec3& q : stream.points) nearest = std::min(nearest, glm::length(p - q));
+    EXPECT_LT(nearest, 1e-3) << p.x << "," << p.y << "," << p.z;  // within the streamline's point spacing
+  }
+  // In the unsteady double gyre they do not: the streakline leaves the frozen streamline.
+  const DoubleGyre gyre;
+  IntegrationOptions g = o;
+  g.t_end = 8;
+  const auto gs = streaklines(gyre, {{1.2, 0.3, 0}}, g, 20);
+  IntegrationOptions frozen = s;
+  frozen.t0 = 8;
+  const FieldLine fs = trace(gyre, {1.2, 0.3, 0}, frozen);
+  double worst = 0;
+  for (const Vec3& p : gs[0].points) {
+    double nearest = 1e9;
+    for (const Vec3& q : fs.points) nearest = std::min(nearest, glm::length(p - q));
+    worst = std::max(worst, nearest);
+  }
+  EXPECT_GT(worst, 0.01);
+  EXPECT_THROW((void)streaklines(gyre, {{1, 0.5, 0}}, g, 1), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace cs::flow

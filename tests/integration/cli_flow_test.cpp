@@ -84,6 +84,21 @@ TEST(CliFlow, PathlinesOfTheDoubleGyreEndAtTheEndTime) {
   EXPECT_NEAR(std::stod(rows.back()[5]), 5.0, 1e-9);
 }
 
+TEST(CliFlow, StreaklinesOfTheDoubleGyre) {
+  const fs::path dir = temp_dir();
+  const CliResult r = run_cycleshade({"streamlines", "double-gyre", "--streaklines", "25", "--t1", "6", "--rake",
+                                      "0.9,0.2,0:1.1,0.2,0:2", "-o", (dir / "s.csv").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = csv_rows(dir / "s.csv");
+  ASSERT_GT(rows.size(), 40u);
+  // Release times run from the newest (6) down to the oldest (0) along each line.
+  EXPECT_NEAR(std::stod(rows[1][5]), 6.0, 1e-12);
+  EXPECT_EQ(rows[1][7], "time-end");
+  const CliResult both = run_cycleshade({"streamlines", "double-gyre", "--streaklines", "5", "--pathlines", "-o",
+                                         (dir / "x.csv").string()});
+  EXPECT_NE(both.err.find("exclude"), std::string::npos);
+}
+
 TEST(CliFlow, BadInputIsNamedInOneLine) {
   const fs::path dir = temp_dir();
   std::ofstream(dir / "nan.csv") << "1,2,3\nnan,0,0\n";

@@ -59,4 +59,12 @@ struct FieldLine {
 [[nodiscard]] std::vector<FieldLine> trace_all(const VectorField& field, const std::vector<Vec3>& seeds,
                                                const IntegrationOptions& options);
 
+// Streaklines: at each seed, particles are released at `injections` times evenly from
+// options.t0 to options.t_end (the first at t0, the last at t_end) and carried forward as
+// pathlines to t_end; a streakline is where those particles are at t_end, newest (at the
+// seed) first. Particles that left the field before t_end are dropped. `times` holds each
+// particle's release time.
+[[nodiscard]] std::vector<FieldLine> streaklines(const VectorField& field, const std::vector<Vec3>& seeds,
+                                                 const IntegrationOptions& options, int injections);
+
 }  // namespace cs::flow
