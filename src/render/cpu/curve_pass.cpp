@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include <glm/geometric.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 namespace cs::render {
 namespace {
@@ -38,53 +40,66 @@ void draw_curves(Frame& frame, const std::vector<float>& surface_depth, const ge
   const double half = 0.5 * s.curve_width_px;
   std::vector<Fragment> nearest(static_cast<std::size_t>(frame.width) * frame.height);
 
-  for (std::size_t ci = 0; ci < scene.curves.size(); ++ci) {
-    const auto& curve = scene.curves[ci];
-    if (curve.size() < 2) continue;
-    const std::vector<core::Vec3> tangents = vertex_tangents(curve);
-    for (std::size_t i = 0; i + 1 < curve.size(); ++i) {
-      const auto a = geom::project_to_image(s.camera, cf, frame.width, frame.height, curve[i]);
-      const auto b = geom::project_to_image(s.camera, cf, frame.width, frame.height, curve[i + 1]);
-      if (!a || !b) continue;
-      const double dx = b->x - a->x, dy = b->y - a->y, len2 = dx * dx + dy * dy;
-      const int x0 = std::max(0, static_cast<int>(std::floor(std::min(a->x, b->x) - half - 1)));
-      const int x1 = std::min(frame.width - 1, static_cast<int>(std::ceil(std::max(a->x, b->x) + half + 1)));
-      const int y0 = std::max(0, static_cast<int>(std::floor(std::min(a->y, b->y) - half - 1)));
-      const int y1 = std::min(frame.height - 1, static_cast<int>(std::ceil(std::max(a->y, b->y) + half + 1)));
-      for (int y = y0; y <= y1; ++y)
-        for (int x = x0; x <= x1; ++x) {
-          const double px = x + 0.5 - a->x, py = y + 0.5 - a->y;
-          const double u = len2 > 0 ? std::clamp((px * dx + py * dy) / len2, 0.0, 1.0) : 0.0;
-          const double coverage = std::clamp(half + 0.5 - std::hypot(px - u * dx, py - u * dy), 0.0, 1.0);
-          if (coverage <= 0) continue;
-          // Depth and point along the segment (linear in the image is near enough inside a pixel).
-          const double depth = a->depth + u * (b->depth - a->depth);
-          const std::size_t p = frame.pixel(x, y);
-          if (depth > surface_depth[p]) continue;
-          // Neighbouring segments of one curve meet in a pixel: the one that covers it most
-          // draws it. Otherwise the nearest fragment wins.
-          const Fragment& held = nearest[p];
-          const bool neighbours = held.coverage > 0 && held.curve == ci &&
-                                  (held.segment > i ? held.segment - i : i - held.segment) <= 2;
-          if (neighbours ? coverage <= held.coverage : depth >= held.depth) continue;
-          const core::Vec3 point = curve[i] + u * (curve[i + 1] - curve[i]);
-          core::Vec3 tangent = (1 - u) * tangents[i] + u * tangents[i + 1];
-          const double tl = glm::length(tangent);
-          if (!(tl > 0)) continue;
-          tangent /= tl;
-          const core::Vec3 to_viewer = s.camera.projection == geom::Projection::Orthographic
-                                           ? cf.back
-                                           : glm::normalize(s.camera.eye - point);
-          Fragment& f = nearest[p];
-          f.depth = static_cast<float>(depth);
-          f.coverage = static_cast<float>(coverage);
-          f.curve = ci;
-          f.segment = i;
-          f.tangent = tangent;
-          f.terms = model.shade_curve({tangent, light, to_viewer, cf.up}, {}, !frame.aovs.empty());
-        }
-    }
+  // Bands of rows in parallel: each owns its pixels, so no two threads touch one; every
+  // band walks all segments and keeps what falls in its rows.
+  // Tangents and image positions once, for all bands.
+  std::vector<std::vector<core::Vec3>> tangents_of;
+  std::vector<std::vector<std::optional<geom::ImagePoint>>> image_of;
+  for (const auto& c : scene.curves) {
+    tangents_of.push_back(vertex_tangents(c));
+    auto& im = image_of.emplace_back();
+    for (const core::Vec3& p : c) im.push_back(geom::project_to_image(s.camera, cf, frame.width, frame.height, p));
   }
+  tbb::parallel_for(tbb::blocked_range<int>(0, frame.height, 16), [&](const tbb::blocked_range<int>& rows) {
+    for (std::size_t ci = 0; ci < scene.curves.size(); ++ci) {
+      const auto& curve = scene.curves[ci];
+      if (curve.size() < 2) continue;
+      const std::vector<core::Vec3>& tangents = tangents_of[ci];
+      for (std::size_t i = 0; i + 1 < curve.size(); ++i) {
+        const auto& a = image_of[ci][i];
+        const auto& b = image_of[ci][i + 1];
+        if (!a || !b) continue;
+        const double dx = b->x - a->x, dy = b->y - a->y, len2 = dx * dx + dy * dy;
+        const int x0 = std::max(0, static_cast<int>(std::floor(std::min(a->x, b->x) - half - 1)));
+        const int x1 = std::min(frame.width - 1, static_cast<int>(std::ceil(std::max(a->x, b->x) + half + 1)));
+        const int y0 = std::max(rows.begin(), static_cast<int>(std::floor(std::min(a->y, b->y) - half - 1)));
+        const int y1 = std::min(rows.end() - 1, static_cast<int>(std::ceil(std::max(a->y, b->y) + half + 1)));
+        if (y0 > y1) continue;
+        for (int y = y0; y <= y1; ++y)
+          for (int x = x0; x <= x1; ++x) {
+            const double px = x + 0.5 - a->x, py = y + 0.5 - a->y;
+            const double u = len2 > 0 ? std::clamp((px * dx + py * dy) / len2, 0.0, 1.0) : 0.0;
+            const double coverage = std::clamp(half + 0.5 - std::hypot(px - u * dx, py - u * dy), 0.0, 1.0);
+            if (coverage <= 0) continue;
+            // Depth and point along the segment (linear in the image is near enough inside a pixel).
+            const double depth = a->depth + u * (b->depth - a->depth);
+            const std::size_t p = frame.pixel(x, y);
+            if (depth > surface_depth[p]) continue;
+            // Neighbouring segments of one curve meet in a pixel: the one that covers it most
+            // draws it. Otherwise the nearest fragment wins.
+            const Fragment& held = nearest[p];
+            const bool neighbours = held.coverage > 0 && held.curve == ci &&
+                                    (held.segment > i ? held.segment - i : i - held.segment) <= 2;
+            if (neighbours ? coverage <= held.coverage : depth >= held.depth) continue;
+            const core::Vec3 point = curve[i] + u * (curve[i + 1] - curve[i]);
+            core::Vec3 tangent = (1 - u) * tangents[i] + u * tangents[i + 1];
+            const double tl = glm::length(tangent);
+            if (!(tl > 0)) continue;
+            tangent /= tl;
+            const core::Vec3 to_viewer = s.camera.projection == geom::Projection::Orthographic
+                                             ? cf.back
+                                             : glm::normalize(s.camera.eye - point);
+            Fragment& f = nearest[p];
+            f.depth = static_cast<float>(depth);
+            f.coverage = static_cast<float>(coverage);
+            f.curve = ci;
+            f.segment = i;
+            f.tangent = tangent;
+            f.terms = model.shade_curve({tangent, light, to_viewer, cf.up}, {}, !frame.aovs.empty());
+          }
+      }
+    }
+  });
   for (int y = 0; y < frame.height; ++y)
     for (int x = 0; x < frame.width; ++x) {
       const std::size_t p = frame.pixel(x, y);
