@@ -80,19 +80,5 @@ TEST(CurvePass, SurfacesInFrontHideCurvesAndCurvesInFrontShow) {
   }
 }
 
-TEST(CurvePass, GlRefusesCurvesByName) {
-  geom::Scene scene;
-  scene.curves.push_back(helix());
-  try {
-    auto gl = make_renderer("gl");
-    (void)gl->render(scene, ortho_settings());
-    ADD_FAILURE() << "gl drew curves";
-  } catch (const std::runtime_error& e) {
-    // Either no GL context here, or the refusal by name.
-    const std::string what = e.what();
-    EXPECT_TRUE(what.find("cpu backend") != std::string::npos) << what;
-  }
-}
-
 }  // namespace
 }  // namespace cs::render

@@ -176,6 +176,49 @@ TEST_F(GlParity, ObjectsOfTheirOwnColourAreTintedAlike) {
   EXPECT_GT(f.rgb[3 * left] - f.rgb[3 * left + 2], f.rgb[3 * right] - f.rgb[3 * right + 2] + 0.1f);
 }
 
+TEST_F(GlParity, CurvesAsRibbonsAgreeWithTheCpu) {
+  // A helix 4 px wide, its segments shorter than a pixel on screen, in perspective and
+  // orthographically: at the pixels both backends cover fully, alpha agrees (the same
+  // nearest-point, tube-ranked arithmetic, float against double).
+  geom::Scene scene;
+  std::vector<core::Vec3> helix;
+  for (int i = 0; i <= 600; ++i) {
+    const double t = 6.0 * i / 600;
+    helix.push_back({0.9 * std::cos(2 * t), -1.2 + 0.4 * t, 0.9 * std::sin(2 * t)});
+  }
+  scene.curves.push_back(helix);
+  for (const auto projection : {geom::Projection::Perspective, geom::Projection::Orthographic}) {
+    RenderSettings s;
+    s.width = 160, s.height = 120;
+    s.camera.eye = {0.3, 0.4, 4.5};
+    s.camera.projection = projection;
+    s.shading = *core::preset("default");
+    s.curve_width_px = 4;
+    s.aovs = {Aov::SC, Aov::Alpha, Aov::Mask};
+    const Frame cpu = make_renderer("cpu")->render(scene, s);
+    const Frame gpu = gl_->render(scene, s);
+    int both = 0, only_one = 0, bad = 0;
+    double sum = 0;
+    for (int y = 0; y < s.height; ++y)
+      for (int x = 0; x < s.width; ++x) {
+        const bool c = cpu.aov(x, y, 2) > 0.99f, g = gpu.aov(x, y, 2) > 0.99f;
+        if (c != g) ++only_one;
+        if (!c || !g) continue;
+        ++both;
+        const double d = std::abs(cpu.aov(x, y, 1) - gpu.aov(x, y, 1));
+        sum += d;
+        bad += d > 0.01;
+      }
+    const std::string name = projection == geom::Projection::Perspective ? "perspective" : "orthographic";
+    EXPECT_GT(both, 600) << name;
+    EXPECT_LT(sum / both, 2e-3) << name << ": mean alpha difference";
+    EXPECT_LT(bad, both / 50) << name << ": " << bad << " of " << both;
+    // The cpu's mask is 1 where a ribbon covers half a pixel, gl's alpha is the blended
+    // coverage: they differ on the soft one-pixel fringe, not more.
+    EXPECT_LT(only_one, both / 2) << name;
+  }
+}
+
 TEST_F(GlParity, SupersamplingAveragesLikeTheCpu) {
   const geom::Scene scene = *geom::builtin_scene("sphere");
   RenderSettings s = settings(scene, "default");

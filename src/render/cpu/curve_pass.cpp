@@ -12,9 +12,9 @@ namespace {
 
 // The nearest ribbon fragment of a pixel.
 struct Fragment {
+  float rank = INFINITY;  // the depth that decides visibility (see tube_depth)
   float depth = INFINITY;
   float coverage = 0;
-  std::size_t curve = 0, segment = 0;
   core::ShadingTerms terms;
   core::Vec3 tangent{0};
 };
@@ -28,6 +28,18 @@ std::vector<core::Vec3> vertex_tangents(const std::vector<core::Vec3>& c) {
     t[i] = len > 0 ? d / len : core::Vec3{0};
   }
   return t;
+}
+
+// Ribbons are ranked in depth as tubes would be: a fragment `offset` pixels off the centre
+// line lies deeper by the tube's cross-section, so where segments overlap (a curve seen
+// end-on, the joints) the one whose centre line passes nearest the pixel shows. The GL
+// backend writes the same depth (curve.frag).
+double tube_depth(double depth, double offset_px, double half_px, const geom::Camera& c, int height) {
+  const double pixel = c.projection == geom::Projection::Orthographic
+                           ? c.view_height / height
+                           : depth * 2 * std::tan(0.5 * c.fov_y) / height;
+  const double q = std::min(1.0, offset_px / half_px);
+  return depth + half_px * pixel * (1 - std::sqrt(1 - q * q));
 }
 
 }  // namespace
@@ -69,18 +81,14 @@ void draw_curves(Frame& frame, const std::vector<float>& surface_depth, const ge
           for (int x = x0; x <= x1; ++x) {
             const double px = x + 0.5 - a->x, py = y + 0.5 - a->y;
             const double u = len2 > 0 ? std::clamp((px * dx + py * dy) / len2, 0.0, 1.0) : 0.0;
-            const double coverage = std::clamp(half + 0.5 - std::hypot(px - u * dx, py - u * dy), 0.0, 1.0);
+            const double offset = std::hypot(px - u * dx, py - u * dy);
+            const double coverage = std::clamp(half + 0.5 - offset, 0.0, 1.0);
             if (coverage <= 0) continue;
             // Depth and point along the segment (linear in the image is near enough inside a pixel).
             const double depth = a->depth + u * (b->depth - a->depth);
+            const double rank = tube_depth(depth, offset, half, s.camera, frame.height);
             const std::size_t p = frame.pixel(x, y);
-            if (depth > surface_depth[p]) continue;
-            // Neighbouring segments of one curve meet in a pixel: the one that covers it most
-            // draws it. Otherwise the nearest fragment wins.
-            const Fragment& held = nearest[p];
-            const bool neighbours = held.coverage > 0 && held.curve == ci &&
-                                    (held.segment > i ? held.segment - i : i - held.segment) <= 2;
-            if (neighbours ? coverage <= held.coverage : depth >= held.depth) continue;
+            if (rank > surface_depth[p] || rank >= nearest[p].rank) continue;
             const core::Vec3 point = curve[i] + u * (curve[i + 1] - curve[i]);
             core::Vec3 tangent = (1 - u) * tangents[i] + u * tangents[i + 1];
             const double tl = glm::length(tangent);
@@ -90,10 +98,9 @@ void draw_curves(Frame& frame, const std::vector<float>& surface_depth, const ge
                                              ? cf.back
                                              : glm::normalize(s.camera.eye - point);
             Fragment& f = nearest[p];
+            f.rank = static_cast<float>(rank);
             f.depth = static_cast<float>(depth);
             f.coverage = static_cast<float>(coverage);
-            f.curve = ci;
-            f.segment = i;
             f.tangent = tangent;
             f.terms = model.shade_curve({tangent, light, to_viewer, cf.up}, {}, !frame.aovs.empty());
           }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
+#include <tuple>
 #include <cmath>
 #include <stdexcept>
 
@@ -107,6 +108,7 @@ glm::mat4 view_projection(const geom::Camera& c, const geom::CameraFrame& f, int
 struct MeshBuffers {
   GLuint vao = 0, positions = 0, normals = 0, indices = 0;
   GLuint shading_ubo = 0;  // the object's own (tinted) parameters; 0: the frame's
+  GLuint extra[3]{};       // curves: tangents, sides, the other end's tangents
   GLsizei count = 0;
   bool has_normals = false;
 };
@@ -138,9 +140,56 @@ MeshBuffers upload(const geom::TriangleMesh& m) {
   return b;
 }
 
+// The scene's curves as ribbon quads (curve.vert): four vertices a segment, two at each end.
+MeshBuffers upload_curves(const std::vector<std::vector<core::Vec3>>& curves) {
+  std::vector<glm::vec3> position, other, tangent, other_tangent;
+  std::vector<glm::vec2> side;  // (edge of the ribbon -1 | +1, end: +1 at a, -1 at b)
+  std::vector<std::uint32_t> indices;
+  for (const auto& c : curves) {
+    if (c.size() < 2) continue;
+    const auto tangent_at = [&](std::size_t i) {
+      const glm::dvec3 d = c[std::min(i + 1, c.size() - 1)] - c[i > 0 ? i - 1 : 0];
+      const double len = glm::length(d);
+      return glm::vec3(len > 0 ? d / len : glm::dvec3(0));
+    };
+    for (std::size_t i = 0; i + 1 < c.size(); ++i) {
+      const auto base = static_cast<std::uint32_t>(position.size());
+      // Ends a (i) and b (i + 1); at b the image direction to the other end flips, so does the side.
+      for (const auto& [here, there, end_sign] : {std::tuple{i, i + 1, 1.0f}, std::tuple{i + 1, i, -1.0f}})
+        for (float edge : {-1.0f, 1.0f}) {
+          position.emplace_back(c[here]);
+          other.emplace_back(c[there]);
+          tangent.push_back(tangent_at(here));
+          other_tangent.push_back(tangent_at(there));
+          side.emplace_back(edge, end_sign);
+        }
+      // Vertices: a-, a+, b-, b+ (edges in one frame: curve.vert flips b's image direction back).
+      indices.insert(indices.end(), {base, base + 1, base + 2, base + 1, base + 3, base + 2});
+    }
+  }
+  MeshBuffers b;
+  glCreateVertexArrays(1, &b.vao);
+  b.positions = vec3_attribute(b.vao, 0, position);
+  b.normals = vec3_attribute(b.vao, 1, other);
+  b.extra[0] = vec3_attribute(b.vao, 2, tangent);
+  b.extra[2] = vec3_attribute(b.vao, 4, other_tangent);
+  glCreateBuffers(1, &b.extra[1]);
+  glNamedBufferStorage(b.extra[1], static_cast<GLsizeiptr>(side.size() * sizeof(glm::vec2)), side.data(), 0);
+  glVertexArrayVertexBuffer(b.vao, 3, b.extra[1], 0, sizeof(glm::vec2));
+  glEnableVertexArrayAttrib(b.vao, 3);
+  glVertexArrayAttribFormat(b.vao, 3, 2, GL_FLOAT, GL_FALSE, 0);
+  glVertexArrayAttribBinding(b.vao, 3, 3);
+  glCreateBuffers(1, &b.indices);
+  glNamedBufferStorage(b.indices, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(), 0);
+  glVertexArrayElementBuffer(b.vao, b.indices);
+  b.count = static_cast<GLsizei>(indices.size());
+  if (glGetError() == GL_OUT_OF_MEMORY) throw std::runtime_error("curves do not fit into GPU memory");
+  return b;
+}
+
 void release(MeshBuffers& b) {
-  const GLuint buffers[] = {b.positions, b.normals, b.indices, b.shading_ubo};
-  glDeleteBuffers(4, buffers);
+  const GLuint buffers[] = {b.positions, b.normals, b.indices, b.shading_ubo, b.extra[0], b.extra[1], b.extra[2]};
+  glDeleteBuffers(7, buffers);
   glDeleteVertexArrays(1, &b.vao);
 }
 
@@ -149,7 +198,7 @@ void release(MeshBuffers& b) {
 // Programs by variant (see shading.glsl), compiled on first use.
 struct GlRenderer::State {
   struct Programs {
-    std::unique_ptr<GlProgram> raycast, mesh;
+    std::unique_ptr<GlProgram> raycast, mesh, curve;
   };
   std::map<std::pair<int, bool>, Programs> variants;
   GLuint empty_vao = 0;
@@ -166,6 +215,10 @@ struct GlRenderer::State {
       mesh.push_back("mesh.frag");
       p.raycast = std::make_unique<GlProgram>("raycast", std::vector<std::string>{"fullscreen.vert"}, raycast, d);
       p.mesh = std::make_unique<GlProgram>("mesh", std::vector<std::string>{"mesh.vert"}, mesh, d);
+      auto curve = kFragmentCommon;
+      curve.push_back("curve.frag");
+      p.curve = std::make_unique<GlProgram>("curve", std::vector<std::string>{"frame_params.glsl", "curve.vert"},
+                                            curve, d);
     }
     return p;
   }
@@ -229,6 +282,7 @@ class GlRenderer::Prepared {
     if (glGetError() == GL_OUT_OF_MEMORY || glCheckNamedFramebufferStatus(fbo_, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw std::runtime_error("cannot allocate a " + std::to_string(s.width) + "x" + std::to_string(s.height) +
                                " frame on the GPU");
+    if (!scene.curves.empty()) curves_ = upload_curves(scene.curves);
     for (const auto& m : scene.meshes) {
       meshes_.push_back(upload(m));
       if (m.colour) {  // an object of its own colour draws with its own parameter block
@@ -241,6 +295,7 @@ class GlRenderer::Prepared {
 
   ~Prepared() {
     for (MeshBuffers& b : meshes_) release(b);
+    if (curves_.vao) release(curves_);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glDeleteFramebuffers(1, &fbo_);
     glDeleteRenderbuffers(1, &depth_);
@@ -300,6 +355,19 @@ class GlRenderer::Prepared {
         glDrawElements(GL_TRIANGLES, b.count, GL_UNSIGNED_INT, nullptr);
       }
     }
+    if (curves_.vao) {
+      // Ribbons after the surfaces, depth-tested; their soft edges blend into the colour
+      // only (the AOV attachments take the fragment as it is).
+      glBindBufferBase(GL_UNIFORM_BUFFER, 0, ubo_[0]);
+      bind_samplers(*programs_.curve);
+      glUniformMatrix4fv(programs_.curve->uniform("view_projection"), 1, GL_FALSE, &vp[0][0]);
+      glUniform1f(programs_.curve->uniform("half_width"), static_cast<float>(0.5 * s_.curve_width_px));
+      glEnablei(GL_BLEND, 0);
+      glBlendFuncSeparatei(0, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+      glBindVertexArray(curves_.vao);
+      glDrawElements(GL_TRIANGLES, curves_.count, GL_UNSIGNED_INT, nullptr);
+      glDisablei(GL_BLEND, 0);
+    }
   }
 
   // Attachment `i` as RGBA floats, rows bottom-up as GL gives them.
@@ -320,6 +388,7 @@ class GlRenderer::Prepared {
   double near_ = 0, far_ = 1;
   GLuint ubo_[2]{}, textures_[3]{}, targets_[kAttachments]{}, depth_ = 0, fbo_ = 0;
   std::vector<MeshBuffers> meshes_;
+  MeshBuffers curves_;  // vao 0: no curves
   std::vector<float> pixels_;
 };
 
@@ -330,15 +399,11 @@ void check_supported(const RenderSettings& s) {
   if (s.exact_normals)
     throw std::runtime_error("exact normals are evaluated by the cpu backend only (use --backend cpu)");
 }
-void check_supported(const geom::Scene& scene) {
-  if (!scene.curves.empty())
-    throw std::runtime_error("curves are drawn by the cpu backend only so far (use --backend cpu)");
-}
+
 }  // namespace
 
 Frame GlRenderer::render(const geom::Scene& scene, const RenderSettings& s) {
   check_supported(s);
-  check_supported(scene);
   context_->make_current();
   Prepared prepared(*state_, scene, s);
   Frame frame(s.width, s.height, s.aovs);
@@ -391,7 +456,6 @@ Frame GlRenderer::render(const geom::Scene& scene, const RenderSettings& s) {
 
 double GlRenderer::seconds_per_frame(const geom::Scene& scene, const RenderSettings& s, int warmup, int frames) {
   check_supported(s);
-  check_supported(scene);
   context_->make_current();
   Prepared prepared(*state_, scene, s);
   for (int k = 0; k < warmup; ++k) prepared.draw(0);

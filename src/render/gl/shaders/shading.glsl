@@ -30,10 +30,27 @@ vec4 pattern_arguments(vec3 n, vec3 l, vec3 v, vec3 u) {
   return vec4(rv, pattern_argument(rv, use_arccos), hatch, defined);
 }
 
-Terms shade(vec3 n, vec3 l, vec3 v, vec3 u, vec2 levels) {
+// Curves (core::ShadingModel::curve_arguments): R.V from Eq. 7, the hatch from Eq. 8.
+vec4 curve_pattern_arguments(vec3 t, vec3 l, vec3 v, vec3 u) {
+  float lt = clamp(dot(l, t), -1.0, 1.0), vt = clamp(dot(v, t), -1.0, 1.0);
+  float rv = clamp(sqrt(max(0.0, 1.0 - lt * lt)) * sqrt(max(0.0, 1.0 - vt * vt)) - lt * vt, -1.0, 1.0);
+  bool use_arccos = P.flags.x == 1;
+  float hatch = 0.0, defined = 0.0;
+#if CS_NEEDS_HATCH
+  vec3 a = cross(v, t), b = cross(v, u);
+  float la = length(a), lb = length(b);
+  if (la > 1e-12 && lb > 1e-12) {
+    hatch = pattern_argument(abs(dot(a, b)) / (la * lb), use_arccos);
+    defined = 1.0;
+  }
+#endif
+  return vec4(rv, pattern_argument(rv, use_arccos), hatch, defined);
+}
+
+// The terms from the pattern arguments `a` and the diffuse cosine (surfaces and curves).
+Terms shade_terms(vec4 a, float diffuse_cosine, vec2 levels) {
   Terms t;
-  t.n_dot_l = dot(n, l);
-  vec4 a = pattern_arguments(n, l, v, u);
+  t.n_dot_l = diffuse_cosine;
   float rv = a.x;
   t.alpha = P.flags.x == 1 ? a.y : acos(rv);  // with arccos on, the cycle argument is alpha
 #if CS_NEEDS_CYCLE
@@ -74,7 +91,18 @@ Terms shade(vec3 n, vec3 l, vec3 v, vec3 u, vec2 levels) {
     float w = P.cycle_terms.y * d + (1.0 - P.cycle_terms.y);
     colour += P.cycle_terms.x * w * pattern;
   }
-  if (P.flags.y == 1 && dot(n, v) < P.silhouette.w) colour = P.silhouette.rgb;
   t.colour = clamp(colour, 0.0, 1.0);
   return t;
+}
+
+Terms shade(vec3 n, vec3 l, vec3 v, vec3 u, vec2 levels) {
+  Terms t = shade_terms(pattern_arguments(n, l, v, u), dot(n, l), levels);
+  if (P.flags.y == 1 && dot(n, v) < P.silhouette.w) t.colour = P.silhouette.rgb;
+  return t;
+}
+
+// The illuminated lines' diffuse term sqrt(1 - (L.T)^2) in place of N.L; no silhouettes.
+Terms shade_curve(vec3 t, vec3 l, vec3 v, vec3 u, vec2 levels) {
+  float lt = clamp(dot(l, t), -1.0, 1.0);
+  return shade_terms(curve_pattern_arguments(t, l, v, u), sqrt(1.0 - lt * lt), levels);
 }

@@ -1,0 +1,35 @@
+flat in vec3 end_a, end_b, tangent_a, tangent_b;
+flat in vec2 pixel_a, pixel_b;
+uniform float half_width;
+uniform mat4 view_projection;
+void main() {
+  // The point of the segment's image nearest this pixel, as cpu/curve_pass.cpp.
+  vec2 d = pixel_b - pixel_a, p = gl_FragCoord.xy - pixel_a;
+  float len2 = dot(d, d);
+  float u = len2 > 0.0 ? clamp(dot(p, d) / len2, 0.0, 1.0) : 0.0;
+  float offset = length(p - u * d);
+  float coverage = clamp(half_width + 0.5 - offset, 0.0, 1.0);
+  if (coverage <= 0.0) discard;
+  vec3 point = mix(end_a, end_b, u);
+  vec3 t3 = mix(tangent_a, tangent_b, u);
+  if (!(length(t3) > 0.0)) discard;
+  vec3 tangent = normalize(t3);
+  vec3 dir = F.projection.x > 0.5 ? -F.back.xyz : normalize(point - F.eye.xyz);
+  // Depth linear along the segment's image (as the cpu pass), ranked as a tube.
+  float depth_a = dot(end_a - F.eye.xyz, -F.back.xyz), depth_b = dot(end_b - F.eye.xyz, -F.back.xyz);
+  float depth = mix(depth_a, depth_b, u);
+  float pixel = 2.0 * F.projection.y / F.viewport.y * (F.projection.x > 0.5 ? 1.0 : depth);
+  float q = min(1.0, offset / half_width);
+  float rank = depth + half_width * pixel * (1.0 - sqrt(1.0 - q * q));
+  vec3 ranked = F.eye.xyz + (F.projection.x > 0.5 ? point - F.eye.xyz + (rank - depth) * -F.back.xyz
+                                                   : (point - F.eye.xyz) * (rank / depth));
+  vec4 clip = view_projection * vec4(ranked, 1.0);
+  gl_FragDepth = 0.5 * clip.z / clip.w + 0.5;
+  Terms s = shade_curve(tangent, F.light.xyz, -dir, F.up.xyz, vec2(0.0));
+  out_colour = vec4(s.colour, coverage);  // blended by coverage (attachment 0 only)
+#if CS_AOVS
+  out_terms = vec4(s.s_c, s.s_h, s.fade, s.alpha);
+  out_normal = vec4(s.n_dot_l, tangent);
+  out_depth = vec4(depth, 0.0, 0.0, 0.0);
+#endif
+}
