@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include <cs/flow/analytic_fields.h>
+#include <cs/flow/even_seeding.h>
 #include <cs/flow/seeding.h>
 #include <cs/io/points_csv.h>
 #include <cs/io/vtk_field.h>
@@ -32,6 +33,8 @@ void FlowOptions::add_to(CLI::App& cmd, bool with_seed) {
   cmd.add_option("--max-steps", max_steps, "Most steps per direction")->capture_default_str();
   cmd.add_option("--direction", direction, "forward | backward | both")->capture_default_str();
   cmd.add_flag("--pathlines", pathlines, "Pathlines of an unsteady field from --t0 to --t1 (else streamlines at --t0)");
+  cmd.add_option("--even", even,
+                 "Evenly spaced streamlines this far apart (Jobard-Lefer in 3D), seeded by the program");
   cmd.add_option("--streaklines", streaklines,
                  "Streaklines: N particles released at each seed from --t0 to --t1, where they are at --t1");
   cmd.add_option("--t0", t0, "Start time")->capture_default_str();
@@ -97,6 +100,17 @@ flow::IntegrationOptions FlowOptions::integration(const flow::VectorField& field
 }
 
 std::vector<flow::FieldLine> FlowOptions::trace(const flow::VectorField& field) const {
+  if (even != 0) {
+    if (!seeds_file.empty() || !rake.empty() || random >= 0 || streaklines > 0 || pathlines)
+      throw std::invalid_argument("--even seeds the lines itself: not with --seeds, --rake, --random, --streaklines or --pathlines");
+    const double diagonal = 2 * field.domain().radius();
+    if (!(even > diagonal * 1e-4 && even < diagonal))
+      throw std::invalid_argument("--even: between 1e-4 of the domain's diagonal and the diagonal");
+    flow::EvenSpacing e;
+    e.separation = even;
+    e.seed = static_cast<std::uint64_t>(seed);
+    return flow::evenly_spaced_lines(field, integration(field), e);
+  }
   const std::vector<flow::Vec3> s = seeds(field);
   if (streaklines > 0) {
     if (pathlines) throw std::invalid_argument("--streaklines and --pathlines exclude each other");

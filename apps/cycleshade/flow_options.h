@@ -18,6 +18,7 @@ struct FlowOptions {
   double step = 0, tolerance = 0, max_length = 0, t0 = 0, t1 = 10;
   bool pathlines = false;
   int streaklines = 0;  // > 0: streaklines of this many releases per seed
+  double even = 0;      // > 0: evenly spaced streamlines this far apart (instead of seeds)
 
   // `with_seed`: also --seed (render has its own, shared with the study scene).
   void add_to(CLI::App& app, bool with_seed);

@@ -335,3 +335,54 @@ TEST(Streaklines, InASteadyFieldTheyLieOnTheStreamline) {
 
 }  // namespace
 }  // namespace cs::flow
+
+#include <cs/flow/even_seeding.h>
+
+namespace cs::flow {
+namespace {
+
+TEST(EvenSpacing, LinesKeepTheirDistanceAndFillTheDomain) {
+  // A swirl in the unit cube that also converges on its axis: lines wind around z and
+  // crowd as they go, so they must be cut to stay the test distance apart; and every part
+  // of the domain must still have a line near it.
+  class Swirl final : public VectorField {
+   public:
+    std::optional<Vec3> at(const Vec3& p, double) const override {
+      if (p.x < 0 || p.x > 1 || p.y < 0 || p.y > 1 || p.z < 0 || p.z > 1) return std::nullopt;
+      return Vec3{-(p.y - 0.5) - 0.8 * (p.x - 0.5), p.x - 0.5 - 0.8 * (p.y - 0.5), 0.3};
+    }
+    geom::Bounds domain() const override { return {{0, 0, 0}, {1, 1, 1}}; }
+    std::string name() const override { return "swirl"; }
+  };
+  const Swirl swirl;
+  EvenSpacing e;
+  e.separation = 0.2;
+  IntegrationOptions o;
+  o.max_length = 3;
+  const auto lines = evenly_spaced_lines(swirl, o, e);
+  ASSERT_GT(lines.size(), 5u);
+  double closest = 1e9;
+  for (std::size_t a = 0; a < lines.size(); ++a)
+    for (std::size_t b = a + 1; b < lines.size(); ++b)
+      for (const Vec3& p : lines[a].points)
+        for (const Vec3& q : lines[b].points) closest = std::min(closest, glm::length(p - q));
+  EXPECT_GE(closest, 0.5 * e.separation - 1e-9);
+  int far = 0;
+  const auto probes = random_in_box(swirl.domain(), 400, 99);
+  for (const Vec3& p : probes) {
+    double d = 1e9;
+    for (const auto& l : lines)
+      for (const Vec3& q : l.points) d = std::min(d, glm::length(p - q));
+    far += d > 1.5 * e.separation;
+  }
+  EXPECT_LT(far, 8) << far << " of 400 probes far from every line";
+  // The same lines every time.
+  const auto again = evenly_spaced_lines(swirl, o, e);
+  ASSERT_EQ(again.size(), lines.size());
+  EXPECT_EQ(again.back().points, lines.back().points);
+  e.test_ratio = 0;
+  EXPECT_THROW((void)evenly_spaced_lines(swirl, o, e), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace cs::flow

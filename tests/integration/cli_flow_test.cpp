@@ -99,6 +99,18 @@ TEST(CliFlow, StreaklinesOfTheDoubleGyre) {
   EXPECT_NE(both.err.find("exclude"), std::string::npos);
 }
 
+TEST(CliFlow, EvenlySpacedLines) {
+  const fs::path dir = temp_dir();
+  const CliResult r = run_cycleshade({"streamlines", "tornado", "--even", "0.1", "-o", (dir / "e.csv").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = csv_rows(dir / "e.csv");
+  EXPECT_GT(std::stoi(rows.back()[0]), 10);  // more than ten lines
+  const CliResult mixed = run_cycleshade({"streamlines", "tornado", "--even", "0.1", "--random", "5", "-o",
+                                          (dir / "x.csv").string()});
+  EXPECT_NE(mixed.exit_code, 0);
+  EXPECT_NE(mixed.err.find("--even"), std::string::npos);
+}
+
 TEST(CliFlow, BadInputIsNamedInOneLine) {
   const fs::path dir = temp_dir();
   std::ofstream(dir / "nan.csv") << "1,2,3\nnan,0,0\n";
