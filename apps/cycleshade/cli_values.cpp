@@ -50,4 +50,10 @@ std::pair<int, int> parse_size(const std::string& option, const std::string& tex
   return {static_cast<int>(v[0]), static_cast<int>(v[1])};
 }
 
+std::string join(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& x : names) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
 }  // namespace cs::app

@@ -2,10 +2,14 @@
 // Parsing the command line's compound values; each throws std::invalid_argument with a
 // message that names the option and what was expected.
 #include <string>
+#include <vector>
 
 #include <cs/core/math.h>
 
 namespace cs::app {
+
+// "a, b, c": a list of names for a message or a help text.
+[[nodiscard]] std::string join(const std::vector<std::string>& names);
 
 // "x,y,z" -> vector.
 [[nodiscard]] core::Vec3 parse_vec3(const std::string& option, const std::string& text);

@@ -12,14 +12,6 @@
 #include "cli_values.h"
 
 namespace cs::app {
-namespace {
-std::string join(const std::vector<std::string>& v) {
-  std::string s;
-  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
-  return s;
-}
-}  // namespace
-
 void FlowOptions::add_to(CLI::App& cmd, bool with_seed) {
   cmd.add_option("--seeds", seeds_file, "Seed points, a CSV file of x,y,z lines");
   cmd.add_option("--rake", rake, "Seeds on a line: x,y,z:x,y,z:N");

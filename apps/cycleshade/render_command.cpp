@@ -52,12 +52,6 @@ struct RenderOptions {
   ShadingOptions shading;
 };
 
-std::string join(const std::vector<std::string>& v) {
-  std::string s;
-  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
-  return s;
-}
-
 std::vector<render::Aov> parse_aovs(const std::string& list) {
   std::vector<render::Aov> out;
   std::stringstream ss(list);

@@ -277,11 +277,6 @@ void sew(TopoDS_Shape& shape, std::vector<std::pair<TopoDS_Shape, glm::vec3>>& c
 
 }  // namespace
 
-bool is_cad_file(const fs::path& file) {
-  const std::string e = lower_extension(file);
-  return e == ".step" || e == ".stp" || e == ".iges" || e == ".igs" || e == ".brep" || e == ".brp";
-}
-
 void CadModel::Impl::index() {
   TopExp::MapShapes(shape, TopAbs_SOLID, solids);
   TopExp::MapShapes(shape, TopAbs_FACE, faces);

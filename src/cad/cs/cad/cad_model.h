@@ -14,9 +14,6 @@
 
 namespace cs::cad {
 
-// True for the extensions read here: .step .stp .iges .igs .brep .brp (any case).
-[[nodiscard]] bool is_cad_file(const std::filesystem::path& file);
-
 struct TessellationOptions {
   // Largest distance between a triangle and its surface, model units; 0: 0.1% of the
   // part's bounding-box diagonal.
