@@ -8,7 +8,8 @@ add_library(cs_geom
   triangle_mesh.cpp
   builtin_scenes.cpp
   benchmark_scenes.cpp
-  smooth_normals.cpp)
+  smooth_normals.cpp
+  polyline_tangents.cpp)
 add_library(cs::geom ALIAS cs_geom)
 target_include_directories(cs_geom PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cs_geom PUBLIC cs::core)

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "segment_pixels.h"
+
 namespace cs::render {
 
 void draw_lines(Frame& frame, const geom::Camera& camera, const std::vector<geom::Polyline>& lines,
@@ -23,27 +25,18 @@ void draw_lines(Frame& frame, const geom::Camera& camera, const std::vector<geom
       const auto a = geom::project_to_image(camera, cf, frame.width, frame.height, line.points[i]);
       const auto b = geom::project_to_image(camera, cf, frame.width, frame.height, line.points[i + 1]);
       if (!a || !b) continue;
-      const double dx = b->x - a->x, dy = b->y - a->y, len2 = dx * dx + dy * dy;
-      const int x0 = std::max(0, static_cast<int>(std::floor(std::min(a->x, b->x) - half - 1)));
-      const int x1 = std::min(frame.width - 1, static_cast<int>(std::ceil(std::max(a->x, b->x) + half + 1)));
-      const int y0 = std::max(0, static_cast<int>(std::floor(std::min(a->y, b->y) - half - 1)));
-      const int y1 = std::min(frame.height - 1, static_cast<int>(std::ceil(std::max(a->y, b->y) + half + 1)));
-      for (int y = y0; y <= y1; ++y)
-        for (int x = x0; x <= x1; ++x) {
-          const double px = x + 0.5 - a->x, py = y + 0.5 - a->y;
-          const double s = len2 > 0 ? std::clamp((px * dx + py * dy) / len2, 0.0, 1.0) : 0.0;
-          const double dist = std::hypot(px - s * dx, py - s * dy);
-          const double c = std::clamp(half + 0.5 - dist, 0.0, 1.0);
-          if (c <= 0) continue;
-          const float surface = frame.aov(x, y, dc);
-          const double depth = a->depth + s * (b->depth - a->depth);
-          if (surface > 0 && depth > surface + style.depth_tolerance + 1e-4 * surface) continue;
-          const std::size_t p = frame.pixel(x, y);
-          if (c > coverage[p]) {
-            coverage[p] = static_cast<float>(c);
-            colour[p] = line.colour;
-          }
+      // Coverage falls from 1 to 0 over the pixel outside half the width.
+      for_each_pixel_near(*a, *b, half + 0.5, frame.width, 0, frame.height, [&](int x, int y, double u, double offset) {
+        const double c = std::clamp(half + 0.5 - offset, 0.0, 1.0);
+        const float surface = frame.aov(x, y, dc);
+        const double depth = a->depth + u * (b->depth - a->depth);
+        if (surface > 0 && depth > surface + style.depth_tolerance + 1e-4 * surface) return;
+        const std::size_t p = frame.pixel(x, y);
+        if (c > coverage[p]) {
+          coverage[p] = static_cast<float>(c);
+          colour[p] = line.colour;
         }
+      });
     }
   for (std::size_t p = 0; p < coverage.size(); ++p)
     for (int ch = 0; ch < 3; ++ch) {

@@ -84,3 +84,21 @@ TEST(WeldVertices, ManyVerticesWeldLikeAGrid) {
 
 }  // namespace
 }  // namespace cs::geom
+
+#include <cs/geom/polyline_tangents.h>
+
+namespace cs::geom {
+namespace {
+
+TEST(PolylineTangents, CentralInsideOneSidedAtTheEndsZeroWhereDegenerate) {
+  const auto t = polyline_tangents({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {1, 1, 0}});
+  ASSERT_EQ(t.size(), 4u);
+  EXPECT_NEAR(glm::length(t[0] - Vec3{1, 0, 0}), 0.0, 1e-12);
+  EXPECT_NEAR(glm::length(t[1] - glm::normalize(Vec3{1, 1, 0})), 0.0, 1e-12);  // (p2 - p0)
+  EXPECT_NEAR(glm::length(t[2] - Vec3{0, 1, 0}), 0.0, 1e-12);                   // (p3 - p1)
+  EXPECT_EQ(t[3], Vec3{0});                                                       // p3 == p2
+  EXPECT_TRUE(polyline_tangents({}).empty());
+}
+
+}  // namespace
+}  // namespace cs::geom

@@ -7,6 +7,10 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <cs/geom/polyline_tangents.h>
+
+#include "segment_pixels.h"
+
 namespace cs::render {
 namespace {
 
@@ -18,17 +22,6 @@ struct Fragment {
   core::ShadingTerms terms;
   core::Vec3 tangent{0};
 };
-
-// Per-vertex tangents: central differences inside, one-sided at the ends.
-std::vector<core::Vec3> vertex_tangents(const std::vector<core::Vec3>& c) {
-  std::vector<core::Vec3> t(c.size(), core::Vec3{0});
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    const core::Vec3 d = c[std::min(i + 1, c.size() - 1)] - c[i > 0 ? i - 1 : 0];
-    const double len = glm::length(d);
-    t[i] = len > 0 ? d / len : core::Vec3{0};
-  }
-  return t;
-}
 
 // Ribbons are ranked in depth as tubes would be: a fragment `offset` pixels off the centre
 // line lies deeper by the tube's cross-section, so where segments overlap (a curve seen
@@ -58,7 +51,7 @@ void draw_curves(Frame& frame, const std::vector<float>& surface_depth, const ge
   std::vector<std::vector<core::Vec3>> tangents_of;
   std::vector<std::vector<std::optional<geom::ImagePoint>>> image_of;
   for (const auto& c : scene.curves) {
-    tangents_of.push_back(vertex_tangents(c));
+    tangents_of.push_back(geom::polyline_tangents(c));
     auto& im = image_of.emplace_back();
     for (const core::Vec3& p : c) im.push_back(geom::project_to_image(s.camera, cf, frame.width, frame.height, p));
   }
@@ -71,39 +64,29 @@ void draw_curves(Frame& frame, const std::vector<float>& surface_depth, const ge
         const auto& a = image_of[ci][i];
         const auto& b = image_of[ci][i + 1];
         if (!a || !b) continue;
-        const double dx = b->x - a->x, dy = b->y - a->y, len2 = dx * dx + dy * dy;
-        const int x0 = std::max(0, static_cast<int>(std::floor(std::min(a->x, b->x) - half - 1)));
-        const int x1 = std::min(frame.width - 1, static_cast<int>(std::ceil(std::max(a->x, b->x) + half + 1)));
-        const int y0 = std::max(rows.begin(), static_cast<int>(std::floor(std::min(a->y, b->y) - half - 1)));
-        const int y1 = std::min(rows.end() - 1, static_cast<int>(std::ceil(std::max(a->y, b->y) + half + 1)));
-        if (y0 > y1) continue;
-        for (int y = y0; y <= y1; ++y)
-          for (int x = x0; x <= x1; ++x) {
-            const double px = x + 0.5 - a->x, py = y + 0.5 - a->y;
-            const double u = len2 > 0 ? std::clamp((px * dx + py * dy) / len2, 0.0, 1.0) : 0.0;
-            const double offset = std::hypot(px - u * dx, py - u * dy);
-            const double coverage = std::clamp(half + 0.5 - offset, 0.0, 1.0);
-            if (coverage <= 0) continue;
-            // Depth and point along the segment (linear in the image is near enough inside a pixel).
-            const double depth = a->depth + u * (b->depth - a->depth);
-            const double rank = tube_depth(depth, offset, half, s.camera, frame.height);
-            const std::size_t p = frame.pixel(x, y);
-            if (rank > surface_depth[p] || rank >= nearest[p].rank) continue;
-            const core::Vec3 point = curve[i] + u * (curve[i + 1] - curve[i]);
-            core::Vec3 tangent = (1 - u) * tangents[i] + u * tangents[i + 1];
-            const double tl = glm::length(tangent);
-            if (!(tl > 0)) continue;
-            tangent /= tl;
-            const core::Vec3 to_viewer = s.camera.projection == geom::Projection::Orthographic
-                                             ? cf.back
-                                             : glm::normalize(s.camera.eye - point);
-            Fragment& f = nearest[p];
-            f.rank = static_cast<float>(rank);
-            f.depth = static_cast<float>(depth);
-            f.coverage = static_cast<float>(coverage);
-            f.tangent = tangent;
-            f.terms = model.shade_curve({tangent, light, to_viewer, cf.up}, {}, !frame.aovs.empty());
-          }
+        for_each_pixel_near(*a, *b, half + 0.5, frame.width, rows.begin(), rows.end(),
+                            [&](int x, int y, double u, double offset) {
+          const double coverage = std::clamp(half + 0.5 - offset, 0.0, 1.0);
+          // Depth and point along the segment (linear in the image is near enough inside a pixel).
+          const double depth = a->depth + u * (b->depth - a->depth);
+          const double rank = tube_depth(depth, offset, half, s.camera, frame.height);
+          const std::size_t p = frame.pixel(x, y);
+          if (rank > surface_depth[p] || rank >= nearest[p].rank) return;
+          const core::Vec3 point = curve[i] + u * (curve[i + 1] - curve[i]);
+          core::Vec3 tangent = (1 - u) * tangents[i] + u * tangents[i + 1];
+          const double tl = glm::length(tangent);
+          if (!(tl > 0)) return;
+          tangent /= tl;
+          const core::Vec3 to_viewer = s.camera.projection == geom::Projection::Orthographic
+                                           ? cf.back
+                                           : glm::normalize(s.camera.eye - point);
+          Fragment& f = nearest[p];
+          f.rank = static_cast<float>(rank);
+          f.depth = static_cast<float>(depth);
+          f.coverage = static_cast<float>(coverage);
+          f.tangent = tangent;
+          f.terms = model.shade_curve({tangent, light, to_viewer, cf.up}, {}, !frame.aovs.empty());
+        });
       }
     }
   });

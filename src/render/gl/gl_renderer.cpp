@@ -14,6 +14,7 @@
 #include <glm/mat4x4.hpp>
 
 #include <cs/core/mapping_table.h>
+#include <cs/geom/polyline_tangents.h>
 
 #include "../cpu/cpu_renderer.h"
 #include "gl_context.h"
@@ -147,11 +148,7 @@ MeshBuffers upload_curves(const std::vector<std::vector<core::Vec3>>& curves) {
   std::vector<std::uint32_t> indices;
   for (const auto& c : curves) {
     if (c.size() < 2) continue;
-    const auto tangent_at = [&](std::size_t i) {
-      const glm::dvec3 d = c[std::min(i + 1, c.size() - 1)] - c[i > 0 ? i - 1 : 0];
-      const double len = glm::length(d);
-      return glm::vec3(len > 0 ? d / len : glm::dvec3(0));
-    };
+    const std::vector<core::Vec3> tangents = geom::polyline_tangents(c);  // as the cpu pass
     for (std::size_t i = 0; i + 1 < c.size(); ++i) {
       const auto base = static_cast<std::uint32_t>(position.size());
       // Ends a (i) and b (i + 1); at b the image direction to the other end flips, so does the side.
@@ -159,8 +156,8 @@ MeshBuffers upload_curves(const std::vector<std::vector<core::Vec3>>& curves) {
         for (float edge : {-1.0f, 1.0f}) {
           position.emplace_back(c[here]);
           other.emplace_back(c[there]);
-          tangent.push_back(tangent_at(here));
-          other_tangent.push_back(tangent_at(there));
+          tangent.emplace_back(tangents[here]);
+          other_tangent.emplace_back(tangents[there]);
           side.emplace_back(edge, end_sign);
         }
       // Vertices: a-, a+, b-, b+ (edges in one frame: curve.vert flips b's image direction back).
