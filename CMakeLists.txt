@@ -26,6 +26,14 @@ find_package(OpenEXR REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(assimp REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(ZLIB REQUIRED)
+# NRRD through teem, the format's reference library. Debian's TeemConfig.cmake exports a
+# target pointing into its build tree, so the library is found directly.
+find_library(TEEM_LIBRARY teem REQUIRED)
+find_path(TEEM_INCLUDE_DIR teem/nrrd.h REQUIRED)
+add_library(teem::teem UNKNOWN IMPORTED)
+set_target_properties(teem::teem PROPERTIES IMPORTED_LOCATION ${TEEM_LIBRARY} INTERFACE_INCLUDE_DIRECTORIES ${TEEM_INCLUDE_DIR})
 
 # CAD files through Open CASCADE (scripts/install-deps installs it; builds go on without).
 option(CS_WITH_OCCT "Read STEP, IGES and BREP through Open CASCADE" ON)

@@ -49,7 +49,8 @@ cs_test(io_test unit
   io/preset_json_test.cpp
   io/mesh_import_test.cpp
   io/vtk_field_test.cpp
-  LIBS cs::io assimp::assimp)
+  io/grid_readers_test.cpp
+  LIBS cs::io assimp::assimp ZLIB::ZLIB)
 
 cs_test(render_test unit
   render/cpu_renderer_test.cpp

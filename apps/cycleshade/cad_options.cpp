@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cs/io/file_extension.h>
 #include <cs/io/io_error.h>
 #if CS_HAVE_CAD
 #include <cs/cad/cad_model.h>
@@ -37,8 +38,7 @@ void CadOptions::add_continuity_to(CLI::App& app) {
 }
 
 bool is_cad_file(const std::string& file) {
-  std::string e = fs::path(file).extension().string();
-  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string e = io::lower_extension(file);
   return e == ".step" || e == ".stp" || e == ".iges" || e == ".igs" || e == ".brep" || e == ".brp";
 }
 

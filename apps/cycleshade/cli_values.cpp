@@ -57,3 +57,11 @@ std::string join(const std::vector<std::string>& names) {
 }
 
 }  // namespace cs::app
+
+namespace cs::app {
+std::string format_number(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", x);
+  return b;
+}
+}  // namespace cs::app

@@ -10,6 +10,8 @@ namespace cs::app {
 
 // "a, b, c": a list of names for a message or a help text.
 [[nodiscard]] std::string join(const std::vector<std::string>& names);
+// A number as a person writes it: 0.5, 2, 1e-06.
+[[nodiscard]] std::string format_number(double x);
 
 // "x,y,z" -> vector.
 [[nodiscard]] core::Vec3 parse_vec3(const std::string& option, const std::string& text);

@@ -1,5 +1,6 @@
 #include "flow_options.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -7,7 +8,7 @@
 #include <cs/flow/even_seeding.h>
 #include <cs/flow/seeding.h>
 #include <cs/io/points_csv.h>
-#include <cs/io/vtk_field.h>
+#include <cs/io/field_file.h>
 
 #include "cli_values.h"
 
@@ -29,18 +30,20 @@ void FlowOptions::add_to(CLI::App& cmd, bool with_seed) {
                  "Evenly spaced streamlines this far apart (Jobard-Lefer in 3D), seeded by the program");
   cmd.add_option("--streaklines", streaklines,
                  "Streaklines: N particles released at each seed from --t0 to --t1, where they are at --t1");
-  cmd.add_option("--t0", t0, "Start time")->capture_default_str();
-  cmd.add_option("--t1", t1, "Pathlines: end time")->capture_default_str();
+  cmd.add_option("--t0", t0, "Start time (default 0, or a time series' first time)");
+  cmd.add_option("--t1", t1, "Pathlines: end time (default 10, or a time series' last time)");
+  cmd.add_option("--time-step", time_step, "Numbered field files (U_###.vti): time between step numbers")
+      ->capture_default_str();
 }
 
-std::shared_ptr<const flow::VectorField> field_by_name(const std::string& name) {
+std::shared_ptr<const flow::VectorField> field_by_name(const std::string& name, double time_step) {
   if (auto f = flow::builtin_field(name)) return f;
-  if (std::filesystem::path(name).extension() == ".vtk")
-    return std::make_shared<flow::GridField>(io::read_vtk_structured_points(name));
+  if (io::is_field_file(name)) return io::read_vector_field(name, {time_step});
   if (std::filesystem::exists(name))
-    throw std::invalid_argument(name + ": only VTK legacy STRUCTURED_POINTS files (.vtk) are read so far; "
-                                "built-in fields: " + join(flow::builtin_field_names()));
-  throw std::invalid_argument("unknown field '" + name + "' (built in: " + join(flow::builtin_field_names()) + ")");
+    throw std::invalid_argument(name + ": not a field format cycleshade reads (.vti, .vtk, .nrrd, .nhdr, .pvd, or a "
+                                "numbered pattern like U_###.vti)");
+  throw std::invalid_argument("unknown field '" + name + "' (built in: " + join(flow::builtin_field_names()) +
+                              "; or a .vti, .vtk, .nrrd, .nhdr or .pvd file)");
 }
 
 std::vector<flow::Vec3> FlowOptions::seeds(const flow::VectorField& field) const {
@@ -83,8 +86,14 @@ flow::IntegrationOptions FlowOptions::integration(const flow::VectorField& field
   i.max_length = max_length;
   i.max_steps = max_steps;
   i.pathline = pathlines;
-  i.t0 = t0;
-  i.t_end = t1;
+  // A time series covers its own times: they are the defaults, and pathlines stay inside.
+  const auto range = field.time_range();
+  i.t0 = std::isnan(t0) ? (range ? range->first : 0.0) : t0;
+  i.t_end = std::isnan(t1) ? (range ? range->second : 10.0) : t1;
+  if (range && (i.t0 < range->first || i.t0 > range->second || ((pathlines || streaklines > 0) &&
+                                                              (i.t_end < range->first || i.t_end > range->second))))
+    throw std::invalid_argument(field.name() + " covers the times " + format_number(range->first) + " to " +
+                                format_number(range->second) + ": --t0 and --t1 must lie inside");
   if (pathlines && field.steady())
     std::fprintf(stderr, "cycleshade: note: %s is steady: its pathlines are its streamlines\n", field.name().c_str());
   if (auto e = flow::validate(i); !e.empty()) throw std::invalid_argument(e);

@@ -1,5 +1,6 @@
 #pragma once
 // Seeding and integration options shared by `streamlines` and `render --field`.
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -15,7 +16,9 @@ struct FlowOptions {
   std::string seeds_file, rake, integrator = "rk45", direction = "both";
   int random = -1, max_steps = 10000;
   long long seed = 1;
-  double step = 0, tolerance = 0, max_length = 0, t0 = 0, t1 = 10;
+  double step = 0, tolerance = 0, max_length = 0;
+  double t0 = NAN, t1 = NAN;  // NaN: the default (0 and 10, or a time series' range)
+  double time_step = 1;
   bool pathlines = false;
   int streaklines = 0;  // > 0: streaklines of this many releases per seed
   double even = 0;      // > 0: evenly spaced streamlines this far apart (instead of seeds)
@@ -30,6 +33,6 @@ struct FlowOptions {
 };
 
 // The built-in field of that name; throws std::invalid_argument naming the choices.
-[[nodiscard]] std::shared_ptr<const flow::VectorField> field_by_name(const std::string& name);
+[[nodiscard]] std::shared_ptr<const flow::VectorField> field_by_name(const std::string& name, double time_step = 1);
 
 }  // namespace cs::app

@@ -17,6 +17,7 @@
 #include <cs/geom/builtin_scenes.h>
 #include <cs/io/atomic_write.h>
 #include <cs/io/image_writers.h>
+#include <cs/io/file_extension.h>
 #include <cs/io/io_error.h>
 #include <cs/io/mesh_import.h>
 #include <cs/io/preset_json.h>
@@ -101,7 +102,7 @@ geom::Scene field_scene(const RenderOptions& o) {
   if (!o.scene.empty()) throw std::invalid_argument("--field goes with a MODEL or alone, not with --scene");
   geom::Scene scene;
   if (!o.model.empty()) scene = model_scene(o);
-  const auto field = field_by_name(o.field);
+  const auto field = field_by_name(o.field, o.flow.time_step);
   FlowOptions flow = o.flow;
   if (o.seed >= 0) flow.seed = o.seed;
   for (flow::FieldLine& line : flow.trace(*field))
@@ -182,8 +183,7 @@ render::RenderSettings make_settings(const RenderOptions& o, const geom::Scene& 
 // Fails before any work if `file` could not be written, or is one of the inputs.
 void check_output(const std::string& option, const fs::path& file, const std::vector<std::string>& extensions,
                   const RenderOptions& o) {
-  std::string ext = file.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string ext = io::lower_extension(file);
   bool ok = false;
   for (const auto& e : extensions) ok = ok || ext == e;
   if (!ok) throw std::invalid_argument(option + ": " + file.string() + ": expected a file ending in " + join(extensions));

@@ -34,6 +34,7 @@
 #include <XCAFDoc_DocumentTool.hxx>
 #include <XCAFDoc_ShapeTool.hxx>
 
+#include <cs/io/file_extension.h>
 #include <cs/io/io_error.h>
 
 #include "cad_impl.h"
@@ -42,11 +43,7 @@ namespace cs::cad {
 namespace fs = std::filesystem;
 namespace {
 
-std::string lower_extension(const fs::path& file) {
-  std::string e = file.extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return e;
-}
+using io::lower_extension;
 
 // Open CASCADE prints its own progress and statistics on stdout, where cycleshade prints
 // the files it wrote: silence it once.

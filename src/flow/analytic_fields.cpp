@@ -1,5 +1,6 @@
 #include "cs/flow/analytic_fields.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -49,9 +50,30 @@ GridField::GridField(const Vec3& origin, const Vec3& spacing, const glm::ivec3& 
                      std::vector<unsigned char> mask, std::string name)
     : origin_(origin), spacing_(spacing), dims_(dims), values_(std::move(values)), mask_(std::move(mask)),
       name_(std::move(name)) {
-  if (dims.x < 2 || dims.y < 2 || dims.z < 2) throw std::invalid_argument(name_ + ": a grid needs at least 2 samples an axis");
   if (!(spacing.x > 0 && spacing.y > 0 && spacing.z > 0)) throw std::invalid_argument(name_ + ": grid spacing must be positive");
-  const std::size_t n = static_cast<std::size_t>(dims.x) * dims.y * dims.z;
+  check();
+}
+
+GridField::GridField(std::array<std::vector<double>, 3> axes, std::vector<Vec3> values, std::vector<unsigned char> mask,
+                     std::string name)
+    : dims_(static_cast<int>(axes[0].size()), static_cast<int>(axes[1].size()), static_cast<int>(axes[2].size())),
+      axes_(std::move(axes)), values_(std::move(values)), mask_(std::move(mask)), name_(std::move(name)) {
+  for (int a = 0; a < 3; ++a) {
+    const auto& x = axes_[static_cast<std::size_t>(a)];
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (!std::isfinite(x[i]) || (i > 0 && !(x[i] > x[i - 1])))
+        throw std::invalid_argument(name_ + ": the coordinates of axis " + std::to_string(a) + " must increase strictly");
+    if (!x.empty()) {
+      origin_[a] = x.front();
+      spacing_[a] = (x.back() - x.front()) / static_cast<double>(std::max<std::size_t>(1, x.size() - 1));
+    }
+  }
+  check();
+}
+
+void GridField::check() const {
+  if (dims_.x < 2 || dims_.y < 2 || dims_.z < 2) throw std::invalid_argument(name_ + ": a grid needs at least 2 samples an axis");
+  const std::size_t n = static_cast<std::size_t>(dims_.x) * dims_.y * dims_.z;
   if (values_.size() != n)
     throw std::invalid_argument(name_ + ": " + std::to_string(values_.size()) + " vectors for a grid of " + std::to_string(n));
   if (!mask_.empty() && mask_.size() != n) throw std::invalid_argument(name_ + ": mask size does not match the grid");
@@ -76,12 +98,29 @@ GridField GridField::sample(const VectorField& field, const geom::Bounds& box, c
 
 geom::Bounds GridField::domain() const { return {origin_, origin_ + spacing_ * Vec3(dims_ - 1)}; }
 
+bool GridField::locate(int axis, double x, int& cell, double& fraction) const {
+  const int n = dims_[axis];
+  const auto& coords = axes_[static_cast<std::size_t>(axis)];
+  if (coords.empty()) {
+    const double g = (x - origin_[axis]) / spacing_[axis];
+    if (!(g >= 0 && g <= n - 1)) return false;
+    cell = std::min(static_cast<int>(g), n - 2);  // the last cell on the far face
+    fraction = g - cell;
+    return true;
+  }
+  if (!(x >= coords.front() && x <= coords.back())) return false;
+  const auto above = std::upper_bound(coords.begin(), coords.end(), x);
+  cell = std::clamp(static_cast<int>(above - coords.begin()) - 1, 0, n - 2);
+  const auto c = static_cast<std::size_t>(cell);
+  fraction = (x - coords[c]) / (coords[c + 1] - coords[c]);
+  return true;
+}
+
 std::optional<Vec3> GridField::at(const Vec3& p, double) const {
-  const Vec3 g = (p - origin_) / spacing_;
-  if (!(g.x >= 0 && g.y >= 0 && g.z >= 0 && g.x <= dims_.x - 1 && g.y <= dims_.y - 1 && g.z <= dims_.z - 1))
-    return std::nullopt;
-  const glm::ivec3 c = glm::min(glm::ivec3(g), dims_ - 2);  // the cell, the last one on the far faces
-  const Vec3 f = g - Vec3(c);
+  glm::ivec3 c;
+  Vec3 f;
+  for (int a = 0; a < 3; ++a)
+    if (!locate(a, p[a], c[a], f[a])) return std::nullopt;
   Vec3 v{0};
   for (int corner = 0; corner < 8; ++corner) {
     const glm::ivec3 o{corner & 1, (corner >> 1) & 1, (corner >> 2) & 1};

@@ -9,9 +9,13 @@ add_library(cs_io
   bench_report.cpp
   line_export.cpp
   points_csv.cpp
-  vtk_field.cpp)
+  grid_data.cpp
+  vtk_legacy_grid.cpp
+  vti_reader.cpp
+  nrrd_reader.cpp
+  field_file.cpp)
 add_library(cs::io ALIAS cs_io)
 target_include_directories(cs_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cs_io PUBLIC cs::core cs::geom cs::flow
-  PRIVATE PNG::PNG OpenEXR::OpenEXR nlohmann_json::nlohmann_json assimp::assimp)
+  PRIVATE PNG::PNG OpenEXR::OpenEXR nlohmann_json::nlohmann_json assimp::assimp pugixml::pugixml ZLIB::ZLIB teem::teem)
 cs_set_warnings(cs_io)

@@ -14,6 +14,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "cs/io/file_extension.h"
 #include "cs/io/io_error.h"
 
 #include <cs/geom/smooth_normals.h>
@@ -153,8 +154,7 @@ std::vector<geom::TriangleMesh> import_meshes(const std::filesystem::path& file,
     options.warning(std::to_string(degenerate) + " degenerate (zero-area) triangles skipped");
   // An STL's normals are its facets' (every corner of a facet has the facet's normal):
   // they would keep every triangle apart. Smooth normals with creases are computed instead.
-  std::string ext = file.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string ext = lower_extension(file);
   for (geom::TriangleMesh& m : meshes) {
     if (ext == ".stl") m.normals.clear();
     if (!usable_normals(m)) m.normals.clear();

@@ -128,7 +128,7 @@ TEST(CliFlow, BadInputIsNamedInOneLine) {
       {{"abc", "--max-steps", "0"}, "max steps"},
       {{"abc", "--step", "-1"}, "step"},
       {{"double-gyre", "--pathlines", "--t1", "0"}, "end time"},
-      {{(dir / "nan.csv").string()}, "only VTK legacy"},
+      {{(dir / "nan.csv").string()}, "not a field format"},
       {{(dir / "missing.vtk").string()}, "no such file"},
   };
   for (auto [args, text] : cases) {

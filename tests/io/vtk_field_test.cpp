@@ -1,7 +1,7 @@
 // VTK legacy STRUCTURED_POINTS fields: files written here (ASCII and big-endian BINARY),
 // broken ones, and the motorbike case of ../shared/data when it is there.
 #include <cs/io/io_error.h>
-#include <cs/io/vtk_field.h>
+#include <cs/io/field_file.h>
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -35,6 +35,8 @@ void put_big_endian_float(std::string& s, float v) {
   std::memcpy(&b, &v, 4);
   for (int i = 3; i >= 0; --i) s.push_back(static_cast<char>((b >> (8 * i)) & 0xFF));
 }
+
+flow::GridField read_vtk_structured_points(const fs::path& f) { return grid_vector_field(read_vtk_legacy_grid(f), f); }
 
 fs::path write(const fs::path& dir, const std::string& name, const std::string& bytes) {
   std::ofstream(dir / name, std::ios::binary) << bytes;
@@ -80,11 +82,11 @@ TEST(VtkField, BrokenFilesAreNamed) {
   const std::string good = ascii_field(false);
   EXPECT_NE(error_of("short.vtk", good.substr(0, good.size() - 20)).find("ends early"), std::string::npos);
   EXPECT_NE(error_of("text.vtk", "hello\n").find("not a VTK legacy file"), std::string::npos);
-  EXPECT_NE(error_of("grid.vtk", std::string(kHeader) + "ASCII\nDATASET UNSTRUCTURED_GRID\n").find("not read yet"),
+  EXPECT_NE(error_of("grid.vtk", std::string(kHeader) + "ASCII\nDATASET UNSTRUCTURED_GRID\n").find("not a grid this reader knows"),
             std::string::npos);
   std::string nan = good;
   nan.replace(nan.find("VECTORS U float\n") + 16, 1, "nan");
-  EXPECT_NE(error_of("nan.vtk", nan).find("non-finite"), std::string::npos);
+  EXPECT_NE(error_of("nan.vtk", nan).find("is not finite at point 0"), std::string::npos);
   std::string wrong = good;
   wrong.replace(wrong.find("POINT_DATA 12"), 13, "POINT_DATA 13");
   EXPECT_NE(error_of("count.vtk", wrong).find("does not match"), std::string::npos);

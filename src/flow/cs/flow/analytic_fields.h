@@ -1,6 +1,7 @@
 #pragma once
 // The built-in fields (issue 6): ABC flow, Crawfis' tornado, the double gyre (unsteady),
 // and a field sampled on a grid whose resolution changes across a plane (paper Fig. 2, 12).
+#include <array>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -52,13 +53,16 @@ class DoubleGyre final : public VectorField {
   double a_, eps_, omega_;
 };
 
-// Samples of a field on a regular grid, trilinearly interpolated: continuous, but its
-// derivative jumps at every cell face. Cells with a masked corner are outside.
+// Samples of a field on a regular or rectilinear grid, trilinearly interpolated: continuous,
+// but its derivative jumps at every cell face. Cells with a masked corner are outside.
 class GridField final : public VectorField {
  public:
   // dims: samples per axis (each >= 2); values: dims.x * dims.y * dims.z, x fastest.
   GridField(const Vec3& origin, const Vec3& spacing, const glm::ivec3& dims, std::vector<Vec3> values,
             std::vector<unsigned char> mask = {}, std::string name = "grid");
+  // A rectilinear grid: the sample coordinates of each axis, strictly increasing.
+  GridField(std::array<std::vector<double>, 3> axes, std::vector<Vec3> values, std::vector<unsigned char> mask = {},
+            std::string name = "grid");
   // `field` sampled at the grid points.
   static GridField sample(const VectorField& field, const geom::Bounds& box, const glm::ivec3& dims);
   [[nodiscard]] std::optional<Vec3> at(const Vec3& p, double t) const override;
@@ -66,8 +70,13 @@ class GridField final : public VectorField {
   [[nodiscard]] std::string name() const override { return name_; }
 
  private:
+  void check() const;
+  // The cell index and the fraction inside it along `axis`, or false outside.
+  bool locate(int axis, double x, int& cell, double& fraction) const;
+
   Vec3 origin_, spacing_;
   glm::ivec3 dims_;
+  std::array<std::vector<double>, 3> axes_;  // empty where the grid is uniform
   std::vector<Vec3> values_;
   std::vector<unsigned char> mask_;  // empty, or 1 where a sample is fluid
   std::string name_;

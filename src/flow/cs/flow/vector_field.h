@@ -3,6 +3,7 @@
 // defined. Steady fields ignore the time.
 #include <optional>
 #include <string>
+#include <utility>
 
 #include <cs/core/math.h>
 #include <cs/geom/ray.h>
@@ -19,6 +20,8 @@ class VectorField {
   [[nodiscard]] virtual std::optional<Vec3> at(const Vec3& p, double t) const = 0;
   [[nodiscard]] virtual geom::Bounds domain() const = 0;
   [[nodiscard]] virtual bool steady() const { return true; }
+  // The times a sampled unsteady field covers (a time series); nullopt: any time.
+  [[nodiscard]] virtual std::optional<std::pair<double, double>> time_range() const { return std::nullopt; }
   [[nodiscard]] virtual std::string name() const = 0;
 };
 

@@ -1,11 +1,9 @@
-#include "cs/io/vtk_field.h"
+#include "cs/io/grid_data.h"
 
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 
 #include "cs/io/io_error.h"
 
@@ -117,18 +115,27 @@ std::vector<double> values(Reader& r, bool binary, const std::string& type, std:
 
 }  // namespace
 
-flow::GridField read_vtk_structured_points(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (!std::filesystem::exists(file, ec)) throw IoError(file, "no such file");
-  if (std::filesystem::is_directory(file, ec)) throw IoError(file, "is a directory");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw IoError(file, "cannot be opened for reading");
-  const auto size = std::filesystem::file_size(file, ec);
-  if (size == 0) throw IoError(file, "is empty");
-  std::string bytes(size, '\0');
-  in.read(bytes.data(), static_cast<std::streamsize>(size));
-  Reader r(file, std::move(bytes));
+namespace {
 
+GridArray read_array(Reader& r, bool binary, std::string name, const std::string& type, int components,
+                     std::size_t points) {
+  const std::vector<double> v = values(r, binary, type, points * static_cast<std::size_t>(components));
+  GridArray a{std::move(name), components, {}};
+  a.values.assign(v.begin(), v.end());
+  return a;
+}
+
+std::vector<double> coordinates(Reader& r, bool binary, int expected, const std::string& axis) {
+  const long long n = r.integer(1, 100000, axis + "_COORDINATES");
+  if (n != expected) r.fail(axis + "_COORDINATES has " + std::to_string(n) + " values for DIMENSIONS " + std::to_string(expected));
+  const std::string type = r.word();
+  return values(r, binary, type, static_cast<std::size_t>(n));
+}
+
+}  // namespace
+
+GridData read_vtk_legacy_grid(const std::filesystem::path& file) {
+  Reader r(file, read_file_bytes(file));
   if (r.line().rfind("# vtk DataFile", 0) != 0) r.fail("not a VTK legacy file (no '# vtk DataFile' line)");
   (void)r.line();  // title
   const std::string format = upper(r.word());
@@ -136,42 +143,41 @@ flow::GridField read_vtk_structured_points(const std::filesystem::path& file) {
   const bool binary = format == "BINARY";
   if (upper(r.word()) != "DATASET") r.fail("expected DATASET");
   const std::string dataset = upper(r.word());
-  if (dataset != "STRUCTURED_POINTS")
-    r.fail("dataset " + dataset.substr(0, 40) + " is not read yet (STRUCTURED_POINTS is)");
-  glm::ivec3 dims{0};
-  flow::Vec3 origin{0}, spacing{1};
+  const bool rectilinear = dataset == "RECTILINEAR_GRID";
+  if (dataset != "STRUCTURED_POINTS" && !rectilinear)
+    r.fail("dataset " + dataset.substr(0, 40) + " is not a grid this reader knows (STRUCTURED_POINTS, RECTILINEAR_GRID)");
+  GridData g;
   bool have_dims = false;
   std::size_t points = 0;
-  std::vector<flow::Vec3> vectors;
-  std::vector<unsigned char> mask;
   while (!r.done()) {
     const std::string key = upper(r.word());
     if (key == "DIMENSIONS") {
-      for (int a = 0; a < 3; ++a) dims[a] = static_cast<int>(r.integer(2, 100000, "DIMENSIONS"));
+      for (int a = 0; a < 3; ++a) g.dims[a] = static_cast<int>(r.integer(1, 100000, "DIMENSIONS"));
       have_dims = true;
-    } else if (key == "ORIGIN") {
-      origin = {r.number(), r.number(), r.number()};
-    } else if (key == "SPACING" || key == "ASPECT_RATIO") {
-      spacing = {r.number(), r.number(), r.number()};
+    } else if (key == "ORIGIN" && !rectilinear) {
+      g.origin = {r.number(), r.number(), r.number()};
+    } else if ((key == "SPACING" || key == "ASPECT_RATIO") && !rectilinear) {
+      g.spacing = {r.number(), r.number(), r.number()};
+    } else if (rectilinear && (key == "X_COORDINATES" || key == "Y_COORDINATES" || key == "Z_COORDINATES")) {
+      if (!have_dims) r.fail(key + " before DIMENSIONS");
+      const int a = key[0] - 'X';
+      g.axes[static_cast<std::size_t>(a)] = coordinates(r, binary, g.dims[a], key.substr(0, 1));
     } else if (key == "POINT_DATA") {
       points = static_cast<std::size_t>(r.integer(1, 1LL << 34, "POINT_DATA"));
       if (!have_dims) r.fail("POINT_DATA before DIMENSIONS");
-      if (points != static_cast<std::size_t>(dims.x) * dims.y * dims.z)
-        r.fail("POINT_DATA " + std::to_string(points) + " does not match DIMENSIONS");
+      if (points != g.points()) r.fail("POINT_DATA " + std::to_string(points) + " does not match DIMENSIONS");
+    } else if (key == "CELL_DATA") {
+      r.fail("CELL_DATA is not read (give the field as POINT_DATA)");
     } else if (key == "VECTORS") {
       if (points == 0) r.fail("VECTORS before POINT_DATA");
-      (void)r.word();  // name
+      std::string name = r.word();
       const std::string type = r.word();
-      const std::vector<double> v = values(r, binary, type, 3 * points);
-      vectors.resize(points);
-      for (std::size_t i = 0; i < points; ++i) {
-        vectors[i] = {v[3 * i], v[3 * i + 1], v[3 * i + 2]};
-        if (!std::isfinite(v[3 * i]) || !std::isfinite(v[3 * i + 1]) || !std::isfinite(v[3 * i + 2]))
-          r.fail("non-finite vector at point " + std::to_string(i));
-      }
+      if (g.active_vectors.empty()) g.active_vectors = name;
+      g.arrays.push_back(read_array(r, binary, std::move(name), type, 3, points));
     } else if (key == "SCALARS") {
       if (points == 0) r.fail("SCALARS before POINT_DATA");
-      const std::string name = r.word(), type = r.word();
+      std::string name = r.word();
+      const std::string type = r.word();
       // An optional component count, then LOOKUP_TABLE on its own line.
       std::string next = r.word();
       int components = 1;
@@ -182,20 +188,19 @@ flow::GridField read_vtk_structured_points(const std::filesystem::path& file) {
       }
       if (upper(next) != "LOOKUP_TABLE") r.fail("SCALARS " + name + ": expected LOOKUP_TABLE");
       (void)r.word();  // table name
-      const std::vector<double> v = values(r, binary, type, points * static_cast<std::size_t>(components));
-      if (name == "mask") {
-        mask.resize(points);
-        for (std::size_t i = 0; i < points; ++i) mask[i] = v[i * static_cast<std::size_t>(components)] != 0 ? 1 : 0;
-      }
+      if (g.active_scalars.empty()) g.active_scalars = name;
+      g.arrays.push_back(read_array(r, binary, std::move(name), type, components, points));
     } else {
-      r.fail("unexpected '" + key.substr(0, 40) + "' (this reader knows DIMENSIONS, ORIGIN, SPACING, POINT_DATA, VECTORS, SCALARS)");
+      r.fail("unexpected '" + key.substr(0, 40) + "' (this reader knows DIMENSIONS, ORIGIN, SPACING, " +
+             "X/Y/Z_COORDINATES, POINT_DATA, VECTORS, SCALARS)");
     }
   }
   if (!have_dims) r.fail("no DIMENSIONS");
-  if (vectors.empty()) r.fail("no VECTORS in the point data");
-  if (!(spacing.x > 0 && spacing.y > 0 && spacing.z > 0) || !std::isfinite(origin.x + origin.y + origin.z))
-    r.fail("SPACING must be positive and ORIGIN finite");
-  return flow::GridField(origin, spacing, dims, std::move(vectors), std::move(mask), file.stem().string());
+  if (rectilinear)
+    for (int a = 0; a < 3; ++a)
+      if (g.axes[static_cast<std::size_t>(a)].empty()) r.fail(std::string(1, static_cast<char>('X' + a)) + "_COORDINATES missing");
+  check_grid(g, file);
+  return g;
 }
 
 }  // namespace cs::io

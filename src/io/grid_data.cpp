@@ -1,0 +1,80 @@
+#include "cs/io/grid_data.h"
+
+#include <cmath>
+#include <fstream>
+
+#include "cs/io/file_extension.h"
+#include "cs/io/io_error.h"
+
+namespace cs::io {
+
+const GridArray* GridData::find(const std::string& name) const {
+  for (const GridArray& a : arrays)
+    if (a.name == name) return &a;
+  return nullptr;
+}
+
+const GridArray* GridData::vectors() const {
+  if (const GridArray* a = find(active_vectors); a && a->components == 3) return a;
+  for (const GridArray& a : arrays)
+    if (a.components == 3) return &a;
+  return nullptr;
+}
+
+const GridArray* GridData::mask() const {
+  for (const char* name : {"mask", "vtkValidPointMask"})
+    if (const GridArray* a = find(name); a && a->components == 1) return a;
+  return nullptr;
+}
+
+void check_grid(const GridData& g, const std::filesystem::path& file) {
+  for (int a = 0; a < 3; ++a)
+    if (g.dims[a] < 1) throw IoError(file, "a grid dimension is " + std::to_string(g.dims[a]));
+  for (int a = 0; a < 3; ++a) {
+    const auto& x = g.axes[static_cast<std::size_t>(a)];
+    if (x.empty()) {
+      if (!(g.spacing[a] > 0) || !std::isfinite(g.spacing[a]) || !std::isfinite(g.origin[a]))
+        throw IoError(file, "spacing must be positive and the origin finite");
+      continue;
+    }
+    if (x.size() != static_cast<std::size_t>(g.dims[a]))
+      throw IoError(file, "axis " + std::to_string(a) + " has " + std::to_string(x.size()) + " coordinates for " +
+                              std::to_string(g.dims[a]) + " samples");
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (!std::isfinite(x[i]) || (i > 0 && !(x[i] > x[i - 1])))
+        throw IoError(file, "the coordinates of axis " + std::to_string(a) + " do not increase strictly");
+  }
+  for (const GridArray& a : g.arrays)
+    if (a.values.size() != g.points() * static_cast<std::size_t>(a.components))
+      throw IoError(file, "array '" + a.name + "' has " + std::to_string(a.values.size()) + " values for " +
+                              std::to_string(g.points()) + " points of " + std::to_string(a.components));
+}
+
+std::string read_file_bytes(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) throw IoError(file, "no such file");
+  if (std::filesystem::is_directory(file, ec)) throw IoError(file, "is a directory");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw IoError(file, "cannot be opened for reading");
+  const auto size = std::filesystem::file_size(file, ec);
+  if (ec) throw IoError(file, "cannot be read: " + ec.message());
+  if (size == 0) throw IoError(file, "is empty");
+  std::string bytes(size, '\0');
+  if (!in.read(bytes.data(), static_cast<std::streamsize>(size))) throw IoError(file, "cannot be read");
+  return bytes;
+}
+
+bool is_grid_file(const std::filesystem::path& file) {
+  const std::string e = lower_extension(file);
+  return e == ".vti" || e == ".vtk" || e == ".nrrd" || e == ".nhdr";
+}
+
+GridData read_grid(const std::filesystem::path& file) {
+  const std::string e = lower_extension(file);
+  if (e == ".vti") return read_vti(file);
+  if (e == ".vtk") return read_vtk_legacy_grid(file);
+  if (e == ".nrrd" || e == ".nhdr") return read_nrrd(file);
+  throw IoError(file, "is not a grid format cycleshade reads (.vti, .vtk, .nrrd, .nhdr)");
+}
+
+}  // namespace cs::io
