@@ -13,4 +13,7 @@ target_link_libraries(cycleshade PRIVATE cs::core cs::geom cs::flow cs::io cs::r
 if(TARGET cs::cad)
   target_link_libraries(cycleshade PRIVATE cs::cad)
 endif()
+if(TARGET cs::ugrid)
+  target_link_libraries(cycleshade PRIVATE cs::ugrid)
+endif()
 cs_set_warnings(cycleshade)

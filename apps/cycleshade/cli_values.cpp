@@ -1,5 +1,6 @@
 #include "cli_values.h"
 
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
@@ -48,6 +49,15 @@ std::pair<int, int> parse_size(const std::string& option, const std::string& tex
       throw std::invalid_argument(option + ": width and height must be whole numbers from 1 to " +
                                   std::to_string(kMaxSide) + ", got '" + text + "'");
   return {static_cast<int>(v[0]), static_cast<int>(v[1])};
+}
+
+std::array<int, 3> parse_dims(const std::string& option, const std::string& text) {
+  const auto v = numbers(option, text, 'x', 3, "NXxNYxNZ such as 128x64x64");
+  for (double d : v)
+    if (d != std::floor(d) || d < 2 || d > 4096)
+      throw std::invalid_argument(option + ": each dimension must be a whole number from 2 to 4096, got '" + text + "'");
+  if (v[0] * v[1] * v[2] > 2e9) throw std::invalid_argument(option + ": " + text + " is too many samples");
+  return {static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[2])};
 }
 
 std::string join(const std::vector<std::string>& names) {

@@ -1,6 +1,7 @@
 #pragma once
 // Parsing the command line's compound values; each throws std::invalid_argument with a
 // message that names the option and what was expected.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,8 @@ namespace cs::app {
 [[nodiscard]] core::Vec3 parse_vec3(const std::string& option, const std::string& text);
 // "WxH" -> width, height (each 1 .. 100000).
 [[nodiscard]] std::pair<int, int> parse_size(const std::string& option, const std::string& text);
+// "NXxNYxNZ", each 2..4096.
+[[nodiscard]] std::array<int, 3> parse_dims(const std::string& option, const std::string& text);
 // "a,b" -> pair of numbers.
 [[nodiscard]] std::pair<double, double> parse_pair(const std::string& option, const std::string& text);
 

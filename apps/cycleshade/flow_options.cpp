@@ -9,6 +9,10 @@
 #include <cs/flow/seeding.h>
 #include <cs/io/points_csv.h>
 #include <cs/io/field_file.h>
+#include <cs/io/file_extension.h>
+#if CS_HAVE_UGRID
+#include <cs/ugrid/unstructured_field.h>
+#endif
 
 #include "cli_values.h"
 
@@ -32,18 +36,48 @@ void FlowOptions::add_to(CLI::App& cmd, bool with_seed) {
                  "Streaklines: N particles released at each seed from --t0 to --t1, where they are at --t1");
   cmd.add_option("--t0", t0, "Start time (default 0, or a time series' first time)");
   cmd.add_option("--t1", t1, "Pathlines: end time (default 10, or a time series' last time)");
+  cmd.add_option("--array", array, "The field's vector array in a .vtu (default: its active vectors)");
+  cmd.add_option("--resample", resample,
+                 "Unstructured grids: trace on a regular NXxNYxNZ resampling (faster) instead of the cells");
   cmd.add_option("--time-step", time_step, "Numbered field files (U_###.vti): time between step numbers")
       ->capture_default_str();
 }
 
-std::shared_ptr<const flow::VectorField> field_by_name(const std::string& name, double time_step) {
+namespace {
+std::shared_ptr<const flow::VectorField> unstructured(const std::string& name, const FlowOptions& o) {
+#if CS_HAVE_UGRID
+  const auto f = ugrid::UnstructuredField::read(name, o.array);
+  const ugrid::GridSummary& s = f->summary();
+  if (s.degenerate > 0)
+    std::fprintf(stderr, "cycleshade: warning: %s: %zu of %zu cells are degenerate (zero volume) and hold no field\n",
+                 name.c_str(), s.degenerate, s.cells);
+  if (o.resample.empty()) return f;
+  const auto [nx, ny, nz] = parse_dims("--resample", o.resample);
+  return std::make_shared<flow::GridField>(f->resample({nx, ny, nz}));
+#else
+  (void)o;
+  throw std::invalid_argument(name + ": unstructured grids need VTK, and this cycleshade was built without it "
+                              "(scripts/install-deps installs it)");
+#endif
+}
+}  // namespace
+
+std::shared_ptr<const flow::VectorField> FlowOptions::field(const std::string& name) const {
   if (auto f = flow::builtin_field(name)) return f;
+  const bool is_unstructured =
+#if CS_HAVE_UGRID
+      ugrid::is_unstructured_file(name);
+#else
+      io::lower_extension(name) == ".vtu";
+#endif
+  if (is_unstructured) return unstructured(name, *this);
+  if (!resample.empty()) throw std::invalid_argument("--resample is for unstructured grids (.vtu), not " + name);
   if (io::is_field_file(name)) return io::read_vector_field(name, {time_step});
   if (std::filesystem::exists(name))
-    throw std::invalid_argument(name + ": not a field format cycleshade reads (.vti, .vtk, .nrrd, .nhdr, .pvd, or a "
-                                "numbered pattern like U_###.vti)");
+    throw std::invalid_argument(name + ": not a field format cycleshade reads (.vti, .vtk, .vtu, .nrrd, .nhdr, .pvd, "
+                                "or a numbered pattern like U_###.vti)");
   throw std::invalid_argument("unknown field '" + name + "' (built in: " + join(flow::builtin_field_names()) +
-                              "; or a .vti, .vtk, .nrrd, .nhdr or .pvd file)");
+                              "; or a .vti, .vtk, .vtu, .nrrd, .nhdr or .pvd file)");
 }
 
 std::vector<flow::Vec3> FlowOptions::seeds(const flow::VectorField& field) const {

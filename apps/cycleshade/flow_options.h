@@ -19,6 +19,7 @@ struct FlowOptions {
   double step = 0, tolerance = 0, max_length = 0;
   double t0 = NAN, t1 = NAN;  // NaN: the default (0 and 10, or a time series' range)
   double time_step = 1;
+  std::string array, resample;  // unstructured grids: vector array, NXxNYxNZ resampling
   bool pathlines = false;
   int streaklines = 0;  // > 0: streaklines of this many releases per seed
   double even = 0;      // > 0: evenly spaced streamlines this far apart (instead of seeds)
@@ -28,11 +29,11 @@ struct FlowOptions {
   // --seeds, --rake and --random together; 100 random seeds when none is given.
   [[nodiscard]] std::vector<flow::Vec3> seeds(const flow::VectorField& field) const;
   [[nodiscard]] flow::IntegrationOptions integration(const flow::VectorField& field) const;
+  // The field of that name: built in, or a file (grids, time series, unstructured grids);
+  // throws std::invalid_argument or io::IoError naming the problem.
+  [[nodiscard]] std::shared_ptr<const flow::VectorField> field(const std::string& name) const;
   // The lines these options ask for: streamlines, pathlines or streaklines.
   [[nodiscard]] std::vector<flow::FieldLine> trace(const flow::VectorField& field) const;
 };
-
-// The built-in field of that name; throws std::invalid_argument naming the choices.
-[[nodiscard]] std::shared_ptr<const flow::VectorField> field_by_name(const std::string& name, double time_step = 1);
 
 }  // namespace cs::app

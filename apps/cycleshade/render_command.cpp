@@ -102,7 +102,7 @@ geom::Scene field_scene(const RenderOptions& o) {
   if (!o.scene.empty()) throw std::invalid_argument("--field goes with a MODEL or alone, not with --scene");
   geom::Scene scene;
   if (!o.model.empty()) scene = model_scene(o);
-  const auto field = field_by_name(o.field, o.flow.time_step);
+  const auto field = o.flow.field(o.field);
   FlowOptions flow = o.flow;
   if (o.seed >= 0) flow.seed = o.seed;
   for (flow::FieldLine& line : flow.trace(*field))

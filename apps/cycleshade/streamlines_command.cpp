@@ -28,7 +28,7 @@ struct StreamlineOptions {
 };
 
 void run_streamlines(const StreamlineOptions& o) {
-  const auto field = field_by_name(o.field, o.flow.time_step);
+  const auto field = o.flow.field(o.field);
   const fs::path output = o.output.empty() ? fs::path(o.field + ".vtp") : fs::path(o.output);
   const std::string ext = output.extension().string();
   if (ext != ".vtp" && ext != ".csv") throw std::invalid_argument("-o: " + output.string() + ": expected .vtp or .csv");
