@@ -92,3 +92,9 @@ if(TARGET cs::cad)
   add_dependencies(cli_cad_test cycleshade)
 endif()
 add_dependencies(cli_test cycleshade)
+
+if(TARGET cs::ugrid)
+  cs_test(ugrid_test unit
+    ugrid/vtk_interop_test.cpp
+    LIBS cs::ugrid cs::io VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy)
+endif()

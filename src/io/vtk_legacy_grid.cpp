@@ -54,6 +54,12 @@ class Reader {
     at_ += n;
     return p;
   }
+  // Consumes one line; true when it was blank (or the file ended).
+  bool done_at_blank_line() {
+    if (at_ >= bytes_.size()) return true;
+    std::string l = line();
+    return l.find_first_not_of(" \t") == std::string::npos;
+  }
   [[nodiscard]] std::size_t remaining() const { return bytes_.size() - at_; }
   bool done() {
     skip_space();
@@ -166,6 +172,27 @@ GridData read_vtk_legacy_grid(const std::filesystem::path& file) {
       points = static_cast<std::size_t>(r.integer(1, 1LL << 34, "POINT_DATA"));
       if (!have_dims) r.fail("POINT_DATA before DIMENSIONS");
       if (points != g.points()) r.fail("POINT_DATA " + std::to_string(points) + " does not match DIMENSIONS");
+    } else if (key == "METADATA") {
+      // VTK 9 writes array information (component names, ranges) here: skipped up to the
+      // blank line that ends it.
+      r.to_next_line();
+      while (!r.done_at_blank_line()) {
+      }
+    } else if (key == "FIELD") {
+      if (points == 0) r.fail("FIELD before POINT_DATA (cell or dataset fields are not read)");
+      (void)r.word();  // the field's name
+      const long long arrays = r.integer(0, 1000, "FIELD array count");
+      for (long long i = 0; i < arrays; ++i) {
+        std::string name = r.word();
+        const int components = static_cast<int>(r.integer(1, 16, "FIELD components"));
+        const long long tuples = r.integer(0, 1LL << 34, "FIELD tuples");
+        const std::string type = r.word();
+        if (static_cast<std::size_t>(tuples) != points) {  // not point data: read and dropped
+          (void)values(r, binary, type, static_cast<std::size_t>(tuples) * static_cast<std::size_t>(components));
+          continue;
+        }
+        g.arrays.push_back(read_array(r, binary, std::move(name), type, components, points));
+      }
     } else if (key == "CELL_DATA") {
       r.fail("CELL_DATA is not read (give the field as POINT_DATA)");
     } else if (key == "VECTORS") {

@@ -11,6 +11,7 @@
 #include <vtkCellSizeFilter.h>
 #include <vtkCellTypes.h>
 #include <vtkDataArray.h>
+#include <vtkExecutive.h>
 #include <vtkGenericCell.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -48,12 +49,16 @@ vtkSmartPointer<vtkUnstructuredGrid> read_grid(const fs::path& file) {
   if (io::lower_extension(file) == ".vtu") {
     vtkNew<vtkXMLUnstructuredGridReader> r;
     errors.watch(r);
+    r->SetReaderErrorObserver(errors.observer());  // the XML and data parsers' own errors
+    r->SetParserErrorObserver(errors.observer());
+    errors.watch(r->GetExecutive());
     r->SetFileName(file.c_str());
     r->Update();
     grid = r->GetOutput();
   } else {
     vtkNew<vtkUnstructuredGridReader> r;
     errors.watch(r);
+    errors.watch(r->GetExecutive());
     r->SetFileName(file.c_str());
     r->Update();
     if (!r->IsFileUnstructuredGrid()) throw io::IoError(file, "is not a VTK unstructured grid");

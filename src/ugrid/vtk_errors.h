@@ -1,26 +1,23 @@
 #pragma once
-// VTK's readers report errors as events (and print them) instead of failing: this observer
-// keeps the first message, so callers can turn it into one IoError, and silences the print.
+// VTK's readers report errors as events instead of failing: this observer keeps the first
+// message, so callers can turn it into one IoError. (An object with an error observer does
+// not print its errors; VTK's global warning switch must stay on, or no event is sent.)
 #include <string>
 
 #include <vtkCommand.h>
 #include <vtkObject.h>
-#include <vtkOutputWindow.h>
 #include <vtkSmartPointer.h>
 
 namespace cs::ugrid {
 
 class ErrorCatcher {
  public:
-  ErrorCatcher() {
-    observer_ = vtkSmartPointer<Observer>::New();
-    vtkObject::GlobalWarningDisplayOff();
-  }
-  ~ErrorCatcher() { vtkObject::GlobalWarningDisplayOn(); }
+  ErrorCatcher() : observer_(vtkSmartPointer<Observer>::New()) {}
   ErrorCatcher(const ErrorCatcher&) = delete;
   ErrorCatcher& operator=(const ErrorCatcher&) = delete;
 
   void watch(vtkObject* o) { o->AddObserver(vtkCommand::ErrorEvent, observer_); }
+  [[nodiscard]] vtkCommand* observer() const { return observer_; }
   [[nodiscard]] bool failed() const { return !observer_->message.empty(); }
   [[nodiscard]] const std::string& first() const { return observer_->message; }
 
@@ -29,10 +26,19 @@ class ErrorCatcher {
     static Observer* New() { return new Observer; }
     void Execute(vtkObject*, unsigned long, void* data) override {
       if (!message.empty() || !data) return;
-      message = static_cast<const char*>(data);
-      // VTK's text starts with where it was raised and may run over lines: keep one line.
-      if (const auto nl = message.find('\n'); nl != std::string::npos) message = message.substr(0, nl);
-      while (!message.empty() && (message.back() == ' ' || message.back() == '\r')) message.pop_back();
+      // "ERROR: In file, line N\nvtkClass (0x...): what went wrong\n\n": keep what went wrong.
+      std::string text = static_cast<const char*>(data);
+      std::size_t at = 0;
+      while (at < text.size()) {
+        const std::size_t end = std::min(text.find('\n', at), text.size());
+        std::string line = text.substr(at, end - at);
+        at = end + 1;
+        if (line.empty() || line.rfind("ERROR: In", 0) == 0 || line.rfind("Warning: In", 0) == 0) continue;
+        if (const auto p = line.find("): "); p != std::string::npos && line.rfind("vtk", 0) == 0) line = line.substr(p + 3);
+        message = line;
+        break;
+      }
+      if (message.empty()) message = "an error without a message";
     }
     std::string message;
   };
