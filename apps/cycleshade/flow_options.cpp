@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 
 #include <cs/flow/analytic_fields.h>
 #include <cs/flow/even_seeding.h>
@@ -154,7 +155,27 @@ std::vector<flow::FieldLine> FlowOptions::trace(const flow::VectorField& field) 
     p.pathlines = true;  // validated as pathlines: an end time after the start
     return flow::streaklines(field, s, p.integration(field), streaklines);
   }
-  return flow::trace_all(field, s, integration(field));
+  std::vector<flow::FieldLine> lines = flow::trace_all(field, s, integration(field));
+  report_empty_lines(field, lines);
+  return lines;
+}
+
+void report_empty_lines(const flow::VectorField& field, const std::vector<flow::FieldLine>& lines) {
+  std::map<std::string, int> why;
+  int empty = 0;
+  for (const flow::FieldLine& l : lines) {
+    if (l.points.size() > 1) continue;
+    ++empty;
+    ++why[flow::to_string(l.direction == flow::Direction::Backward ? l.backward_end : l.forward_end)];
+  }
+  if (empty == 0) return;
+  std::string reasons;
+  for (const auto& [w, n] : why) reasons += (reasons.empty() ? "" : ", ") + w + " " + std::to_string(n);
+  const std::string hint = why.count("stagnation") ? " (the field is zero there)"
+                           : why.count("domain-exit") || why.count("masked") ? " (seeds outside the domain or in masked cells)"
+                                                                             : "";
+  std::fprintf(stderr, "cycleshade: warning: %s: %d of %zu lines ended at their seed: %s%s\n", field.name().c_str(), empty,
+               lines.size(), reasons.c_str(), hint.c_str());
 }
 
 }  // namespace cs::app

@@ -36,4 +36,8 @@ struct FlowOptions {
   [[nodiscard]] std::vector<flow::FieldLine> trace(const flow::VectorField& field) const;
 };
 
+// A warning on stderr when lines ended at their seeds (a zero field, seeds outside the
+// domain), with the reasons: an empty result says why.
+void report_empty_lines(const flow::VectorField& field, const std::vector<flow::FieldLine>& lines);
+
 }  // namespace cs::app

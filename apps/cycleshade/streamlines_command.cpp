@@ -58,7 +58,7 @@ void run_streamlines(const StreamlineOptions& o) {
 void add_streamlines_command(CLI::App& parent) {
   auto o = std::make_shared<StreamlineOptions>();
   CLI::App* cmd = parent.add_subcommand("streamlines", "Integrate streamlines or pathlines of a vector field");
-  cmd->add_option("FIELD", o->field, "A built-in field: abc, tornado, double-gyre, resolution-change")->required();
+  cmd->add_option("FIELD", o->field, "A built-in field (abc, tornado, double-gyre, resolution-change) or a file: .vti, .vtk, .vtu, .nrrd, .nhdr, .pvd, U_###.vti")->required();
   cmd->add_option("-o,--output", o->output, "Lines out: .vtp (VTK PolyData, for ParaView) or .csv (default FIELD.vtp)");
   o->flow.add_to(*cmd, true);
   cmd->add_flag("-v,--verbose", o->verbose, "Report lines, steps, time and why lines ended");

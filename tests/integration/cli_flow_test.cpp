@@ -148,5 +148,63 @@ TEST(CliFlow, BadInputIsNamedInOneLine) {
   EXPECT_EQ(slurp(dir / "nan.csv"), "1,2,3\nnan,0,0\n");
 }
 
+
+// A legacy ASCII grid of 2^3 points with the given vectors (one "x y z" string for all).
+std::string legacy_grid(const std::string& vector) {
+  std::string s = "# vtk DataFile Version 3.0\nf\nASCII\nDATASET STRUCTURED_POINTS\nDIMENSIONS 2 2 2\n"
+                  "POINT_DATA 8\nVECTORS U float\n";
+  for (int i = 0; i < 8; ++i) s += vector + "\n";
+  return s;
+}
+
+TEST(CliFlow, BadFieldsGetAClearMessageOrAnEmptyResultWithItsReason) {
+  const fs::path dir = temp_dir();
+  std::ofstream(dir / "zero.vtk") << legacy_grid("0 0 0");
+  std::ofstream(dir / "nan.vtk") << legacy_grid("1 nan 0");
+  std::ofstream(dir / "far.csv") << "100,100,100\n";
+  std::ofstream(dir / "one.vtk") << legacy_grid("1 0 0");
+  std::ofstream(dir / "one.pvd") << R"(<VTKFile type="Collection"><Collection><DataSet timestep="0" file="one.vtk"/></Collection></VTKFile>)";
+  std::ofstream(dir / "short.vti") << R"(<VTKFile type="ImageData"><ImageData WholeExtent="0 1 0 1 0 1"><Piece Extent="0 1 0 1 0 1">
+<PointData><DataArray type="Float32" Name="U" NumberOfComponents="3" format="ascii">1 0 0 1 0 0</DataArray></PointData>
+</Piece></ImageData></VTKFile>)";
+  // One tetrahedron and a flat one (its four points in the plane z = 0).
+  std::ofstream(dir / "flat.vtu") << R"(<VTKFile type="UnstructuredGrid" version="0.1"><UnstructuredGrid><Piece NumberOfPoints="5" NumberOfCells="2">
+<PointData Vectors="U"><DataArray type="Float32" Name="U" NumberOfComponents="3" format="ascii">1 0 0 1 0 0 1 0 0 1 0 0 1 0 0</DataArray></PointData>
+<Points><DataArray type="Float32" NumberOfComponents="3" format="ascii">0 0 0 1 0 0 0 1 0 0 0 1 1 1 0</DataArray></Points>
+<Cells><DataArray type="Int32" Name="connectivity" format="ascii">0 1 2 3 0 1 2 4</DataArray>
+<DataArray type="Int32" Name="offsets" format="ascii">4 8</DataArray><DataArray type="UInt8" Name="types" format="ascii">10 10</DataArray></Cells>
+</Piece></UnstructuredGrid></VTKFile>)";
+  const auto run = [&](std::vector<std::string> args) {
+    args.insert(args.begin(), "streamlines");
+    args.insert(args.end(), {"-o", (dir / "out.csv").string()});
+    fs::remove(dir / "out.csv");
+    return run_cycleshade(args);
+  };
+  // Errors: one line naming the file, nothing written.
+  for (const auto& [file, text] : std::vector<std::pair<std::string, std::string>>{
+           {"nan.vtk", "nan.vtk: vector 'U' is not finite at point 0"},
+           {"one.pvd", "one.pvd: is a time series of 1 step(s)"},
+           {"short.vti", "short.vti: array 'U' is shorter than its extent"}}) {
+    const CliResult r = run({(dir / file).string()});
+    SCOPED_TRACE(file + ": " + r.err);
+    EXPECT_NE(r.exit_code, 0);
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
+    EXPECT_NE(r.err.find(text), std::string::npos);
+    EXPECT_FALSE(fs::exists(dir / "out.csv"));
+  }
+  // Empty results: written, with a warning that says why.
+  const CliResult zero = run({(dir / "zero.vtk").string()});
+  EXPECT_EQ(zero.exit_code, 0) << zero.err;
+  EXPECT_NE(zero.err.find("100 of 100 lines ended at their seed: stagnation 100 (the field is zero there)"), std::string::npos)
+      << zero.err;
+  const CliResult far = run({"abc", "--seeds", (dir / "far.csv").string()});
+  EXPECT_EQ(far.exit_code, 0) << far.err;
+  EXPECT_NE(far.err.find("1 of 1 lines ended at their seed: domain-exit 1"), std::string::npos) << far.err;
+  const CliResult flat = run({(dir / "flat.vtu").string(), "--rake", "0.1,0.1,0.1:0.1,0.2,0.1:2"});
+  if (flat.err.find("built without") != std::string::npos) GTEST_SKIP() << "no VTK in this build";
+  EXPECT_EQ(flat.exit_code, 0) << flat.err;
+  EXPECT_NE(flat.err.find("flat.vtu: 1 of 2 cells are degenerate"), std::string::npos) << flat.err;
+}
+
 }  // namespace
 }  // namespace cs::test
