@@ -42,7 +42,8 @@ cs_test(geom_test unit
 
 cs_test(flow_test unit
   flow/integrate_test.cpp
-  LIBS cs::flow)
+  flow/resolution_kink_test.cpp
+  LIBS cs::flow cs::core)
 
 cs_test(io_test unit
   io/image_writers_test.cpp

@@ -135,8 +135,10 @@ std::optional<Vec3> GridField::at(const Vec3& p, double) const {
 }
 
 Vec3 ResolutionChange::smooth(const Vec3& p) {
-  // A swirl about z with a slow drift in +x, so lines cross the plane x = 0.
-  return Vec3{-p.y + 0.6, p.x, 0.2 * std::sin(2 * p.x) + 0.1};
+  // A swirl about z with a drift in +x, so lines cross the plane x = 0, bent by a term
+  // nonlinear in x: sampled on a grid, it turns the lines at a rate that jumps at every
+  // cell face, by far more on the coarse side (the turning rate itself is curved at x = 0).
+  return Vec3{-p.y + 0.6, p.x + 0.35 * std::cos(4 * p.x), 0.2 * std::sin(2 * p.x) + 0.1};
 }
 
 namespace {
