@@ -30,6 +30,7 @@ cs_test(core_test unit
   core/illumination_test.cpp
   core/shading_model_test.cpp
   core/presets_test.cpp
+  core/colour_map_test.cpp
   LIBS cs::core)
 
 cs_test(geom_test unit

@@ -26,6 +26,7 @@
 
 #include "cad_options.h"
 #include "cli_values.h"
+#include "curve_options.h"
 #include "flow_options.h"
 #include "shading_options.h"
 
@@ -43,7 +44,7 @@ struct RenderOptions {
   std::string edges = "none";
   CadOptions cad;
   std::string field;
-  double curve_width = 2.0;
+  CurveOptions curves;
   FlowOptions flow;
   int spp = 1;
   std::string study_type = "line", study_at;
@@ -105,8 +106,10 @@ geom::Scene field_scene(const RenderOptions& o) {
   const auto field = o.flow.field(o.field);
   FlowOptions flow = o.flow;
   if (o.seed >= 0) flow.seed = o.seed;
-  for (flow::FieldLine& line : flow.trace(*field))
-    if (line.points.size() >= 2) scene.curves.push_back(std::move(line.points));
+  std::vector<flow::FieldLine> lines = flow.trace(*field);
+  std::erase_if(lines, [](const flow::FieldLine& l) { return l.points.size() < 2; });
+  scene.curve_colours = o.curves.colours(lines, *field);
+  for (flow::FieldLine& line : lines) scene.curves.push_back(std::move(line.points));
   if (scene.curves.empty() && scene.meshes.empty())
     throw std::invalid_argument("--field " + o.field + ": no seed gave a line (all outside the domain or stagnant)");
   if (o.model.empty()) {
@@ -164,7 +167,7 @@ render::RenderSettings make_settings(const RenderOptions& o, const geom::Scene& 
   if (!o.light.empty()) s.light.direction = parse_vec3("--light", o.light);
   s.light.world_space = o.world_light;
   s.flat_normals = o.flat;
-  s.curve_width_px = o.curve_width;
+  o.curves.apply(s);
   s.exact_normals = o.exact_normals;
   if (o.exact_normals && !scene.exact_normals)
     throw std::invalid_argument("--exact-normals: only CAD parts (STEP, IGES, BREP) have exact normals");
@@ -296,7 +299,7 @@ void add_render_command(CLI::App& parent) {
   cmd->add_option("--field", o->field,
                   "Draw field lines of a built-in vector field (abc, tornado, double-gyre, resolution-change) as "
                   "shaded curves (cpu backend); seeding and integration as for `streamlines`");
-  cmd->add_option("--curve-width", o->curve_width, "Width of the drawn field lines, pixels")->capture_default_str();
+  o->curves.add_to(*cmd);
   o->flow.add_to(*cmd, false);
   o->cad.add_tessellation_to(*cmd);
   o->cad.add_continuity_to(*cmd);

@@ -7,6 +7,7 @@ add_library(cs_core
   hatching.cpp
   illumination.cpp
   shading_params.cpp
+  colour_map.cpp
   presets.cpp
   shading_model.cpp)
 add_library(cs::core ALIAS cs_core)

@@ -71,9 +71,9 @@ PatternArguments ShadingModel::curve_arguments(const CurvePoint& p) const {
   return a;
 }
 
-ShadingTerms ShadingModel::shade_curve(const CurvePoint& p, const Levels& levels, bool all_terms) const {
+ShadingTerms ShadingModel::shade_curve(const CurvePoint& p, const Levels& levels, bool all_terms, const Rgb& tint) const {
   const double l_dot_t = std::clamp(glm::dot(p.to_light, p.tangent), -1.0, 1.0);
-  return terms(curve_arguments(p), std::sqrt(1.0 - l_dot_t * l_dot_t), levels, all_terms);
+  return terms(curve_arguments(p), std::sqrt(1.0 - l_dot_t * l_dot_t), levels, all_terms, tint);
 }
 
 ShadingTerms ShadingModel::shade(const SurfacePoint& p, const Levels& levels, bool all_terms) const {
@@ -84,7 +84,7 @@ ShadingTerms ShadingModel::shade(const SurfacePoint& p, const Levels& levels, bo
 }
 
 ShadingTerms ShadingModel::terms(const PatternArguments& a, double diffuse_cosine, const Levels& levels,
-                                 bool all_terms) const {
+                                 bool all_terms, const Rgb& tint) const {
   const ShadingParams& q = params_;
   ShadingTerms t;
   t.n_dot_l = diffuse_cosine;
@@ -99,8 +99,12 @@ ShadingTerms ShadingModel::terms(const PatternArguments& a, double diffuse_cosin
   t.fade = need_hatch && a.hatch_defined ? hatch_fade(q.cycle.g, a.cycle) : 0.0;
 
   Rgb colour{0.0};
-  if (q.base == Base::Phong) colour += phong_diffuse(q.phong, t.n_dot_l);
-  if (q.base == Base::CoolWarm) colour += cool_warm(q.cool_warm, t.n_dot_l);
+  if (q.base == Base::Phong) colour += tint * phong_diffuse(q.phong, t.n_dot_l);  // = tinted()'s
+  if (q.base == Base::CoolWarm) {
+    CoolWarmParams cw = q.cool_warm;
+    cw.object *= tint;
+    colour += cool_warm(cw, t.n_dot_l);
+  }
   if (q.highlights)
     colour += Rgb{phong_specular(q.phong, t.n_dot_l, a.r_dot_v)};
 

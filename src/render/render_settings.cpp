@@ -35,6 +35,8 @@ std::string validate(const RenderSettings& s) {
   if (!(s.aa_min_spacing_px >= 1 && s.aa_min_spacing_px <= 1000))
     return "anti-aliasing spacing must be between 1 and 1000 pixels";
   if (!(s.curve_width_px >= 0.5 && s.curve_width_px <= 100)) return "curve width must be between 0.5 and 100 pixels";
+  if (!(s.curve_halo_px >= 0 && s.curve_halo_px <= 50)) return "curve halo width must be between 0 and 50 pixels";
+  if (!(s.curve_halo_gap >= 0) || !std::isfinite(s.curve_halo_gap)) return "curve halo gap must be 0 or positive";
   if (s.flat_normals && s.exact_normals) return "flat normals and exact normals exclude each other";
   if (auto e = geom::validate(s.camera); !e.empty()) return e;
   return core::validate(s.shading);
@@ -43,6 +45,12 @@ std::string validate(const RenderSettings& s) {
 core::Vec3 world_light(const Light& light, const geom::CameraFrame& frame) {
   const core::Vec3 d = glm::normalize(light.direction);
   return light.world_space ? d : glm::normalize(frame.to_world(d));
+}
+
+double curve_halo_gap(const RenderSettings& s, const geom::Scene& scene) {
+  if (s.curve_halo_gap > 0) return s.curve_halo_gap;
+  const geom::Bounds b = scene.bounds();
+  return 0.02 * glm::length(b.hi - b.lo);
 }
 
 }  // namespace cs::render

@@ -203,5 +203,23 @@ TEST(CurveShading, MaximaAreEquidistantInAlphaAlongATurningTangent) {
     EXPECT_NEAR(std::abs(maxima[k] - maxima[k - 1]), p.cycle.g.spacing, 2e-3) << k;
 }
 
+TEST(CurveShading, TintMultipliesTheBaseColourAsTintedParamsDo) {
+  // shade_curve's tint against a model built from tinted() parameters, for both bases.
+  for (const char* name : {"default", "fig8d", "hatched"}) {
+    const ShadingParams p = *preset(name);
+    const ShadingModel plain(p, Eval::Direct);
+    for (const Rgb tint : {Rgb{1, 0, 0}, Rgb{0.2, 0.7, 0.4}, Rgb{1, 1, 1}}) {
+      const ShadingModel tinted_model(tinted(p, tint), Eval::Direct);
+      const CurvePoint c{glm::normalize(Vec3{0.3, -0.5, 0.8}), glm::normalize(Vec3{0.2, 0.9, 0.4}), Vec3{0, 0, 1}, Vec3{0, 1, 0}};
+      const Rgb a = plain.shade_curve(c, {}, true, tint).colour, b = tinted_model.shade_curve(c).colour;
+      for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(a[ch], b[ch], 1e-12) << name;
+    }
+  }
+  // A tint changes the colour where there is a base (a red tint takes green and blue down).
+  const ShadingModel m(*preset("default"), Eval::Direct);
+  const CurvePoint c{Vec3{1, 0, 0}, glm::normalize(Vec3{0, 1, 1}), Vec3{0, 0, 1}, Vec3{0, 1, 0}};
+  EXPECT_LT(m.shade_curve(c, {}, true, Rgb{1, 0, 0}).colour.g, m.shade_curve(c).colour.g - 0.05);
+}
+
 }  // namespace
 }  // namespace cs::core

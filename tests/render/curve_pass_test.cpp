@@ -7,6 +7,8 @@
 
 #include <cmath>
 
+#include <glm/geometric.hpp>
+
 #include "support/reference_model.h"
 
 namespace cs::render {
@@ -78,6 +80,78 @@ TEST(CurvePass, SurfacesInFrontHideCurvesAndCurvesInFrontShow) {
     // Outside the disc the line shows either way.
     EXPECT_NEAR(f.aov(12, row, 0), 5 - z, 1e-4) << z;
   }
+}
+
+// A scene for halos: a near line along x (z = 1), a far one along y (z = -1, 2 behind) and a
+// close one along y at x = 0.5 (z = 0.98, within the halo gap of the near one).
+geom::Scene halo_scene() {
+  geom::Scene scene;
+  scene.curves.push_back({{-1.4, 0, 1}, {1.4, 0, 1}});
+  scene.curves.push_back({{0, -1.4, -1}, {0, 1.4, -1}});
+  scene.curves.push_back({{0.5, -1.4, 0.98}, {0.5, 1.4, 0.98}});
+  return scene;
+}
+
+TEST(CurvePass, HalosHideCurvesBehindAndSpareCurvesAtTheSameDepth) {
+  RenderSettings s = ortho_settings();
+  s.curve_width_px = 4;
+  s.aovs = {Aov::Mask};
+  const geom::Scene scene = halo_scene();
+  const double pixel = s.camera.view_height / s.height;
+  const int centre_row = s.height / 2;
+  const int row = centre_row - 4;  // 4 px from the near line's centre: in its halo band
+  const int far_column = s.width / 2, close_column = static_cast<int>(std::lround(s.width / 2 + 0.5 / pixel - 0.5));
+  const auto colour = [&](const Frame& f, int x, int y) { return f.rgb[f.pixel(x, y) * 3 + 1]; };
+  const Frame plain = make_renderer("cpu")->render(scene, s);
+  s.curve_halo_px = 3;
+  const Frame halos = make_renderer("cpu")->render(scene, s);
+  const float background = static_cast<float>(s.background.g);
+  // Without halos both lines across show there; with them the far one gives way to the
+  // background, the close one stays.
+  EXPECT_GT(colour(plain, far_column, row), background + 0.1f);
+  EXPECT_NEAR(colour(halos, far_column, row), background, 1e-6);
+  EXPECT_NEAR(colour(halos, close_column, row), colour(plain, close_column, row), 1e-6);
+  EXPECT_GT(colour(halos, close_column, row), background + 0.1f);
+  // Beyond the band the far line shows again. The hidden line leaves no AOVs: the pixel
+  // reads as background there, as its colour does (a halo writes none of its own).
+  EXPECT_GT(colour(halos, far_column, centre_row - 8), background + 0.1f);
+  EXPECT_EQ(plain.aov(far_column, row, 0), 1.0f);
+  EXPECT_EQ(halos.aov(far_column, row, 0), 0.0f);
+  // A gap wider than the depth difference spares the far line too.
+  s.curve_halo_gap = 3;
+  const Frame wide = make_renderer("cpu")->render(scene, s);
+  EXPECT_NEAR(colour(wide, far_column, row), colour(plain, far_column, row), 1e-6);
+}
+
+TEST(CurvePass, PointColoursTintTheBaseColourAsTintedModels) {
+  // A curve coloured red at one end and blue at the other: at its middle, the tint is their
+  // mean, and the pixel is what a model tinted by that colour gives for the same tangent.
+  RenderSettings s = ortho_settings();
+  s.curve_width_px = 5;
+  s.aovs = {Aov::NX, Aov::NY, Aov::NZ};
+  geom::Scene scene;
+  scene.curves.push_back({{-1.4, -0.3, 0}, {0, 0.1, 0}, {1.4, 0.6, 0}});
+  scene.curve_colours.push_back({{1, 0.2, 0.2}, {0.6, 0.4, 0.6}, {0.2, 0.2, 1}});
+  const Frame f = make_renderer("cpu")->render(scene, s);
+  const geom::CameraFrame cf = geom::camera_frame(s.camera);
+  const core::Vec3 light = glm::normalize(s.light.direction);
+  int checked = 0;
+  for (int x = 10; x < s.width - 10; x += 7) {
+    // The pixel on the centre line at this column (the curve is straight between points).
+    const double wx = (x + 0.5 - s.width / 2.0) * s.camera.view_height / s.height;
+    const double wy = wx < 0 ? -0.3 + 0.4 * (wx + 1.4) / 1.4 : 0.1 + 0.5 * wx / 1.4;
+    const int y = static_cast<int>(std::floor(s.height / 2.0 - wy * s.height / s.camera.view_height));
+    if (std::abs(wx) < 0.1 || std::abs(wx) > 1.35) continue;  // the corner (tangents blend) and beyond the ends
+    const double u = wx < 0 ? (wx + 1.4) / 1.4 : wx / 1.4;
+    const core::Rgb tint = wx < 0 ? (1 - u) * core::Rgb{1, 0.2, 0.2} + u * core::Rgb{0.6, 0.4, 0.6}
+                                  : (1 - u) * core::Rgb{0.6, 0.4, 0.6} + u * core::Rgb{0.2, 0.2, 1};
+    const core::Vec3 t{f.aov(x, y, 0), f.aov(x, y, 1), f.aov(x, y, 2)};
+    const core::ShadingModel tinted(core::tinted(s.shading, tint), core::Eval::Direct);
+    const core::Rgb want = tinted.shade_curve({t, light, cf.back, cf.up}).colour;
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(f.rgb[f.pixel(x, y) * 3 + c], want[c], 0.02) << x << "," << y;
+    ++checked;
+  }
+  EXPECT_GT(checked, 10);
 }
 
 }  // namespace

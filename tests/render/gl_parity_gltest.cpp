@@ -219,6 +219,42 @@ TEST_F(GlParity, CurvesAsRibbonsAgreeWithTheCpu) {
   }
 }
 
+TEST_F(GlParity, CurveColoursAndHalosAgreeWithTheCpu) {
+  // Lines coloured along their length, crossing at depths inside and outside the halo gap,
+  // with 3 px halos: the colours agree pixel by pixel, but for the soft fringes (where gl
+  // blends every overlapping fragment and the cpu keeps the nearest).
+  geom::Scene scene;
+  scene.curves.push_back({{-1.4, 0, 1}, {0, 0.2, 1}, {1.4, 0, 1}});
+  scene.curves.push_back({{0, -1.4, -1}, {0, 1.4, -1}});
+  scene.curves.push_back({{0.5, -1.4, 0.98}, {0.5, 1.4, 0.98}});
+  scene.curve_colours = {{{1, 0.2, 0.2}, {0.2, 1, 0.2}, {0.2, 0.2, 1}}, {{1, 1, 0}, {0, 1, 1}}, {{1, 1, 1}, {1, 0, 1}}};
+  RenderSettings s;
+  s.width = 160, s.height = 120;
+  s.camera.projection = geom::Projection::Orthographic;
+  s.camera.eye = {0, 0, 5};
+  s.camera.view_height = 3;
+  s.shading = *core::preset("default");
+  s.curve_width_px = 4;
+  s.curve_halo_px = 3;
+  const Frame cpu = make_renderer("cpu")->render(scene, s);
+  const Frame gpu = gl_->render(scene, s);
+  int bad = 0, lit = 0;
+  double sum = 0;
+  for (std::size_t i = 0; i < cpu.rgb.size(); ++i) {
+    const double d = std::abs(cpu.rgb[i] - gpu.rgb[i]);
+    sum += d;
+    bad += d > 0.05;
+    lit += cpu.rgb[i] > 0.3f;
+  }
+  EXPECT_GT(lit, 1500);  // the lines are there
+  EXPECT_LT(sum / static_cast<double>(cpu.rgb.size()), 2.0 / 255) << "mean difference";
+  EXPECT_LT(bad, static_cast<int>(cpu.rgb.size()) / 40) << bad << " channel values differ by more than 0.05";
+  // The far line is cut beside the near one on both (4 px off its centre: in the halo).
+  const std::size_t cut = cpu.pixel(s.width / 2, s.height / 2 - 4) * 3 + 1;
+  EXPECT_NEAR(cpu.rgb[cut], s.background.g, 1e-6);
+  EXPECT_NEAR(gpu.rgb[cut], s.background.g, 1e-3);
+}
+
 TEST_F(GlParity, SupersamplingAveragesLikeTheCpu) {
   const geom::Scene scene = *geom::builtin_scene("sphere");
   RenderSettings s = settings(scene, "default");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include <glm/geometric.hpp>
 #include <tbb/blocked_range.h>
@@ -19,6 +20,8 @@ struct Fragment {
   float rank = INFINITY;  // the depth that decides visibility (see tube_depth)
   float depth = INFINITY;
   float coverage = 0;
+  bool halo = false;  // a halo: background colour, no AOVs
+  std::size_t curve = SIZE_MAX, segment = 0;  // whose fragment it is
   core::ShadingTerms terms;
   core::Vec3 tangent{0};
 };
@@ -43,6 +46,9 @@ void draw_curves(Frame& frame, const std::vector<float>& surface_depth, const ge
   const geom::CameraFrame cf = geom::camera_frame(s.camera);
   const core::Vec3 light = world_light(s.light, cf);
   const double half = 0.5 * s.curve_width_px;
+  const double halo = s.curve_halo_px;
+  const double halo_gap = halo > 0 ? curve_halo_gap(s, scene) : 0.0;
+  const bool coloured = scene.curve_colours.size() == scene.curves.size();
   std::vector<Fragment> nearest(static_cast<std::size_t>(frame.width) * frame.height);
 
   // Bands of rows in parallel: each owns its pixels, so no two threads touch one; every
@@ -60,18 +66,40 @@ void draw_curves(Frame& frame, const std::vector<float>& surface_depth, const ge
       const auto& curve = scene.curves[ci];
       if (curve.size() < 2) continue;
       const std::vector<core::Vec3>& tangents = tangents_of[ci];
+      const bool tinted = coloured && scene.curve_colours[ci].size() == curve.size();
       for (std::size_t i = 0; i + 1 < curve.size(); ++i) {
         const auto& a = image_of[ci][i];
         const auto& b = image_of[ci][i + 1];
         if (!a || !b) continue;
-        for_each_pixel_near(*a, *b, half + 0.5, frame.width, rows.begin(), rows.end(),
+        for_each_pixel_near(*a, *b, half + halo + 0.5, frame.width, rows.begin(), rows.end(),
                             [&](int x, int y, double u, double offset) {
-          const double coverage = std::clamp(half + 0.5 - offset, 0.0, 1.0);
           // Depth and point along the segment (linear in the image is near enough inside a pixel).
           const double depth = a->depth + u * (b->depth - a->depth);
-          const double rank = tube_depth(depth, offset, half, s.camera, frame.height);
           const std::size_t p = frame.pixel(x, y);
-          if (rank > surface_depth[p] || rank >= nearest[p].rank) return;
+          if (offset > half + 0.5) {  // the halo: hides what lies more than the gap behind
+            const double rank = depth + halo_gap;
+            if (rank > surface_depth[p] || rank >= nearest[p].rank) return;
+            Fragment& f = nearest[p];
+            f.rank = static_cast<float>(rank);
+            f.depth = static_cast<float>(depth);
+            f.coverage = static_cast<float>(std::clamp(half + halo + 0.5 - offset, 0.0, 1.0));
+            f.halo = true;
+            f.curve = ci;
+            f.segment = i;
+            return;
+          }
+          double coverage = std::clamp(half + 0.5 - offset, 0.0, 1.0);
+          const double rank = tube_depth(depth, offset, half, s.camera, frame.height);
+          if (rank > surface_depth[p]) return;
+          // At a joint two segments of one curve cover the pixel together (GL blends both):
+          // the pixel keeps the larger coverage, whichever segment is nearer.
+          Fragment& f = nearest[p];
+          const bool joint = !f.halo && f.curve == ci && (f.segment + 1 == i || i + 1 == f.segment);
+          if (rank >= f.rank) {
+            if (joint) f.coverage = std::max(f.coverage, static_cast<float>(coverage));
+            return;
+          }
+          if (joint) coverage = std::max(coverage, static_cast<double>(f.coverage));
           const core::Vec3 point = curve[i] + u * (curve[i + 1] - curve[i]);
           core::Vec3 tangent = (1 - u) * tangents[i] + u * tangents[i + 1];
           const double tl = glm::length(tangent);
@@ -80,12 +108,16 @@ void draw_curves(Frame& frame, const std::vector<float>& surface_depth, const ge
           const core::Vec3 to_viewer = s.camera.projection == geom::Projection::Orthographic
                                            ? cf.back
                                            : glm::normalize(s.camera.eye - point);
-          Fragment& f = nearest[p];
           f.rank = static_cast<float>(rank);
           f.depth = static_cast<float>(depth);
           f.coverage = static_cast<float>(coverage);
+          f.halo = false;
+          f.curve = ci;
+          f.segment = i;
           f.tangent = tangent;
-          f.terms = model.shade_curve({tangent, light, to_viewer, cf.up}, {}, !frame.aovs.empty());
+          const core::Rgb tint =
+              tinted ? (1 - u) * scene.curve_colours[ci][i] + u * scene.curve_colours[ci][i + 1] : core::Rgb{1.0};
+          f.terms = model.shade_curve({tangent, light, to_viewer, cf.up}, {}, !frame.aovs.empty(), tint);
         });
       }
     }
@@ -95,11 +127,12 @@ void draw_curves(Frame& frame, const std::vector<float>& surface_depth, const ge
       const std::size_t p = frame.pixel(x, y);
       const Fragment& f = nearest[p];
       if (f.coverage <= 0) continue;
+      const core::Rgb colour = f.halo ? s.background : f.terms.colour;
       for (int ch = 0; ch < 3; ++ch) {
         float& v = frame.rgb[3 * p + ch];
-        v = static_cast<float>(v + f.coverage * (f.terms.colour[ch] - v));
+        v = static_cast<float>(v + f.coverage * (colour[ch] - v));
       }
-      if (frame.aovs.empty() || f.coverage < 0.5f) continue;
+      if (frame.aovs.empty() || f.coverage < 0.5f || f.halo) continue;
       float* out = frame.aov_data.data() + p * frame.aovs.size();
       for (std::size_t c = 0; c < frame.aovs.size(); ++c) {
         double v = 0;

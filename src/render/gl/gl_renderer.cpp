@@ -109,7 +109,7 @@ glm::mat4 view_projection(const geom::Camera& c, const geom::CameraFrame& f, int
 struct MeshBuffers {
   GLuint vao = 0, positions = 0, normals = 0, indices = 0;
   GLuint shading_ubo = 0;  // the object's own (tinted) parameters; 0: the frame's
-  GLuint extra[3]{};       // curves: tangents, sides, the other end's tangents
+  GLuint extra[5]{};       // curves: tangents, sides, the other end's tangents, colours at both ends
   GLsizei count = 0;
   bool has_normals = false;
 };
@@ -142,13 +142,18 @@ MeshBuffers upload(const geom::TriangleMesh& m) {
 }
 
 // The scene's curves as ribbon quads (curve.vert): four vertices a segment, two at each end.
-MeshBuffers upload_curves(const std::vector<std::vector<core::Vec3>>& curves) {
-  std::vector<glm::vec3> position, other, tangent, other_tangent;
+MeshBuffers upload_curves(const std::vector<std::vector<core::Vec3>>& curves,
+                          const std::vector<std::vector<core::Rgb>>& colours) {
+  std::vector<glm::vec3> position, other, tangent, other_tangent, colour, other_colour;
   std::vector<glm::vec2> side;  // (edge of the ribbon -1 | +1, end: +1 at a, -1 at b)
   std::vector<std::uint32_t> indices;
-  for (const auto& c : curves) {
+  for (std::size_t ci = 0; ci < curves.size(); ++ci) {
+    const auto& c = curves[ci];
     if (c.size() < 2) continue;
     const std::vector<core::Vec3> tangents = geom::polyline_tangents(c);  // as the cpu pass
+    // As the cpu pass: colours where every point has one, else white (the model's own).
+    const bool tinted = colours.size() == curves.size() && colours[ci].size() == c.size();
+    const auto colour_at = [&](std::size_t k) { return tinted ? glm::vec3(colours[ci][k]) : glm::vec3(1.0f); };
     for (std::size_t i = 0; i + 1 < c.size(); ++i) {
       const auto base = static_cast<std::uint32_t>(position.size());
       // Ends a (i) and b (i + 1); at b the image direction to the other end flips, so does the side.
@@ -158,6 +163,8 @@ MeshBuffers upload_curves(const std::vector<std::vector<core::Vec3>>& curves) {
           other.emplace_back(c[there]);
           tangent.emplace_back(tangents[here]);
           other_tangent.emplace_back(tangents[there]);
+          colour.push_back(colour_at(here));
+          other_colour.push_back(colour_at(there));
           side.emplace_back(edge, end_sign);
         }
       // Vertices: a-, a+, b-, b+ (edges in one frame: curve.vert flips b's image direction back).
@@ -170,6 +177,8 @@ MeshBuffers upload_curves(const std::vector<std::vector<core::Vec3>>& curves) {
   b.normals = vec3_attribute(b.vao, 1, other);
   b.extra[0] = vec3_attribute(b.vao, 2, tangent);
   b.extra[2] = vec3_attribute(b.vao, 4, other_tangent);
+  b.extra[3] = vec3_attribute(b.vao, 5, colour);
+  b.extra[4] = vec3_attribute(b.vao, 6, other_colour);
   glCreateBuffers(1, &b.extra[1]);
   glNamedBufferStorage(b.extra[1], static_cast<GLsizeiptr>(side.size() * sizeof(glm::vec2)), side.data(), 0);
   glVertexArrayVertexBuffer(b.vao, 3, b.extra[1], 0, sizeof(glm::vec2));
@@ -185,8 +194,9 @@ MeshBuffers upload_curves(const std::vector<std::vector<core::Vec3>>& curves) {
 }
 
 void release(MeshBuffers& b) {
-  const GLuint buffers[] = {b.positions, b.normals, b.indices, b.shading_ubo, b.extra[0], b.extra[1], b.extra[2]};
-  glDeleteBuffers(7, buffers);
+  const GLuint buffers[] = {b.positions, b.normals,  b.indices,  b.shading_ubo, b.extra[0],
+                            b.extra[1],  b.extra[2], b.extra[3], b.extra[4]};
+  glDeleteBuffers(9, buffers);
   glDeleteVertexArrays(1, &b.vao);
 }
 
@@ -279,7 +289,10 @@ class GlRenderer::Prepared {
     if (glGetError() == GL_OUT_OF_MEMORY || glCheckNamedFramebufferStatus(fbo_, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw std::runtime_error("cannot allocate a " + std::to_string(s.width) + "x" + std::to_string(s.height) +
                                " frame on the GPU");
-    if (!scene.curves.empty()) curves_ = upload_curves(scene.curves);
+    if (!scene.curves.empty()) {
+      curves_ = upload_curves(scene.curves, scene.curve_colours);
+      halo_gap_ = curve_halo_gap(s_, scene);
+    }
     for (const auto& m : scene.meshes) {
       meshes_.push_back(upload(m));
       if (m.colour) {  // an object of its own colour draws with its own parameter block
@@ -359,9 +372,23 @@ class GlRenderer::Prepared {
       bind_samplers(*programs_.curve);
       glUniformMatrix4fv(programs_.curve->uniform("view_projection"), 1, GL_FALSE, &vp[0][0]);
       glUniform1f(programs_.curve->uniform("half_width"), static_cast<float>(0.5 * s_.curve_width_px));
+      glUniform1f(programs_.curve->uniform("halo_width"), static_cast<float>(s_.curve_halo_px));
+      glUniform1f(programs_.curve->uniform("halo_gap"), static_cast<float>(halo_gap_));
+      glUniform3f(programs_.curve->uniform("halo_colour"), static_cast<float>(s_.background.r),
+                  static_cast<float>(s_.background.g), static_cast<float>(s_.background.b));
       glEnablei(GL_BLEND, 0);
       glBlendFuncSeparatei(0, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
       glBindVertexArray(curves_.vao);
+      if (s_.curve_halo_px > 0) {
+        // Halos first, into the colour and depth only (the mask and AOVs keep what lies
+        // below): curves drawn next pass where they lie within the gap behind a halo.
+        glUniform1i(programs_.curve->uniform("halo_pass"), 1);
+        glColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
+        for (GLuint i = 1; i < GLuint{kAttachments}; ++i) glColorMaski(i, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+        glDrawElements(GL_TRIANGLES, curves_.count, GL_UNSIGNED_INT, nullptr);
+        for (GLuint i = 0; i < GLuint{kAttachments}; ++i) glColorMaski(i, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      }
+      glUniform1i(programs_.curve->uniform("halo_pass"), 0);
       glDrawElements(GL_TRIANGLES, curves_.count, GL_UNSIGNED_INT, nullptr);
       glDisablei(GL_BLEND, 0);
     }
@@ -386,6 +413,7 @@ class GlRenderer::Prepared {
   GLuint ubo_[2]{}, textures_[3]{}, targets_[kAttachments]{}, depth_ = 0, fbo_ = 0;
   std::vector<MeshBuffers> meshes_;
   MeshBuffers curves_;  // vao 0: no curves
+  double halo_gap_ = 0;
   std::vector<float> pixels_;
 };
 

@@ -67,7 +67,10 @@ class ShadingModel {
   // diffuse cosine of illuminated lines (Zoeckler et al. 1996), sqrt(1 - (L.T)^2), in place
   // of N.L (it is N.L for the normal in the plane of L and T). No silhouettes.
   [[nodiscard]] PatternArguments curve_arguments(const CurvePoint& p) const;
-  [[nodiscard]] ShadingTerms shade_curve(const CurvePoint& p, const Levels& levels = {}, bool all_terms = true) const;
+  // `tint` multiplies the base colour (Phong's, cool/warm's object) as tinted() does:
+  // curves coloured by a scalar.
+  [[nodiscard]] ShadingTerms shade_curve(const CurvePoint& p, const Levels& levels = {}, bool all_terms = true,
+                                         const Rgb& tint = Rgb{1.0}) const;
 
   // g_c and g_h at an argument and level, by the chosen evaluation.
   [[nodiscard]] MappingValue cycle_value(double argument, double level) const;
@@ -79,7 +82,7 @@ class ShadingModel {
  private:
   // The terms from the pattern arguments and the diffuse cosine (surfaces and curves alike).
   [[nodiscard]] ShadingTerms terms(const PatternArguments& a, double diffuse_cosine, const Levels& levels,
-                                   bool all_terms) const;
+                                   bool all_terms, const Rgb& tint = Rgb{1.0}) const;
 
   struct Tables;
   ShadingParams params_;

@@ -28,6 +28,9 @@ struct Scene {
   // Curves shaded by the model (spec section 3): field lines drawn as screen-aligned
   // ribbons (RenderSettings::curve_width_px wide), each a polyline of at least 2 points.
   std::vector<std::vector<Vec3>> curves;
+  // Colours of the curves' points (curves coloured by a scalar through a colour map): empty,
+  // or one list per curve with one colour per point, multiplying the model's base colour.
+  std::vector<std::vector<core::Rgb>> curve_colours;
   Camera camera;  // a view that frames the scene
 
   [[nodiscard]] Bounds bounds() const;

@@ -7,6 +7,7 @@
 
 #include <cs/core/shading_model.h>
 #include <cs/geom/camera.h>
+#include <cs/geom/scene.h>
 
 #include "cs/render/aov.h"
 
@@ -33,12 +34,21 @@ struct RenderSettings {
   // least `aa_min_spacing_px` pixels apart. Off: the unfiltered formulas.
   bool aa = true;
   double aa_min_spacing_px = 8.0;  // meshes: the face normal instead of interpolated vertex normals
-  double curve_width_px = 2.0;  // the ribbons the scene's curves are drawn as (cpu backend)
+  double curve_width_px = 2.0;  // the ribbons the scene's curves are drawn as
+  // Depth-aware halos (off at 0): a band this many pixels wide around each curve, in the
+  // background colour, hides the curves that pass more than `curve_halo_gap` (world units;
+  // 0: 2% of the scene's diagonal) behind it, so dense bundles stay readable while curves
+  // that touch in depth join without a gap.
+  double curve_halo_px = 0;
+  double curve_halo_gap = 0;
   core::Rgb background{0.16, 0.17, 0.2};  // dark, so that bright surfaces stand out
   std::vector<Aov> aovs;
   // Called with the fraction done (0..1) from worker threads, at most once per row; may be empty.
   std::function<void(double)> progress;
 };
+
+// The halo's depth gap in world units for `scene` (RenderSettings::curve_halo_gap).
+[[nodiscard]] double curve_halo_gap(const RenderSettings& s, const geom::Scene& scene);
 
 // Bytes a frame of these settings takes (colour and AOVs, float32).
 [[nodiscard]] std::size_t frame_bytes(const RenderSettings& s);

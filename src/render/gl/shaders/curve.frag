@@ -1,31 +1,48 @@
-flat in vec3 end_a, end_b, tangent_a, tangent_b;
+flat in vec3 end_a, end_b, tangent_a, tangent_b, tint_a, tint_b;
 flat in vec2 pixel_a, pixel_b;
 uniform float half_width;
+uniform float halo_width, halo_gap;
+uniform vec3 halo_colour;
+uniform int halo_pass;  // 1: the halos (colour and depth only), before the curves
 uniform mat4 view_projection;
+
+// Window depth of `point` moved `extra` further along the view direction.
+float window_depth(vec3 point, float depth, float extra) {
+  vec3 moved = F.eye.xyz + (F.projection.x > 0.5 ? point - F.eye.xyz + extra * -F.back.xyz
+                                                  : (point - F.eye.xyz) * ((depth + extra) / depth));
+  vec4 clip = view_projection * vec4(moved, 1.0);
+  return 0.5 * clip.z / clip.w + 0.5;
+}
+
 void main() {
   // The point of the segment's image nearest this pixel, as cpu/curve_pass.cpp.
   vec2 d = pixel_b - pixel_a, p = gl_FragCoord.xy - pixel_a;
   float len2 = dot(d, d);
   float u = len2 > 0.0 ? clamp(dot(p, d) / len2, 0.0, 1.0) : 0.0;
   float offset = length(p - u * d);
+  vec3 point = mix(end_a, end_b, u);
+  // Depth linear along the segment's image (as the cpu pass).
+  float depth_a = dot(end_a - F.eye.xyz, -F.back.xyz), depth_b = dot(end_b - F.eye.xyz, -F.back.xyz);
+  float depth = mix(depth_a, depth_b, u);
+  if (halo_pass == 1) {
+    // The band around the curve, `halo_gap` behind it: hides what lies further back.
+    float halo_coverage = clamp(half_width + halo_width + 0.5 - offset, 0.0, 1.0);
+    if (halo_coverage <= 0.0) discard;
+    gl_FragDepth = window_depth(point, depth, halo_gap);
+    out_colour = vec4(halo_colour, halo_coverage);
+    return;
+  }
   float coverage = clamp(half_width + 0.5 - offset, 0.0, 1.0);
   if (coverage <= 0.0) discard;
-  vec3 point = mix(end_a, end_b, u);
   vec3 t3 = mix(tangent_a, tangent_b, u);
   if (!(length(t3) > 0.0)) discard;
   vec3 tangent = normalize(t3);
   vec3 dir = F.projection.x > 0.5 ? -F.back.xyz : normalize(point - F.eye.xyz);
-  // Depth linear along the segment's image (as the cpu pass), ranked as a tube.
-  float depth_a = dot(end_a - F.eye.xyz, -F.back.xyz), depth_b = dot(end_b - F.eye.xyz, -F.back.xyz);
-  float depth = mix(depth_a, depth_b, u);
+  // Ranked as a tube: deeper by the cross-section off the centre line.
   float pixel = 2.0 * F.projection.y / F.viewport.y * (F.projection.x > 0.5 ? 1.0 : depth);
   float q = min(1.0, offset / half_width);
-  float rank = depth + half_width * pixel * (1.0 - sqrt(1.0 - q * q));
-  vec3 ranked = F.eye.xyz + (F.projection.x > 0.5 ? point - F.eye.xyz + (rank - depth) * -F.back.xyz
-                                                   : (point - F.eye.xyz) * (rank / depth));
-  vec4 clip = view_projection * vec4(ranked, 1.0);
-  gl_FragDepth = 0.5 * clip.z / clip.w + 0.5;
-  Terms s = shade_curve(tangent, F.light.xyz, -dir, F.up.xyz, vec2(0.0));
+  gl_FragDepth = window_depth(point, depth, half_width * pixel * (1.0 - sqrt(1.0 - q * q)));
+  Terms s = shade_curve(tangent, F.light.xyz, -dir, F.up.xyz, vec2(0.0), mix(tint_a, tint_b, u));
   out_colour = vec4(s.colour, coverage);  // blended by coverage (attachment 0 only)
 #if CS_AOVS
   out_terms = vec4(s.s_c, s.s_h, s.fade, s.alpha);

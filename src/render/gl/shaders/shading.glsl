@@ -48,7 +48,7 @@ vec4 curve_pattern_arguments(vec3 t, vec3 l, vec3 v, vec3 u) {
 }
 
 // The terms from the pattern arguments `a` and the diffuse cosine (surfaces and curves).
-Terms shade_terms(vec4 a, float diffuse_cosine, vec2 levels) {
+Terms shade_terms(vec4 a, float diffuse_cosine, vec2 levels, vec3 tint) {
   Terms t;
   t.n_dot_l = diffuse_cosine;
   float rv = a.x;
@@ -74,10 +74,10 @@ Terms shade_terms(vec4 a, float diffuse_cosine, vec2 levels) {
 
   float d = max(0.0, t.n_dot_l);
   vec3 colour = vec3(0.0);
-  if (P.modes.y == 1) colour += (P.phong.x + P.phong.y * d) * P.phong_colour.rgb;
+  if (P.modes.y == 1) colour += (P.phong.x + P.phong.y * d) * P.phong_colour.rgb * tint;
   if (P.modes.y == 2) {
-    vec3 k_cool = P.cool.rgb + P.cool_warm_ab.x * P.object.rgb;
-    vec3 k_warm = P.warm.rgb + P.cool_warm_ab.y * P.object.rgb;
+    vec3 k_cool = P.cool.rgb + P.cool_warm_ab.x * P.object.rgb * tint;
+    vec3 k_warm = P.warm.rgb + P.cool_warm_ab.y * P.object.rgb * tint;
     float s = 0.5 * (1.0 + clamp(t.n_dot_l, -1.0, 1.0));
     colour += s * k_warm + (1.0 - s) * k_cool;
   }
@@ -96,13 +96,14 @@ Terms shade_terms(vec4 a, float diffuse_cosine, vec2 levels) {
 }
 
 Terms shade(vec3 n, vec3 l, vec3 v, vec3 u, vec2 levels) {
-  Terms t = shade_terms(pattern_arguments(n, l, v, u), dot(n, l), levels);
+  Terms t = shade_terms(pattern_arguments(n, l, v, u), dot(n, l), levels, vec3(1.0));
   if (P.flags.y == 1 && dot(n, v) < P.silhouette.w) t.colour = P.silhouette.rgb;
   return t;
 }
 
 // The illuminated lines' diffuse term sqrt(1 - (L.T)^2) in place of N.L; no silhouettes.
-Terms shade_curve(vec3 t, vec3 l, vec3 v, vec3 u, vec2 levels) {
+// `tint` multiplies the base colour (curves coloured by a scalar), as core's shade_curve.
+Terms shade_curve(vec3 t, vec3 l, vec3 v, vec3 u, vec2 levels, vec3 tint) {
   float lt = clamp(dot(l, t), -1.0, 1.0);
-  return shade_terms(curve_pattern_arguments(t, l, v, u), sqrt(1.0 - lt * lt), levels);
+  return shade_terms(curve_pattern_arguments(t, l, v, u), sqrt(1.0 - lt * lt), levels, tint);
 }

@@ -1,0 +1,26 @@
+#pragma once
+// How `render --field` draws its field lines: width, halos, colour by a scalar.
+#include <string>
+#include <vector>
+
+#include <CLI/App.hpp>
+
+#include <cs/flow/integrate.h>
+#include <cs/render/render_settings.h>
+
+namespace cs::app {
+
+struct CurveOptions {
+  double width = 2.0;
+  double halo = 0, halo_gap = 0;
+  std::string colour_by = "none", colour_map = "viridis", colour_range;
+
+  void add_to(CLI::App& cmd);
+  void apply(render::RenderSettings& s) const;
+  // One colour per point of each line (empty when not colouring), from its speed in `field`
+  // or its time. A note on stderr says the range the map spans.
+  [[nodiscard]] std::vector<std::vector<core::Rgb>> colours(const std::vector<flow::FieldLine>& lines,
+                                                            const flow::VectorField& field) const;
+};
+
+}  // namespace cs::app
