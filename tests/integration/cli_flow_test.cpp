@@ -208,3 +208,35 @@ TEST(CliFlow, BadFieldsGetAClearMessageOrAnEmptyResultWithItsReason) {
 
 }  // namespace
 }  // namespace cs::test
+
+namespace cs::test {
+namespace {
+namespace fs = std::filesystem;
+TEST(CliFlowRender, FieldLinesColouredByASpeedWithHalos) {
+  const fs::path dir = temp_dir();
+  const fs::path png = dir / "abc.png";
+  const CliResult r = run_cycleshade({"render", "--field", "abc", "--random", "30", "--colour-by", "speed", "--colour-map",
+                                      "cool-warm", "--halo", "2", "--size", "160x120", "-o", png.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(png));
+  EXPECT_NE(r.err.find("cool-warm speed from"), std::string::npos) << r.err;
+  const std::vector<std::pair<std::vector<std::string>, std::string>> bad{
+      {{"--colour-by", "pressure"}, "--colour-by: expected none, speed or time"},
+      {{"--colour-by", "speed", "--colour-map", "jet"}, "--colour-map: expected viridis, cool-warm, grey"},
+      {{"--colour-by", "time", "--colour-range", "5,1"}, "--colour-range: expected lo,hi with lo < hi"},
+      {{"--halo", "99"}, "halo width must be between 0 and 50"},
+      {{"--halo-gap", "-1"}, "halo gap must be 0 or positive"},
+  };
+  for (auto [args, text] : bad) {
+    args.insert(args.begin(), {"render", "--field", "abc", "--random", "5", "--size", "40x30"});
+    args.insert(args.end(), {"-o", (dir / "bad.png").string()});
+    const CliResult e = run_cycleshade(args);
+    SCOPED_TRACE(text + ": " + e.err);
+    EXPECT_NE(e.exit_code, 0);
+    EXPECT_EQ(std::count(e.err.begin(), e.err.end(), '\n'), 1);
+    EXPECT_NE(e.err.find(text), std::string::npos);
+    EXPECT_FALSE(fs::exists(dir / "bad.png"));
+  }
+}
+}  // namespace
+}  // namespace cs::test
