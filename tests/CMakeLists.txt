@@ -44,6 +44,7 @@ cs_test(geom_test unit
 cs_test(flow_test unit
   flow/integrate_test.cpp
   flow/resolution_kink_test.cpp
+  flow/surface_flow_test.cpp
   LIBS cs::flow cs::core)
 
 cs_test(io_test unit

@@ -55,20 +55,14 @@ FieldLine cut_near_others(const FieldLine& line, const PointGrid& grid, double r
 
 }  // namespace
 
-std::vector<FieldLine> evenly_spaced_lines(const VectorField& field, const IntegrationOptions& options,
-                                           const EvenSpacing& spacing) {
-  const double diagonal = 2 * field.domain().radius();
-  const double separation = spacing.separation > 0 ? spacing.separation : diagonal / 20;
+std::vector<FieldLine> evenly_spaced(const EvenSpace& space, const std::vector<Vec3>& candidates, double separation,
+                                     const EvenSpacing& spacing) {
   if (!(spacing.test_ratio > 0 && spacing.test_ratio <= 1)) throw std::invalid_argument("test ratio must be in (0, 1]");
-  if (!(separation < diagonal)) throw std::invalid_argument("separation must be smaller than the domain");
-  if (spacing.candidates < 1 || spacing.max_lines < 1) throw std::invalid_argument("need candidates and lines");
-  IntegrationOptions o = options;
-  // Points close enough together that a line cannot slip between two of them unseen.
-  o.max_segment = o.max_segment > 0 ? std::min(o.max_segment, 0.25 * separation) : 0.25 * separation;
+  if (!(separation > 0)) throw std::invalid_argument("separation must be positive");
+  if (spacing.max_lines < 1) throw std::invalid_argument("need lines");
   const double test = separation * spacing.test_ratio;
   PointGrid grid(separation);
   std::vector<FieldLine> lines;
-  const std::vector<Vec3> candidates = random_in_box(field.domain(), spacing.candidates, spacing.seed);
   std::vector<Vec3> queue;  // seeds next to accepted lines, one separation to the side
   std::size_t next_candidate = 0;
   while (static_cast<int>(lines.size()) < spacing.max_lines) {
@@ -81,24 +75,46 @@ std::vector<FieldLine> evenly_spaced_lines(const VectorField& field, const Integ
     } else {
       break;
     }
-    if (!field.at(seed, o.t0) || grid.near(seed, separation, -1)) continue;
+    const std::optional<Vec3> placed = space.place(seed);
+    if (!placed || grid.near(*placed, separation, -1)) continue;
     const int id = static_cast<int>(lines.size());
-    FieldLine line = cut_near_others(trace(field, seed, o), grid, test, id);
+    FieldLine line = cut_near_others(space.trace(*placed), grid, test, id);
     if (line.points.size() < 2) continue;
     for (const Vec3& p : line.points) grid.add(p, id);
-    // New seeds beside the line: one separation off, in two directions across it.
+    // New seeds beside the line: one separation off, across it.
     for (std::size_t i = 0; i + 1 < line.points.size(); i += 4) {
       const Vec3 t = line.points[i + 1] - line.points[i];
       if (!(glm::length(t) > 0)) continue;
-      Vec3 a = glm::cross(glm::normalize(t), Vec3{0, 0, 1});
-      if (glm::length(a) < 0.1) a = glm::cross(glm::normalize(t), Vec3{1, 0, 0});
-      a = glm::normalize(a);
-      const Vec3 b = glm::normalize(glm::cross(glm::normalize(t), a));
-      for (const Vec3& side : {a, -a, b, -b}) queue.push_back(line.points[i] + separation * side);
+      for (const Vec3& side : space.sides(line.points[i], glm::normalize(t))) queue.push_back(line.points[i] + separation * side);
     }
     lines.push_back(std::move(line));
   }
   return lines;
+}
+
+std::vector<FieldLine> evenly_spaced_lines(const VectorField& field, const IntegrationOptions& options,
+                                           const EvenSpacing& spacing) {
+  const double diagonal = 2 * field.domain().radius();
+  const double separation = spacing.separation > 0 ? spacing.separation : diagonal / 20;
+  if (!(separation < diagonal)) throw std::invalid_argument("separation must be smaller than the domain");
+  if (spacing.candidates < 1) throw std::invalid_argument("need candidates");
+  IntegrationOptions o = options;
+  // Points close enough together that a line cannot slip between two of them unseen.
+  o.max_segment = o.max_segment > 0 ? std::min(o.max_segment, 0.25 * separation) : 0.25 * separation;
+  EvenSpace space;
+  space.place = [&](const Vec3& p) -> std::optional<Vec3> {
+    if (!field.at(p, o.t0)) return std::nullopt;
+    return p;
+  };
+  space.trace = [&](const Vec3& p) { return trace(field, p, o); };
+  space.sides = [](const Vec3&, const Vec3& t) {
+    Vec3 a = glm::cross(t, Vec3{0, 0, 1});
+    if (glm::length(a) < 0.1) a = glm::cross(t, Vec3{1, 0, 0});
+    a = glm::normalize(a);
+    const Vec3 b = glm::normalize(glm::cross(t, a));
+    return std::vector<Vec3>{a, -a, b, -b};
+  };
+  return evenly_spaced(space, random_in_box(field.domain(), spacing.candidates, spacing.seed), separation, spacing);
 }
 
 }  // namespace cs::flow

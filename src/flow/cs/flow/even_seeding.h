@@ -4,6 +4,8 @@
 // than `separation * test_ratio` to an earlier one. Sequential, so the result is the
 // same on every run.
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <vector>
 
 #include "cs/flow/integrate.h"
@@ -20,5 +22,18 @@ struct EvenSpacing {
 
 [[nodiscard]] std::vector<FieldLine> evenly_spaced_lines(const VectorField& field, const IntegrationOptions& options,
                                                          const EvenSpacing& spacing);
+
+// The method on any space lines live in (3D, a surface).
+struct EvenSpace {
+  // The seed moved into the space (onto a surface), or nullopt where there is no field.
+  std::function<std::optional<Vec3>(const Vec3&)> place;
+  // The line from a placed seed; points closer than a quarter of the separation.
+  std::function<FieldLine(const Vec3&)> trace;
+  // Unit directions across the line at p (tangent t) in which neighbours are seeded.
+  std::function<std::vector<Vec3>(const Vec3& p, const Vec3& t)> sides;
+};
+// `separation` > 0; candidates are tried in order after the neighbours of accepted lines.
+[[nodiscard]] std::vector<FieldLine> evenly_spaced(const EvenSpace& space, const std::vector<Vec3>& candidates,
+                                                   double separation, const EvenSpacing& spacing);
 
 }  // namespace cs::flow
