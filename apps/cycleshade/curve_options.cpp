@@ -41,7 +41,9 @@ std::vector<std::vector<core::Rgb>> CurveOptions::colours(const std::vector<flow
     auto& v = values.emplace_back();
     for (std::size_t i = 0; i < l.points.size(); ++i) {
       double x = l.times.size() == l.points.size() ? l.times[i] : 0.0;
-      if (colour_by == "speed") {
+      if (colour_by == "speed" && l.speeds.size() == l.points.size()) {
+        x = l.speeds[i];
+      } else if (colour_by == "speed") {
         const auto u = field.at(l.points[i], x);
         // The last point can sit on the boundary or a masked face: its neighbour's speed.
         x = u ? glm::length(*u) : (v.empty() ? 0.0 : v.back());

@@ -8,6 +8,7 @@
 #include <cs/flow/analytic_fields.h>
 #include <cs/flow/even_seeding.h>
 #include <cs/flow/seeding.h>
+#include <cs/flow/surface_flow.h>
 #include <cs/io/points_csv.h>
 #include <cs/io/field_file.h>
 #include <cs/io/file_extension.h>
@@ -156,6 +157,51 @@ std::vector<flow::FieldLine> FlowOptions::trace(const flow::VectorField& field) 
     return flow::streaklines(field, s, p.integration(field), streaklines);
   }
   std::vector<flow::FieldLine> lines = flow::trace_all(field, s, integration(field));
+  report_empty_lines(field, lines);
+  return lines;
+}
+
+std::vector<flow::FieldLine> FlowOptions::trace_on_surface(const flow::VectorField& field,
+                                                           const std::vector<geom::TriangleMesh>& meshes) const {
+  if (pathlines || streaklines > 0) throw std::invalid_argument("lines on a surface are streamlines: not with --pathlines or --streaklines");
+  if (integrator != "rk45") throw std::invalid_argument("lines on a surface take fixed steps (--step): --integrator does not apply");
+  auto merged = std::make_shared<geom::TriangleMesh>();
+  for (const geom::TriangleMesh& m : meshes) {
+    const auto base = static_cast<std::uint32_t>(merged->positions.size());
+    merged->positions.insert(merged->positions.end(), m.positions.begin(), m.positions.end());
+    for (std::uint32_t i : m.indices) merged->indices.push_back(base + i);
+  }
+  geom::weld_vertices(*merged);  // parts that touch share their edges
+  const double time = std::isnan(t0) ? (field.time_range() ? field.time_range()->first : 0.0) : t0;
+  const flow::SurfaceField surface = flow::SurfaceField::sampled(merged, field, time);
+  flow::SurfaceTraceOptions o;
+  o.step = step;
+  o.max_length = max_length;
+  o.max_steps = max_steps;
+  if (!(step >= 0) || !(max_length >= 0) || max_steps < 1)
+    throw std::invalid_argument("--step and --max-length must be 0 (default) or positive, --max-steps at least 1");
+  const flow::IntegrationOptions i = integration(field);  // checks --direction
+  o.direction = i.direction;
+  std::vector<flow::FieldLine> lines;
+  if (even != 0) {
+    if (!seeds_file.empty() || !rake.empty() || random >= 0)
+      throw std::invalid_argument("--even seeds the lines itself: not with --seeds, --rake or --random");
+    if (!(even > surface.diagonal() * 1e-4 && even < surface.diagonal()))
+      throw std::invalid_argument("--even: between 1e-4 of the surface's diagonal and the diagonal");
+    flow::EvenSpacing e;
+    e.separation = even;
+    e.seed = static_cast<std::uint64_t>(seed);
+    lines = flow::evenly_spaced_on_surface(surface, o, e);
+  } else {
+    FlowOptions given = *this;
+    given.random = 0;  // the box's random seeds are not the surface's
+    std::vector<flow::Vec3> s = !seeds_file.empty() || !rake.empty() ? given.seeds(field) : std::vector<flow::Vec3>{};
+    const int n = random >= 0 ? random : (s.empty() ? 200 : 0);
+    if (n > 10'000'000) throw std::invalid_argument("--random: at most 10^7 seeds");
+    const auto r = flow::random_on_surface(*merged, n, static_cast<std::uint64_t>(seed));
+    s.insert(s.end(), r.begin(), r.end());
+    lines = flow::trace_all_on_surface(surface, s, o);
+  }
   report_empty_lines(field, lines);
   return lines;
 }

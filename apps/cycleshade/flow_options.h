@@ -9,6 +9,7 @@
 
 #include <cs/flow/integrate.h>
 #include <cs/flow/vector_field.h>
+#include <cs/geom/triangle_mesh.h>
 
 namespace cs::app {
 
@@ -34,6 +35,11 @@ struct FlowOptions {
   [[nodiscard]] std::shared_ptr<const flow::VectorField> field(const std::string& name) const;
   // The lines these options ask for: streamlines, pathlines or streaklines.
   [[nodiscard]] std::vector<flow::FieldLine> trace(const flow::VectorField& field) const;
+  // Lines on the surface of `meshes` (merged into one), of `field` projected onto it:
+  // --seeds and --rake put onto the surface, --random N on it by area (200 when no other
+  // seeds), --even D evenly spaced on it; --step, --max-length, --max-steps, --direction.
+  [[nodiscard]] std::vector<flow::FieldLine> trace_on_surface(const flow::VectorField& field,
+                                                              const std::vector<geom::TriangleMesh>& meshes) const;
 };
 
 // A warning on stderr when lines ended at their seeds (a zero field, seeds outside the

@@ -44,6 +44,7 @@ struct RenderOptions {
   std::string edges = "none";
   CadOptions cad;
   std::string field;
+  bool on_surface = false;  // field lines traced on the MODEL's surface
   CurveOptions curves;
   FlowOptions flow;
   int spp = 1;
@@ -106,7 +107,9 @@ geom::Scene field_scene(const RenderOptions& o) {
   const auto field = o.flow.field(o.field);
   FlowOptions flow = o.flow;
   if (o.seed >= 0) flow.seed = o.seed;
-  std::vector<flow::FieldLine> lines = flow.trace(*field);
+  if (o.on_surface && scene.meshes.empty())
+    throw std::invalid_argument("--on-surface traces lines on a MODEL's surface: give one");
+  std::vector<flow::FieldLine> lines = o.on_surface ? flow.trace_on_surface(*field, scene.meshes) : flow.trace(*field);
   std::erase_if(lines, [](const flow::FieldLine& l) { return l.points.size() < 2; });
   scene.curve_colours = o.curves.colours(lines, *field);
   for (flow::FieldLine& line : lines) scene.curves.push_back(std::move(line.points));
@@ -168,6 +171,8 @@ render::RenderSettings make_settings(const RenderOptions& o, const geom::Scene& 
   s.light.world_space = o.world_light;
   s.flat_normals = o.flat;
   o.curves.apply(s);
+  // Lines on a surface lie in it: ahead of it in depth by their half width and a pixel.
+  if (o.on_surface) s.curve_depth_bias_px = 0.5 * s.curve_width_px + 1;
   s.exact_normals = o.exact_normals;
   if (o.exact_normals && !scene.exact_normals)
     throw std::invalid_argument("--exact-normals: only CAD parts (STEP, IGES, BREP) have exact normals");
@@ -297,8 +302,10 @@ void add_render_command(CLI::App& parent) {
                                        "open blue, seam grey)")
       ->capture_default_str();
   cmd->add_option("--field", o->field,
-                  "Draw field lines of a built-in vector field (abc, tornado, double-gyre, resolution-change) as "
-                  "shaded curves (cpu backend); seeding and integration as for `streamlines`");
+                  "Draw field lines of a vector field (built in: abc, tornado, double-gyre, resolution-change; or a "
+                  "field file) as shaded curves; seeding and integration as for `streamlines`");
+  cmd->add_flag("--on-surface", o->on_surface,
+                "Trace the --field's lines on the MODEL's surface (the field projected onto it)");
   o->curves.add_to(*cmd);
   o->flow.add_to(*cmd, false);
   o->cad.add_tessellation_to(*cmd);

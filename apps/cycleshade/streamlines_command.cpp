@@ -14,6 +14,7 @@
 #include <cs/flow/integrate.h>
 #include <cs/io/atomic_write.h>
 #include <cs/io/line_export.h>
+#include <cs/io/mesh_import.h>
 
 #include "flow_options.h"
 
@@ -22,7 +23,7 @@ namespace fs = std::filesystem;
 namespace {
 
 struct StreamlineOptions {
-  std::string field, output;
+  std::string field, output, surface;
   bool verbose = false;
   FlowOptions flow;
 };
@@ -34,7 +35,13 @@ void run_streamlines(const StreamlineOptions& o) {
   if (ext != ".vtp" && ext != ".csv") throw std::invalid_argument("-o: " + output.string() + ": expected .vtp or .csv");
   if (!o.flow.seeds_file.empty()) io::ensure_not_same_file(output, o.flow.seeds_file);
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<flow::FieldLine> lines = o.flow.trace(*field);
+  std::vector<flow::FieldLine> lines;
+  if (o.surface.empty()) {
+    lines = o.flow.trace(*field);
+  } else {
+    io::ensure_not_same_file(output, o.surface);
+    lines = o.flow.trace_on_surface(*field, io::import_meshes(o.surface, {}));
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (ext == ".csv") io::write_lines_csv(output, lines);
   else io::write_lines_vtp(output, lines);
@@ -61,6 +68,7 @@ void add_streamlines_command(CLI::App& parent) {
   cmd->add_option("FIELD", o->field, "A built-in field (abc, tornado, double-gyre, resolution-change) or a file: .vti, .vtk, .vtu, .nrrd, .nhdr, .pvd, U_###.vti")->required();
   cmd->add_option("-o,--output", o->output, "Lines out: .vtp (VTK PolyData, for ParaView) or .csv (default FIELD.vtp)");
   o->flow.add_to(*cmd, true);
+  cmd->add_option("--surface", o->surface, "Trace on this mesh's surface (the field projected onto it): a mesh file");
   cmd->add_flag("-v,--verbose", o->verbose, "Report lines, steps, time and why lines ended");
   cmd->callback([o] { run_streamlines(*o); });
 }

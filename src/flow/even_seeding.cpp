@@ -49,6 +49,8 @@ FieldLine cut_near_others(const FieldLine& line, const PointGrid& grid, double r
   FieldLine cut = line;
   cut.points.assign(line.points.begin() + static_cast<std::ptrdiff_t>(lo), line.points.begin() + static_cast<std::ptrdiff_t>(hi + 1));
   cut.times.assign(line.times.begin() + static_cast<std::ptrdiff_t>(lo), line.times.begin() + static_cast<std::ptrdiff_t>(hi + 1));
+  if (line.speeds.size() == line.points.size())
+    cut.speeds.assign(line.speeds.begin() + static_cast<std::ptrdiff_t>(lo), line.speeds.begin() + static_cast<std::ptrdiff_t>(hi + 1));
   cut.seed_index = line.seed_index - lo;
   return cut;
 }

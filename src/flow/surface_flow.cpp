@@ -316,6 +316,11 @@ FieldLine trace_on_surface(const SurfaceField& f, const Vec3& seed, const Surfac
   line.times.resize(line.points.size());
   for (std::size_t i = 0; i < line.points.size(); ++i)
     line.times[i] = (static_cast<double>(i) - static_cast<double>(line.seed_index)) * h;
+  // The speed of the surface field along the line (the 3D field is often undefined there).
+  for (const Vec3& p : line.points) {
+    const auto m = f.locate(p);
+    line.speeds.push_back(m ? glm::length(f.at(*m)) : 0.0);
+  }
   return line;
 }
 

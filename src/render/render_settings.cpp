@@ -37,6 +37,7 @@ std::string validate(const RenderSettings& s) {
   if (!(s.curve_width_px >= 0.5 && s.curve_width_px <= 100)) return "curve width must be between 0.5 and 100 pixels";
   if (!(s.curve_halo_px >= 0 && s.curve_halo_px <= 50)) return "curve halo width must be between 0 and 50 pixels";
   if (!(s.curve_halo_gap >= 0) || !std::isfinite(s.curve_halo_gap)) return "curve halo gap must be 0 or positive";
+  if (!(s.curve_depth_bias_px >= 0 && s.curve_depth_bias_px <= 100)) return "curve depth bias must be between 0 and 100 pixels";
   if (s.flat_normals && s.exact_normals) return "flat normals and exact normals exclude each other";
   if (auto e = geom::validate(s.camera); !e.empty()) return e;
   return core::validate(s.shading);

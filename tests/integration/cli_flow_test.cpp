@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -238,5 +240,65 @@ TEST(CliFlowRender, FieldLinesColouredByASpeedWithHalos) {
     EXPECT_FALSE(fs::exists(dir / "bad.png"));
   }
 }
+}  // namespace
+}  // namespace cs::test
+
+namespace cs::test {
+namespace {
+namespace fs = std::filesystem;
+
+// The cube [-1, 1]^3 as an ASCII STL, outward facets.
+void write_cube_stl(const fs::path& file) {
+  std::ofstream out(file);
+  out << "solid cube\n";
+  const auto facet = [&](std::array<std::array<int, 3>, 3> v) {
+    out << " facet normal 0 0 0\n  outer loop\n";
+    for (const auto& p : v) out << "   vertex " << p[0] << " " << p[1] << " " << p[2] << "\n";
+    out << "  endloop\n endfacet\n";
+  };
+  for (int axis = 0; axis < 3; ++axis)
+    for (int sign : {-1, 1}) {
+      // The face at coordinate `axis` = sign, as two triangles.
+      std::array<std::array<int, 3>, 4> q;
+      const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+      const int corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+      for (int k = 0; k < 4; ++k) {
+        q[static_cast<std::size_t>(k)][static_cast<std::size_t>(axis)] = sign;
+        q[static_cast<std::size_t>(k)][static_cast<std::size_t>(u)] = corners[k][0] * sign;
+        q[static_cast<std::size_t>(k)][static_cast<std::size_t>(w)] = corners[k][1];
+      }
+      facet({q[0], q[1], q[2]});
+      facet({q[0], q[2], q[3]});
+    }
+  out << "endsolid cube\n";
+}
+
+TEST(CliFlowSurface, LinesOnAMeshStayOnItsSurface) {
+  const fs::path dir = temp_dir();
+  write_cube_stl(dir / "cube.stl");
+  const CliResult r = run_cycleshade({"streamlines", "tornado", "--surface", (dir / "cube.stl").string(), "--random", "20",
+                                      "-o", (dir / "s.csv").string()});
+  // The tornado's domain is [0, 1]^3: on the cube only the corner x, y, z >= 0 has a field.
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = csv_rows(dir / "s.csv");
+  ASSERT_GT(rows.size(), 40u);
+  int points = 0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const double x = std::stod(rows[i][2]), y = std::stod(rows[i][3]), z = std::stod(rows[i][4]);
+    const double m = std::max(std::abs(x), std::max(std::abs(y), std::abs(z)));
+    EXPECT_NEAR(m, 1.0, 1e-4) << x << " " << y << " " << z;  // on a face of the cube
+    ++points;
+  }
+  EXPECT_GT(points, 100);
+  // The picture: lines on the cube over its shaded faces.
+  const CliResult png = run_cycleshade({"render", (dir / "cube.stl").string(), "--field", "tornado", "--on-surface", "--even",
+                                        "0.1", "--size", "120x90", "-o", (dir / "c.png").string()});
+  EXPECT_EQ(png.exit_code, 0) << png.err;
+  EXPECT_TRUE(fs::exists(dir / "c.png"));
+  const CliResult no_model = run_cycleshade({"render", "--field", "abc", "--on-surface", "-o", (dir / "n.png").string()});
+  EXPECT_NE(no_model.exit_code, 0);
+  EXPECT_NE(no_model.err.find("--on-surface traces lines on a MODEL's surface"), std::string::npos) << no_model.err;
+}
+
 }  // namespace
 }  // namespace cs::test

@@ -30,12 +30,14 @@ struct Fragment {
 // line lies deeper by the tube's cross-section, so where segments overlap (a curve seen
 // end-on, the joints) the one whose centre line passes nearest the pixel shows. The GL
 // backend writes the same depth (curve.frag).
+// The size of a pixel at `depth` in world units.
+double pixel_size(double depth, const geom::Camera& c, int height) {
+  return c.projection == geom::Projection::Orthographic ? c.view_height / height : depth * 2 * std::tan(0.5 * c.fov_y) / height;
+}
+
 double tube_depth(double depth, double offset_px, double half_px, const geom::Camera& c, int height) {
-  const double pixel = c.projection == geom::Projection::Orthographic
-                           ? c.view_height / height
-                           : depth * 2 * std::tan(0.5 * c.fov_y) / height;
   const double q = std::min(1.0, offset_px / half_px);
-  return depth + half_px * pixel * (1 - std::sqrt(1 - q * q));
+  return depth + half_px * pixel_size(depth, c, height) * (1 - std::sqrt(1 - q * q));
 }
 
 }  // namespace
@@ -75,9 +77,10 @@ void draw_curves(Frame& frame, const std::vector<float>& surface_depth, const ge
                             [&](int x, int y, double u, double offset) {
           // Depth and point along the segment (linear in the image is near enough inside a pixel).
           const double depth = a->depth + u * (b->depth - a->depth);
+          const double bias = s.curve_depth_bias_px * pixel_size(depth, s.camera, frame.height);
           const std::size_t p = frame.pixel(x, y);
           if (offset > half + 0.5) {  // the halo: hides what lies more than the gap behind
-            const double rank = depth + halo_gap;
+            const double rank = depth + halo_gap - bias;
             if (rank > surface_depth[p] || rank >= nearest[p].rank) return;
             Fragment& f = nearest[p];
             f.rank = static_cast<float>(rank);
@@ -89,7 +92,7 @@ void draw_curves(Frame& frame, const std::vector<float>& surface_depth, const ge
             return;
           }
           double coverage = std::clamp(half + 0.5 - offset, 0.0, 1.0);
-          const double rank = tube_depth(depth, offset, half, s.camera, frame.height);
+          const double rank = tube_depth(depth, offset, half, s.camera, frame.height) - bias;
           if (rank > surface_depth[p]) return;
           // At a joint two segments of one curve cover the pixel together (GL blends both):
           // the pixel keeps the larger coverage, whichever segment is nearer.

@@ -374,6 +374,7 @@ class GlRenderer::Prepared {
       glUniform1f(programs_.curve->uniform("half_width"), static_cast<float>(0.5 * s_.curve_width_px));
       glUniform1f(programs_.curve->uniform("halo_width"), static_cast<float>(s_.curve_halo_px));
       glUniform1f(programs_.curve->uniform("halo_gap"), static_cast<float>(halo_gap_));
+      glUniform1f(programs_.curve->uniform("depth_bias"), static_cast<float>(s_.curve_depth_bias_px));
       glUniform3f(programs_.curve->uniform("halo_colour"), static_cast<float>(s_.background.r),
                   static_cast<float>(s_.background.g), static_cast<float>(s_.background.b));
       glEnablei(GL_BLEND, 0);

@@ -46,6 +46,7 @@ struct IntegrationOptions {
 struct FieldLine {
   std::vector<Vec3> points;   // from the backward end through the seed to the forward end
   std::vector<double> times;  // the integration time at each point
+  std::vector<double> speeds;  // the field's speed at each point, where the tracer knows it (surfaces); else empty
   std::size_t seed_index = 0;  // where the seed is in `points`
   Direction direction = Direction::Both;  // which ends were integrated (and have a reason)
   Termination forward_end = Termination::MaxSteps, backward_end = Termination::MaxSteps;

@@ -41,6 +41,9 @@ struct RenderSettings {
   // that touch in depth join without a gap.
   double curve_halo_px = 0;
   double curve_halo_gap = 0;
+  // Curves drawn on a surface (flow on surfaces) lie in it: they are moved this many pixels'
+  // worth towards the viewer in depth, so the surface they lie on does not hide them.
+  double curve_depth_bias_px = 0;
   core::Rgb background{0.16, 0.17, 0.2};  // dark, so that bright surfaces stand out
   std::vector<Aov> aovs;
   // Called with the fraction done (0..1) from worker threads, at most once per row; may be empty.

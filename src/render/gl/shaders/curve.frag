@@ -4,6 +4,7 @@ uniform float half_width;
 uniform float halo_width, halo_gap;
 uniform vec3 halo_colour;
 uniform int halo_pass;  // 1: the halos (colour and depth only), before the curves
+uniform float depth_bias;  // pixels towards the viewer (curves on surfaces)
 uniform mat4 view_projection;
 
 // Window depth of `point` moved `extra` further along the view direction.
@@ -24,11 +25,13 @@ void main() {
   // Depth linear along the segment's image (as the cpu pass).
   float depth_a = dot(end_a - F.eye.xyz, -F.back.xyz), depth_b = dot(end_b - F.eye.xyz, -F.back.xyz);
   float depth = mix(depth_a, depth_b, u);
+  float pixel = 2.0 * F.projection.y / F.viewport.y * (F.projection.x > 0.5 ? 1.0 : depth);
+  float bias = depth_bias * pixel;
   if (halo_pass == 1) {
     // The band around the curve, `halo_gap` behind it: hides what lies further back.
     float halo_coverage = clamp(half_width + halo_width + 0.5 - offset, 0.0, 1.0);
     if (halo_coverage <= 0.0) discard;
-    gl_FragDepth = window_depth(point, depth, halo_gap);
+    gl_FragDepth = window_depth(point, depth, halo_gap - bias);
     out_colour = vec4(halo_colour, halo_coverage);
     return;
   }
@@ -39,9 +42,8 @@ void main() {
   vec3 tangent = normalize(t3);
   vec3 dir = F.projection.x > 0.5 ? -F.back.xyz : normalize(point - F.eye.xyz);
   // Ranked as a tube: deeper by the cross-section off the centre line.
-  float pixel = 2.0 * F.projection.y / F.viewport.y * (F.projection.x > 0.5 ? 1.0 : depth);
   float q = min(1.0, offset / half_width);
-  gl_FragDepth = window_depth(point, depth, half_width * pixel * (1.0 - sqrt(1.0 - q * q)));
+  gl_FragDepth = window_depth(point, depth, half_width * pixel * (1.0 - sqrt(1.0 - q * q)) - bias);
   Terms s = shade_curve(tangent, F.light.xyz, -dir, F.up.xyz, vec2(0.0), mix(tint_a, tint_b, u));
   out_colour = vec4(s.colour, coverage);  // blended by coverage (attachment 0 only)
 #if CS_AOVS
