@@ -17,6 +17,7 @@
 #endif
 
 #include "cli_values.h"
+#include "progress.h"
 
 namespace cs::app {
 void FlowOptions::add_to(CLI::App& cmd, bool with_seed) {
@@ -154,9 +155,13 @@ std::vector<flow::FieldLine> FlowOptions::trace(const flow::VectorField& field) 
     if (streaklines < 2 || streaklines > 1'000'000) throw std::invalid_argument("--streaklines: 2 to 10^6 releases");
     FlowOptions p = *this;
     p.pathlines = true;  // validated as pathlines: an end time after the start
-    return flow::streaklines(field, s, p.integration(field), streaklines);
+    flow::IntegrationOptions i = p.integration(field);
+    if (report_progress && s.size() >= 1000) i.progress = progress_printer(true, "tracing");
+    return flow::streaklines(field, s, i, streaklines);
   }
-  std::vector<flow::FieldLine> lines = flow::trace_all(field, s, integration(field));
+  flow::IntegrationOptions i = integration(field);
+  if (report_progress && s.size() >= 1000) i.progress = progress_printer(true, "tracing");
+  std::vector<flow::FieldLine> lines = flow::trace_all(field, s, i);
   report_empty_lines(field, lines);
   return lines;
 }
@@ -200,6 +205,7 @@ std::vector<flow::FieldLine> FlowOptions::trace_on_surface(const flow::VectorFie
     if (n > 10'000'000) throw std::invalid_argument("--random: at most 10^7 seeds");
     const auto r = flow::random_on_surface(*merged, n, static_cast<std::uint64_t>(seed));
     s.insert(s.end(), r.begin(), r.end());
+    if (report_progress && s.size() >= 1000) o.progress = progress_printer(true, "tracing");
     lines = flow::trace_all_on_surface(surface, s, o);
   }
   report_empty_lines(field, lines);

@@ -21,6 +21,7 @@ struct FlowOptions {
   double t0 = NAN, t1 = NAN;  // NaN: the default (0 and 10, or a time series' range)
   double time_step = 1;
   std::string array, resample;  // unstructured grids: vector array, NXxNYxNZ resampling
+  bool report_progress = false;  // on stderr, for 1000 seeds or more (a terminal, or -v)
   bool pathlines = false;
   int streaklines = 0;  // > 0: streaklines of this many releases per seed
   double even = 0;      // > 0: evenly spaced streamlines this far apart (instead of seeds)

@@ -28,6 +28,7 @@
 #include "cli_values.h"
 #include "curve_options.h"
 #include "flow_options.h"
+#include "progress.h"
 #include "shading_options.h"
 
 namespace cs::app {
@@ -107,6 +108,7 @@ geom::Scene field_scene(const RenderOptions& o) {
   const auto field = o.flow.field(o.field);
   FlowOptions flow = o.flow;
   if (o.seed >= 0) flow.seed = o.seed;
+  flow.report_progress = o.verbose || ::isatty(STDERR_FILENO);
   if (o.on_surface && scene.meshes.empty())
     throw std::invalid_argument("--on-surface traces lines on a MODEL's surface: give one");
   std::vector<flow::FieldLine> lines = o.on_surface ? flow.trace_on_surface(*field, scene.meshes) : flow.trace(*field);
@@ -211,20 +213,6 @@ render::LineStyle line_style(const geom::Scene& scene) {
   return style;
 }
 
-// Prints a progress line on a terminal, at most every few percent.
-std::function<void(double)> progress_printer(bool enabled) {
-  if (!enabled) return {};
-  auto mutex = std::make_shared<std::mutex>();
-  auto last = std::make_shared<int>(-1);
-  return [mutex, last](double f) {
-    const int percent = static_cast<int>(f * 100);
-    std::lock_guard lock(*mutex);
-    if (percent / 5 == *last / 5 && percent < 100) return;
-    *last = percent;
-    std::fprintf(stderr, "\rrendering %3d%%%s", percent, percent >= 100 ? "\n" : "");
-  };
-}
-
 void run_render(const RenderOptions& o) {
   const std::string stem = !o.field.empty() && o.model.empty() ? o.field
                            : !o.model.empty() ? fs::path(o.model).stem().string()
@@ -238,7 +226,7 @@ void run_render(const RenderOptions& o) {
 
   const geom::Scene scene = make_scene(o);
   render::RenderSettings settings = make_settings(o, scene);
-  settings.progress = progress_printer(o.verbose || ::isatty(STDERR_FILENO));
+  settings.progress = progress_printer(o.verbose || ::isatty(STDERR_FILENO), "rendering");
   std::string note;
   auto renderer = render::make_renderer(o.backend, &note);
   if (!note.empty()) std::fprintf(stderr, "cycleshade: note: %s\n", note.c_str());

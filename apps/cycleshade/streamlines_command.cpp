@@ -35,12 +35,14 @@ void run_streamlines(const StreamlineOptions& o) {
   if (ext != ".vtp" && ext != ".csv") throw std::invalid_argument("-o: " + output.string() + ": expected .vtp or .csv");
   if (!o.flow.seeds_file.empty()) io::ensure_not_same_file(output, o.flow.seeds_file);
   const auto start = std::chrono::steady_clock::now();
+  FlowOptions flow = o.flow;
+  flow.report_progress = o.verbose || ::isatty(STDERR_FILENO);
   std::vector<flow::FieldLine> lines;
   if (o.surface.empty()) {
-    lines = o.flow.trace(*field);
+    lines = flow.trace(*field);
   } else {
     io::ensure_not_same_file(output, o.surface);
-    lines = o.flow.trace_on_surface(*field, io::import_meshes(o.surface, {}));
+    lines = flow.trace_on_surface(*field, io::import_meshes(o.surface, {}));
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (ext == ".csv") io::write_lines_csv(output, lines);

@@ -259,10 +259,21 @@ FieldLine trace(const VectorField& field, const Vec3& seed, const IntegrationOpt
   return line;
 }
 
+ProgressCounter::ProgressCounter(std::size_t total, std::function<void(double)> report)
+    : total_(total), report_(std::move(report)) {}
+
+void ProgressCounter::add(std::size_t n) {
+  if (!report_ || total_ == 0) return;
+  const std::size_t before = done_.fetch_add(n), after = before + n;
+  if (100 * after / total_ != 100 * before / total_) report_(static_cast<double>(after) / static_cast<double>(total_));
+}
+
 std::vector<FieldLine> trace_all(const VectorField& field, const std::vector<Vec3>& seeds, const IntegrationOptions& o) {
   std::vector<FieldLine> lines(seeds.size());
+  ProgressCounter progress(seeds.size(), o.progress);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, seeds.size()), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t i = r.begin(); i < r.end(); ++i) lines[i] = trace(field, seeds[i], o);
+    progress.add(r.size());
   });
   return lines;
 }
@@ -272,6 +283,7 @@ std::vector<FieldLine> streaklines(const VectorField& field, const std::vector<V
   if (injections < 2 || injections > 1'000'000) throw std::invalid_argument("streaklines need 2 to 10^6 injections");
   if (!(options.t_end > options.t0)) throw std::invalid_argument("streaklines need an end time after the start time");
   std::vector<FieldLine> lines(seeds.size());
+  ProgressCounter progress(seeds.size(), options.progress);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, seeds.size()), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t i = r.begin(); i < r.end(); ++i) {
       FieldLine& line = lines[i];
@@ -297,6 +309,7 @@ std::vector<FieldLine> streaklines(const VectorField& field, const std::vector<V
         line.times.push_back(release);
       }
     }
+    progress.add(r.size());
   });
   return lines;
 }

@@ -327,8 +327,10 @@ FieldLine trace_on_surface(const SurfaceField& f, const Vec3& seed, const Surfac
 std::vector<FieldLine> trace_all_on_surface(const SurfaceField& f, const std::vector<Vec3>& seeds,
                                             const SurfaceTraceOptions& o) {
   std::vector<FieldLine> lines(seeds.size());
+  ProgressCounter progress(seeds.size(), o.progress);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, seeds.size()), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t i = r.begin(); i != r.end(); ++i) lines[i] = trace_on_surface(f, seeds[i], o);
+    progress.add(r.size());
   });
   return lines;
 }

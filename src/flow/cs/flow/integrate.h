@@ -1,6 +1,8 @@
 #pragma once
 // Field lines: streamlines (the field frozen at one time) and pathlines (time advances with
 // the particle), by RK4 with a fixed step or Dormand-Prince RK45 with error control.
+#include <atomic>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -38,6 +40,9 @@ struct IntegrationOptions {
   double max_segment = 0;  // RK45: longest distance between consecutive points (for drawing); 0: D / 100
   int max_steps = 10000;  // per direction
   double stagnation_speed = 1e-10;
+  // trace_all and streaklines: called with the fraction of seeds done (0..1), from worker
+  // threads, at most once per percent; may be empty.
+  std::function<void(double)> progress;
 };
 
 // Empty if the options can be used, else one line naming the bad value.
@@ -52,6 +57,18 @@ struct FieldLine {
   Termination forward_end = Termination::MaxSteps, backward_end = Termination::MaxSteps;
   int steps = 0;  // accepted steps, both directions
   [[nodiscard]] double length() const;
+};
+
+// Counts finished work from worker threads and reports each new percent.
+class ProgressCounter {
+ public:
+  ProgressCounter(std::size_t total, std::function<void(double)> report);
+  void add(std::size_t n);
+
+ private:
+  std::size_t total_;
+  std::function<void(double)> report_;
+  std::atomic<std::size_t> done_{0};
 };
 
 // One line from `seed` (which must lie in the field's domain for the line to have length).

@@ -68,6 +68,7 @@ struct SurfaceTraceOptions {
   int max_steps = 20000;  // per direction
   Direction direction = Direction::Both;
   double stagnation_speed = 1e-10;
+  std::function<void(double)> progress;  // trace_all_on_surface: as IntegrationOptions::progress
 };
 
 // One line from the mesh point nearest `seed`.
