@@ -41,7 +41,8 @@ std::vector<core::Vec3> helix() {
 TEST(CurvePass, ScEqualsEq7ForTheReportedTangent) {
   geom::Scene scene;
   scene.curves.push_back(helix());
-  const RenderSettings s = ortho_settings();
+  RenderSettings s = ortho_settings();
+  s.aa = false;  // the unfiltered g_c (CurveAntialiasing below checks the filtered levels)
   const Frame f = make_renderer("cpu")->render(scene, s);
   // Camera space light, orthographic view: V = +z everywhere, L as given.
   const test::V3 l = test::ref_unit({0.4, 0.6, 1}), v{0, 0, 1};
@@ -152,6 +153,51 @@ TEST(CurvePass, PointColoursTintTheBaseColourAsTintedModels) {
     ++checked;
   }
   EXPECT_GT(checked, 10);
+}
+
+TEST(CurvePass, CurveAntialiasingTakesTheLevelFromTheArgumentsRateAlongTheCurve) {
+  // A circle in the image plane, its tangent turning through some 23 maxima of g_c a turn.
+  // Each pixel's s_c must be core's g_c at the level that the rate of alpha per pixel along
+  // the curve gives (spec section 4), the rate evaluated here in closed form: alpha =
+  // asin(|L.T|) for V perpendicular to T, T = (-sin t, cos t, 0), and a pixel is 1/R of t.
+  geom::Scene scene;
+  std::vector<core::Vec3> circle;
+  for (int i = 0; i <= 3000; ++i) {
+    const double t = 2 * core::kPi * i / 3000;
+    circle.push_back({std::cos(t), std::sin(t), 0});
+  }
+  scene.curves.push_back(circle);
+  for (const double radius_px : {12.0, 60.0}) {
+    RenderSettings s = ortho_settings();
+    s.camera.view_height = s.height / radius_px;  // the circle's radius is 1
+    s.shading.cycle.g.spacing = core::radians(6);
+    s.curve_width_px = 3;
+    s.aovs = {Aov::SC, Aov::Mask, Aov::NX, Aov::NY};
+    const Frame f = make_renderer("cpu")->render(scene, s);
+    const core::ShadingModel model(s.shading, core::Eval::Direct);
+    const core::Vec3 l = glm::normalize(s.light.direction);
+    const auto alpha_at = [&](double t) {
+      return std::asin(std::min(1.0, std::abs(glm::dot(l, core::Vec3{-std::sin(t), std::cos(t), 0}))));
+    };
+    int checked = 0;
+    double deepest = 0;
+    for (int y = 0; y < s.height; ++y)
+      for (int x = 0; x < s.width; ++x) {
+        if (f.aov(x, y, 1) < 1) continue;
+        const double t = std::atan2(-f.aov(x, y, 2), f.aov(x, y, 3));  // from the tangent
+        const double lt = std::abs(glm::dot(l, core::Vec3{-std::sin(t), std::cos(t), 0}));
+        if (lt < 0.08 || lt > 0.97 * std::hypot(l.x, l.y)) continue;  // alpha's kink and its turning points
+        const double rate = std::abs(alpha_at(t + 1e-4) - alpha_at(t - 1e-4)) / 2e-4 / radius_px;
+        const double level = core::level_from_rate(s.shading.cycle.g, rate, s.aa_min_spacing_px);
+        deepest = std::max(deepest, level);
+        EXPECT_NEAR(f.aov(x, y, 0), model.cycle_value(alpha_at(t), level).sum, 0.03) << radius_px << " " << x << "," << y;
+        ++checked;
+      }
+    EXPECT_GT(checked, 30) << radius_px;
+    // Far away the stripes crowd (3 px apart): filtered; near they lie 16 px apart: not.
+    if (radius_px < 20) EXPECT_GT(deepest, 1.0);
+    else EXPECT_EQ(deepest, 0.0);
+  }
 }
 
 }  // namespace

@@ -40,6 +40,28 @@ double tube_depth(double depth, double offset_px, double half_px, const geom::Ca
   return depth + half_px * pixel_size(depth, c, height) * (1 - std::sqrt(1 - q * q));
 }
 
+struct SegmentEnd {
+  core::Vec3 point, tangent;
+  geom::ImagePoint image;
+};
+
+// Anti-aliasing levels of a segment (spec section 4): the rate of the pattern arguments per
+// pixel along its image, from their values at the two ends (curve.frag does the same).
+core::Levels segment_levels(const core::ShadingModel& model, const RenderSettings& s, const geom::CameraFrame& cf,
+                            const core::Vec3& light, const SegmentEnd& a, const SegmentEnd& b) {
+  const auto arguments = [&](const SegmentEnd& e) {
+    const core::Vec3 v = s.camera.projection == geom::Projection::Orthographic ? cf.back : glm::normalize(s.camera.eye - e.point);
+    return model.curve_arguments({e.tangent, light, v, cf.up});
+  };
+  const core::PatternArguments pa = arguments(a), pb = arguments(b);
+  const double pixels = std::max(std::hypot(b.image.x - a.image.x, b.image.y - a.image.y), 1e-6);
+  core::Levels l;
+  l.cycle = core::level_from_rate(s.shading.cycle.g, std::abs(pb.cycle - pa.cycle) / pixels, s.aa_min_spacing_px);
+  if (pa.hatch_defined && pb.hatch_defined)
+    l.hatch = core::level_from_rate(s.shading.hatch.g, std::abs(pb.hatch - pa.hatch) / pixels, s.aa_min_spacing_px);
+  return l;
+}
+
 }  // namespace
 
 void draw_curves(Frame& frame, const std::vector<float>& surface_depth, const geom::Scene& scene,
@@ -58,10 +80,17 @@ void draw_curves(Frame& frame, const std::vector<float>& surface_depth, const ge
   // Tangents and image positions once, for all bands.
   std::vector<std::vector<core::Vec3>> tangents_of;
   std::vector<std::vector<std::optional<geom::ImagePoint>>> image_of;
+  std::vector<std::vector<core::Levels>> levels_of;  // per segment, with anti-aliasing on
   for (const auto& c : scene.curves) {
     tangents_of.push_back(geom::polyline_tangents(c));
     auto& im = image_of.emplace_back();
     for (const core::Vec3& p : c) im.push_back(geom::project_to_image(s.camera, cf, frame.width, frame.height, p));
+    auto& lv = levels_of.emplace_back(c.size() > 1 ? c.size() - 1 : 0);
+    if (!s.aa) continue;
+    for (std::size_t i = 0; i + 1 < c.size(); ++i)
+      if (im[i] && im[i + 1])
+        lv[i] = segment_levels(model, s, cf, light, {c[i], tangents_of.back()[i], *im[i]},
+                               {c[i + 1], tangents_of.back()[i + 1], *im[i + 1]});
   }
   tbb::parallel_for(tbb::blocked_range<int>(0, frame.height, 16), [&](const tbb::blocked_range<int>& rows) {
     for (std::size_t ci = 0; ci < scene.curves.size(); ++ci) {
@@ -120,7 +149,7 @@ void draw_curves(Frame& frame, const std::vector<float>& surface_depth, const ge
           f.tangent = tangent;
           const core::Rgb tint =
               tinted ? (1 - u) * scene.curve_colours[ci][i] + u * scene.curve_colours[ci][i + 1] : core::Rgb{1.0};
-          f.terms = model.shade_curve({tangent, light, to_viewer, cf.up}, {}, !frame.aovs.empty(), tint);
+          f.terms = model.shade_curve({tangent, light, to_viewer, cf.up}, levels_of[ci][i], !frame.aovs.empty(), tint);
         });
       }
     }
