@@ -26,3 +26,8 @@ if(TARGET cs::cad)
   cs_fuzz_target(brep_fuzz brep_fuzz.cpp 400 cs::cad)
   set_tests_properties(brep_fuzz PROPERTIES TIMEOUT 300)
 endif()
+if(TARGET cs::ugrid)
+  # VTK parses each input: fewer of them.
+  cs_fuzz_target(ugrid_fuzz ugrid_fuzz.cpp 600 cs::ugrid)
+  set_tests_properties(ugrid_fuzz PROPERTIES TIMEOUT 300)
+endif()

@@ -1,6 +1,8 @@
 #include "cs/ugrid/unstructured_field.h"
 
+#include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <vector>
 
@@ -29,6 +31,9 @@ namespace cs::ugrid {
 namespace fs = std::filesystem;
 
 struct UnstructuredField::Impl {
+  // Which field a thread's cached cell belongs to: a number never reused, unlike an
+  // address (a new field may be allocated where a freed one was).
+  std::uint64_t id = 0;
   vtkSmartPointer<vtkUnstructuredGrid> grid;
   vtkNew<vtkStaticCellLocator> locator;
   vtkDataArray* vectors = nullptr;
@@ -75,6 +80,8 @@ std::shared_ptr<const UnstructuredField> UnstructuredField::read(const fs::path&
   std::shared_ptr<UnstructuredField> f(new UnstructuredField());
   f->impl_ = std::make_unique<Impl>();
   Impl& m = *f->impl_;
+  static std::atomic<std::uint64_t> next_id{1};
+  m.id = next_id++;
   m.grid = read_grid(file);
   vtkPointData* pd = m.grid->GetPointData();
   m.vectors = array.empty() ? pd->GetVectors() : pd->GetArray(array.c_str());
@@ -127,14 +134,14 @@ std::optional<flow::Vec3> UnstructuredField::at(const flow::Vec3& p, double) con
   // Each thread keeps its own cell and weights (the locator is shared and read-only), and
   // tries the cell it found last first: consecutive points of a line are mostly in one.
   struct Scratch {
-    const Impl* owner = nullptr;
+    std::uint64_t owner = 0;
     vtkIdType last = -1;
     vtkSmartPointer<vtkGenericCell> cell = vtkSmartPointer<vtkGenericCell>::New();
     std::vector<double> weights;
   };
   thread_local Scratch s;
-  if (s.owner != impl_.get()) {
-    s.owner = impl_.get();
+  if (s.owner != impl_->id) {
+    s.owner = impl_->id;
     s.last = -1;
     s.weights.assign(static_cast<std::size_t>(impl_->max_cell_points) + 1, 0.0);
   }

@@ -5,6 +5,7 @@
 #include <string>
 
 #include <vtkCommand.h>
+#include <vtkLogger.h>
 #include <vtkObject.h>
 #include <vtkSmartPointer.h>
 
@@ -12,7 +13,9 @@ namespace cs::ugrid {
 
 class ErrorCatcher {
  public:
-  ErrorCatcher() : observer_(vtkSmartPointer<Observer>::New()) {}
+  // VTK's objects without an observer (its compressors, XML elements) log their errors to
+  // stderr through vtkLogger: turned off, so the program's one line is the only one.
+  ErrorCatcher() : observer_(vtkSmartPointer<Observer>::New()) { vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF); }
   ErrorCatcher(const ErrorCatcher&) = delete;
   ErrorCatcher& operator=(const ErrorCatcher&) = delete;
 
