@@ -186,7 +186,7 @@ class VtiReader {
     }
     std::string raw;
     if (format == "binary") {
-      raw = inline_base64(node.text().as_string(""), count * size);
+      raw = base64_stream(node.text().as_string(""), count * size);
     } else if (format == "appended") {
       if (!appended_at_) fail("array '" + a.name + "' is appended but the file has no <AppendedData>");
       const long long offset = node.attribute("offset").as_llong(-1);
@@ -232,52 +232,45 @@ class VtiReader {
     return static_cast<double>(load<std::uint64_t>(p));
   }
 
-  std::string appended(std::size_t offset, std::size_t expected) const {
-    std::size_t at = appended_at_ + offset;
-    if (at > appended_end_) fail("an array's offset lies beyond the end of the file (truncated?)");
-    if (!appended_base64_) {
-      return block_bytes([&](std::size_t n) {
-        if (appended_end_ - at < n) fail("data is shorter than its extent (truncated?)");
-        std::string s = bytes_.substr(at, n);
-        at += n;
-        return s;
-      }, expected);
+  // Bytes taken in order from [at, end) of a buffer, failing where it runs out.
+  struct Cursor {
+    const VtiReader& reader;
+    std::string_view bytes;
+    std::size_t at = 0;
+    std::string operator()(std::size_t n) {
+      if (bytes.size() - at < n) reader.fail("data is shorter than its extent (truncated?)");
+      std::string s(bytes.substr(at, n));
+      at += n;
+      return s;
     }
-    return base64_stream(std::string_view(bytes_).substr(at, appended_end_ - at), expected);
-  }
+  };
 
-  std::string inline_base64(std::string_view text, std::size_t expected) const { return base64_stream(text, expected); }
+  std::string appended(std::size_t offset, std::size_t expected) const {
+    const std::size_t at = appended_at_ + offset;
+    if (at > appended_end_) fail("an array's offset lies beyond the end of the file (truncated?)");
+    const std::string_view data = std::string_view(bytes_).substr(at, appended_end_ - at);
+    if (!appended_base64_) return block_bytes(Cursor{*this, data}, expected);
+    return base64_stream(data, expected);
+  }
 
   // VTK writes the header and the data as one base64 stream when uncompressed, and as two
   // (header, then data) when compressed.
   std::string base64_stream(std::string_view text, std::size_t expected) const {
-    std::size_t at = 0;
     const auto chars = [&](std::size_t bytes) { return 4 * ((bytes + 2) / 3); };
+    std::string decoded;
     if (!layout_.zlib) {
-      std::string all = decode_base64(text);
-      std::size_t pos = 0;
-      return block_bytes([&](std::size_t n) {
-        if (all.size() - pos < n) fail("data is shorter than its extent (truncated?)");
-        std::string s = all.substr(pos, n);
-        pos += n;
-        return s;
-      }, expected);
+      decoded = decode_base64(text);
+    } else {
+      const std::size_t w = header_word();
+      const std::string_view trimmed = skip_space(text);
+      const std::string first = decode_base64(trimmed.substr(0, std::min(trimmed.size(), chars(3 * w))));
+      const std::uint64_t blocks = unsigned_at(first, 0, w);
+      if (blocks > (std::uint64_t{1} << 24)) fail("an absurd compression header");
+      const std::size_t header_chars = chars((3 + static_cast<std::size_t>(blocks)) * w);
+      if (trimmed.size() < header_chars) fail("data ends inside an array header (truncated?)");
+      decoded = decode_base64(trimmed.substr(0, header_chars)) + decode_base64(trimmed.substr(header_chars));
     }
-    const std::size_t w = header_word();
-    const std::string_view trimmed = skip_space(text);
-    const std::string first = decode_base64(trimmed.substr(0, std::min(trimmed.size(), chars(3 * w))));
-    const std::uint64_t blocks = unsigned_at(first, 0, w);
-    if (blocks > (std::uint64_t{1} << 24)) fail("an absurd compression header");
-    const std::size_t header_chars = chars((3 + static_cast<std::size_t>(blocks)) * w);
-    if (trimmed.size() < header_chars) fail("data ends inside an array header (truncated?)");
-    std::string decoded = decode_base64(trimmed.substr(0, header_chars)) + decode_base64(trimmed.substr(header_chars));
-    at = 0;
-    return block_bytes([&](std::size_t n) {
-      if (decoded.size() - at < n) fail("data is shorter than its extent (truncated?)");
-      std::string s = decoded.substr(at, n);
-      at += n;
-      return s;
-    }, expected);
+    return block_bytes(Cursor{*this, decoded}, expected);
   }
 
   static std::string_view skip_space(std::string_view s) {
