@@ -29,7 +29,7 @@ void CurveOptions::apply(render::RenderSettings& s) const {
 }
 
 std::vector<std::vector<core::Rgb>> CurveOptions::colours(const std::vector<flow::FieldLine>& lines,
-                                                          const flow::VectorField& field) const {
+                                                          const flow::VectorField* field) const {
   if (colour_by == "none") return {};
   if (colour_by != "speed" && colour_by != "time")
     throw std::invalid_argument("--colour-by: expected none, speed or time, got '" + colour_by + "'");
@@ -44,7 +44,7 @@ std::vector<std::vector<core::Rgb>> CurveOptions::colours(const std::vector<flow
       if (colour_by == "speed" && l.speeds.size() == l.points.size()) {
         x = l.speeds[i];
       } else if (colour_by == "speed") {
-        const auto u = field.at(l.points[i], x);
+        const auto u = field ? field->at(l.points[i], x) : std::nullopt;
         // The last point can sit on the boundary or a masked face: its neighbour's speed.
         x = u ? glm::length(*u) : (v.empty() ? 0.0 : v.back());
       }
@@ -53,6 +53,7 @@ std::vector<std::vector<core::Rgb>> CurveOptions::colours(const std::vector<flow
       hi = std::max(hi, x);
     }
   }
+  if (!std::isfinite(lo)) return {};  // no points: nothing to colour
   if (!colour_range.empty()) {
     std::tie(lo, hi) = parse_pair("--colour-range", colour_range);
     if (!(hi > lo)) throw std::invalid_argument("--colour-range: expected lo,hi with lo < hi, got '" + colour_range + "'");

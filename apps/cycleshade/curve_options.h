@@ -17,10 +17,11 @@ struct CurveOptions {
 
   void add_to(CLI::App& cmd);
   void apply(render::RenderSettings& s) const;
-  // One colour per point of each line (empty when not colouring), from its speed in `field`
-  // or its time. A note on stderr says the range the map spans.
+  // One colour per point of each line (empty when not colouring), from its speed (the
+  // line's own speeds where it has them, else `field`'s, which may then not be null) or its
+  // time. A note on stderr says the range the map spans.
   [[nodiscard]] std::vector<std::vector<core::Rgb>> colours(const std::vector<flow::FieldLine>& lines,
-                                                            const flow::VectorField& field) const;
+                                                            const flow::VectorField* field) const;
 };
 
 }  // namespace cs::app

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <sstream>
 
 #include <cs/flow/analytic_fields.h>
 #include <cs/flow/even_seeding.h>
@@ -23,6 +24,7 @@ namespace cs::app {
 void FlowOptions::add_to(CLI::App& cmd, bool with_seed) {
   cmd.add_option("--seeds", seeds_file, "Seed points, a CSV file of x,y,z lines");
   cmd.add_option("--rake", rake, "Seeds on a line: x,y,z:x,y,z:N");
+  cmd.add_option("--plane", plane, "Seeds on a plane grid: origin x,y,z : edge u x,y,z : edge v x,y,z : NUxNV");
   cmd.add_option("--random", random, "N random seeds in the field's domain (default 100 when no other seeds)");
   if (with_seed) cmd.add_option("--seed", seed, "Random generator seed")->capture_default_str();
   cmd.add_option("--integrator", integrator, "rk4 (fixed step) | rk45 (Dormand-Prince, error control)")
@@ -84,6 +86,17 @@ std::shared_ptr<const flow::VectorField> FlowOptions::field(const std::string& n
 }
 
 std::vector<flow::Vec3> FlowOptions::seeds(const flow::VectorField& field) const {
+  std::vector<flow::Vec3> out = given_seeds();
+  // No seeds given: random ones in the domain, for a picture of any field without options.
+  const int n = random >= 0 ? random : (out.empty() ? 100 : 0);
+  if (n > 10'000'000) throw std::invalid_argument("--random: at most 10^7 seeds");
+  const auto r = flow::random_in_box(field.domain(), n, static_cast<std::uint64_t>(seed));
+  out.insert(out.end(), r.begin(), r.end());
+  if (out.empty()) throw std::invalid_argument("no seeds (--seeds, --rake, --plane or --random)");
+  return out;
+}
+
+std::vector<flow::Vec3> FlowOptions::given_seeds() const {
   std::vector<flow::Vec3> out;
   if (!seeds_file.empty()) out = io::read_points_csv(seeds_file);
   if (!rake.empty()) {  // x,y,z:x,y,z:n
@@ -100,12 +113,17 @@ std::vector<flow::Vec3> FlowOptions::seeds(const flow::VectorField& field) const
     const auto r = flow::rake(from, to, n);
     out.insert(out.end(), r.begin(), r.end());
   }
-  // No seeds given: random ones in the domain, for a picture of any field without options.
-  const int n = random >= 0 ? random : (out.empty() ? 100 : 0);
-  if (n > 10'000'000) throw std::invalid_argument("--random: at most 10^7 seeds");
-  const auto r = flow::random_in_box(field.domain(), n, static_cast<std::uint64_t>(seed));
-  out.insert(out.end(), r.begin(), r.end());
-  if (out.empty()) throw std::invalid_argument("no seeds (--seeds, --rake or --random)");
+  if (!plane.empty()) {  // o:u:v:NUxNV
+    std::vector<std::string> parts;
+    std::stringstream ss(plane);
+    for (std::string part; std::getline(ss, part, ':');) parts.push_back(part);
+    if (parts.size() != 4) throw std::invalid_argument("--plane: expected x,y,z:x,y,z:x,y,z:NUxNV, got '" + plane + "'");
+    const auto [nu, nv] = parse_size("--plane", parts[3]);
+    if (static_cast<long long>(nu) * nv > 10'000'000) throw std::invalid_argument("--plane: at most 10^7 seeds");
+    const auto g = flow::plane_grid(parse_vec3("--plane", parts[0]), parse_vec3("--plane", parts[1]),
+                                    parse_vec3("--plane", parts[2]), nu, nv);
+    out.insert(out.end(), g.begin(), g.end());
+  }
   return out;
 }
 
@@ -139,8 +157,8 @@ flow::IntegrationOptions FlowOptions::integration(const flow::VectorField& field
 
 std::vector<flow::FieldLine> FlowOptions::trace(const flow::VectorField& field) const {
   if (even != 0) {
-    if (!seeds_file.empty() || !rake.empty() || random >= 0 || streaklines > 0 || pathlines)
-      throw std::invalid_argument("--even seeds the lines itself: not with --seeds, --rake, --random, --streaklines or --pathlines");
+    if (!seeds_file.empty() || !rake.empty() || !plane.empty() || random >= 0 || streaklines > 0 || pathlines)
+      throw std::invalid_argument("--even seeds the lines itself: not with --seeds, --rake, --plane, --random, --streaklines or --pathlines");
     const double diagonal = 2 * field.domain().radius();
     if (!(even > diagonal * 1e-4 && even < diagonal))
       throw std::invalid_argument("--even: between 1e-4 of the domain's diagonal and the diagonal");
@@ -162,14 +180,12 @@ std::vector<flow::FieldLine> FlowOptions::trace(const flow::VectorField& field) 
   flow::IntegrationOptions i = integration(field);
   if (report_progress && s.size() >= 1000) i.progress = progress_printer(true, "tracing");
   std::vector<flow::FieldLine> lines = flow::trace_all(field, s, i);
-  report_empty_lines(field, lines);
+  report_empty_lines(field.name(), lines);
   return lines;
 }
 
 std::vector<flow::FieldLine> FlowOptions::trace_on_surface(const flow::VectorField& field,
                                                            const std::vector<geom::TriangleMesh>& meshes) const {
-  if (pathlines || streaklines > 0) throw std::invalid_argument("lines on a surface are streamlines: not with --pathlines or --streaklines");
-  if (integrator != "rk45") throw std::invalid_argument("lines on a surface take fixed steps (--step): --integrator does not apply");
   auto merged = std::make_shared<geom::TriangleMesh>();
   for (const geom::TriangleMesh& m : meshes) {
     const auto base = static_cast<std::uint32_t>(merged->positions.size());
@@ -178,41 +194,49 @@ std::vector<flow::FieldLine> FlowOptions::trace_on_surface(const flow::VectorFie
   }
   geom::weld_vertices(*merged);  // parts that touch share their edges
   const double time = std::isnan(t0) ? (field.time_range() ? field.time_range()->first : 0.0) : t0;
-  const flow::SurfaceField surface = flow::SurfaceField::sampled(merged, field, time);
+  return trace_on(flow::SurfaceField::sampled(merged, field, time), field.name());
+}
+
+std::vector<flow::FieldLine> FlowOptions::trace_on(const flow::SurfaceField& surface, const std::string& name) const {
+  if (pathlines || streaklines > 0) throw std::invalid_argument("lines on a surface are streamlines: not with --pathlines or --streaklines");
+  if (integrator != "rk45") throw std::invalid_argument("lines on a surface take fixed steps (--step): --integrator does not apply");
   flow::SurfaceTraceOptions o;
   o.step = step;
   o.max_length = max_length;
   o.max_steps = max_steps;
   if (!(step >= 0) || !(max_length >= 0) || max_steps < 1)
     throw std::invalid_argument("--step and --max-length must be 0 (default) or positive, --max-steps at least 1");
-  const flow::IntegrationOptions i = integration(field);  // checks --direction
-  o.direction = i.direction;
+  if (direction == "forward") o.direction = flow::Direction::Forward;
+  else if (direction == "backward") o.direction = flow::Direction::Backward;
+  else if (direction == "both") o.direction = flow::Direction::Both;
+  else throw std::invalid_argument("--direction: expected forward, backward or both, got '" + direction + "'");
   std::vector<flow::FieldLine> lines;
   if (even != 0) {
-    if (!seeds_file.empty() || !rake.empty() || random >= 0)
-      throw std::invalid_argument("--even seeds the lines itself: not with --seeds, --rake or --random");
+    if (!seeds_file.empty() || !rake.empty() || !plane.empty() || random >= 0)
+      throw std::invalid_argument("--even seeds the lines itself: not with --seeds, --rake, --plane or --random");
     if (!(even > surface.diagonal() * 1e-4 && even < surface.diagonal()))
       throw std::invalid_argument("--even: between 1e-4 of the surface's diagonal and the diagonal");
     flow::EvenSpacing e;
     e.separation = even;
     e.seed = static_cast<std::uint64_t>(seed);
     lines = flow::evenly_spaced_on_surface(surface, o, e);
+    if (lines.empty())
+      std::fprintf(stderr, "cycleshade: warning: %s: no line could start: the field is zero on the surface wherever seeds were tried\n",
+                   name.c_str());
   } else {
-    FlowOptions given = *this;
-    given.random = 0;  // the box's random seeds are not the surface's
-    std::vector<flow::Vec3> s = !seeds_file.empty() || !rake.empty() ? given.seeds(field) : std::vector<flow::Vec3>{};
+    std::vector<flow::Vec3> s = given_seeds();  // put onto the surface by the tracer
     const int n = random >= 0 ? random : (s.empty() ? 200 : 0);
     if (n > 10'000'000) throw std::invalid_argument("--random: at most 10^7 seeds");
-    const auto r = flow::random_on_surface(*merged, n, static_cast<std::uint64_t>(seed));
+    const auto r = flow::random_on_surface(surface.mesh(), n, static_cast<std::uint64_t>(seed));
     s.insert(s.end(), r.begin(), r.end());
     if (report_progress && s.size() >= 1000) o.progress = progress_printer(true, "tracing");
     lines = flow::trace_all_on_surface(surface, s, o);
   }
-  report_empty_lines(field, lines);
+  report_empty_lines(name, lines);
   return lines;
 }
 
-void report_empty_lines(const flow::VectorField& field, const std::vector<flow::FieldLine>& lines) {
+void report_empty_lines(const std::string& name, const std::vector<flow::FieldLine>& lines) {
   std::map<std::string, int> why;
   int empty = 0;
   for (const flow::FieldLine& l : lines) {
@@ -226,7 +250,7 @@ void report_empty_lines(const flow::VectorField& field, const std::vector<flow::
   const std::string hint = why.count("stagnation") ? " (the field is zero there)"
                            : why.count("domain-exit") || why.count("masked") ? " (seeds outside the domain or in masked cells)"
                                                                              : "";
-  std::fprintf(stderr, "cycleshade: warning: %s: %d of %zu lines ended at their seed: %s%s\n", field.name().c_str(), empty,
+  std::fprintf(stderr, "cycleshade: warning: %s: %d of %zu lines ended at their seed: %s%s\n", name.c_str(), empty,
                lines.size(), reasons.c_str(), hint.c_str());
 }
 

@@ -8,13 +8,14 @@
 #include <CLI/App.hpp>
 
 #include <cs/flow/integrate.h>
+#include <cs/flow/surface_flow.h>
 #include <cs/flow/vector_field.h>
 #include <cs/geom/triangle_mesh.h>
 
 namespace cs::app {
 
 struct FlowOptions {
-  std::string seeds_file, rake, integrator = "rk45", direction = "both";
+  std::string seeds_file, rake, plane, integrator = "rk45", direction = "both";
   int random = -1, max_steps = 10000;
   long long seed = 1;
   double step = 0, tolerance = 0, max_length = 0;
@@ -28,8 +29,10 @@ struct FlowOptions {
 
   // `with_seed`: also --seed (render has its own, shared with the study scene).
   void add_to(CLI::App& app, bool with_seed);
-  // --seeds, --rake and --random together; 100 random seeds when none is given.
+  // --seeds, --rake, --plane and --random together; 100 random seeds when none is given.
   [[nodiscard]] std::vector<flow::Vec3> seeds(const flow::VectorField& field) const;
+  // --seeds, --rake and --plane alone.
+  [[nodiscard]] std::vector<flow::Vec3> given_seeds() const;
   [[nodiscard]] flow::IntegrationOptions integration(const flow::VectorField& field) const;
   // The field of that name: built in, or a file (grids, time series, unstructured grids);
   // throws std::invalid_argument or io::IoError naming the problem.
@@ -41,10 +44,12 @@ struct FlowOptions {
   // seeds), --even D evenly spaced on it; --step, --max-length, --max-steps, --direction.
   [[nodiscard]] std::vector<flow::FieldLine> trace_on_surface(const flow::VectorField& field,
                                                               const std::vector<geom::TriangleMesh>& meshes) const;
+  // The same on a surface field of its own (per-vertex vectors); `name` for messages.
+  [[nodiscard]] std::vector<flow::FieldLine> trace_on(const flow::SurfaceField& surface, const std::string& name) const;
 };
 
 // A warning on stderr when lines ended at their seeds (a zero field, seeds outside the
 // domain), with the reasons: an empty result says why.
-void report_empty_lines(const flow::VectorField& field, const std::vector<flow::FieldLine>& lines);
+void report_empty_lines(const std::string& name, const std::vector<flow::FieldLine>& lines);
 
 }  // namespace cs::app

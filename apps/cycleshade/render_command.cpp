@@ -23,6 +23,9 @@
 #include <cs/io/preset_json.h>
 #include <cs/render/line_overlay.h>
 #include <cs/render/renderer.h>
+#if CS_HAVE_UGRID
+#include <cs/ugrid/surface_file.h>
+#endif
 
 #include "cad_options.h"
 #include "cli_values.h"
@@ -46,6 +49,7 @@ struct RenderOptions {
   CadOptions cad;
   std::string field;
   bool on_surface = false;  // field lines traced on the MODEL's surface
+  std::string surface_vectors;  // ... following the MODEL's own point vectors of this name
   CurveOptions curves;
   FlowOptions flow;
   int spp = 1;
@@ -68,6 +72,28 @@ std::vector<render::Aov> parse_aovs(const std::string& list) {
   return out;
 }
 
+// VTK PolyData surfaces (.vtp, legacy POLYDATA), read through the optional VTK module.
+bool is_vtk_surface(const std::string& file) {
+#if CS_HAVE_UGRID
+  return ugrid::is_polydata_file(file);
+#else
+  return io::lower_extension(file) == ".vtp";
+#endif
+}
+
+#if CS_HAVE_UGRID
+ugrid::SurfaceWithVectors read_vtk_surface(const std::string& file, const std::string& array) {
+  return ugrid::read_surface_with_vectors(file, array);
+}
+#else
+struct NoSurface {
+  geom::TriangleMesh mesh;
+};
+NoSurface read_vtk_surface(const std::string& file, const std::string&) {
+  throw std::invalid_argument(file + ": VTK surfaces need VTK, and this cycleshade was built without it");
+}
+#endif
+
 // A model file framed from the front-right-above, with --up (default y) as its up axis.
 geom::Scene model_scene(const RenderOptions& o) {
   if (!o.scene.empty()) throw std::invalid_argument("give either MODEL or --scene, not both");
@@ -88,7 +114,8 @@ geom::Scene model_scene(const RenderOptions& o) {
   } else {
     if (o.edges != "none") throw std::invalid_argument("--edges: only CAD parts (STEP, IGES, BREP) have edges");
     if (o.exact_normals) throw std::invalid_argument("--exact-normals: only CAD parts (STEP, IGES, BREP) have exact normals");
-    scene.meshes = io::import_meshes(o.model, import);
+    if (is_vtk_surface(o.model)) scene.meshes = {read_vtk_surface(o.model, "").mesh};
+    else scene.meshes = io::import_meshes(o.model, import);
   }
   // CAD parts are modelled z-up (STEP, IGES, BREP); mesh files mostly y-up (glTF, OBJ).
   const core::Vec3 default_up = is_cad_file(o.model) ? core::Vec3{0, 0, 1} : core::Vec3{0, 1, 0};
@@ -100,20 +127,41 @@ geom::Scene model_scene(const RenderOptions& o) {
   return scene;
 }
 
+// Lines of the MODEL's own point vectors on its surface (--surface-vectors), over it.
+geom::Scene surface_vector_scene(const RenderOptions& o, const FlowOptions& flow, geom::Scene scene) {
+  if (!o.field.empty()) throw std::invalid_argument("--surface-vectors are the field: not with --field");
+  if (!o.on_surface) throw std::invalid_argument("--surface-vectors go with --on-surface");
+  if (!is_vtk_surface(o.model))
+    throw std::invalid_argument("--surface-vectors: the MODEL must be a VTK surface with point vectors (.vtp, or .vtk POLYDATA)");
+#if CS_HAVE_UGRID
+  auto surface = ugrid::read_surface_with_vectors(o.model, o.surface_vectors);
+  auto mesh = std::make_shared<geom::TriangleMesh>(surface.mesh);
+  const flow::SurfaceField field(mesh, std::move(surface.vectors));
+  std::vector<flow::FieldLine> lines = flow.trace_on(field, fs::path(o.model).stem().string() + ":" + surface.array);
+  std::erase_if(lines, [](const flow::FieldLine& l) { return l.points.size() < 2; });
+  scene.curve_colours = o.curves.colours(lines, nullptr);  // surface lines carry their speeds
+  for (flow::FieldLine& line : lines) scene.curves.push_back(std::move(line.points));
+#else
+  (void)flow;
+#endif
+  return scene;
+}
+
 // The field lines of --field, as curves; with a MODEL, over its surfaces.
 geom::Scene field_scene(const RenderOptions& o) {
   if (!o.scene.empty()) throw std::invalid_argument("--field goes with a MODEL or alone, not with --scene");
   geom::Scene scene;
   if (!o.model.empty()) scene = model_scene(o);
-  const auto field = o.flow.field(o.field);
   FlowOptions flow = o.flow;
   if (o.seed >= 0) flow.seed = o.seed;
   flow.report_progress = o.verbose || ::isatty(STDERR_FILENO);
+  if (!o.surface_vectors.empty()) return surface_vector_scene(o, flow, std::move(scene));
+  const auto field = o.flow.field(o.field);
   if (o.on_surface && scene.meshes.empty())
     throw std::invalid_argument("--on-surface traces lines on a MODEL's surface: give one");
   std::vector<flow::FieldLine> lines = o.on_surface ? flow.trace_on_surface(*field, scene.meshes) : flow.trace(*field);
   std::erase_if(lines, [](const flow::FieldLine& l) { return l.points.size() < 2; });
-  scene.curve_colours = o.curves.colours(lines, *field);
+  scene.curve_colours = o.curves.colours(lines, field.get());
   for (flow::FieldLine& line : lines) scene.curves.push_back(std::move(line.points));
   if (scene.curves.empty() && scene.meshes.empty())
     throw std::invalid_argument("--field " + o.field + ": no seed gave a line (all outside the domain or stagnant)");
@@ -127,7 +175,7 @@ geom::Scene field_scene(const RenderOptions& o) {
 }
 
 geom::Scene make_scene(const RenderOptions& o) {
-  if (!o.field.empty()) return field_scene(o);
+  if (!o.field.empty() || !o.surface_vectors.empty()) return field_scene(o);
   if (!o.model.empty()) return model_scene(o);
   const std::string name = o.scene.empty() ? geom::kDefaultScene : o.scene;
   geom::SceneOptions so;
@@ -294,6 +342,9 @@ void add_render_command(CLI::App& parent) {
                   "field file) as shaded curves; seeding and integration as for `streamlines`");
   cmd->add_flag("--on-surface", o->on_surface,
                 "Trace the --field's lines on the MODEL's surface (the field projected onto it)");
+  cmd->add_option("--surface-vectors", o->surface_vectors,
+                  "With --on-surface: follow the MODEL's own point vectors of this name (a VTK surface, .vtp or "
+                  ".vtk POLYDATA) instead of a --field");
   o->curves.add_to(*cmd);
   o->flow.add_to(*cmd, false);
   o->cad.add_tessellation_to(*cmd);

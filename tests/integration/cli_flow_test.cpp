@@ -302,3 +302,40 @@ TEST(CliFlowSurface, LinesOnAMeshStayOnItsSurface) {
 
 }  // namespace
 }  // namespace cs::test
+
+namespace cs::test {
+namespace {
+namespace fs = std::filesystem;
+
+TEST(CliFlowSurface, AVtkSurfaceWithItsOwnPointVectors) {
+  const fs::path dir = temp_dir();
+  std::ofstream(dir / "wall.vtk") << "# vtk DataFile Version 3.0\nwall\nASCII\nDATASET POLYDATA\nPOINTS 4 float\n"
+                                     "0 0 0 1 0 0 1 1 0 0 1 0\nPOLYGONS 1 5\n4 0 1 2 3\nPOINT_DATA 4\n"
+                                     "VECTORS tau float\n1 0.5 0 1 0.5 0 1 0.5 0 1 0.5 0\n";
+  const std::string wall = (dir / "wall.vtk").string();
+  const CliResult r = run_cycleshade({"render", wall, "--on-surface", "--surface-vectors", "tau", "--colour-by", "speed",
+                                      "--size", "80x60", "-o", (dir / "w.png").string()});
+  if (r.err.find("built without") != std::string::npos) GTEST_SKIP() << "no VTK in this build";
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "w.png"));
+  // The speed along the lines is the projected vectors' (|(1, 0.5, 0)| = 1.118 everywhere).
+  EXPECT_NE(r.err.find("speed from 1.11803"), std::string::npos) << r.err;
+  const std::vector<std::pair<std::vector<std::string>, std::string>> bad{
+      {{wall, "--surface-vectors", "tau"}, "--surface-vectors go with --on-surface"},
+      {{wall, "--on-surface", "--surface-vectors", "tau", "--field", "abc"}, "not with --field"},
+      {{wall, "--on-surface", "--surface-vectors", "p"}, "wall.vtk: has no point array 'p'"},
+  };
+  for (auto [args, text] : bad) {
+    args.insert(args.begin(), "render");
+    args.insert(args.end(), {"--size", "40x30", "-o", (dir / "bad.png").string()});
+    const CliResult e = run_cycleshade(args);
+    SCOPED_TRACE(text + ": " + e.err);
+    EXPECT_NE(e.exit_code, 0);
+    EXPECT_EQ(std::count(e.err.begin(), e.err.end(), '\n'), 1);
+    EXPECT_NE(e.err.find(text), std::string::npos);
+    EXPECT_FALSE(fs::exists(dir / "bad.png"));
+  }
+}
+
+}  // namespace
+}  // namespace cs::test

@@ -2,6 +2,8 @@
 // through the ugrid module; the motorbike case's solver cells against its README.
 #include <cs/io/field_file.h>
 #include <cs/io/io_error.h>
+#include <cs/flow/surface_flow.h>
+#include <cs/ugrid/surface_file.h>
 #include <cs/ugrid/unstructured_field.h>
 #include <gtest/gtest.h>
 
@@ -14,6 +16,10 @@
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataWriter.h>
+#include <vtkXMLPolyDataWriter.h>
+#include <vtkCellArray.h>
 #include <vtkRectilinearGrid.h>
 #include <vtkRectilinearGridWriter.h>
 #include <vtkStructuredPointsWriter.h>
@@ -222,6 +228,57 @@ TEST(VtkInterop, TheMotorbikeSolverCellsMatchTheReadmeAndTheGrid) {
     ASSERT_TRUE(a && b);
     EXPECT_LT(glm::length(*a - *b), 0.5) << p.x;  // m/s, of about 20
   }
+}
+
+TEST(VtkInterop, SurfacesWithPointVectorsCarryFlowOnTheSurface) {
+  // A 4 x 4 grid of quads in z = 0 with vectors (1, 0.5, 2) at every point, written by VTK
+  // as .vtp and as legacy POLYDATA: read as triangles, and the projected field's lines run
+  // straight at slope 0.5.
+  const fs::path dir = test::temp_dir();
+  vtkNew<vtkPolyData> poly;
+  vtkNew<vtkPoints> pts;
+  for (int j = 0; j <= 4; ++j)
+    for (int i = 0; i <= 4; ++i) pts->InsertNextPoint(0.25 * i, 0.25 * j, 0);
+  poly->SetPoints(pts);
+  vtkNew<vtkCellArray> quads;
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) {
+      const vtkIdType q[4] = {j * 5 + i, j * 5 + i + 1, (j + 1) * 5 + i + 1, (j + 1) * 5 + i};
+      quads->InsertNextCell(4, q);
+    }
+  poly->SetPolys(quads);
+  vtkNew<vtkFloatArray> w;
+  w->SetName("wallShear");
+  w->SetNumberOfComponents(3);
+  for (int i = 0; i < 25; ++i) w->InsertNextTuple3(1, 0.5, 2);
+  poly->GetPointData()->AddArray(w);
+  vtkNew<vtkXMLPolyDataWriter> xml;
+  xml->SetInputData(poly);
+  xml->SetFileName((dir / "wall.vtp").c_str());
+  ASSERT_EQ(xml->Write(), 1);
+  vtkNew<vtkPolyDataWriter> legacy;
+  legacy->SetInputData(poly);
+  legacy->SetFileName((dir / "wall.vtk").c_str());
+  ASSERT_EQ(legacy->Write(), 1);
+  for (const char* name : {"wall.vtp", "wall.vtk"}) {
+    EXPECT_TRUE(ugrid::is_polydata_file(dir / name));
+    const ugrid::SurfaceWithVectors s = ugrid::read_surface_with_vectors(dir / name, "wallShear");
+    EXPECT_EQ(s.mesh.triangle_count(), 32u) << name;
+    ASSERT_EQ(s.vectors.size(), s.mesh.positions.size());
+    const flow::SurfaceField f(std::make_shared<geom::TriangleMesh>(s.mesh), s.vectors);
+    flow::SurfaceTraceOptions o;
+    o.step = 0.01;
+    const flow::FieldLine line = flow::trace_on_surface(f, {0.2, 0.3, 0}, o);
+    EXPECT_GT(line.points.size(), 50u);
+    for (const flow::Vec3& p : line.points) EXPECT_NEAR(p.y, 0.3 + 0.5 * (p.x - 0.2), 1e-6) << name;
+    try {
+      (void)ugrid::read_surface_with_vectors(dir / name, "tau");
+      ADD_FAILURE() << "a missing array must be named";
+    } catch (const io::IoError& e) {
+      EXPECT_NE(std::string(e.what()).find("has no point array 'tau'"), std::string::npos);
+    }
+  }
+  EXPECT_FALSE(ugrid::is_polydata_file(dir / "mixed.vtk"));
 }
 
 }  // namespace
