@@ -339,3 +339,20 @@ TEST(CliFlowSurface, AVtkSurfaceWithItsOwnPointVectors) {
 
 }  // namespace
 }  // namespace cs::test
+
+namespace cs::test {
+namespace {
+namespace fs = std::filesystem;
+TEST(CliFlowSeeds, APlaneGridOfSeeds) {
+  const fs::path dir = temp_dir();
+  const CliResult r = run_cycleshade({"streamlines", "abc", "--plane", "1,1,1:2,0,0:0,3,0:3x4", "--max-length", "0.5",
+                                      "-o", (dir / "p.csv").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = csv_rows(dir / "p.csv");
+  EXPECT_EQ(std::stoi(rows.back()[0]), 11);  // 3 x 4 lines, numbered from 0
+  const CliResult bad = run_cycleshade({"streamlines", "abc", "--plane", "1,1,1:2,0,0:3x4", "-o", (dir / "q.csv").string()});
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find("--plane: expected x,y,z:x,y,z:x,y,z:NUxNV"), std::string::npos) << bad.err;
+}
+}  // namespace
+}  // namespace cs::test
