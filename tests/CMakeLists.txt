@@ -39,6 +39,7 @@ cs_test(geom_test unit
   geom/builtin_scenes_test.cpp
   geom/triangle_mesh_test.cpp
   geom/smooth_normals_test.cpp
+  geom/volume_test.cpp
   LIBS cs::geom)
 
 cs_test(flow_test unit
@@ -60,6 +61,7 @@ cs_test(render_test unit
   render/mapping_plot_test.cpp
   render/antialiasing_test.cpp
   render/curve_pass_test.cpp
+  render/volume_render_test.cpp
   LIBS cs::render)
 
 if(CS_WITH_GL)

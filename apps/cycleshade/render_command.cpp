@@ -15,6 +15,7 @@
 
 #include <cs/flow/integrate.h>
 #include <cs/geom/builtin_scenes.h>
+#include <cs/geom/scalar_volume.h>
 #include <cs/io/atomic_write.h>
 #include <cs/io/image_writers.h>
 #include <cs/io/file_extension.h>
@@ -48,6 +49,8 @@ struct RenderOptions {
   std::string edges = "none";
   CadOptions cad;
   std::string field;
+  std::optional<double> iso;  // volumes: the isosurface's value (default per volume)
+  int volume_samples = 64;
   bool on_surface = false;  // field lines traced on the MODEL's surface
   std::string surface_vectors;  // ... following the MODEL's own point vectors of this name
   CurveOptions curves;
@@ -197,9 +200,15 @@ geom::Scene make_scene(const RenderOptions& o) {
     so.study.longitude = core::radians(lon);
   }
   if (o.study_orient) so.study.orientation = core::radians(*o.study_orient);
+  so.iso = o.iso;
+  if (o.volume_samples < 2 || o.volume_samples > 1024) throw std::invalid_argument("--volume-samples: 2 to 1024");
+  so.volume_samples = o.volume_samples;
   auto scene = geom::builtin_scene(name, so);
-  if (!scene)
-    throw std::invalid_argument("--scene: unknown scene '" + name + "' (" + join(geom::builtin_scene_names()) + ")");
+  if (!scene) {
+    std::vector<std::string> names = geom::builtin_scene_names();
+    for (const auto& v : geom::analytic_volume_names()) names.push_back(v);
+    throw std::invalid_argument("--scene: unknown scene '" + name + "' (" + join(names) + ")");
+  }
   return std::move(*scene);
 }
 
@@ -313,7 +322,10 @@ void add_render_command(CLI::App& parent) {
                   "A mesh file (OBJ, STL, PLY, glTF, OFF, 3MF, ... through assimp) or a CAD part (STEP, IGES, BREP "
                   "through Open CASCADE)");
   cmd->add_option("--scene", o->scene, "Built-in scene: " + join(geom::builtin_scene_names()) +
-                                           " (default " + geom::kDefaultScene + ")");
+                                           " (default " + geom::kDefaultScene + "); or the isosurface of a volume: " +
+                                           join(geom::analytic_volume_names()) + " (cpu)");
+  cmd->add_option("--iso", o->iso, "Volumes: the isosurface's value (default 0.5 for marschner-lobb, 0 for the SDFs)");
+  cmd->add_option("--volume-samples", o->volume_samples, "Analytic volumes: samples an axis")->capture_default_str();
   cmd->add_option("-o,--output", o->output, "Output PNG (default SCENE.png); written atomically");
   cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT in pixels")->capture_default_str();
   cmd->add_option("--eye", o->eye, "Camera position x,y,z (world units; default frames the scene)");

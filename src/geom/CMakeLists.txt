@@ -9,7 +9,9 @@ add_library(cs_geom
   builtin_scenes.cpp
   benchmark_scenes.cpp
   smooth_normals.cpp
-  polyline_tangents.cpp)
+  polyline_tangents.cpp
+  scalar_volume.cpp
+  iso_surface.cpp)
 add_library(cs::geom ALIAS cs_geom)
 target_include_directories(cs_geom PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cs_geom PUBLIC cs::core)

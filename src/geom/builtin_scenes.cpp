@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 
 #include "cs/geom/height_field.h"
+#include "cs/geom/iso_surface.h"
 #include "cs/geom/sphere.h"
 #include "cs/geom/torus.h"
 
@@ -150,6 +151,12 @@ std::optional<Scene> builtin_scene(const std::string& name, const SceneOptions& 
     s.camera.eye = Vec3{-2.2, -2.6, 2.4};
     s.camera.up = Vec3{0, 0, 1};
     s.camera.fov_y = core::radians(35);
+  } else if (auto volume = analytic_volume(name, options.volume_samples)) {
+    // The isosurface of a sampled analytic volume (cpu only: no shader form).
+    const double iso = options.iso ? *options.iso : default_iso(name);
+    s.surfaces.push_back(std::make_shared<IsoSurface>(std::make_shared<ScalarVolume>(std::move(*volume)), iso));
+    s.camera = framing_camera(s.bounds(), Vec3{0.8, -1.4, 1.0}, fov);
+    s.camera.up = Vec3{0, 0, 1};
   } else {
     return std::nullopt;
   }

@@ -13,12 +13,17 @@ namespace cs::geom {
 
 struct SceneOptions {
   StudyPatch study;  // for "study"
+  // For the analytic volumes (scalar_volume.h: their isosurface is the scene): the iso
+  // value (default: default_iso) and the samples an axis.
+  std::optional<double> iso;
+  int volume_samples = 64;
 };
 
 // "sphere" (unit sphere at the origin), "torus" (R = 1, r = 0.4, axis z), "heightfield"
 // (a sinusoid whose amplitude decays with distance from the centre), "study" (the
 // user-study sphere), "blend" (a plane rising to a raised level through a G1 circular
-// fillet for y < 0 and a curvature-continuous G2 blend for y > 0). nullopt if unknown.
+// fillet for y < 0 and a curvature-continuous G2 blend for y > 0), and the isosurfaces of
+// the analytic volumes (analytic_volume_names(): cpu backend only). nullopt if unknown.
 [[nodiscard]] std::optional<Scene> builtin_scene(const std::string& name,
                                                  const SceneOptions& options = {});
 [[nodiscard]] std::vector<std::string> builtin_scene_names();

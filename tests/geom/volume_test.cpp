@@ -1,0 +1,103 @@
+// Scalar volumes and their isosurfaces: trilinear sampling and gradients through an affine
+// (rotated, anisotropic) index-to-world map; the sphere distance field's isosurface against
+// the unit sphere; Marschner-Lobb's at 0.5 against the closed-form signal.
+#include <cs/geom/iso_surface.h>
+#include <cs/geom/scalar_volume.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace cs::geom {
+namespace {
+
+TEST(ScalarVolume, LinearFieldsAndTheirGradientsAreExactThroughAnAffineMap) {
+  // world = R S (i, j, k) + t: a rotation about (1, 1, 0), voxel sizes 0.5, 1, 2.
+  glm::dmat4 m = glm::translate(glm::dmat4(1.0), glm::dvec3(1, -2, 3));
+  m = glm::rotate(m, 0.7, glm::normalize(glm::dvec3(1, 1, 0)));
+  m = glm::scale(m, glm::dvec3(0.5, 1, 2));
+  const glm::ivec3 n{5, 4, 3};
+  const Vec3 a{0.3, -1.2, 2.0};  // f(world) = a . world + 4
+  std::vector<float> v;
+  for (int k = 0; k < n.z; ++k)
+    for (int j = 0; j < n.y; ++j)
+      for (int i = 0; i < n.x; ++i) v.push_back(static_cast<float>(glm::dot(a, Vec3(m * glm::dvec4(i, j, k, 1))) + 4));
+  const ScalarVolume vol(n, v, m, "linear");
+  for (const Vec3 g : {Vec3{0.5, 0.5, 0.5}, Vec3{3.9, 2.2, 1.7}, Vec3{0, 3, 2}}) {
+    const Vec3 w(m * glm::dvec4(g, 1));
+    ASSERT_TRUE(vol.at_index(g));
+    EXPECT_NEAR(*vol.at_index(g), glm::dot(a, w) + 4, 1e-4);
+    EXPECT_LT(glm::length(vol.gradient_at_index(g) - a), 1e-4);
+  }
+  EXPECT_FALSE(vol.at_index({-0.1, 1, 1}));
+  EXPECT_FALSE(vol.at_index({1, 1, 2.01}));
+  EXPECT_THROW(ScalarVolume({2, 2, 2}, std::vector<float>(7), m, "short"), std::invalid_argument);
+  EXPECT_THROW(ScalarVolume({2, 2, 2}, std::vector<float>(8), glm::dmat4(0.0), "singular"), std::invalid_argument);
+}
+
+TEST(IsoSurface, TheSphereDistanceFieldGivesTheUnitSphere) {
+  const auto vol = std::make_shared<ScalarVolume>(*analytic_volume("sphere-sdf", 64));
+  const IsoSurface iso(vol, 0.0);
+  std::mt19937 rng(4);
+  std::normal_distribution<double> g;
+  double worst_radius = 0, worst_angle = 0;
+  for (int i = 0; i < 400; ++i) {
+    const Vec3 aim = glm::normalize(Vec3{g(rng), g(rng), g(rng)});
+    const Vec3 origin = 4.0 * glm::normalize(Vec3{g(rng), g(rng), g(rng)});
+    const Vec3 target = 0.5 * aim;  // inside the sphere: every ray hits
+    const Ray ray{origin, glm::normalize(target - origin)};
+    const auto hit = iso.intersect(ray, 0, 100);
+    ASSERT_TRUE(hit) << i;
+    const Vec3 p = ray.origin + hit->t * ray.direction;
+    worst_radius = std::max(worst_radius, std::abs(glm::length(p) - 1));
+    worst_angle = std::max(worst_angle, std::acos(std::clamp(glm::dot(hit->normal, glm::normalize(p)), -1.0, 1.0)));
+  }
+  // Voxels of h = 3/63: trilinear error of |p| - 1 is below h^2 / (8 r) per axis (3e-4 each).
+  EXPECT_LT(worst_radius, 1e-3);
+  EXPECT_LT(worst_angle, 0.02);  // radians: half-voxel central differences of the trilinear field
+  EXPECT_FALSE(iso.intersect({{4, 4, 4}, glm::normalize(Vec3{1, 0, 0})}, 0, 100));  // misses the box
+}
+
+TEST(IsoSurface, MarschnerLobbAtHalfLiesWithinTheTrilinearErrorBound) {
+  // The classic test: f_M = 6, alpha = 0.25 sampled on 64^3 over [-1, 1]^3 (voxel h = 2/63).
+  // Trilinear interpolation errs by at most (h^2 / 8) (|f_xx| + |f_yy| + |f_zz|), so a hit
+  // lies within that error over |grad f| of the true surface. Checked per hit with the
+  // second derivatives at the hit (they vary inside a voxel: a factor 2 of slack), and on
+  // average to a quarter voxel.
+  const auto vol = std::make_shared<ScalarVolume>(*analytic_volume("marschner-lobb", 64));
+  const IsoSurface iso(vol, 0.5);
+  const double h = 2.0 / 63;
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-0.8, 0.8);
+  double sum = 0;
+  int hits = 0, outside_bound = 0;
+  const auto f = marschner_lobb;
+  for (int i = 0; i < 300; ++i) {
+    const Ray ray{{u(rng), u(rng), 3}, {0, 0, -1}};
+    const auto hit = iso.intersect(ray, 0, 100);
+    if (!hit) continue;
+    const Vec3 p = ray.origin + hit->t * ray.direction;
+    const double e = 1e-4;
+    Vec3 grad, second;
+    for (int a = 0; a < 3; ++a) {
+      Vec3 d{0};
+      d[a] = e;
+      grad[a] = (f(p + d) - f(p - d)) / (2 * e);
+      second[a] = (f(p + d) - 2 * f(p) + f(p - d)) / (e * e);
+    }
+    const double distance = std::abs(f(p) - 0.5) / glm::length(grad);
+    const double bound = h * h / 8 * (std::abs(second.x) + std::abs(second.y) + std::abs(second.z)) / glm::length(grad);
+    sum += distance;
+    outside_bound += distance > 2 * bound + 1e-4;
+    ++hits;
+  }
+  ASSERT_GT(hits, 250);
+  EXPECT_LT(outside_bound, hits / 20) << "hits beyond the trilinear error bound";
+  EXPECT_LT(sum / hits, 0.25 * h) << "mean distance to the true surface";
+}
+
+}  // namespace
+}  // namespace cs::geom
