@@ -34,6 +34,14 @@ find_library(TEEM_LIBRARY teem REQUIRED)
 find_path(TEEM_INCLUDE_DIR teem/nrrd.h REQUIRED)
 add_library(teem::teem UNKNOWN IMPORTED)
 set_target_properties(teem::teem PROPERTIES IMPORTED_LOCATION ${TEEM_LIBRARY} INTERFACE_INCLUDE_DIRECTORIES ${TEEM_INCLUDE_DIR})
+# NIfTI through libnifti2 (it reads NIfTI-1 and -2); its CMake config names tools Debian
+# does not ship, so the library is found directly too.
+find_library(NIFTI_LIBRARY nifti2 REQUIRED)
+find_library(ZNZ_LIBRARY znz REQUIRED)
+find_path(NIFTI_INCLUDE_DIR nifti2_io.h PATH_SUFFIXES nifti REQUIRED)
+add_library(nifti::nifti UNKNOWN IMPORTED)
+set_target_properties(nifti::nifti PROPERTIES IMPORTED_LOCATION ${NIFTI_LIBRARY} INTERFACE_INCLUDE_DIRECTORIES ${NIFTI_INCLUDE_DIR}
+  INTERFACE_LINK_LIBRARIES ${ZNZ_LIBRARY})
 
 # CAD files through Open CASCADE (scripts/install-deps installs it; builds go on without).
 option(CS_WITH_OCCT "Read STEP, IGES and BREP through Open CASCADE" ON)

@@ -54,7 +54,8 @@ cs_test(io_test unit
   io/mesh_import_test.cpp
   io/vtk_field_test.cpp
   io/grid_readers_test.cpp
-  LIBS cs::io assimp::assimp ZLIB::ZLIB)
+  io/volume_file_test.cpp
+  LIBS cs::io assimp::assimp ZLIB::ZLIB nifti::nifti)
 
 cs_test(render_test unit
   render/cpu_renderer_test.cpp
@@ -89,6 +90,7 @@ cs_test(cli_test integration
   integration/cli_aov_test.cpp
   integration/cli_errors_test.cpp
   integration/cli_flow_test.cpp
+  integration/cli_volume_test.cpp
   integration/cli_run.cpp
   LIBS cs::io cs::core)
 if(TARGET cs::cad)

@@ -15,6 +15,7 @@
 
 #include <cs/flow/integrate.h>
 #include <cs/geom/builtin_scenes.h>
+#include <cs/geom/iso_surface.h>
 #include <cs/geom/scalar_volume.h>
 #include <cs/io/atomic_write.h>
 #include <cs/io/image_writers.h>
@@ -22,6 +23,7 @@
 #include <cs/io/io_error.h>
 #include <cs/io/mesh_import.h>
 #include <cs/io/preset_json.h>
+#include <cs/io/volume_file.h>
 #include <cs/render/line_overlay.h>
 #include <cs/render/renderer.h>
 #if CS_HAVE_UGRID
@@ -50,6 +52,7 @@ struct RenderOptions {
   CadOptions cad;
   std::string field;
   std::optional<double> iso;  // volumes: the isosurface's value (default per volume)
+  std::string volume_mode = "iso";
   int volume_samples = 64;
   bool on_surface = false;  // field lines traced on the MODEL's surface
   std::string surface_vectors;  // ... following the MODEL's own point vectors of this name
@@ -177,8 +180,43 @@ geom::Scene field_scene(const RenderOptions& o) {
   return scene;
 }
 
+// A volume file's isosurface (--volume-mode iso), framed like a model, z up.
+geom::Scene volume_scene(const RenderOptions& o) {
+  if (!o.scene.empty()) throw std::invalid_argument("give either a volume or --scene, not both");
+  if (o.volume_mode != "iso")
+    throw std::invalid_argument("--volume-mode: " + o.volume_mode + " is not built yet; iso is (dvr and mip follow)");
+  const auto volume = std::make_shared<geom::ScalarVolume>(io::read_volume(o.model, [&](const std::string& n) {
+    std::fprintf(stderr, "cycleshade: note: %s: %s\n", o.model.c_str(), n.c_str());
+  }));
+  const auto [lo, hi] = volume->range();
+  double iso = 0.5 * (lo + hi);
+  if (o.iso) {
+    iso = *o.iso;
+    if (!(iso > lo && iso < hi))
+      throw std::invalid_argument("--iso " + format_number(iso) + ": outside the volume's range " + format_number(lo) + " to " +
+                                  format_number(hi) + ", so there is no surface");
+  } else {
+    std::fprintf(stderr, "cycleshade: note: %s: isosurface at %s, the middle of its range %s to %s (--iso)\n", o.model.c_str(),
+                 format_number(iso).c_str(), format_number(lo).c_str(), format_number(hi).c_str());
+  }
+  geom::Scene scene;
+  scene.name = fs::path(o.model).stem().string();
+  scene.surfaces.push_back(std::make_shared<geom::IsoSurface>(volume, iso));
+  const core::Vec3 up = o.up.empty() ? core::Vec3{0, 0, 1} : parse_vec3("--up", o.up);
+  scene.camera = geom::framing_camera(scene.bounds(), core::Vec3{1.2, -1.6, 1.0}, core::radians(40));
+  scene.camera.up = up;
+  return scene;
+}
+
+bool is_volume(const std::string& model) {
+  if (model.empty()) return false;
+  if (io::is_volume_file(model)) return true;
+  return io::lower_extension(model) == ".vtk" && !is_vtk_surface(model);  // structured points
+}
+
 geom::Scene make_scene(const RenderOptions& o) {
   if (!o.field.empty() || !o.surface_vectors.empty()) return field_scene(o);
+  if (is_volume(o.model)) return volume_scene(o);
   if (!o.model.empty()) return model_scene(o);
   const std::string name = o.scene.empty() ? geom::kDefaultScene : o.scene;
   geom::SceneOptions so;
@@ -319,12 +357,16 @@ void add_render_command(CLI::App& parent) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* cmd = parent.add_subcommand("render", "Render a model or a built-in scene to PNG (and AOVs)");
   cmd->add_option("MODEL", o->model,
-                  "A mesh file (OBJ, STL, PLY, glTF, OFF, 3MF, ... through assimp) or a CAD part (STEP, IGES, BREP "
-                  "through Open CASCADE)");
+                  "A mesh file (OBJ, STL, PLY, glTF, OFF, 3MF, ... through assimp), a CAD part (STEP, IGES, BREP "
+                  "through Open CASCADE), a VTK surface (.vtp) or a volume (.nii, .nii.gz, .vti, .nrrd, .nhdr: its "
+                  "isosurface)");
   cmd->add_option("--scene", o->scene, "Built-in scene: " + join(geom::builtin_scene_names()) +
                                            " (default " + geom::kDefaultScene + "); or the isosurface of a volume: " +
                                            join(geom::analytic_volume_names()) + " (cpu)");
-  cmd->add_option("--iso", o->iso, "Volumes: the isosurface's value (default 0.5 for marschner-lobb, 0 for the SDFs)");
+  cmd->add_option("--iso", o->iso,
+                  "Volumes: the isosurface's value (default: the middle of a file's range; 0.5 for marschner-lobb, 0 "
+                  "for the SDFs)");
+  cmd->add_option("--volume-mode", o->volume_mode, "Volumes: iso (the isosurface, cpu backend)")->capture_default_str();
   cmd->add_option("--volume-samples", o->volume_samples, "Analytic volumes: samples an axis")->capture_default_str();
   cmd->add_option("-o,--output", o->output, "Output PNG (default SCENE.png); written atomically");
   cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT in pixels")->capture_default_str();

@@ -13,9 +13,10 @@ add_library(cs_io
   vtk_legacy_grid.cpp
   vti_reader.cpp
   nrrd_reader.cpp
-  field_file.cpp)
+  field_file.cpp
+  volume_file.cpp)
 add_library(cs::io ALIAS cs_io)
 target_include_directories(cs_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cs_io PUBLIC cs::core cs::geom cs::flow
-  PRIVATE PNG::PNG OpenEXR::OpenEXR nlohmann_json::nlohmann_json assimp::assimp pugixml::pugixml ZLIB::ZLIB teem::teem)
+  PRIVATE PNG::PNG OpenEXR::OpenEXR nlohmann_json::nlohmann_json assimp::assimp pugixml::pugixml ZLIB::ZLIB teem::teem nifti::nifti)
 cs_set_warnings(cs_io)

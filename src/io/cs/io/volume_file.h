@@ -1,0 +1,26 @@
+#pragma once
+// Scalar volumes from files: NIfTI-1 and NIfTI-2 (.nii, .nii.gz) through libnifti, and the
+// grid formats of grid_data.h (.vti, .vtk structured points, .nrrd, .nhdr) by their first
+// one-component point array.
+//
+// NIfTI: every scalar datatype nifti reads (8 to 64-bit integers, float32/64), scaled by
+// scl_slope and scl_inter where the slope is set; the world transform is the sform where
+// its code is set, else the qform, else the voxel sizes alone; a 4D file gives its first
+// volume (a note says so).
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include <cs/geom/scalar_volume.h>
+
+namespace cs::io {
+
+// `note`: told about what was read in a way the user may not expect (may be empty). Throws
+// IoError naming the file and the problem (truncated, a dimension of 0, an unknown
+// datatype, data shorter than the dimensions, NaNs in the data, a singular transform).
+[[nodiscard]] geom::ScalarVolume read_volume(const std::filesystem::path& file,
+                                             const std::function<void(const std::string&)>& note = {});
+// .nii, .nii.gz, .vti, .nrrd, .nhdr (and .vtk: check the dataset first).
+[[nodiscard]] bool is_volume_file(const std::filesystem::path& file);
+
+}  // namespace cs::io

@@ -1,0 +1,177 @@
+#include "cs/io/volume_file.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdint>
+#include <cstring>
+#include <memory>
+
+#include <nifti2_io.h>
+
+#include "cs/io/file_extension.h"
+#include "cs/io/grid_data.h"
+#include "cs/io/io_error.h"
+
+namespace cs::io {
+namespace fs = std::filesystem;
+namespace {
+
+bool is_nifti(const fs::path& file) {
+  std::string name = file.filename().string();
+  for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return name.ends_with(".nii") || name.ends_with(".nii.gz");
+}
+
+// Sends stderr to /dev/null while it lives (the calling thread reads; nothing else prints).
+class QuietStderr {
+ public:
+  QuietStderr() : saved_(::dup(STDERR_FILENO)) {
+    std::fflush(stderr);
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (null >= 0) {
+      ::dup2(null, STDERR_FILENO);
+      ::close(null);
+    }
+  }
+  ~QuietStderr() {
+    std::fflush(stderr);
+    if (saved_ >= 0) {
+      ::dup2(saved_, STDERR_FILENO);
+      ::close(saved_);
+    }
+  }
+  QuietStderr(const QuietStderr&) = delete;
+  QuietStderr& operator=(const QuietStderr&) = delete;
+
+ private:
+  int saved_;
+};
+
+struct NiftiDeleter {
+  void operator()(nifti_image* n) const { nifti_image_free(n); }
+};
+
+double voxel(int datatype, const unsigned char* p) {
+  const auto load = [p](auto v) {
+    std::memcpy(&v, p, sizeof v);  // already in this machine's byte order
+    return static_cast<double>(v);
+  };
+  switch (datatype) {
+    case DT_UINT8: return load(std::uint8_t{});
+    case DT_INT8: return load(std::int8_t{});
+    case DT_INT16: return load(std::int16_t{});
+    case DT_UINT16: return load(std::uint16_t{});
+    case DT_INT32: return load(std::int32_t{});
+    case DT_UINT32: return load(std::uint32_t{});
+    case DT_INT64: return load(std::int64_t{});
+    case DT_UINT64: return load(std::uint64_t{});
+    case DT_FLOAT32: return load(float{});
+    case DT_FLOAT64: return load(double{});
+    default: return NAN;
+  }
+}
+
+geom::ScalarVolume read_nifti(const fs::path& file, const std::function<void(const std::string&)>& note) {
+  (void)read_file_bytes(file);  // missing, unreadable or empty: the common messages
+  nifti_set_debug_level(0);
+  std::unique_ptr<nifti_image, NiftiDeleter> header;
+  {
+    // libnifti prints its errors ("** ERROR: ...") whatever the debug level: they would be
+    // a second line beside ours.
+    const QuietStderr quiet;
+    header.reset(nifti_image_read(file.c_str(), 0));
+  }
+  if (!header) throw IoError(file, "is not a readable NIfTI file (no valid NIfTI-1 or NIfTI-2 header)");
+  const nifti_image& h = *header;
+  switch (h.datatype) {
+    case DT_UINT8: case DT_INT8: case DT_INT16: case DT_UINT16: case DT_INT32: case DT_UINT32:
+    case DT_INT64: case DT_UINT64: case DT_FLOAT32: case DT_FLOAT64: break;
+    default:
+      throw IoError(file, "has datatype " + std::to_string(h.datatype) + " (" + nifti_datatype_string(h.datatype) +
+                              "), not a scalar type this reader takes");
+  }
+  if (h.nx < 1 || h.ny < 1 || h.nz < 1)
+    throw IoError(file, "has a dimension of " + std::to_string(std::min(h.nx, std::min(h.ny, h.nz))));
+  if (h.nx < 2 || h.ny < 2 || h.nz < 2) throw IoError(file, "is not a 3D volume (a dimension of 1)");
+  if (h.nx > 100000 || h.ny > 100000 || h.nz > 100000) throw IoError(file, "has an absurd dimension");
+  // The data is read here, not by nifti_image_load: that one turns NaNs into zeros unseen.
+  const nifti_image* n = &h;
+  const std::size_t count = static_cast<std::size_t>(h.nx) * h.ny * h.nz;
+  std::vector<unsigned char> raw(count * static_cast<std::size_t>(h.nbyper));
+  znzFile fp = znzopen(h.iname, "rb", nifti_is_gzfile(h.iname));
+  if (znz_isnull(fp)) throw IoError(file, std::string("its data file ") + h.iname + " cannot be opened");
+  std::size_t got = 0;
+  if (znzseek(fp, static_cast<znz_off_t>(h.iname_offset), SEEK_SET) >= 0) got = znzread(raw.data(), 1, raw.size(), fp);
+  znzclose(fp);
+  if (got < raw.size()) throw IoError(file, "ends before its data does (truncated?)");
+  if (h.byteorder != nifti_short_order()) nifti_swap_Nbytes(static_cast<int64_t>(count), h.nbyper, raw.data());
+  if (h.nt > 1 && note) note(std::to_string(h.nt) + " volumes in the file: the first is shown");
+  const bool scaled = h.scl_slope != 0 && std::isfinite(h.scl_slope) && std::isfinite(h.scl_inter) &&
+                      !(h.scl_slope == 1 && h.scl_inter == 0);
+  std::vector<float> v(count);
+  std::size_t nans = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    double x = voxel(h.datatype, raw.data() + i * static_cast<std::size_t>(h.nbyper));
+    if (scaled) x = x * h.scl_slope + h.scl_inter;
+    if (!std::isfinite(x)) ++nans;
+    v[i] = static_cast<float>(x);
+  }
+  if (nans > 0) throw IoError(file, std::to_string(nans) + " voxels are NaN or infinite");
+  // World = M (i, j, k, 1): the sform, else the qform, else voxel sizes (NIfTI's method 1).
+  glm::dmat4 m(1.0);
+  const nifti_dmat44* t = n->sform_code > 0 ? &n->sto_xyz : n->qform_code > 0 ? &n->qto_xyz : nullptr;
+  if (t) {
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) m[c][r] = t->m[r][c];  // glm is column-major
+  } else {
+    m[0][0] = n->dx > 0 ? n->dx : 1;
+    m[1][1] = n->dy > 0 ? n->dy : 1;
+    m[2][2] = n->dz > 0 ? n->dz : 1;
+  }
+  try {
+    return geom::ScalarVolume({static_cast<int>(n->nx), static_cast<int>(n->ny), static_cast<int>(n->nz)}, std::move(v), m,
+                              file.stem().string());
+  } catch (const std::invalid_argument& e) {
+    throw IoError(file, e.what());
+  }
+}
+
+geom::ScalarVolume from_grid(const fs::path& file) {
+  const GridData g = read_grid(file);
+  const GridArray* a = g.find(g.active_scalars);
+  if (!a || a->components != 1)
+    for (const GridArray& x : g.arrays)
+      if (x.components == 1 && x.name != "mask" && x.name != "vtkValidPointMask") {
+        a = &x;
+        break;
+      }
+  if (!a || a->components != 1) throw IoError(file, "has no scalar array (one component) in its point data");
+  if (!g.axes[0].empty()) throw IoError(file, "is a rectilinear grid; volumes are read from regular grids");
+  for (float x : a->values)
+    if (!std::isfinite(x)) throw IoError(file, "scalar '" + a->name + "' has NaN or infinite values");
+  glm::dmat4 m(1.0);
+  m[0][0] = g.spacing.x, m[1][1] = g.spacing.y, m[2][2] = g.spacing.z;
+  m[3] = glm::dvec4(g.origin, 1);
+  try {
+    return geom::ScalarVolume(g.dims, a->values, m, file.stem().string());
+  } catch (const std::invalid_argument& e) {
+    throw IoError(file, e.what());
+  }
+}
+
+}  // namespace
+
+bool is_volume_file(const fs::path& file) {
+  const std::string e = lower_extension(file);
+  return is_nifti(file) || e == ".vti" || e == ".nrrd" || e == ".nhdr";
+}
+
+geom::ScalarVolume read_volume(const fs::path& file, const std::function<void(const std::string&)>& note) {
+  if (is_nifti(file)) return read_nifti(file, note);
+  return from_grid(file);
+}
+
+}  // namespace cs::io

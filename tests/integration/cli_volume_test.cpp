@@ -1,0 +1,59 @@
+// Volumes through the program: the analytic volumes' isosurfaces as --scene names, a scalar
+// .vti file as MODEL, and the messages for what is not there or not possible.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "integration/cli_run.h"
+#include "support/temp_dir.h"
+
+namespace cs::test {
+namespace {
+namespace fs = std::filesystem;
+
+TEST(CliVolume, IsosurfacesOfAnalyticVolumesAndOfAScalarFile) {
+  const fs::path dir = temp_dir();
+  for (const char* scene : {"marschner-lobb", "sphere-sdf", "torus-sdf"}) {
+    const CliResult r = run_cycleshade({"render", "--scene", scene, "--volume-samples", "32", "--size", "64x48", "-o",
+                                        (dir / (std::string(scene) + ".png")).string()});
+    EXPECT_EQ(r.exit_code, 0) << scene << ": " << r.err;
+  }
+  // A 3^3 scalar field: the distance from the centre voxel; its isosurface at 1.2.
+  std::string vti = R"(<VTKFile type="ImageData" version="1.0"><ImageData WholeExtent="0 2 0 2 0 2" Origin="0 0 0" Spacing="1 1 1">
+<Piece Extent="0 2 0 2 0 2"><PointData Scalars="d"><DataArray type="Float32" Name="d" format="ascii">)";
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i) vti += std::to_string(std::sqrt((i - 1.0) * (i - 1) + (j - 1.0) * (j - 1) + (k - 1.0) * (k - 1))) + " ";
+  vti += "</DataArray></PointData></Piece></ImageData></VTKFile>";
+  std::ofstream(dir / "d.vti") << vti;
+  const CliResult file = run_cycleshade({"render", (dir / "d.vti").string(), "--iso", "0.9", "--size", "64x48", "-o",
+                                         (dir / "d.png").string()});
+  EXPECT_EQ(file.exit_code, 0) << file.err;
+  const CliResult middle = run_cycleshade({"render", (dir / "d.vti").string(), "--size", "64x48", "-o", (dir / "m.png").string()});
+  EXPECT_EQ(middle.exit_code, 0) << middle.err;
+  EXPECT_NE(middle.err.find("isosurface at 0.866026, the middle of its range 0 to 1.73205"), std::string::npos) << middle.err;
+  const std::vector<std::pair<std::vector<std::string>, std::string>> bad{
+      {{(dir / "d.vti").string(), "--iso", "5"}, "--iso 5: outside the volume's range 0 to 1.73205"},
+      {{(dir / "d.vti").string(), "--volume-mode", "dvr"}, "--volume-mode: dvr is not built yet"},
+      {{"--scene", "sphere-sdf", "--backend", "gl"}, "cannot draw scene 'sphere-sdf'"},
+      {{"--scene", "sphere-sdf", "--volume-samples", "1"}, "--volume-samples: 2 to 1024"},
+      {{(dir / "missing.nii.gz").string()}, "missing.nii.gz: no such file"},
+  };
+  for (auto [args, text] : bad) {
+    args.insert(args.begin(), "render");
+    args.insert(args.end(), {"--size", "32x24", "-o", (dir / "bad.png").string()});
+    const CliResult e = run_cycleshade(args);
+    SCOPED_TRACE(text + ": " + e.err);
+    if (e.err.find("no OpenGL") != std::string::npos || e.err.find("EGL") != std::string::npos) continue;  // no gl here
+    EXPECT_NE(e.exit_code, 0);
+    EXPECT_EQ(std::count(e.err.begin(), e.err.end(), '\n'), 1);
+    EXPECT_NE(e.err.find(text), std::string::npos);
+    EXPECT_FALSE(fs::exists(dir / "bad.png"));
+  }
+}
+
+}  // namespace
+}  // namespace cs::test
