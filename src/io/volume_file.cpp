@@ -100,8 +100,15 @@ geom::ScalarVolume read_nifti(const fs::path& file, const std::function<void(con
   // The data is read here, not by nifti_image_load: that one turns NaNs into zeros unseen.
   const nifti_image* n = &h;
   const std::size_t count = static_cast<std::size_t>(h.nx) * h.ny * h.nz;
+  // Data the file cannot hold fails before anything is allocated (gzip packs at most ~1032:1).
+  const double bytes = static_cast<double>(count) * h.nbyper;
+  std::error_code ec;
+  const double on_disk = static_cast<double>(std::filesystem::file_size(h.iname, ec));
+  const bool gz = nifti_is_gzfile(h.iname);
+  if (ec || bytes > (gz ? 1100 * on_disk : on_disk - static_cast<double>(h.iname_offset)) || bytes > 64e9)
+    throw IoError(file, "ends before its data does (truncated?)");
   std::vector<unsigned char> raw(count * static_cast<std::size_t>(h.nbyper));
-  znzFile fp = znzopen(h.iname, "rb", nifti_is_gzfile(h.iname));
+  znzFile fp = znzopen(h.iname, "rb", gz);
   if (znz_isnull(fp)) throw IoError(file, std::string("its data file ") + h.iname + " cannot be opened");
   std::size_t got = 0;
   if (znzseek(fp, static_cast<znz_off_t>(h.iname_offset), SEEK_SET) >= 0) got = znzread(raw.data(), 1, raw.size(), fp);
