@@ -362,11 +362,11 @@ void add_render_command(CLI::App& parent) {
                   "isosurface)");
   cmd->add_option("--scene", o->scene, "Built-in scene: " + join(geom::builtin_scene_names()) +
                                            " (default " + geom::kDefaultScene + "); or the isosurface of a volume: " +
-                                           join(geom::analytic_volume_names()) + " (cpu)");
+                                           join(geom::analytic_volume_names()));
   cmd->add_option("--iso", o->iso,
                   "Volumes: the isosurface's value (default: the middle of a file's range; 0.5 for marschner-lobb, 0 "
                   "for the SDFs)");
-  cmd->add_option("--volume-mode", o->volume_mode, "Volumes: iso (the isosurface, cpu backend)")->capture_default_str();
+  cmd->add_option("--volume-mode", o->volume_mode, "Volumes: iso (the isosurface)")->capture_default_str();
   cmd->add_option("--volume-samples", o->volume_samples, "Analytic volumes: samples an axis")->capture_default_str();
   cmd->add_option("-o,--output", o->output, "Output PNG (default SCENE.png); written atomically");
   cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT in pixels")->capture_default_str();

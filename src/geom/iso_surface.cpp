@@ -15,6 +15,16 @@ IsoSurface::IsoSurface(std::shared_ptr<const ScalarVolume> volume, double iso, d
   if (!(step > 0 && step <= 1)) throw std::invalid_argument("the isosurface step must be in (0, 1] voxels");
 }
 
+std::optional<ShaderForm> IsoSurface::shader_form() const {
+  ShaderForm f;
+  f.kind = ShaderForm::Kind::IsoVolume;
+  const glm::dmat4& m = volume_->world_to_index();
+  for (int r = 0; r < 3; ++r) f.params[static_cast<std::size_t>(r)] = glm::dvec4(m[0][r], m[1][r], m[2][r], m[3][r]);
+  f.params[3] = glm::dvec4(glm::dvec3(volume_->dims()), iso_);
+  f.params[4] = glm::dvec4(step_, 0, 0, 0);
+  return f;
+}
+
 std::optional<SurfaceHit> IsoSurface::intersect(const Ray& ray, double t_min, double t_max) const {
   // The ray in index space (t stays the world ray's parameter: the map is affine).
   const glm::dmat4& m = volume_->world_to_index();

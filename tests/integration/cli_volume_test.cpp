@@ -38,7 +38,6 @@ TEST(CliVolume, IsosurfacesOfAnalyticVolumesAndOfAScalarFile) {
   const std::vector<std::pair<std::vector<std::string>, std::string>> bad{
       {{(dir / "d.vti").string(), "--iso", "5"}, "--iso 5: outside the volume's range 0 to 1.73205"},
       {{(dir / "d.vti").string(), "--volume-mode", "dvr"}, "--volume-mode: dvr is not built yet"},
-      {{"--scene", "sphere-sdf", "--backend", "gl"}, "cannot draw scene 'sphere-sdf'"},
       {{"--scene", "sphere-sdf", "--volume-samples", "1"}, "--volume-samples: 2 to 1024"},
       {{(dir / "missing.nii.gz").string()}, "missing.nii.gz: no such file"},
   };
@@ -47,7 +46,6 @@ TEST(CliVolume, IsosurfacesOfAnalyticVolumesAndOfAScalarFile) {
     args.insert(args.end(), {"--size", "32x24", "-o", (dir / "bad.png").string()});
     const CliResult e = run_cycleshade(args);
     SCOPED_TRACE(text + ": " + e.err);
-    if (e.err.find("no OpenGL") != std::string::npos || e.err.find("EGL") != std::string::npos) continue;  // no gl here
     EXPECT_NE(e.exit_code, 0);
     EXPECT_EQ(std::count(e.err.begin(), e.err.end(), '\n'), 1);
     EXPECT_NE(e.err.find(text), std::string::npos);

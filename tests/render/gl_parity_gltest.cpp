@@ -4,7 +4,9 @@
 #include <cs/core/presets.h>
 #include <cs/geom/builtin_scenes.h>
 #include <cs/render/renderer.h>
+#include <cs/geom/iso_surface.h>
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -217,6 +219,35 @@ TEST_F(GlParity, CurvesAsRibbonsAgreeWithTheCpu) {
     // coverage: they differ on the soft one-pixel fringe, not more.
     EXPECT_LT(only_one, both / 2) << name;
   }
+}
+
+TEST_F(GlParity, IsosurfacesOfVolumesAgreeWithTheCpu) {
+  // The same marching, bisection and gradient in float on gl (iso_volume.glsl) as in double
+  // on the cpu, on a smooth and a wildly oscillating volume.
+  geom::SceneOptions o;
+  o.volume_samples = 48;
+  for (const char* name : {"sphere-sdf", "marschner-lobb"}) {
+    const geom::Scene scene = *geom::builtin_scene(name, o);
+    for (const char* preset : {"default", "hatched"}) check(std::string(name) + "-" + preset, scene, settings(scene, preset), true);
+  }
+  // A torus' distance field on a rotated grid of anisotropic voxels: the gradient goes
+  // through the inverse transpose of the index-to-world map on both.
+  glm::dmat4 m = glm::rotate(glm::dmat4(1.0), 0.6, glm::normalize(glm::dvec3(1, 2, 0.5)));
+  m = glm::translate(m, glm::dvec3(-1.6, -1.6, -0.8));
+  m = glm::scale(m, glm::dvec3(3.2 / 39, 3.2 / 29, 1.6 / 19));
+  std::vector<float> v;
+  for (int k = 0; k < 20; ++k)
+    for (int j = 0; j < 30; ++j)
+      for (int i = 0; i < 40; ++i) {
+        const glm::dvec3 p(m * glm::dvec4(i, j, k, 1));
+        v.push_back(static_cast<float>(std::hypot(std::hypot(p.x, p.y) - 1.0, p.z) - 0.4));
+      }
+  geom::Scene torus;
+  torus.name = "rotated-torus-sdf";
+  torus.surfaces.push_back(std::make_shared<geom::IsoSurface>(
+      std::make_shared<geom::ScalarVolume>(glm::ivec3(40, 30, 20), std::move(v), m, "torus"), 0.0));
+  torus.camera = geom::framing_camera(torus.bounds(), {0.8, -1.4, 1.0}, core::radians(40));
+  check("rotated-torus-sdf", torus, settings(torus, "default"), true);
 }
 
 TEST_F(GlParity, CurveColoursAndHalosAgreeWithTheCpu) {

@@ -14,6 +14,7 @@
 #include <glm/mat4x4.hpp>
 
 #include <cs/core/mapping_table.h>
+#include <cs/geom/iso_surface.h>
 #include <cs/geom/polyline_tangents.h>
 
 #include "../cpu/cpu_renderer.h"
@@ -193,6 +194,24 @@ MeshBuffers upload_curves(const std::vector<std::vector<core::Vec3>>& curves,
   return b;
 }
 
+// A volume's samples as a single-channel float 3D texture, one texel a sample.
+GLuint upload_volume(const geom::ScalarVolume& v) {
+  GLint max_3d = 0;
+  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max_3d);
+  const glm::ivec3 n = v.dims();
+  if (n.x > max_3d || n.y > max_3d || n.z > max_3d)
+    throw std::runtime_error("the volume's " + std::to_string(n.x) + "x" + std::to_string(n.y) + "x" + std::to_string(n.z) +
+                             " samples exceed the GL limit of " + std::to_string(max_3d) + " an axis (use --backend cpu)");
+  GLuint t = 0;
+  glCreateTextures(GL_TEXTURE_3D, 1, &t);
+  glTextureStorage3D(t, 1, GL_R32F, n.x, n.y, n.z);
+  glTextureSubImage3D(t, 0, 0, 0, 0, n.x, n.y, n.z, GL_RED, GL_FLOAT, v.values().data());
+  glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  if (glGetError() == GL_OUT_OF_MEMORY) throw std::runtime_error("the volume does not fit into GPU memory");
+  return t;
+}
+
 void release(MeshBuffers& b) {
   const GLuint buffers[] = {b.positions, b.normals,  b.indices,  b.shading_ubo, b.extra[0],
                             b.extra[1],  b.extra[2], b.extra[3], b.extra[4]};
@@ -218,7 +237,7 @@ struct GlRenderer::State {
       const std::string d = defines() + "#define CS_PATTERN " + std::to_string(static_cast<int>(pattern)) +
                             "\n#define CS_AOVS " + (aovs ? "1" : "0") + "\n";
       auto raycast = kFragmentCommon, mesh = kFragmentCommon;
-      raycast.insert(raycast.end(), {"surfaces.glsl", "raycast.frag"});
+      raycast.insert(raycast.end(), {"surfaces.glsl", "iso_volume.glsl", "raycast.frag"});
       mesh.push_back("mesh.frag");
       p.raycast = std::make_unique<GlProgram>("raycast", std::vector<std::string>{"fullscreen.vert"}, raycast, d);
       p.mesh = std::make_unique<GlProgram>("mesh", std::vector<std::string>{"mesh.vert"}, mesh, d);
@@ -258,6 +277,10 @@ class GlRenderer::Prepared {
       auto f = surface->shader_form();
       if (!f) throw std::runtime_error("the GL backend cannot draw scene '" + scene.name + "' (use --backend cpu)");
       forms_.push_back(*f);
+      // An isosurface's samples as a 3D texture (0: none).
+      GLuint texture = 0;
+      if (const auto* iso = dynamic_cast<const geom::IsoSurface*>(surface.get())) texture = upload_volume(iso->volume());
+      volume_textures_.push_back(texture);
     }
     cf_ = camera_frame(s.camera);
     light_ = world_light(s.light, cf_);
@@ -311,6 +334,8 @@ class GlRenderer::Prepared {
     glDeleteRenderbuffers(1, &depth_);
     glDeleteTextures(kAttachments, targets_);
     glDeleteTextures(3, textures_);
+    for (GLuint t : volume_textures_)
+      if (t) glDeleteTextures(1, &t);
     glDeleteBuffers(2, ubo_);
   }
   Prepared(const Prepared&) = delete;
@@ -346,7 +371,10 @@ class GlRenderer::Prepared {
       bind_samplers(*programs_.raycast);
       glUniformMatrix4fv(programs_.raycast->uniform("view_projection"), 1, GL_FALSE, &vp[0][0]);
       glBindVertexArray(empty_vao_);
-      for (const geom::ShaderForm& f : forms_) {
+      glUniform1i(programs_.raycast->uniform("volume_samples"), 3);
+      for (std::size_t fi = 0; fi < forms_.size(); ++fi) {
+        const geom::ShaderForm& f = forms_[fi];
+        if (volume_textures_[fi]) glBindTextureUnit(3, volume_textures_[fi]);
         glUniform1i(programs_.raycast->uniform("surface_kind"), static_cast<int>(f.kind));
         float params[24];
         for (int i = 0; i < 6; ++i)
@@ -414,6 +442,7 @@ class GlRenderer::Prepared {
   GLuint ubo_[2]{}, textures_[3]{}, targets_[kAttachments]{}, depth_ = 0, fbo_ = 0;
   std::vector<MeshBuffers> meshes_;
   MeshBuffers curves_;  // vao 0: no curves
+  std::vector<GLuint> volume_textures_;  // per surface: its 3D texture, or 0
   double halo_gap_ = 0;
   std::vector<float> pixels_;
 };

@@ -2,7 +2,8 @@
 // The isosurface f = iso of a scalar volume as a surface the renderers intersect (the
 // volumes issue's "iso" mode): rays are marched through the grid in index space in steps of
 // `step` voxels, and the first crossing is refined by bisection; the normal is the
-// gradient's direction. No shader form: the cpu renderer draws it.
+// gradient's direction. Its shader form (iso_volume.glsl) marches the same way on the
+// samples the gl backend uploads as a 3D texture.
 #include <memory>
 
 #include "cs/geom/analytic_surface.h"
@@ -16,6 +17,9 @@ class IsoSurface final : public AnalyticSurface {
   [[nodiscard]] std::optional<SurfaceHit> intersect(const Ray& ray, double t_min, double t_max) const override;
   [[nodiscard]] Bounds bounds() const override { return volume_->bounds(); }
   [[nodiscard]] double iso() const { return iso_; }
+  [[nodiscard]] const ScalarVolume& volume() const { return *volume_; }
+  // params[0..2]: the rows of world_to_index (affine); [3]: dims, iso; [4].x: the step.
+  [[nodiscard]] std::optional<ShaderForm> shader_form() const override;
 
  private:
   std::shared_ptr<const ScalarVolume> volume_;

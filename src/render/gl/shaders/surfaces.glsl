@@ -1,7 +1,7 @@
 // GLSL twins of the analytic surfaces in src/geom (sphere.cpp, torus.cpp, height_field.cpp,
 // study_sphere.cpp, builtin_scenes.cpp): exact intersections and normals, no tessellation.
 // The numbers come from geom::ShaderSurface (surface_params), the formulas are these.
-uniform int surface_kind;  // 0 sphere, 1 torus, 2 decaying sinusoid, 3 blend, 4 study sphere
+uniform int surface_kind;  // 0 sphere, 1 torus, 2 decaying sinusoid, 3 blend, 4 study sphere, 5 isosurface
 uniform vec4 surface_params[6];
 
 bool hit_sphere(vec3 o, vec3 d, vec3 c, float r, out float t) {
@@ -118,7 +118,10 @@ vec3 study_normal(vec3 p) {
 }
 
 // The nearest hit of the scene's surface: t and the analytic normal.
+bool hit_iso_volume(vec3 o, vec3 d, out float t, out vec3 n);  // iso_volume.glsl
+
 bool hit_surface(vec3 o, vec3 d, out float t, out vec3 n) {
+  if (surface_kind == 5) return hit_iso_volume(o, d, t, n);
   if (surface_kind == 0 || surface_kind == 4) {
     if (!hit_sphere(o, d, surface_params[0].xyz, surface_params[0].w, t)) return false;
     vec3 p = normalize(o + t * d - surface_params[0].xyz);
