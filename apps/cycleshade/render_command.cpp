@@ -52,7 +52,8 @@ struct RenderOptions {
   CadOptions cad;
   std::string field;
   std::optional<double> iso;  // volumes: the isosurface's value (default per volume)
-  std::string volume_mode = "iso";
+  std::string volume_mode = "iso", tf = "grey", tf_window;
+  double volume_step = 0.5;
   int volume_samples = 64;
   bool on_surface = false;  // field lines traced on the MODEL's surface
   std::string surface_vectors;  // ... following the MODEL's own point vectors of this name
@@ -180,14 +181,37 @@ geom::Scene field_scene(const RenderOptions& o) {
   return scene;
 }
 
+// A volume drawn by direct volume rendering or MIP, through --tf over --tf-window.
+geom::Scene direct_volume_scene(const RenderOptions& o, std::shared_ptr<const geom::ScalarVolume> volume) {
+  if (o.iso) throw std::invalid_argument("--iso is for --volume-mode iso");
+  auto [lo, hi] = volume->range();
+  if (!o.tf_window.empty()) std::tie(lo, hi) = parse_pair("--tf-window", o.tf_window);
+  if (!(hi > lo)) throw std::invalid_argument("--tf-window: expected lo,hi with lo < hi (the volume is constant?)");
+  auto tf = geom::TransferFunction::preset(o.tf, lo, hi);
+  if (!tf) throw std::invalid_argument("--tf: expected " + join(geom::TransferFunction::preset_names()) + ", got '" + o.tf + "'");
+  if (!(o.volume_step >= 0.05 && o.volume_step <= 4)) throw std::invalid_argument("--volume-step: 0.05 to 4 voxels");
+  geom::VolumeObject v;
+  v.volume = std::move(volume);
+  v.mode = o.volume_mode == "mip" ? geom::VolumeMode::Mip : geom::VolumeMode::Dvr;
+  v.transfer = std::make_shared<geom::TransferFunction>(std::move(*tf));
+  v.step = o.volume_step;
+  geom::Scene scene;
+  scene.name = v.volume->name();
+  scene.volumes.push_back(std::move(v));
+  scene.camera = geom::framing_camera(scene.bounds(), core::Vec3{1.2, -1.6, 1.0}, core::radians(40));
+  scene.camera.up = o.up.empty() ? core::Vec3{0, 0, 1} : parse_vec3("--up", o.up);
+  return scene;
+}
+
 // A volume file's isosurface (--volume-mode iso), framed like a model, z up.
 geom::Scene volume_scene(const RenderOptions& o) {
   if (!o.scene.empty()) throw std::invalid_argument("give either a volume or --scene, not both");
-  if (o.volume_mode != "iso")
-    throw std::invalid_argument("--volume-mode: " + o.volume_mode + " is not built yet; iso is (dvr and mip follow)");
+  if (o.volume_mode != "iso" && o.volume_mode != "dvr" && o.volume_mode != "mip")
+    throw std::invalid_argument("--volume-mode: expected iso, dvr or mip, got '" + o.volume_mode + "'");
   const auto volume = std::make_shared<geom::ScalarVolume>(io::read_volume(o.model, [&](const std::string& n) {
     std::fprintf(stderr, "cycleshade: note: %s: %s\n", o.model.c_str(), n.c_str());
   }));
+  if (o.volume_mode != "iso") return direct_volume_scene(o, volume);
   const auto [lo, hi] = volume->range();
   double iso = 0.5 * (lo + hi);
   if (o.iso) {
@@ -217,6 +241,15 @@ bool is_volume(const std::string& model) {
 geom::Scene make_scene(const RenderOptions& o) {
   if (!o.field.empty() || !o.surface_vectors.empty()) return field_scene(o);
   if (is_volume(o.model)) return volume_scene(o);
+  if (o.volume_mode != "iso") {
+    if (o.volume_mode != "dvr" && o.volume_mode != "mip")
+      throw std::invalid_argument("--volume-mode: expected iso, dvr or mip, got '" + o.volume_mode + "'");
+    if (o.volume_samples < 2 || o.volume_samples > 1024) throw std::invalid_argument("--volume-samples: 2 to 1024");
+    auto v = geom::analytic_volume(o.scene, o.volume_samples);
+    if (!v) throw std::invalid_argument("--volume-mode " + o.volume_mode + " needs a volume: a file or --scene " +
+                                        join(geom::analytic_volume_names()));
+    return direct_volume_scene(o, std::make_shared<geom::ScalarVolume>(std::move(*v)));
+  }
   if (!o.model.empty()) return model_scene(o);
   const std::string name = o.scene.empty() ? geom::kDefaultScene : o.scene;
   geom::SceneOptions so;
@@ -366,7 +399,13 @@ void add_render_command(CLI::App& parent) {
   cmd->add_option("--iso", o->iso,
                   "Volumes: the isosurface's value (default: the middle of a file's range; 0.5 for marschner-lobb, 0 "
                   "for the SDFs)");
-  cmd->add_option("--volume-mode", o->volume_mode, "Volumes: iso (the isosurface)")->capture_default_str();
+  cmd->add_option("--volume-mode", o->volume_mode,
+                  "Volumes: iso (the isosurface) | dvr (direct volume rendering, cpu) | mip (maximum intensity, cpu)")
+      ->capture_default_str();
+  cmd->add_option("--tf", o->tf, "dvr, mip: transfer function: " + join(geom::TransferFunction::preset_names()))
+      ->capture_default_str();
+  cmd->add_option("--tf-window", o->tf_window, "dvr, mip: lo,hi the transfer function spans (default: the volume's range)");
+  cmd->add_option("--volume-step", o->volume_step, "dvr, mip: voxels between samples along a ray")->capture_default_str();
   cmd->add_option("--volume-samples", o->volume_samples, "Analytic volumes: samples an axis")->capture_default_str();
   cmd->add_option("-o,--output", o->output, "Output PNG (default SCENE.png); written atomically");
   cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT in pixels")->capture_default_str();

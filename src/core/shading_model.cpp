@@ -76,8 +76,8 @@ ShadingTerms ShadingModel::shade_curve(const CurvePoint& p, const Levels& levels
   return terms(curve_arguments(p), std::sqrt(1.0 - l_dot_t * l_dot_t), levels, all_terms, tint);
 }
 
-ShadingTerms ShadingModel::shade(const SurfacePoint& p, const Levels& levels, bool all_terms) const {
-  ShadingTerms t = terms(arguments(p), glm::dot(p.normal, p.to_light), levels, all_terms);
+ShadingTerms ShadingModel::shade(const SurfacePoint& p, const Levels& levels, bool all_terms, const Rgb& tint) const {
+  ShadingTerms t = terms(arguments(p), glm::dot(p.normal, p.to_light), levels, all_terms, tint);
   const SilhouetteParams& s = params_.silhouette;
   if (s.enabled && glm::dot(p.normal, p.to_viewer) < s.threshold) t.colour = s.colour;
   return t;

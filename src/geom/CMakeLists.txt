@@ -11,7 +11,8 @@ add_library(cs_geom
   smooth_normals.cpp
   polyline_tangents.cpp
   scalar_volume.cpp
-  iso_surface.cpp)
+  iso_surface.cpp
+  transfer_function.cpp)
 add_library(cs::geom ALIAS cs_geom)
 target_include_directories(cs_geom PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cs_geom PUBLIC cs::core)

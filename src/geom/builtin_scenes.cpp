@@ -24,6 +24,11 @@ Bounds Scene::bounds() const {
     b.lo = glm::min(b.lo, mb.lo);
     b.hi = glm::max(b.hi, mb.hi);
   }
+  for (const auto& v : volumes) {
+    const Bounds vb = v.volume->bounds();
+    b.lo = glm::min(b.lo, vb.lo);
+    b.hi = glm::max(b.hi, vb.hi);
+  }
   for (const auto& c : curves)
     for (const Vec3& p : c) {
       b.lo = glm::min(b.lo, p);

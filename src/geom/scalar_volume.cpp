@@ -48,6 +48,10 @@ std::optional<double> ScalarVolume::at_index(const Vec3& g) const {
 }
 
 Vec3 ScalarVolume::gradient_at_index(const Vec3& g) const {
+  return gradient_map_ * index_gradient(g);  // d/dworld = (d index / d world)^T d/dindex
+}
+
+Vec3 ScalarVolume::index_gradient(const Vec3& g) const {
   Vec3 d;
   for (int a = 0; a < 3; ++a) {
     Vec3 lo = g, hi = g;
@@ -56,7 +60,7 @@ Vec3 ScalarVolume::gradient_at_index(const Vec3& g) const {
     const auto fl = at_index(lo), fh = at_index(hi);
     d[a] = fl && fh && hi[a] > lo[a] ? (*fh - *fl) / (hi[a] - lo[a]) : 0.0;
   }
-  return gradient_map_ * d;  // d/dworld = (d index / d world)^T d/dindex
+  return d;
 }
 
 Bounds ScalarVolume::bounds() const {

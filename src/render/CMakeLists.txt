@@ -9,6 +9,7 @@ add_library(cs_render
   renderer_registry.cpp
   cpu/cpu_renderer.cpp
   cpu/curve_pass.cpp
+  cpu/volume_pass.cpp
   cpu/embree_meshes.cpp
   cpu/pattern_levels.cpp)
 add_library(cs::render ALIAS cs_render)

@@ -32,12 +32,25 @@ TEST(CliVolume, IsosurfacesOfAnalyticVolumesAndOfAScalarFile) {
   const CliResult file = run_cycleshade({"render", (dir / "d.vti").string(), "--iso", "0.9", "--size", "64x48", "-o",
                                          (dir / "d.png").string()});
   EXPECT_EQ(file.exit_code, 0) << file.err;
+  for (const char* mode : {"dvr", "mip"}) {
+    const CliResult r = run_cycleshade({"render", (dir / "d.vti").string(), "--volume-mode", mode, "--tf", "hot", "--size",
+                                        "64x48", "-o", (dir / (std::string(mode) + ".png")).string()});
+    EXPECT_EQ(r.exit_code, 0) << mode << ": " << r.err;
+    const CliResult a = run_cycleshade({"render", "--scene", "marschner-lobb", "--volume-samples", "24", "--volume-mode", mode,
+                                        "--size", "48x36", "-o", (dir / (std::string(mode) + "-ml.png")).string()});
+    EXPECT_EQ(a.exit_code, 0) << mode << ": " << a.err;
+  }
   const CliResult middle = run_cycleshade({"render", (dir / "d.vti").string(), "--size", "64x48", "-o", (dir / "m.png").string()});
   EXPECT_EQ(middle.exit_code, 0) << middle.err;
   EXPECT_NE(middle.err.find("isosurface at 0.866026, the middle of its range 0 to 1.73205"), std::string::npos) << middle.err;
   const std::vector<std::pair<std::vector<std::string>, std::string>> bad{
       {{(dir / "d.vti").string(), "--iso", "5"}, "--iso 5: outside the volume's range 0 to 1.73205"},
-      {{(dir / "d.vti").string(), "--volume-mode", "dvr"}, "--volume-mode: dvr is not built yet"},
+      {{(dir / "d.vti").string(), "--volume-mode", "slices"}, "--volume-mode: expected iso, dvr or mip"},
+      {{(dir / "d.vti").string(), "--volume-mode", "dvr", "--tf", "jet"}, "--tf: expected grey, bone, hot"},
+      {{(dir / "d.vti").string(), "--volume-mode", "dvr", "--iso", "1"}, "--iso is for --volume-mode iso"},
+      {{(dir / "d.vti").string(), "--volume-mode", "mip", "--tf-window", "3,1"}, "--tf-window: expected lo,hi with lo < hi"},
+      {{(dir / "d.vti").string(), "--volume-mode", "dvr", "--backend", "gl"}, "cannot draw dvr or mip volumes yet"},
+      {{"--scene", "torus", "--volume-mode", "dvr"}, "--volume-mode dvr needs a volume"},
       {{"--scene", "sphere-sdf", "--volume-samples", "1"}, "--volume-samples: 2 to 1024"},
       {{(dir / "missing.nii.gz").string()}, "missing.nii.gz: no such file"},
   };

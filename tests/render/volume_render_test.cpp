@@ -7,6 +7,7 @@
 #include <cs/render/renderer.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace cs::render {
@@ -42,6 +43,74 @@ TEST(VolumeRender, SphereDistanceFieldIsosurfaceMatchesTheAnalyticSphere) {
     EXPECT_LT(bad_normal, both / 50) << preset;
     EXPECT_LT(sc_sum / both, 0.02) << preset << ": mean s_c difference";
     EXPECT_LT(bad_sc, both / 25) << preset;
+  }
+}
+
+// A box [0, 10]^3 of unit voxels holding f(i, j, k), seen orthographically from above.
+geom::Scene box_volume(double (*f)(int, int, int), geom::VolumeMode mode, const geom::TransferFunction& tf, double step) {
+  std::vector<float> v;
+  for (int k = 0; k <= 10; ++k)
+    for (int j = 0; j <= 10; ++j)
+      for (int i = 0; i <= 10; ++i) v.push_back(static_cast<float>(f(i, j, k)));
+  geom::VolumeObject o;
+  o.volume = std::make_shared<geom::ScalarVolume>(glm::ivec3(11), std::move(v), glm::dmat4(1.0), "box");
+  o.mode = mode;
+  o.transfer = std::make_shared<geom::TransferFunction>(tf);
+  o.step = step;
+  geom::Scene scene;
+  scene.volumes.push_back(o);
+  return scene;
+}
+
+RenderSettings top_view() {
+  RenderSettings s;
+  s.width = 60, s.height = 60;
+  s.camera.projection = geom::Projection::Orthographic;
+  s.camera.eye = {5, 5, 30};
+  s.camera.target = {5, 5, 0};
+  s.camera.up = {0, 1, 0};
+  s.camera.view_height = 12;
+  s.shading = *core::preset("default");
+  return s;
+}
+
+TEST(VolumeRender, DirectVolumeRenderingFollowsBeerLambertAtAnyStep) {
+  // Constant value, white, opacity 0.1 a voxel: through 10 voxels the opacity is
+  // 1 - 0.9^10 whatever the step (within one step's share, where the sampling starts).
+  const double alpha = 0.1;
+  const geom::TransferFunction tf({{0, {1, 1, 1}, alpha}, {1, {1, 1, 1}, alpha}}, 0, 2);
+  const auto one = [](int, int, int) { return 1.0; };
+  const RenderSettings s = top_view();
+  const double expected = 1 - std::pow(1 - alpha, 10.0);
+  for (const double step : {0.5, 0.1}) {
+    const Frame f = make_renderer("cpu")->render(box_volume(one, geom::VolumeMode::Dvr, tf, step), s);
+    const float g = f.rgb[f.pixel(30, 30) * 3 + 1];
+    const double want = expected + (1 - expected) * s.background.g;
+    EXPECT_NEAR(g, want, 1 - std::pow(1 - alpha, step)) << "step " << step;
+  }
+  // A surface inside the volume ends the ray there: 3 voxels of volume over the sphere's top.
+  geom::Scene with_sphere = box_volume(one, geom::VolumeMode::Dvr, tf, 0.1);
+  with_sphere.surfaces.push_back(std::make_shared<geom::Sphere>(core::Vec3{5, 5, 5}, 2.0));
+  geom::Scene sphere_alone;
+  sphere_alone.surfaces = with_sphere.surfaces;
+  const Frame both = make_renderer("cpu")->render(with_sphere, s);
+  const Frame alone = make_renderer("cpu")->render(sphere_alone, s);
+  const double a3 = 1 - std::pow(1 - alpha, 3.0);
+  const std::size_t centre = both.pixel(30, 30) * 3 + 1;
+  EXPECT_NEAR(both.rgb[centre], a3 + (1 - a3) * alone.rgb[centre], 0.01);
+}
+
+TEST(VolumeRender, MaximumIntensityProjectionIsTheMaximumAlongEachRay) {
+  // f = i k / 10: along a vertical ray at x = i the largest value is i (at k = 10); grey over
+  // the window [0, 10] shows it as i / 10, blended by maximum with the background.
+  const auto ramp = [](int i, int, int k) { return i * k / 10.0; };
+  const RenderSettings s = top_view();
+  const Frame f = make_renderer("cpu")->render(box_volume(ramp, geom::VolumeMode::Mip, *geom::TransferFunction::preset("grey", 0, 10), 0.5), s);
+  const double pixel = s.camera.view_height / s.height;
+  for (const int column : {10, 25, 40, 52}) {
+    const double x = 5 + (column + 0.5 - s.width / 2.0) * pixel;
+    const double want = std::max(s.background.g, x / 10);
+    EXPECT_NEAR(f.rgb[f.pixel(column, 30) * 3 + 1], want, 1e-3) << column;
   }
 }
 

@@ -13,6 +13,7 @@
 #include "curve_pass.h"
 #include "embree_meshes.h"
 #include "pattern_levels.h"
+#include "volume_pass.h"
 
 namespace cs::render {
 
@@ -135,7 +136,8 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
           if (k == 0 && !depth.empty() && std::isfinite(hit.t))
             depth[pixel] = static_cast<float>(hit.t * glm::dot(ray.direction, -cf.back));
           if (!std::isfinite(hit.t)) {
-            sum += s.background;
+            sum += scene.volumes.empty() ? s.background
+                                         : composite_volumes(scene, ray, INFINITY, s.background, model, light, cf.up);
             continue;
           }
           const core::Vec3 to_viewer = -ray.direction;
@@ -143,7 +145,7 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
           const core::SurfacePoint point{n, light, to_viewer, cf.up};
           if (k == 0 && s.aa) levels = levels_at(x, y, hit, model.arguments(point));
           const core::ShadingTerms t = models.of(hit.mesh).shade(point, levels, !s.aovs.empty());
-          sum += t.colour;
+          sum += scene.volumes.empty() ? t.colour : composite_volumes(scene, ray, hit.t, t.colour, model, light, cf.up);
           if (k == 0) write_aovs(frame, pixel, t, n, hit.t * glm::dot(ray.direction, -cf.back));
         }
         const core::Rgb c = sum / static_cast<double>(s.spp);

@@ -273,6 +273,8 @@ class GlRenderer::Prepared {
     if (s.width > max_size || s.height > max_size)
       throw std::runtime_error("image size " + std::to_string(s.width) + "x" + std::to_string(s.height) +
                                " exceeds the GL limit of " + std::to_string(max_size) + " (use --backend cpu)");
+    if (!scene.volumes.empty())
+      throw std::runtime_error("the GL backend cannot draw dvr or mip volumes yet (use --backend cpu; iso works on both)");
     for (const auto& surface : scene.surfaces) {
       auto f = surface->shader_form();
       if (!f) throw std::runtime_error("the GL backend cannot draw scene '" + scene.name + "' (use --backend cpu)");

@@ -61,7 +61,9 @@ class ShadingModel {
   [[nodiscard]] PatternArguments arguments(const SurfacePoint& p) const;
   // With `all_terms` false only what the colour needs is evaluated: s_c and s_h stay 0
   // where the pattern does not use them (faster, for frames without AOVs).
-  [[nodiscard]] ShadingTerms shade(const SurfacePoint& p, const Levels& levels = {}, bool all_terms = true) const;
+  // `tint` as for shade_curve (volume samples coloured by a transfer function).
+  [[nodiscard]] ShadingTerms shade(const SurfacePoint& p, const Levels& levels = {}, bool all_terms = true,
+                                   const Rgb& tint = Rgb{1.0}) const;
 
   // Curves in R^3 (spec section 3): R.V from Eq. 7, the hatching angle from Eq. 8, and the
   // diffuse cosine of illuminated lines (Zoeckler et al. 1996), sqrt(1 - (L.T)^2), in place

@@ -32,6 +32,8 @@ class ScalarVolume {
   // The world-space gradient at a point in index coordinates (central differences of the
   // trilinear field, half a voxel either way, mapped through the inverse transpose).
   [[nodiscard]] Vec3 gradient_at_index(const Vec3& g) const;
+  // The same gradient in index space (value per voxel along each index axis).
+  [[nodiscard]] Vec3 index_gradient(const Vec3& g) const;
   // The world-space box around the grid's eight corners.
   [[nodiscard]] Bounds bounds() const;
 

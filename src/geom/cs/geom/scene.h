@@ -8,6 +8,8 @@
 #include "cs/geom/analytic_surface.h"
 #include "cs/geom/camera.h"
 #include "cs/geom/exact_normals.h"
+#include "cs/geom/scalar_volume.h"
+#include "cs/geom/transfer_function.h"
 #include "cs/geom/triangle_mesh.h"
 
 namespace cs::geom {
@@ -16,6 +18,18 @@ namespace cs::geom {
 struct Polyline {
   std::vector<Vec3> points;
   core::Rgb colour{1.0};
+};
+
+enum class VolumeMode { Dvr, Mip };
+
+struct VolumeObject {
+  std::shared_ptr<const ScalarVolume> volume;
+  VolumeMode mode = VolumeMode::Dvr;
+  std::shared_ptr<const TransferFunction> transfer;  // colour and opacity by value
+  double step = 0.5;  // voxels between samples along a ray
+  // DVR: below this gradient magnitude (per voxel, as a share of the transfer window) a
+  // sample is not shaded (its normal is noise); shading fades in up to the second value.
+  double gradient_lo = 0.002, gradient_hi = 0.02;
 };
 
 struct Scene {
@@ -31,6 +45,9 @@ struct Scene {
   // Colours of the curves' points (curves coloured by a scalar through a colour map): empty,
   // or one list per curve with one colour per point, multiplying the model's base colour.
   std::vector<std::vector<core::Rgb>> curve_colours;
+  // Volumes drawn by direct volume rendering or maximum intensity projection (their
+  // isosurfaces are surfaces: geom::IsoSurface). Composited with the surfaces, depth-correct.
+  std::vector<VolumeObject> volumes;
   Camera camera;  // a view that frames the scene
 
   [[nodiscard]] Bounds bounds() const;

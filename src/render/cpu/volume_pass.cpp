@@ -1,0 +1,86 @@
+#include "volume_pass.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace cs::render {
+namespace {
+
+// The ray's parameter range inside the volume's index box, or false.
+bool clip(const geom::ScalarVolume& v, const core::Vec3& o, const core::Vec3& d, double& lo, double& hi) {
+  const glm::ivec3 n = v.dims();
+  for (int a = 0; a < 3; ++a) {
+    if (std::abs(d[a]) < 1e-300) {
+      if (o[a] < 0 || o[a] > n[a] - 1) return false;
+      continue;
+    }
+    double t0 = -o[a] / d[a], t1 = (n[a] - 1 - o[a]) / d[a];
+    if (t0 > t1) std::swap(t0, t1);
+    lo = std::max(lo, t0);
+    hi = std::min(hi, t1);
+  }
+  return lo < hi;
+}
+
+double smoothstep(double a, double b, double x) {
+  const double t = std::clamp((x - a) / (b - a), 0.0, 1.0);
+  return t * t * (3 - 2 * t);
+}
+
+}  // namespace
+
+core::Rgb composite_volumes(const geom::Scene& scene, const geom::Ray& ray, double t_limit, const core::Rgb& behind,
+                            const core::ShadingModel& model, const core::Vec3& light, const core::Vec3& up) {
+  core::Rgb out = behind;
+  // Front to back over the volumes in order (each composited over what lies behind it).
+  for (auto it = scene.volumes.rbegin(); it != scene.volumes.rend(); ++it) {
+    const geom::VolumeObject& vo = *it;
+    const geom::ScalarVolume& v = *vo.volume;
+    const glm::dmat4& m = v.world_to_index();
+    const core::Vec3 o(m * glm::dvec4(ray.origin, 1)), d(m * glm::dvec4(ray.direction, 0));
+    double lo = 0, hi = t_limit;
+    if (!clip(v, o, d, lo, hi)) continue;
+    const double dt = vo.step / glm::length(d);
+    const geom::TransferFunction& tf = *vo.transfer;
+    const double window = tf.hi() - tf.lo();
+    if (vo.mode == geom::VolumeMode::Mip) {
+      double best = -INFINITY;
+      for (double t = lo; t <= hi; t += dt)
+        if (const auto s = v.at_index(o + t * d)) best = std::max(best, *s);
+      if (const auto s = v.at_index(o + hi * d)) best = std::max(best, *s);
+      if (!std::isfinite(best)) continue;
+      out = glm::max(out, tf.at(best).rgb);
+      continue;
+    }
+    core::Rgb colour{0};
+    double alpha = 0;
+    // A start jittered within the first step, the same for the same ray: neighbouring rays
+    // sample at other depths, so no wood-grain rings of equal sampling show.
+    const double jitter = std::fmod(std::abs(std::sin(glm::dot(ray.direction, core::Vec3{12.9898, 78.233, 37.719})) * 43758.5453), 1.0);
+    for (double t = lo + jitter * dt; t <= hi && alpha < 0.995; t += dt) {
+      const core::Vec3 g = o + t * d;
+      const auto s = v.at_index(g);
+      if (!s) continue;
+      const geom::TransferFunction::Sample c = tf.at(*s);
+      if (c.opacity <= 0) continue;
+      const double a = 1 - std::pow(1 - c.opacity, vo.step);  // opacity is per voxel of path
+      core::Rgb shaded = c.rgb;
+      const double w = smoothstep(vo.gradient_lo, vo.gradient_hi, glm::length(v.index_gradient(g)) / window);
+      if (w > 0) {
+        const core::Vec3 grad = v.gradient_at_index(g);
+        const core::Vec3 view = -ray.direction;
+        core::Vec3 n = glm::normalize(grad);
+        if (glm::dot(n, view) < 0) n = -n;
+        shaded = (1 - w) * c.rgb + w * model.shade({n, light, view, up}, {}, false, c.rgb).colour;
+      }
+      colour += (1 - alpha) * a * shaded;
+      alpha += (1 - alpha) * a;
+    }
+    out = colour + (1 - alpha) * out;
+  }
+  return out;
+}
+
+}  // namespace cs::render
