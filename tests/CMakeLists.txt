@@ -55,6 +55,7 @@ cs_test(io_test unit
   io/vtk_field_test.cpp
   io/grid_readers_test.cpp
   io/volume_file_test.cpp
+  io/transfer_function_file_test.cpp
   LIBS cs::io assimp::assimp ZLIB::ZLIB nifti::nifti)
 
 cs_test(render_test unit

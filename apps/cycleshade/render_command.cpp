@@ -23,6 +23,7 @@
 #include <cs/io/io_error.h>
 #include <cs/io/mesh_import.h>
 #include <cs/io/preset_json.h>
+#include <cs/io/transfer_function_file.h>
 #include <cs/io/volume_file.h>
 #include <cs/render/line_overlay.h>
 #include <cs/render/renderer.h>
@@ -188,7 +189,10 @@ geom::Scene direct_volume_scene(const RenderOptions& o, std::shared_ptr<const ge
   if (!o.tf_window.empty()) std::tie(lo, hi) = parse_pair("--tf-window", o.tf_window);
   if (!(hi > lo)) throw std::invalid_argument("--tf-window: expected lo,hi with lo < hi (the volume is constant?)");
   auto tf = geom::TransferFunction::preset(o.tf, lo, hi);
-  if (!tf) throw std::invalid_argument("--tf: expected " + join(geom::TransferFunction::preset_names()) + ", got '" + o.tf + "'");
+  if (!tf && io::lower_extension(o.tf) == ".json") tf = io::read_transfer_function(o.tf, lo, hi);
+  if (!tf)
+    throw std::invalid_argument("--tf: expected " + join(geom::TransferFunction::preset_names()) + " or a .json file, got '" +
+                                o.tf + "'");
   if (!(o.volume_step >= 0.05 && o.volume_step <= 4)) throw std::invalid_argument("--volume-step: 0.05 to 4 voxels");
   geom::VolumeObject v;
   v.volume = std::move(volume);
@@ -402,7 +406,9 @@ void add_render_command(CLI::App& parent) {
   cmd->add_option("--volume-mode", o->volume_mode,
                   "Volumes: iso (the isosurface) | dvr (direct volume rendering, cpu) | mip (maximum intensity, cpu)")
       ->capture_default_str();
-  cmd->add_option("--tf", o->tf, "dvr, mip: transfer function: " + join(geom::TransferFunction::preset_names()))
+  cmd->add_option("--tf", o->tf,
+                  "dvr, mip: transfer function: " + join(geom::TransferFunction::preset_names()) +
+                      ", or a JSON file (ours, or a ParaView colour map)")
       ->capture_default_str();
   cmd->add_option("--tf-window", o->tf_window, "dvr, mip: lo,hi the transfer function spans (default: the volume's range)");
   cmd->add_option("--volume-step", o->volume_step, "dvr, mip: voxels between samples along a ray")->capture_default_str();
