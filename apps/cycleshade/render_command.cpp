@@ -54,6 +54,8 @@ struct RenderOptions {
   std::string field;
   std::optional<double> iso;  // volumes: the isosurface's value (default per volume)
   std::string volume_mode = "iso", tf = "grey", tf_window;
+  std::string raw_dims, raw_type = "uint8", raw_spacing, raw_origin, raw_endian = "little";
+  std::size_t raw_offset = 0;
   double volume_step = 0.5;
   int volume_samples = 64;
   bool on_surface = false;  // field lines traced on the MODEL's surface
@@ -212,9 +214,25 @@ geom::Scene volume_scene(const RenderOptions& o) {
   if (!o.scene.empty()) throw std::invalid_argument("give either a volume or --scene, not both");
   if (o.volume_mode != "iso" && o.volume_mode != "dvr" && o.volume_mode != "mip")
     throw std::invalid_argument("--volume-mode: expected iso, dvr or mip, got '" + o.volume_mode + "'");
-  const auto volume = std::make_shared<geom::ScalarVolume>(io::read_volume(o.model, [&](const std::string& n) {
-    std::fprintf(stderr, "cycleshade: note: %s: %s\n", o.model.c_str(), n.c_str());
-  }));
+  std::shared_ptr<const geom::ScalarVolume> volume;
+  if (!o.raw_dims.empty()) {
+    io::RawLayout l;
+    const auto d = parse_dims("--raw-dims", o.raw_dims);
+    l.dims = {d[0], d[1], d[2]};
+    l.type = o.raw_type;
+    if (!o.raw_spacing.empty()) l.spacing = parse_vec3("--raw-spacing", o.raw_spacing);
+    if (!(l.spacing.x > 0 && l.spacing.y > 0 && l.spacing.z > 0)) throw std::invalid_argument("--raw-spacing: must be positive");
+    if (!o.raw_origin.empty()) l.origin = parse_vec3("--raw-origin", o.raw_origin);
+    if (o.raw_endian != "little" && o.raw_endian != "big")
+      throw std::invalid_argument("--raw-endian: expected little or big, got '" + o.raw_endian + "'");
+    l.big_endian = o.raw_endian == "big";
+    l.offset = o.raw_offset;
+    volume = std::make_shared<geom::ScalarVolume>(io::read_raw_volume(o.model, l));
+  } else {
+    volume = std::make_shared<geom::ScalarVolume>(io::read_volume(o.model, [&](const std::string& n) {
+      std::fprintf(stderr, "cycleshade: note: %s: %s\n", o.model.c_str(), n.c_str());
+    }));
+  }
   if (o.volume_mode != "iso") return direct_volume_scene(o, volume);
   const auto [lo, hi] = volume->range();
   double iso = 0.5 * (lo + hi);
@@ -244,7 +262,7 @@ bool is_volume(const std::string& model) {
 
 geom::Scene make_scene(const RenderOptions& o) {
   if (!o.field.empty() || !o.surface_vectors.empty()) return field_scene(o);
-  if (is_volume(o.model)) return volume_scene(o);
+  if (is_volume(o.model) || (!o.model.empty() && !o.raw_dims.empty())) return volume_scene(o);
   if (o.volume_mode != "iso") {
     if (o.volume_mode != "dvr" && o.volume_mode != "mip")
       throw std::invalid_argument("--volume-mode: expected iso, dvr or mip, got '" + o.volume_mode + "'");
@@ -412,6 +430,13 @@ void add_render_command(CLI::App& parent) {
       ->capture_default_str();
   cmd->add_option("--tf-window", o->tf_window, "dvr, mip: lo,hi the transfer function spans (default: the volume's range)");
   cmd->add_option("--volume-step", o->volume_step, "dvr, mip: voxels between samples along a ray")->capture_default_str();
+  cmd->add_option("--raw-dims", o->raw_dims, "MODEL is raw samples: NXxNYxNZ (then --raw-type, --raw-spacing, ...)");
+  cmd->add_option("--raw-type", o->raw_type, "Raw: int8 uint8 int16 uint16 int32 uint32 float32 float64")
+      ->capture_default_str();
+  cmd->add_option("--raw-spacing", o->raw_spacing, "Raw: voxel size x,y,z (default 1,1,1)");
+  cmd->add_option("--raw-origin", o->raw_origin, "Raw: the first voxel's position x,y,z (default 0,0,0)");
+  cmd->add_option("--raw-endian", o->raw_endian, "Raw: little | big")->capture_default_str();
+  cmd->add_option("--raw-offset", o->raw_offset, "Raw: header bytes to skip")->capture_default_str();
   cmd->add_option("--volume-samples", o->volume_samples, "Analytic volumes: samples an axis")->capture_default_str();
   cmd->add_option("-o,--output", o->output, "Output PNG (default SCENE.png); written atomically");
   cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT in pixels")->capture_default_str();

@@ -3,10 +3,12 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <cstdint>
 #include <cstring>
+#include <map>
 #include <memory>
 
 #include <nifti2_io.h>
@@ -170,6 +172,41 @@ geom::ScalarVolume from_grid(const fs::path& file) {
 }
 
 }  // namespace
+
+geom::ScalarVolume read_raw_volume(const fs::path& file, const RawLayout& l) {
+  const std::map<std::string, std::pair<int, std::size_t>> types{
+      {"int8", {DT_INT8, 1}},     {"uint8", {DT_UINT8, 1}},   {"int16", {DT_INT16, 2}},     {"uint16", {DT_UINT16, 2}},
+      {"int32", {DT_INT32, 4}},   {"uint32", {DT_UINT32, 4}}, {"float32", {DT_FLOAT32, 4}}, {"float64", {DT_FLOAT64, 8}}};
+  const auto type = types.find(l.type);
+  if (type == types.end()) throw IoError(file, "raw type '" + l.type + "' is not one of int8 ... float64");
+  for (int a = 0; a < 3; ++a)
+    if (l.dims[a] < 2 || l.dims[a] > 100000) throw IoError(file, "raw dims must each be 2 to 100000");
+  const std::size_t count = static_cast<std::size_t>(l.dims.x) * l.dims.y * l.dims.z, size = type->second.second;
+  std::error_code ec;
+  const auto on_disk = fs::file_size(file, ec);
+  if (ec) throw IoError(file, fs::exists(file) ? "cannot be read" : "no such file");
+  if (on_disk != l.offset + count * size)
+    throw IoError(file, "holds " + std::to_string(on_disk) + " bytes; " + std::to_string(l.dims.x) + "x" + std::to_string(l.dims.y) +
+                            "x" + std::to_string(l.dims.z) + " " + l.type + " after " + std::to_string(l.offset) +
+                            " header bytes need " + std::to_string(l.offset + count * size));
+  std::string bytes = read_file_bytes(file);
+  auto* data = reinterpret_cast<unsigned char*>(bytes.data() + l.offset);
+  if ((std::endian::native == std::endian::big) != l.big_endian && size > 1)
+    nifti_swap_Nbytes(static_cast<int64_t>(count), static_cast<int>(size), data);
+  std::vector<float> v(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    v[i] = static_cast<float>(voxel(type->second.first, data + i * size));
+    if (!std::isfinite(v[i])) throw IoError(file, "voxel " + std::to_string(i) + " is NaN or infinite");
+  }
+  glm::dmat4 m(1.0);
+  m[0][0] = l.spacing.x, m[1][1] = l.spacing.y, m[2][2] = l.spacing.z;
+  m[3] = glm::dvec4(l.origin, 1);
+  try {
+    return geom::ScalarVolume(l.dims, std::move(v), m, file.stem().string());
+  } catch (const std::invalid_argument& e) {
+    throw IoError(file, e.what());
+  }
+}
 
 bool is_volume_file(const fs::path& file) {
   const std::string e = lower_extension(file);

@@ -40,6 +40,24 @@ TEST(CliVolume, IsosurfacesOfAnalyticVolumesAndOfAScalarFile) {
                                         "--size", "48x36", "-o", (dir / (std::string(mode) + "-ml.png")).string()});
     EXPECT_EQ(a.exit_code, 0) << mode << ": " << a.err;
   }
+  // Raw big-endian uint16: 1000 x the distance from the centre of 8^3 voxels, 866 to 6062 (read little-endian they would not be).
+  {
+    std::ofstream raw(dir / "r.raw", std::ios::binary);
+    for (int k = 0; k < 8; ++k)
+      for (int j = 0; j < 8; ++j)
+        for (int i = 0; i < 8; ++i) {
+          const auto v = static_cast<unsigned>(1000 * std::sqrt((i - 3.5) * (i - 3.5) + (j - 3.5) * (j - 3.5) + (k - 3.5) * (k - 3.5)));
+          raw.put(static_cast<char>(v >> 8)).put(static_cast<char>(v & 0xFF));
+        }
+  }
+  const CliResult raw = run_cycleshade({"render", (dir / "r.raw").string(), "--raw-dims", "8x8x8", "--raw-type", "uint16",
+                                        "--raw-endian", "big", "--raw-spacing", "0.5,0.5,1", "--size", "48x36", "-o",
+                                        (dir / "r.png").string()});
+  EXPECT_EQ(raw.exit_code, 0) << raw.err;
+  EXPECT_NE(raw.err.find("the middle of its range 866 to 6062"), std::string::npos) << raw.err;
+  const CliResult wrong = run_cycleshade({"render", (dir / "r.raw").string(), "--raw-dims", "8x8x9", "--raw-type", "uint16",
+                                          "-o", (dir / "w.png").string()});
+  EXPECT_NE(wrong.err.find("r.raw: holds 1024 bytes; 8x8x9 uint16 after 0 header bytes need 1152"), std::string::npos) << wrong.err;
   const CliResult middle = run_cycleshade({"render", (dir / "d.vti").string(), "--size", "64x48", "-o", (dir / "m.png").string()});
   EXPECT_EQ(middle.exit_code, 0) << middle.err;
   EXPECT_NE(middle.err.find("isosurface at 0.866026, the middle of its range 0 to 1.73205"), std::string::npos) << middle.err;

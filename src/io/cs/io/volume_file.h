@@ -20,6 +20,17 @@ namespace cs::io {
 // datatype, data shorter than the dimensions, NaNs in the data, a singular transform).
 [[nodiscard]] geom::ScalarVolume read_volume(const std::filesystem::path& file,
                                              const std::function<void(const std::string&)>& note = {});
+// Raw samples with their layout given by the caller (the command line's --raw).
+struct RawLayout {
+  glm::ivec3 dims{0};
+  std::string type = "uint8";  // int8 uint8 int16 uint16 int32 uint32 float32 float64
+  core::Vec3 spacing{1}, origin{0};
+  bool big_endian = false;
+  std::size_t offset = 0;  // header bytes to skip
+};
+// Throws IoError naming the file for a file of another size than the layout needs.
+[[nodiscard]] geom::ScalarVolume read_raw_volume(const std::filesystem::path& file, const RawLayout& layout);
+
 // .nii, .nii.gz, .vti, .nrrd, .nhdr (and .vtk: check the dataset first).
 [[nodiscard]] bool is_volume_file(const std::filesystem::path& file);
 
