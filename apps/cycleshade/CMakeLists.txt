@@ -9,7 +9,8 @@ add_executable(cycleshade
   streamlines_command.cpp
   flow_options.cpp
   curve_options.cpp
-  progress.cpp)
+  progress.cpp
+  volume_options.cpp)
 target_link_libraries(cycleshade PRIVATE cs::core cs::geom cs::flow cs::io cs::render CLI11::CLI11
   nlohmann_json::nlohmann_json)
 if(TARGET cs::cad)

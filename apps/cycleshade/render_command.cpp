@@ -36,6 +36,7 @@
 #include "curve_options.h"
 #include "flow_options.h"
 #include "progress.h"
+#include "volume_options.h"
 #include "shading_options.h"
 
 namespace cs::app {
@@ -52,12 +53,8 @@ struct RenderOptions {
   std::string edges = "none";
   CadOptions cad;
   std::string field;
-  std::optional<double> iso;  // volumes: the isosurface's value (default per volume)
-  std::string volume_mode = "iso", tf = "grey", tf_window;
-  std::string raw_dims, raw_type = "uint8", raw_spacing, raw_origin, raw_endian = "little";
-  std::size_t raw_offset = 0;
-  double volume_step = 0.5;
-  int volume_samples = 64;
+  VolumeOptions volume;
+  std::string volume_file;  // --volume: a volume added to the scene
   bool on_surface = false;  // field lines traced on the MODEL's surface
   std::string surface_vectors;  // ... following the MODEL's own point vectors of this name
   CurveOptions curves;
@@ -184,73 +181,14 @@ geom::Scene field_scene(const RenderOptions& o) {
   return scene;
 }
 
-// A volume drawn by direct volume rendering or MIP, through --tf over --tf-window.
-geom::Scene direct_volume_scene(const RenderOptions& o, std::shared_ptr<const geom::ScalarVolume> volume) {
-  if (o.iso) throw std::invalid_argument("--iso is for --volume-mode iso");
-  auto [lo, hi] = volume->range();
-  if (!o.tf_window.empty()) std::tie(lo, hi) = parse_pair("--tf-window", o.tf_window);
-  if (!(hi > lo)) throw std::invalid_argument("--tf-window: expected lo,hi with lo < hi (the volume is constant?)");
-  auto tf = geom::TransferFunction::preset(o.tf, lo, hi);
-  if (!tf && io::lower_extension(o.tf) == ".json") tf = io::read_transfer_function(o.tf, lo, hi);
-  if (!tf)
-    throw std::invalid_argument("--tf: expected " + join(geom::TransferFunction::preset_names()) + " or a .json file, got '" +
-                                o.tf + "'");
-  if (!(o.volume_step >= 0.05 && o.volume_step <= 4)) throw std::invalid_argument("--volume-step: 0.05 to 4 voxels");
-  geom::VolumeObject v;
-  v.volume = std::move(volume);
-  v.mode = o.volume_mode == "mip" ? geom::VolumeMode::Mip : geom::VolumeMode::Dvr;
-  v.transfer = std::make_shared<geom::TransferFunction>(std::move(*tf));
-  v.step = o.volume_step;
-  geom::Scene scene;
-  scene.name = v.volume->name();
-  scene.volumes.push_back(std::move(v));
-  scene.camera = geom::framing_camera(scene.bounds(), core::Vec3{1.2, -1.6, 1.0}, core::radians(40));
-  scene.camera.up = o.up.empty() ? core::Vec3{0, 0, 1} : parse_vec3("--up", o.up);
-  return scene;
-}
-
-// A volume file's isosurface (--volume-mode iso), framed like a model, z up.
+// A volume file (or raw samples) alone, framed like a CAD part, z up.
 geom::Scene volume_scene(const RenderOptions& o) {
   if (!o.scene.empty()) throw std::invalid_argument("give either a volume or --scene, not both");
-  if (o.volume_mode != "iso" && o.volume_mode != "dvr" && o.volume_mode != "mip")
-    throw std::invalid_argument("--volume-mode: expected iso, dvr or mip, got '" + o.volume_mode + "'");
-  std::shared_ptr<const geom::ScalarVolume> volume;
-  if (!o.raw_dims.empty()) {
-    io::RawLayout l;
-    const auto d = parse_dims("--raw-dims", o.raw_dims);
-    l.dims = {d[0], d[1], d[2]};
-    l.type = o.raw_type;
-    if (!o.raw_spacing.empty()) l.spacing = parse_vec3("--raw-spacing", o.raw_spacing);
-    if (!(l.spacing.x > 0 && l.spacing.y > 0 && l.spacing.z > 0)) throw std::invalid_argument("--raw-spacing: must be positive");
-    if (!o.raw_origin.empty()) l.origin = parse_vec3("--raw-origin", o.raw_origin);
-    if (o.raw_endian != "little" && o.raw_endian != "big")
-      throw std::invalid_argument("--raw-endian: expected little or big, got '" + o.raw_endian + "'");
-    l.big_endian = o.raw_endian == "big";
-    l.offset = o.raw_offset;
-    volume = std::make_shared<geom::ScalarVolume>(io::read_raw_volume(o.model, l));
-  } else {
-    volume = std::make_shared<geom::ScalarVolume>(io::read_volume(o.model, [&](const std::string& n) {
-      std::fprintf(stderr, "cycleshade: note: %s: %s\n", o.model.c_str(), n.c_str());
-    }));
-  }
-  if (o.volume_mode != "iso") return direct_volume_scene(o, volume);
-  const auto [lo, hi] = volume->range();
-  double iso = 0.5 * (lo + hi);
-  if (o.iso) {
-    iso = *o.iso;
-    if (!(iso > lo && iso < hi))
-      throw std::invalid_argument("--iso " + format_number(iso) + ": outside the volume's range " + format_number(lo) + " to " +
-                                  format_number(hi) + ", so there is no surface");
-  } else {
-    std::fprintf(stderr, "cycleshade: note: %s: isosurface at %s, the middle of its range %s to %s (--iso)\n", o.model.c_str(),
-                 format_number(iso).c_str(), format_number(lo).c_str(), format_number(hi).c_str());
-  }
   geom::Scene scene;
   scene.name = fs::path(o.model).stem().string();
-  scene.surfaces.push_back(std::make_shared<geom::IsoSurface>(volume, iso));
-  const core::Vec3 up = o.up.empty() ? core::Vec3{0, 0, 1} : parse_vec3("--up", o.up);
+  o.volume.add_to_scene(scene, o.volume.load(o.model));
   scene.camera = geom::framing_camera(scene.bounds(), core::Vec3{1.2, -1.6, 1.0}, core::radians(40));
-  scene.camera.up = up;
+  scene.camera.up = o.up.empty() ? core::Vec3{0, 0, 1} : parse_vec3("--up", o.up);
   return scene;
 }
 
@@ -262,15 +200,18 @@ bool is_volume(const std::string& model) {
 
 geom::Scene make_scene(const RenderOptions& o) {
   if (!o.field.empty() || !o.surface_vectors.empty()) return field_scene(o);
-  if (is_volume(o.model) || (!o.model.empty() && !o.raw_dims.empty())) return volume_scene(o);
-  if (o.volume_mode != "iso") {
-    if (o.volume_mode != "dvr" && o.volume_mode != "mip")
-      throw std::invalid_argument("--volume-mode: expected iso, dvr or mip, got '" + o.volume_mode + "'");
-    if (o.volume_samples < 2 || o.volume_samples > 1024) throw std::invalid_argument("--volume-samples: 2 to 1024");
-    auto v = geom::analytic_volume(o.scene, o.volume_samples);
-    if (!v) throw std::invalid_argument("--volume-mode " + o.volume_mode + " needs a volume: a file or --scene " +
+  if (is_volume(o.model) || (!o.model.empty() && !o.volume.raw_dims.empty())) return volume_scene(o);
+  if (o.volume.mode != "iso") {  // an analytic volume by dvr or mip
+    if (o.volume.samples < 2 || o.volume.samples > 1024) throw std::invalid_argument("--volume-samples: 2 to 1024");
+    auto v = geom::analytic_volume(o.scene, o.volume.samples);
+    if (!v) throw std::invalid_argument("--volume-mode " + o.volume.mode + " needs a volume: a file or --scene " +
                                         join(geom::analytic_volume_names()));
-    return direct_volume_scene(o, std::make_shared<geom::ScalarVolume>(std::move(*v)));
+    geom::Scene scene;
+    scene.name = o.scene;
+    o.volume.add_to_scene(scene, std::make_shared<geom::ScalarVolume>(std::move(*v)));
+    scene.camera = geom::framing_camera(scene.bounds(), core::Vec3{0.8, -1.4, 1.0}, core::radians(40));
+    scene.camera.up = core::Vec3{0, 0, 1};
+    return scene;
   }
   if (!o.model.empty()) return model_scene(o);
   const std::string name = o.scene.empty() ? geom::kDefaultScene : o.scene;
@@ -293,9 +234,9 @@ geom::Scene make_scene(const RenderOptions& o) {
     so.study.longitude = core::radians(lon);
   }
   if (o.study_orient) so.study.orientation = core::radians(*o.study_orient);
-  so.iso = o.iso;
-  if (o.volume_samples < 2 || o.volume_samples > 1024) throw std::invalid_argument("--volume-samples: 2 to 1024");
-  so.volume_samples = o.volume_samples;
+  so.iso = o.volume.iso;
+  if (o.volume.samples < 2 || o.volume.samples > 1024) throw std::invalid_argument("--volume-samples: 2 to 1024");
+  so.volume_samples = o.volume.samples;
   auto scene = geom::builtin_scene(name, so);
   if (!scene) {
     std::vector<std::string> names = geom::builtin_scene_names();
@@ -374,7 +315,8 @@ void run_render(const RenderOptions& o) {
   if (!o.aov_out.empty()) check_output("--aov-out", o.aov_out, {".npy", ".exr"}, o);
   if (!o.shading.save_preset.empty()) check_output("--save-preset", o.shading.save_preset, {".json"}, o);
 
-  const geom::Scene scene = make_scene(o);
+  geom::Scene scene = make_scene(o);
+  if (!o.volume_file.empty()) o.volume.add_to_scene(scene, o.volume.load(o.volume_file));
   render::RenderSettings settings = make_settings(o, scene);
   settings.progress = progress_printer(o.verbose || ::isatty(STDERR_FILENO), "rendering");
   std::string note;
@@ -418,26 +360,9 @@ void add_render_command(CLI::App& parent) {
   cmd->add_option("--scene", o->scene, "Built-in scene: " + join(geom::builtin_scene_names()) +
                                            " (default " + geom::kDefaultScene + "); or the isosurface of a volume: " +
                                            join(geom::analytic_volume_names()));
-  cmd->add_option("--iso", o->iso,
-                  "Volumes: the isosurface's value (default: the middle of a file's range; 0.5 for marschner-lobb, 0 "
-                  "for the SDFs)");
-  cmd->add_option("--volume-mode", o->volume_mode,
-                  "Volumes: iso (the isosurface) | dvr (direct volume rendering, cpu) | mip (maximum intensity, cpu)")
-      ->capture_default_str();
-  cmd->add_option("--tf", o->tf,
-                  "dvr, mip: transfer function: " + join(geom::TransferFunction::preset_names()) +
-                      ", or a JSON file (ours, or a ParaView colour map)")
-      ->capture_default_str();
-  cmd->add_option("--tf-window", o->tf_window, "dvr, mip: lo,hi the transfer function spans (default: the volume's range)");
-  cmd->add_option("--volume-step", o->volume_step, "dvr, mip: voxels between samples along a ray")->capture_default_str();
-  cmd->add_option("--raw-dims", o->raw_dims, "MODEL is raw samples: NXxNYxNZ (then --raw-type, --raw-spacing, ...)");
-  cmd->add_option("--raw-type", o->raw_type, "Raw: int8 uint8 int16 uint16 int32 uint32 float32 float64")
-      ->capture_default_str();
-  cmd->add_option("--raw-spacing", o->raw_spacing, "Raw: voxel size x,y,z (default 1,1,1)");
-  cmd->add_option("--raw-origin", o->raw_origin, "Raw: the first voxel's position x,y,z (default 0,0,0)");
-  cmd->add_option("--raw-endian", o->raw_endian, "Raw: little | big")->capture_default_str();
-  cmd->add_option("--raw-offset", o->raw_offset, "Raw: header bytes to skip")->capture_default_str();
-  cmd->add_option("--volume-samples", o->volume_samples, "Analytic volumes: samples an axis")->capture_default_str();
+  o->volume.add_to(*cmd);
+  cmd->add_option("--volume", o->volume_file,
+                  "Add a volume (a file as for MODEL) to the scene, drawn by --volume-mode with the surfaces and lines");
   cmd->add_option("-o,--output", o->output, "Output PNG (default SCENE.png); written atomically");
   cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT in pixels")->capture_default_str();
   cmd->add_option("--eye", o->eye, "Camera position x,y,z (world units; default frames the scene)");

@@ -58,6 +58,13 @@ TEST(CliVolume, IsosurfacesOfAnalyticVolumesAndOfAScalarFile) {
   const CliResult wrong = run_cycleshade({"render", (dir / "r.raw").string(), "--raw-dims", "8x8x9", "--raw-type", "uint16",
                                           "-o", (dir / "w.png").string()});
   EXPECT_NE(wrong.err.find("r.raw: holds 1024 bytes; 8x8x9 uint16 after 0 header bytes need 1152"), std::string::npos) << wrong.err;
+  // A volume added to another scene, drawn with its surfaces (iso on both backends' terms,
+  // dvr composited up to the surfaces).
+  for (const char* mode : {"iso", "dvr"}) {
+    const CliResult r = run_cycleshade({"render", "--scene", "sphere", "--volume", (dir / "d.vti").string(), "--volume-mode", mode,
+                                        "--size", "48x36", "-o", (dir / (std::string("with-") + mode + ".png")).string()});
+    EXPECT_EQ(r.exit_code, 0) << mode << ": " << r.err;
+  }
   const CliResult middle = run_cycleshade({"render", (dir / "d.vti").string(), "--size", "64x48", "-o", (dir / "m.png").string()});
   EXPECT_EQ(middle.exit_code, 0) << middle.err;
   EXPECT_NE(middle.err.find("isosurface at 0.866026, the middle of its range 0 to 1.73205"), std::string::npos) << middle.err;

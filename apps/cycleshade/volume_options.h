@@ -1,0 +1,30 @@
+#pragma once
+// How `render` draws volumes: the mode (iso, dvr, mip) and its parameters, raw layouts, and
+// the analytic volumes' sampling.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <CLI/App.hpp>
+
+#include <cs/geom/scene.h>
+
+namespace cs::app {
+
+struct VolumeOptions {
+  std::string mode = "iso", tf = "grey", tf_window;
+  std::optional<double> iso;
+  int samples = 64;  // analytic volumes
+  double step = 0.5;
+  std::string raw_dims, raw_type = "uint8", raw_spacing, raw_origin, raw_endian = "little";
+  std::size_t raw_offset = 0;
+
+  void add_to(CLI::App& cmd);
+  // The volume in `file` (raw with --raw-dims, else by its format).
+  [[nodiscard]] std::shared_ptr<const geom::ScalarVolume> load(const std::string& file) const;
+  // The volume into `scene`: its isosurface as a surface, or a volume object for dvr/mip.
+  // Notes on stderr say which iso value or window was chosen when not given.
+  void add_to_scene(geom::Scene& scene, std::shared_ptr<const geom::ScalarVolume> volume) const;
+};
+
+}  // namespace cs::app
