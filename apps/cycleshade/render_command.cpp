@@ -201,7 +201,7 @@ bool is_volume(const std::string& model) {
 geom::Scene make_scene(const RenderOptions& o) {
   if (!o.field.empty() || !o.surface_vectors.empty()) return field_scene(o);
   if (is_volume(o.model) || (!o.model.empty() && !o.volume.raw_dims.empty())) return volume_scene(o);
-  if (o.volume.mode != "iso") {  // an analytic volume by dvr or mip
+  if (o.volume.mode != "iso" && o.volume_file.empty()) {  // an analytic volume by dvr or mip
     if (o.volume.samples < 2 || o.volume.samples > 1024) throw std::invalid_argument("--volume-samples: 2 to 1024");
     auto v = geom::analytic_volume(o.scene, o.volume.samples);
     if (!v) throw std::invalid_argument("--volume-mode " + o.volume.mode + " needs a volume: a file or --scene " +
