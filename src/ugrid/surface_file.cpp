@@ -33,29 +33,7 @@ bool is_polydata_file(const fs::path& file) {
 }
 
 SurfaceWithVectors read_surface_with_vectors(const fs::path& file, const std::string& array) {
-  std::error_code ec;
-  if (!fs::exists(file, ec)) throw io::IoError(file, "no such file");
-  if (fs::file_size(file, ec) == 0) throw io::IoError(file, "is empty");
-  ErrorCatcher errors;
-  vtkSmartPointer<vtkPolyData> poly;
-  if (io::lower_extension(file) == ".vtp") {
-    vtkNew<vtkXMLPolyDataReader> r;
-    errors.watch(r);
-    r->SetReaderErrorObserver(errors.observer());
-    r->SetParserErrorObserver(errors.observer());
-    errors.watch(r->GetExecutive());
-    r->SetFileName(file.c_str());
-    r->Update();
-    poly = r->GetOutput();
-  } else {
-    vtkNew<vtkPolyDataReader> r;
-    errors.watch(r);
-    errors.watch(r->GetExecutive());
-    r->SetFileName(file.c_str());
-    r->Update();
-    poly = r->GetOutput();
-  }
-  if (errors.failed()) throw io::IoError(file, "VTK could not read it: " + errors.first());
+  const auto poly = read_with_vtk<vtkXMLPolyDataReader, vtkPolyDataReader, vtkPolyData>(file, io::lower_extension(file) == ".vtp");
   if (!poly || poly->GetNumberOfPolys() == 0) throw io::IoError(file, "holds no polygons");
   vtkNew<vtkTriangleFilter> triangles;
   triangles->SetInputData(poly);

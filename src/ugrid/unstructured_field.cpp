@@ -45,31 +45,9 @@ UnstructuredField::~UnstructuredField() = default;
 namespace {
 
 vtkSmartPointer<vtkUnstructuredGrid> read_grid(const fs::path& file) {
-  std::error_code ec;
-  if (!fs::exists(file, ec)) throw io::IoError(file, "no such file");
-  if (fs::is_directory(file, ec)) throw io::IoError(file, "is a directory");
-  if (fs::file_size(file, ec) == 0) throw io::IoError(file, "is empty");
-  ErrorCatcher errors;  // VTK reports problems through its output window, not by failing
-  vtkSmartPointer<vtkUnstructuredGrid> grid;
-  if (io::lower_extension(file) == ".vtu") {
-    vtkNew<vtkXMLUnstructuredGridReader> r;
-    errors.watch(r);
-    r->SetReaderErrorObserver(errors.observer());  // the XML and data parsers' own errors
-    r->SetParserErrorObserver(errors.observer());
-    errors.watch(r->GetExecutive());
-    r->SetFileName(file.c_str());
-    r->Update();
-    grid = r->GetOutput();
-  } else {
-    vtkNew<vtkUnstructuredGridReader> r;
-    errors.watch(r);
-    errors.watch(r->GetExecutive());
-    r->SetFileName(file.c_str());
-    r->Update();
-    if (!r->IsFileUnstructuredGrid()) throw io::IoError(file, "is not a VTK unstructured grid");
-    grid = r->GetOutput();
-  }
-  if (errors.failed()) throw io::IoError(file, "VTK could not read it: " + errors.first());
+  const bool xml = io::lower_extension(file) == ".vtu";
+  auto grid = read_with_vtk<vtkXMLUnstructuredGridReader, vtkUnstructuredGridReader, vtkUnstructuredGrid>(file, xml);
+  if (!xml && !is_unstructured_file(file)) throw io::IoError(file, "is not a VTK unstructured grid");
   if (!grid || grid->GetNumberOfCells() == 0) throw io::IoError(file, "holds no cells");
   return grid;
 }

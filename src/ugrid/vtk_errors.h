@@ -2,9 +2,14 @@
 // VTK's readers report errors as events instead of failing: this observer keeps the first
 // message, so callers can turn it into one IoError. (An object with an error observer does
 // not print its errors; VTK's global warning switch must stay on, or no event is sent.)
+#include <filesystem>
 #include <string>
 
+#include <cs/io/io_error.h>
+
 #include <vtkCommand.h>
+#include <vtkExecutive.h>
+#include <vtkNew.h>
 #include <vtkLogger.h>
 #include <vtkObject.h>
 #include <vtkSmartPointer.h>
@@ -47,5 +52,36 @@ class ErrorCatcher {
   };
   vtkSmartPointer<Observer> observer_;
 };
+
+// Reads `file` with VTK: the XML reader where `xml`, else the legacy one; every error
+// either raises (itself, its parsers, its pipeline) becomes one IoError naming the file.
+// Also the common checks before: missing, a directory, empty.
+template <class XmlReader, class LegacyReader, class Output>
+vtkSmartPointer<Output> read_with_vtk(const std::filesystem::path& file, bool xml) {
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) throw io::IoError(file, "no such file");
+  if (std::filesystem::is_directory(file, ec)) throw io::IoError(file, "is a directory");
+  if (std::filesystem::file_size(file, ec) == 0) throw io::IoError(file, "is empty");
+  ErrorCatcher errors;
+  vtkSmartPointer<Output> out;
+  const auto run = [&](auto& reader) {
+    errors.watch(reader);
+    errors.watch(reader->GetExecutive());
+    reader->SetFileName(file.c_str());
+    reader->Update();
+    out = reader->GetOutput();
+  };
+  if (xml) {
+    vtkNew<XmlReader> r;
+    r->SetReaderErrorObserver(errors.observer());  // the XML and data parsers' own errors
+    r->SetParserErrorObserver(errors.observer());
+    run(r);
+  } else {
+    vtkNew<LegacyReader> r;
+    run(r);
+  }
+  if (errors.failed()) throw io::IoError(file, "VTK could not read it: " + errors.first());
+  return out;
+}
 
 }  // namespace cs::ugrid

@@ -229,16 +229,9 @@ TEST(CliFlowRender, FieldLinesColouredByASpeedWithHalos) {
       {{"--halo", "99"}, "halo width must be between 0 and 50"},
       {{"--halo-gap", "-1"}, "halo gap must be 0 or positive"},
   };
-  for (auto [args, text] : bad) {
-    args.insert(args.begin(), {"render", "--field", "abc", "--random", "5", "--size", "40x30"});
-    args.insert(args.end(), {"-o", (dir / "bad.png").string()});
-    const CliResult e = run_cycleshade(args);
-    SCOPED_TRACE(text + ": " + e.err);
-    EXPECT_NE(e.exit_code, 0);
-    EXPECT_EQ(std::count(e.err.begin(), e.err.end(), '\n'), 1);
-    EXPECT_NE(e.err.find(text), std::string::npos);
-    EXPECT_FALSE(fs::exists(dir / "bad.png"));
-  }
+  for (const auto& [args, text] : bad)
+    expect_one_line_error({"render", "--field", "abc", "--random", "5", "--size", "40x30"}, args,
+                          {"-o", (dir / "bad.png").string()}, text, (dir / "bad.png").string());
 }
 }  // namespace
 }  // namespace cs::test
@@ -325,16 +318,9 @@ TEST(CliFlowSurface, AVtkSurfaceWithItsOwnPointVectors) {
       {{wall, "--on-surface", "--surface-vectors", "tau", "--field", "abc"}, "not with --field"},
       {{wall, "--on-surface", "--surface-vectors", "p"}, "wall.vtk: has no point array 'p'"},
   };
-  for (auto [args, text] : bad) {
-    args.insert(args.begin(), "render");
-    args.insert(args.end(), {"--size", "40x30", "-o", (dir / "bad.png").string()});
-    const CliResult e = run_cycleshade(args);
-    SCOPED_TRACE(text + ": " + e.err);
-    EXPECT_NE(e.exit_code, 0);
-    EXPECT_EQ(std::count(e.err.begin(), e.err.end(), '\n'), 1);
-    EXPECT_NE(e.err.find(text), std::string::npos);
-    EXPECT_FALSE(fs::exists(dir / "bad.png"));
-  }
+  for (const auto& [args, text] : bad)
+    expect_one_line_error({"render"}, args, {"--size", "40x30", "-o", (dir / "bad.png").string()}, text,
+                          (dir / "bad.png").string());
 }
 
 }  // namespace

@@ -1,5 +1,10 @@
 #include "integration/cli_run.h"
 
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -41,6 +46,19 @@ CliResult run_cycleshade(const std::vector<std::string>& args, const std::vector
   std::filesystem::remove(base.string() + ".out");
   std::filesystem::remove(base.string() + ".err");
   return r;
+}
+
+void expect_one_line_error(const std::vector<std::string>& prefix, const std::vector<std::string>& args,
+                           const std::vector<std::string>& suffix, const std::string& text, const std::string& output) {
+  std::vector<std::string> all = prefix;
+  all.insert(all.end(), args.begin(), args.end());
+  all.insert(all.end(), suffix.begin(), suffix.end());
+  const CliResult e = run_cycleshade(all);
+  SCOPED_TRACE(text + ": " + e.err);
+  EXPECT_NE(e.exit_code, 0);
+  EXPECT_EQ(std::count(e.err.begin(), e.err.end(), '\n'), 1);
+  EXPECT_NE(e.err.find(text), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(output));
 }
 
 }  // namespace cs::test

@@ -14,4 +14,9 @@ struct CliResult {
 // the environment variables `env` ("NAME=value") set for it.
 CliResult run_cycleshade(const std::vector<std::string>& args, const std::vector<std::string>& env = {});
 
+// Runs `prefix` + `args` + `suffix` and checks (gtest) that it failed with one line that
+// contains `text`, and that `output` was not written.
+void expect_one_line_error(const std::vector<std::string>& prefix, const std::vector<std::string>& args,
+                           const std::vector<std::string>& suffix, const std::string& text, const std::string& output);
+
 }  // namespace cs::test

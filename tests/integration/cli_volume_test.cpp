@@ -79,16 +79,9 @@ TEST(CliVolume, IsosurfacesOfAnalyticVolumesAndOfAScalarFile) {
       {{"--scene", "sphere-sdf", "--volume-samples", "1"}, "--volume-samples: 2 to 1024"},
       {{(dir / "missing.nii.gz").string()}, "missing.nii.gz: no such file"},
   };
-  for (auto [args, text] : bad) {
-    args.insert(args.begin(), "render");
-    args.insert(args.end(), {"--size", "32x24", "-o", (dir / "bad.png").string()});
-    const CliResult e = run_cycleshade(args);
-    SCOPED_TRACE(text + ": " + e.err);
-    EXPECT_NE(e.exit_code, 0);
-    EXPECT_EQ(std::count(e.err.begin(), e.err.end(), '\n'), 1);
-    EXPECT_NE(e.err.find(text), std::string::npos);
-    EXPECT_FALSE(fs::exists(dir / "bad.png"));
-  }
+  for (const auto& [args, text] : bad)
+    expect_one_line_error({"render"}, args, {"--size", "32x24", "-o", (dir / "bad.png").string()}, text,
+                          (dir / "bad.png").string());
 }
 
 }  // namespace
