@@ -26,6 +26,9 @@ void VolumeOptions::add_to(CLI::App& cmd) {
       ->capture_default_str();
   cmd.add_option("--tf-window", tf_window, "dvr, mip: lo,hi the transfer function spans (default: the volume's range)");
   cmd.add_option("--volume-step", step, "dvr, mip: voxels between samples along a ray")->capture_default_str();
+  cmd.add_option("--gradient-ramp", gradient_ramp,
+                 "dvr: samples are shaded from gradient lo to full at hi (per voxel, as a share of the transfer "
+                 "window; default 0.002,0.02); below lo they show the transfer colour unshaded, so noise does not sparkle");
   cmd.add_option("--raw-dims", raw_dims, "MODEL is raw samples: NXxNYxNZ (then --raw-type, --raw-spacing, ...)");
   cmd.add_option("--raw-type", raw_type, "Raw: int8 uint8 int16 uint16 int32 uint32 float32 float64")->capture_default_str();
   cmd.add_option("--raw-spacing", raw_spacing, "Raw: voxel size x,y,z (default 1,1,1)");
@@ -88,6 +91,11 @@ void VolumeOptions::add_to_scene(geom::Scene& scene, std::shared_ptr<const geom:
   v.mode = mode == "mip" ? geom::VolumeMode::Mip : geom::VolumeMode::Dvr;
   v.transfer = std::make_shared<geom::TransferFunction>(std::move(*transfer));
   v.step = step;
+  if (!gradient_ramp.empty()) {
+    std::tie(v.gradient_lo, v.gradient_hi) = parse_pair("--gradient-ramp", gradient_ramp);
+    if (!(v.gradient_lo >= 0 && v.gradient_hi > v.gradient_lo))
+      throw std::invalid_argument("--gradient-ramp: expected lo,hi with 0 <= lo < hi, got '" + gradient_ramp + "'");
+  }
   scene.volumes.push_back(std::move(v));
 }
 

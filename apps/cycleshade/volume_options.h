@@ -16,6 +16,7 @@ struct VolumeOptions {
   std::optional<double> iso;
   int samples = 64;  // analytic volumes
   double step = 0.5;
+  std::string gradient_ramp;  // dvr: lo,hi of the shading's fade-in (default 0.002,0.02)
   std::string raw_dims, raw_type = "uint8", raw_spacing, raw_origin, raw_endian = "little";
   std::size_t raw_offset = 0;
 

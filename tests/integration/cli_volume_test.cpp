@@ -76,6 +76,7 @@ TEST(CliVolume, IsosurfacesOfAnalyticVolumesAndOfAScalarFile) {
       {{(dir / "d.vti").string(), "--volume-mode", "mip", "--tf-window", "3,1"}, "--tf-window: expected lo,hi with lo < hi"},
       {{(dir / "d.vti").string(), "--volume-mode", "dvr", "--backend", "gl"}, "cannot draw dvr or mip volumes yet"},
       {{"--scene", "torus", "--volume-mode", "dvr"}, "--volume-mode dvr needs a volume"},
+      {{(dir / "d.vti").string(), "--volume-mode", "dvr", "--gradient-ramp", "0.5,0.1"}, "--gradient-ramp: expected lo,hi"},
       {{"--scene", "sphere-sdf", "--volume-samples", "1"}, "--volume-samples: 2 to 1024"},
       {{(dir / "missing.nii.gz").string()}, "missing.nii.gz: no such file"},
   };

@@ -114,5 +114,23 @@ TEST(VolumeRender, MaximumIntensityProjectionIsTheMaximumAlongEachRay) {
   }
 }
 
+TEST(VolumeRender, SamplesAreShadedWhereTheGradientIsStrongAndLeftAsTheirColourWhereNot) {
+  // f = k (a ramp up the view axis, gradient 1 a voxel over a window of 10: 0.1 per voxel).
+  // Shaded, a white sample takes the model's colour for the gradient's normal; with the ramp
+  // raised above that gradient it keeps its transfer colour.
+  const geom::TransferFunction tf({{0, {1, 1, 1}, 0.2}, {1, {1, 1, 1}, 0.2}}, 0, 10);
+  const auto ramp = [](int, int, int k) { return static_cast<double>(k); };
+  RenderSettings s = top_view();
+  s.light.direction = {1, 0, 0.15};  // grazing the samples' normal (0, 0, 1): shading darkens them
+  geom::Scene shaded = box_volume(ramp, geom::VolumeMode::Dvr, tf, 0.5);
+  geom::Scene flat = shaded;
+  flat.volumes[0].gradient_lo = 1, flat.volumes[0].gradient_hi = 2;  // above 0.1: never shaded
+  const Frame a = make_renderer("cpu")->render(shaded, s), b = make_renderer("cpu")->render(flat, s);
+  const double opaque = 1 - std::pow(1 - 0.2, 10.0);
+  const std::size_t centre = a.pixel(30, 30) * 3 + 1;
+  EXPECT_NEAR(b.rgb[centre], opaque + (1 - opaque) * s.background.g, 0.03);  // white, unshaded
+  EXPECT_GT(std::abs(a.rgb[centre] - b.rgb[centre]), 0.05);                   // the shading shows
+}
+
 }  // namespace
 }  // namespace cs::render
