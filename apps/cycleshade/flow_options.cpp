@@ -65,6 +65,13 @@ std::shared_ptr<const flow::VectorField> unstructured(const std::string& name, c
                               "(scripts/install-deps installs it)");
 #endif
 }
+
+flow::Direction parse_direction(const std::string& direction) {
+  if (direction == "forward") return flow::Direction::Forward;
+  if (direction == "backward") return flow::Direction::Backward;
+  if (direction == "both") return flow::Direction::Both;
+  throw std::invalid_argument("--direction: expected forward, backward or both, got '" + direction + "'");
+}
 }  // namespace
 
 std::shared_ptr<const flow::VectorField> FlowOptions::field(const std::string& name) const {
@@ -132,10 +139,7 @@ flow::IntegrationOptions FlowOptions::integration(const flow::VectorField& field
   if (integrator == "rk4") i.integrator = flow::Integrator::Rk4;
   else if (integrator == "rk45") i.integrator = flow::Integrator::Rk45;
   else throw std::invalid_argument("--integrator: expected rk4 or rk45, got '" + integrator + "'");
-  if (direction == "forward") i.direction = flow::Direction::Forward;
-  else if (direction == "backward") i.direction = flow::Direction::Backward;
-  else if (direction == "both") i.direction = flow::Direction::Both;
-  else throw std::invalid_argument("--direction: expected forward, backward or both, got '" + direction + "'");
+  i.direction = parse_direction(direction);
   i.step = step;
   i.tolerance = tolerance;
   i.max_length = max_length;
@@ -206,10 +210,7 @@ std::vector<flow::FieldLine> FlowOptions::trace_on(const flow::SurfaceField& sur
   o.max_steps = max_steps;
   if (!(step >= 0) || !(max_length >= 0) || max_steps < 1)
     throw std::invalid_argument("--step and --max-length must be 0 (default) or positive, --max-steps at least 1");
-  if (direction == "forward") o.direction = flow::Direction::Forward;
-  else if (direction == "backward") o.direction = flow::Direction::Backward;
-  else if (direction == "both") o.direction = flow::Direction::Both;
-  else throw std::invalid_argument("--direction: expected forward, backward or both, got '" + direction + "'");
+  o.direction = parse_direction(direction);
   std::vector<flow::FieldLine> lines;
   if (even != 0) {
     if (!seeds_file.empty() || !rake.empty() || !plane.empty() || random >= 0)

@@ -20,6 +20,7 @@
 #include <cs/io/atomic_write.h>
 #include <cs/io/image_writers.h>
 #include <cs/io/file_extension.h>
+#include <cs/io/grid_data.h>
 #include <cs/io/io_error.h>
 #include <cs/io/mesh_import.h>
 #include <cs/io/preset_json.h>
@@ -195,7 +196,7 @@ geom::Scene volume_scene(const RenderOptions& o) {
 bool is_volume(const std::string& model) {
   if (model.empty()) return false;
   if (io::is_volume_file(model)) return true;
-  return io::lower_extension(model) == ".vtk" && !is_vtk_surface(model);  // structured points
+  return io::lower_extension(model) == ".vtk" && io::legacy_vtk_dataset(model) == "STRUCTURED_POINTS";
 }
 
 geom::Scene make_scene(const RenderOptions& o) {

@@ -50,15 +50,21 @@ void check_grid(const GridData& g, const std::filesystem::path& file) {
                               std::to_string(g.points()) + " points of " + std::to_string(a.components));
 }
 
-std::string read_file_bytes(const std::filesystem::path& file) {
+void check_readable_file(const std::filesystem::path& file) {
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) throw IoError(file, "no such file");
   if (std::filesystem::is_directory(file, ec)) throw IoError(file, "is a directory");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw IoError(file, "cannot be opened for reading");
   const auto size = std::filesystem::file_size(file, ec);
   if (ec) throw IoError(file, "cannot be read: " + ec.message());
   if (size == 0) throw IoError(file, "is empty");
+}
+
+std::string read_file_bytes(const std::filesystem::path& file) {
+  check_readable_file(file);
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw IoError(file, "cannot be opened for reading");
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(file, ec);
   std::string bytes(size, '\0');
   if (!in.read(bytes.data(), static_cast<std::streamsize>(size))) throw IoError(file, "cannot be read");
   return bytes;

@@ -35,7 +35,7 @@ std::string teem_error() {
 }  // namespace
 
 GridData read_nrrd(const std::filesystem::path& file) {
-  (void)read_file_bytes(file);  // the same errors as every reader for missing or empty files
+  check_readable_file(file);  // the same errors as every reader for missing or empty files
   std::unique_ptr<Nrrd, NrrdDeleter> n(nrrdNew());
   if (nrrdLoad(n.get(), file.c_str(), nullptr)) throw IoError(file, "is not a readable NRRD: " + teem_error());
   const unsigned dim = n->dim;

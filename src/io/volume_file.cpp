@@ -77,7 +77,7 @@ double voxel(int datatype, const unsigned char* p) {
 }
 
 geom::ScalarVolume read_nifti(const fs::path& file, const std::function<void(const std::string&)>& note) {
-  (void)read_file_bytes(file);  // missing, unreadable or empty: the common messages
+  check_readable_file(file);  // missing or empty: the common messages, without reading it twice
   nifti_set_debug_level(0);
   std::unique_ptr<nifti_image, NiftiDeleter> header;
   {
@@ -100,7 +100,6 @@ geom::ScalarVolume read_nifti(const fs::path& file, const std::function<void(con
   if (h.nx < 2 || h.ny < 2 || h.nz < 2) throw IoError(file, "is not a 3D volume (a dimension of 1)");
   if (h.nx > 100000 || h.ny > 100000 || h.nz > 100000) throw IoError(file, "has an absurd dimension");
   // The data is read here, not by nifti_image_load: that one turns NaNs into zeros unseen.
-  const nifti_image* n = &h;
   const std::size_t count = static_cast<std::size_t>(h.nx) * h.ny * h.nz;
   // Data the file cannot hold fails before anything is allocated (gzip packs at most ~1032:1).
   const double bytes = static_cast<double>(count) * h.nbyper;
@@ -131,17 +130,17 @@ geom::ScalarVolume read_nifti(const fs::path& file, const std::function<void(con
   if (nans > 0) throw IoError(file, std::to_string(nans) + " voxels are NaN or infinite");
   // World = M (i, j, k, 1): the sform, else the qform, else voxel sizes (NIfTI's method 1).
   glm::dmat4 m(1.0);
-  const nifti_dmat44* t = n->sform_code > 0 ? &n->sto_xyz : n->qform_code > 0 ? &n->qto_xyz : nullptr;
+  const nifti_dmat44* t = h.sform_code > 0 ? &h.sto_xyz : h.qform_code > 0 ? &h.qto_xyz : nullptr;
   if (t) {
     for (int r = 0; r < 4; ++r)
       for (int c = 0; c < 4; ++c) m[c][r] = t->m[r][c];  // glm is column-major
   } else {
-    m[0][0] = n->dx > 0 ? n->dx : 1;
-    m[1][1] = n->dy > 0 ? n->dy : 1;
-    m[2][2] = n->dz > 0 ? n->dz : 1;
+    m[0][0] = h.dx > 0 ? h.dx : 1;
+    m[1][1] = h.dy > 0 ? h.dy : 1;
+    m[2][2] = h.dz > 0 ? h.dz : 1;
   }
   try {
-    return geom::ScalarVolume({static_cast<int>(n->nx), static_cast<int>(n->ny), static_cast<int>(n->nz)}, std::move(v), m,
+    return geom::ScalarVolume({static_cast<int>(h.nx), static_cast<int>(h.ny), static_cast<int>(h.nz)}, std::move(v), m,
                               file.stem().string());
   } catch (const std::invalid_argument& e) {
     throw IoError(file, e.what());

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 
 #include "cs/io/io_error.h"
 
@@ -139,6 +141,20 @@ std::vector<double> coordinates(Reader& r, bool binary, int expected, const std:
 }
 
 }  // namespace
+
+std::string legacy_vtk_dataset(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string head(1024, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  if (head.rfind("# vtk DataFile", 0) != 0) return "";
+  const auto at = upper(head).find("DATASET");
+  if (at == std::string::npos) return "";
+  std::istringstream words(head.substr(at + 7));
+  std::string dataset;
+  words >> dataset;
+  return upper(dataset);
+}
 
 GridData read_vtk_legacy_grid(const std::filesystem::path& file) {
   Reader r(file, read_file_bytes(file));

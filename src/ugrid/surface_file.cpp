@@ -1,9 +1,9 @@
 #include "cs/ugrid/surface_file.h"
 
 #include <cmath>
-#include <fstream>
 
 #include <cs/io/file_extension.h>
+#include <cs/io/grid_data.h>
 #include <cs/io/io_error.h>
 
 #include <vtkCellArray.h>
@@ -24,12 +24,7 @@ namespace fs = std::filesystem;
 bool is_polydata_file(const fs::path& file) {
   const std::string e = io::lower_extension(file);
   if (e == ".vtp") return true;
-  if (e != ".vtk") return false;
-  std::ifstream in(file, std::ios::binary);
-  std::string head(512, '\0');
-  in.read(head.data(), static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<std::size_t>(in.gcount()));
-  return head.find("DATASET POLYDATA") != std::string::npos;
+  return e == ".vtk" && io::legacy_vtk_dataset(file) == "POLYDATA";
 }
 
 SurfaceWithVectors read_surface_with_vectors(const fs::path& file, const std::string& array) {

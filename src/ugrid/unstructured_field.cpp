@@ -3,10 +3,10 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
-#include <fstream>
 #include <vector>
 
 #include <cs/io/file_extension.h>
+#include <cs/io/grid_data.h>
 #include <cs/io/io_error.h>
 
 #include <vtkCellData.h>
@@ -172,12 +172,7 @@ flow::GridField UnstructuredField::resample(const glm::ivec3& dims) const {
 bool is_unstructured_file(const fs::path& file) {
   const std::string e = io::lower_extension(file);
   if (e == ".vtu") return true;
-  if (e != ".vtk") return false;
-  std::ifstream in(file, std::ios::binary);
-  std::string head(512, '\0');
-  in.read(head.data(), static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<std::size_t>(in.gcount()));
-  return head.find("UNSTRUCTURED_GRID") != std::string::npos;
+  return e == ".vtk" && io::legacy_vtk_dataset(file) == "UNSTRUCTURED_GRID";
 }
 
 }  // namespace cs::ugrid

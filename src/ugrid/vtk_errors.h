@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 
+#include <cs/io/grid_data.h>
 #include <cs/io/io_error.h>
 
 #include <vtkCommand.h>
@@ -58,10 +59,7 @@ class ErrorCatcher {
 // Also the common checks before: missing, a directory, empty.
 template <class XmlReader, class LegacyReader, class Output>
 vtkSmartPointer<Output> read_with_vtk(const std::filesystem::path& file, bool xml) {
-  std::error_code ec;
-  if (!std::filesystem::exists(file, ec)) throw io::IoError(file, "no such file");
-  if (std::filesystem::is_directory(file, ec)) throw io::IoError(file, "is a directory");
-  if (std::filesystem::file_size(file, ec) == 0) throw io::IoError(file, "is empty");
+  io::check_readable_file(file);
   ErrorCatcher errors;
   vtkSmartPointer<Output> out;
   const auto run = [&](auto& reader) {

@@ -46,10 +46,17 @@ struct GridData {
 [[nodiscard]] GridData read_vtk_legacy_grid(const std::filesystem::path& file);
 [[nodiscard]] GridData read_nrrd(const std::filesystem::path& file);
 
+// The DATASET of a legacy VTK file ("STRUCTURED_POINTS", "UNSTRUCTURED_GRID", "POLYDATA",
+// ...) from its header, or empty when it is not one: which reader a .vtk goes to.
+[[nodiscard]] std::string legacy_vtk_dataset(const std::filesystem::path& file);
+
 // Checks what every reader promises: dims >= 1, arrays of the right size, positive spacing
 // or increasing axes. Throws IoError naming `file`.
 void check_grid(const GridData& grid, const std::filesystem::path& file);
 
+// IoError for a missing file, a directory or an empty file (the common messages, for
+// readers that hand the path to a library); reads nothing.
+void check_readable_file(const std::filesystem::path& file);
 // The whole file's bytes; IoError for a missing, unreadable or empty file.
 [[nodiscard]] std::string read_file_bytes(const std::filesystem::path& file);
 
