@@ -52,6 +52,7 @@ Vec3 ScalarVolume::gradient_at_index(const Vec3& g) const {
 }
 
 Vec3 ScalarVolume::index_gradient(const Vec3& g) const {
+  if (!gradients_.empty()) return stored_gradient(g);
   Vec3 d;
   for (int a = 0; a < 3; ++a) {
     Vec3 lo = g, hi = g;
@@ -61,6 +62,80 @@ Vec3 ScalarVolume::index_gradient(const Vec3& g) const {
     d[a] = fl && fh && hi[a] > lo[a] ? (*fh - *fl) / (hi[a] - lo[a]) : 0.0;
   }
   return d;
+}
+
+Vec3 ScalarVolume::stored_gradient(const Vec3& g) const {
+  const Vec3 p = glm::clamp(g, Vec3(0), Vec3(dims_ - 1));
+  const glm::ivec3 c = glm::min(glm::ivec3(p), dims_ - 2);
+  const Vec3 f = p - Vec3(c);
+  Vec3 d(0);
+  for (int corner = 0; corner < 8; ++corner) {
+    const int ox = corner & 1, oy = (corner >> 1) & 1, oz = (corner >> 2) & 1;
+    const double w = (ox ? f.x : 1 - f.x) * (oy ? f.y : 1 - f.y) * (oz ? f.z : 1 - f.z);
+    if (w != 0)
+      d += w * Vec3(gradients_[(static_cast<std::size_t>(c.z + oz) * dims_.y + c.y + oy) * dims_.x + c.x + ox]);
+  }
+  return d;
+}
+
+void ScalarVolume::set_gradient_filter(GradientFilter filter) {
+  filter_ = filter;
+  gradients_.clear();
+  gradients_.shrink_to_fit();
+  if (filter == GradientFilter::Central) return;
+  gradients_.resize(values_.size());
+  const glm::ivec3 n = dims_;
+  // Along axis a at sample s: (f(s + e_a) - f(s - e_a)) / 2, one-sided at the borders; Sobel
+  // weighs the 3x3 neighbours across the axis by (1 2 1) x (1 2 1) / 16.
+  const auto difference = [&](glm::ivec3 s, int a) {
+    glm::ivec3 lo = s, hi = s;
+    lo[a] = std::max(0, s[a] - 1);
+    hi[a] = std::min(n[a] - 1, s[a] + 1);
+    return (sample(hi.x, hi.y, hi.z) - sample(lo.x, lo.y, lo.z)) / static_cast<double>(hi[a] - lo[a]);
+  };
+  std::size_t i = 0;
+  for (int z = 0; z < n.z; ++z)
+    for (int y = 0; y < n.y; ++y)
+      for (int x = 0; x < n.x; ++x, ++i) {
+        const glm::ivec3 s{x, y, z};
+        Vec3 d;
+        for (int a = 0; a < 3; ++a) {
+          if (filter == GradientFilter::CentralPrecomputed) {
+            d[a] = difference(s, a);
+            continue;
+          }
+          const int b = (a + 1) % 3, c = (a + 2) % 3;
+          double sum = 0;
+          for (int db = -1; db <= 1; ++db)
+            for (int dc = -1; dc <= 1; ++dc) {
+              glm::ivec3 q = s;
+              q[b] = std::clamp(s[b] + db, 0, n[b] - 1);
+              q[c] = std::clamp(s[c] + dc, 0, n[c] - 1);
+              sum += (2 - std::abs(db)) * (2 - std::abs(dc)) * difference(q, a);
+            }
+          d[a] = sum / 16;
+        }
+        gradients_[i] = glm::vec3(d);
+      }
+}
+
+std::optional<GradientFilter> parse_gradient_filter(const std::string& name) {
+  if (name == "central") return GradientFilter::Central;
+  if (name == "central-precomputed") return GradientFilter::CentralPrecomputed;
+  if (name == "sobel") return GradientFilter::Sobel;
+  return std::nullopt;
+}
+
+std::optional<IntegerCoding> integer_coding(const ScalarVolume& v) {
+  const auto [lo, hi] = v.range();
+  if (!(hi >= lo)) return std::nullopt;
+  const double step = v.value_step() > 0 ? v.value_step() : 1.0;
+  if (!((hi - lo) / step <= 65535.0)) return std::nullopt;
+  for (float x : v.values()) {
+    const double code = (x - lo) / step;
+    if (!(std::abs(code - std::round(code)) <= 1e-4)) return std::nullopt;
+  }
+  return IntegerCoding{step, lo, (hi - lo) / step <= 255.0 ? 8 : 16};
 }
 
 Bounds ScalarVolume::bounds() const {

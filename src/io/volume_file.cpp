@@ -140,8 +140,10 @@ geom::ScalarVolume read_nifti(const fs::path& file, const std::function<void(con
     m[2][2] = h.dz > 0 ? h.dz : 1;
   }
   try {
-    return geom::ScalarVolume({static_cast<int>(h.nx), static_cast<int>(h.ny), static_cast<int>(h.nz)}, std::move(v), m,
+    geom::ScalarVolume volume({static_cast<int>(h.nx), static_cast<int>(h.ny), static_cast<int>(h.nz)}, std::move(v), m,
                               file.stem().string());
+    if (scaled) volume.set_value_step(std::abs(h.scl_slope));  // integers scaled: their codes for the GPU
+    return volume;
   } catch (const std::invalid_argument& e) {
     throw IoError(file, e.what());
   }

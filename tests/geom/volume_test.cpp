@@ -38,6 +38,73 @@ TEST(ScalarVolume, LinearFieldsAndTheirGradientsAreExactThroughAnAffineMap) {
   EXPECT_THROW(ScalarVolume({2, 2, 2}, std::vector<float>(8), glm::dmat4(0.0), "singular"), std::invalid_argument);
 }
 
+TEST(ScalarVolume, PrecomputedAndSobelGradientsAreExactOnLinearFieldsAndSobelSmoothsNoise) {
+  glm::dmat4 m = glm::rotate(glm::scale(glm::dmat4(1.0), glm::dvec3(0.5, 1, 2)), 0.4, glm::dvec3(0, 0, 1));
+  const glm::ivec3 n{6, 5, 4};
+  const Vec3 a{0.3, -1.2, 2.0};
+  std::vector<float> v;
+  for (int k = 0; k < n.z; ++k)
+    for (int j = 0; j < n.y; ++j)
+      for (int i = 0; i < n.x; ++i) v.push_back(static_cast<float>(glm::dot(a, Vec3(m * glm::dvec4(i, j, k, 1)))));
+  for (GradientFilter f : {GradientFilter::CentralPrecomputed, GradientFilter::Sobel}) {
+    ScalarVolume vol(n, v, m, "linear");
+    vol.set_gradient_filter(f);
+    ASSERT_EQ(vol.stored_gradients().size(), v.size());
+    // Everywhere, the borders (one-sided differences) included.
+    for (const Vec3 g : {Vec3{0, 0, 0}, Vec3{2.5, 1.25, 0.75}, Vec3{5, 4, 3}, Vec3{4.9, 0.1, 2.6}})
+      EXPECT_LT(glm::length(vol.gradient_at_index(g) - a), 1e-4) << static_cast<int>(f);
+    vol.set_gradient_filter(GradientFilter::Central);
+    EXPECT_TRUE(vol.stored_gradients().empty());
+  }
+  // White noise: Sobel averages nine differences across each axis, so its gradients vary
+  // less than central differences' (by about 3x in variance for independent samples).
+  std::mt19937 rng(5);
+  std::normal_distribution<float> noise;
+  const glm::ivec3 big{24, 24, 24};
+  std::vector<float> w(static_cast<std::size_t>(big.x) * big.y * big.z);
+  for (float& x : w) x = noise(rng);
+  double var[2] = {0, 0};
+  int i = 0;
+  for (GradientFilter f : {GradientFilter::CentralPrecomputed, GradientFilter::Sobel}) {
+    ScalarVolume vol(big, w, glm::dmat4(1.0), "noise");
+    vol.set_gradient_filter(f);
+    for (int z = 4; z < 20; ++z)
+      for (int y = 4; y < 20; ++y)
+        for (int x = 4; x < 20; ++x) var[i] += glm::dot(vol.index_gradient({x, y, z}), vol.index_gradient({x, y, z}));
+    ++i;
+  }
+  EXPECT_LT(var[1], 0.5 * var[0]);
+  EXPECT_EQ(parse_gradient_filter("sobel"), GradientFilter::Sobel);
+  EXPECT_EQ(parse_gradient_filter("central-precomputed"), GradientFilter::CentralPrecomputed);
+  EXPECT_FALSE(parse_gradient_filter("prewitt"));
+}
+
+TEST(ScalarVolume, IntegerCodingFindsCodesOfEightAndSixteenBits) {
+  const glm::ivec3 n{2, 2, 2};
+  const auto volume = [&](std::vector<float> v, double step = 0) {
+    ScalarVolume vol(n, std::move(v), glm::dmat4(1.0), "codes");
+    vol.set_value_step(step);
+    return integer_coding(vol);
+  };
+  // CT in Hounsfield units: int16 with an intercept of -1024.
+  auto c = volume({-1024, -1000, 0, 1, 2, 3000, 5, 7});
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->bits, 16);
+  EXPECT_EQ(c->offset, -1024);
+  EXPECT_EQ(c->scale, 1);
+  c = volume({0, 255, 3, 4, 5, 6, 7, 8});
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->bits, 8);
+  // Integers times a slope of 0.25 (as NIfTI's scl_slope): found through the value step.
+  c = volume({0.25, 0.5, 100.75, 0, 1, 2, 3, 4}, 0.25);
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->scale, 0.25);
+  EXPECT_EQ(c->bits, 16);
+  EXPECT_FALSE(volume({0.25, 0.5, 100.75, 0, 1, 2, 3, 4}));  // without the step: not integers
+  EXPECT_FALSE(volume({0, 70000, 1, 2, 3, 4, 5, 6}));          // beyond 16 bits
+  EXPECT_FALSE(volume({0, 0.5f, 1, 2, 3, 4, 5, 6}));
+}
+
 TEST(IsoSurface, TheSphereDistanceFieldGivesTheUnitSphere) {
   const auto vol = std::make_shared<ScalarVolume>(*analytic_volume("sphere-sdf", 64));
   const IsoSurface iso(vol, 0.0);
