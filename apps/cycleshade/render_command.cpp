@@ -238,6 +238,7 @@ geom::Scene make_scene(const RenderOptions& o) {
   so.iso = o.volume.iso;
   if (o.volume.samples < 2 || o.volume.samples > 1024) throw std::invalid_argument("--volume-samples: 2 to 1024");
   so.volume_samples = o.volume.samples;
+  so.gradient = o.volume.gradient_filter();
   auto scene = geom::builtin_scene(name, so);
   if (!scene) {
     std::vector<std::string> names = geom::builtin_scene_names();

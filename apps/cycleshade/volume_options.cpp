@@ -14,7 +14,7 @@ namespace cs::app {
 
 void VolumeOptions::add_to(CLI::App& cmd) {
   cmd.add_option("--volume-mode", mode,
-                 "Volumes: iso (the isosurface) | dvr (direct volume rendering, cpu) | mip (maximum intensity, cpu)")
+                 "Volumes: iso (the isosurface) | dvr (direct volume rendering) | mip (maximum intensity projection)")
       ->capture_default_str();
   cmd.add_option("--iso", iso,
                  "Volumes: the isosurface's value (default: the middle of a file's range; 0.5 for marschner-lobb, 0 "
@@ -29,6 +29,10 @@ void VolumeOptions::add_to(CLI::App& cmd) {
   cmd.add_option("--gradient-ramp", gradient_ramp,
                  "dvr: samples are shaded from gradient lo to full at hi (per voxel, as a share of the transfer "
                  "window; default 0.002,0.02); below lo they show the transfer colour unshaded, so noise does not sparkle");
+  cmd.add_option("--gradient", gradient,
+                 "Volumes: the shading normal's gradient: central (differences on the fly) | central-precomputed "
+                 "(stored, 12 bytes a sample) | sobel (3x3x3 Sobel, stored: smoother on noisy scans)")
+      ->capture_default_str();
   cmd.add_option("--raw-dims", raw_dims, "MODEL is raw samples: NXxNYxNZ (then --raw-type, --raw-spacing, ...)");
   cmd.add_option("--raw-type", raw_type, "Raw: int8 uint8 int16 uint16 int32 uint32 float32 float64")->capture_default_str();
   cmd.add_option("--raw-spacing", raw_spacing, "Raw: voxel size x,y,z (default 1,1,1)");
@@ -37,7 +41,13 @@ void VolumeOptions::add_to(CLI::App& cmd) {
   cmd.add_option("--raw-offset", raw_offset, "Raw: header bytes to skip")->capture_default_str();
 }
 
-std::shared_ptr<const geom::ScalarVolume> VolumeOptions::load(const std::string& file) const {
+geom::GradientFilter VolumeOptions::gradient_filter() const {
+  const auto f = geom::parse_gradient_filter(gradient);
+  if (!f) throw std::invalid_argument("--gradient: expected central, central-precomputed or sobel, got '" + gradient + "'");
+  return *f;
+}
+
+std::shared_ptr<geom::ScalarVolume> VolumeOptions::load(const std::string& file) const {
   if (raw_dims.empty())
     return std::make_shared<geom::ScalarVolume>(io::read_volume(file, [&](const std::string& n) {
       std::fprintf(stderr, "cycleshade: note: %s: %s\n", file.c_str(), n.c_str());
@@ -56,10 +66,11 @@ std::shared_ptr<const geom::ScalarVolume> VolumeOptions::load(const std::string&
   return std::make_shared<geom::ScalarVolume>(io::read_raw_volume(file, l));
 }
 
-void VolumeOptions::add_to_scene(geom::Scene& scene, std::shared_ptr<const geom::ScalarVolume> volume) const {
+void VolumeOptions::add_to_scene(geom::Scene& scene, std::shared_ptr<geom::ScalarVolume> volume) const {
   if (mode != "iso" && mode != "dvr" && mode != "mip")
     throw std::invalid_argument("--volume-mode: expected iso, dvr or mip, got '" + mode + "'");
   if (samples < 2 || samples > 1024) throw std::invalid_argument("--volume-samples: 2 to 1024");
+  volume->set_gradient_filter(gradient_filter());
   const auto [lo, hi] = volume->range();
   const std::string& name = volume->name();
   if (mode == "iso") {

@@ -17,15 +17,19 @@ struct VolumeOptions {
   int samples = 64;  // analytic volumes
   double step = 0.5;
   std::string gradient_ramp;  // dvr: lo,hi of the shading's fade-in (default 0.002,0.02)
+  std::string gradient = "central";  // geom::parse_gradient_filter
   std::string raw_dims, raw_type = "uint8", raw_spacing, raw_origin, raw_endian = "little";
   std::size_t raw_offset = 0;
 
   void add_to(CLI::App& cmd);
   // The volume in `file` (raw with --raw-dims, else by its format).
-  [[nodiscard]] std::shared_ptr<const geom::ScalarVolume> load(const std::string& file) const;
-  // The volume into `scene`: its isosurface as a surface, or a volume object for dvr/mip.
-  // Notes on stderr say which iso value or window was chosen when not given.
-  void add_to_scene(geom::Scene& scene, std::shared_ptr<const geom::ScalarVolume> volume) const;
+  [[nodiscard]] std::shared_ptr<geom::ScalarVolume> load(const std::string& file) const;
+  // --gradient (std::invalid_argument naming it if unknown).
+  [[nodiscard]] geom::GradientFilter gradient_filter() const;
+  // The volume into `scene` with its gradients by --gradient: its isosurface as a surface,
+  // or a volume object for dvr/mip. Notes on stderr say which iso value or window was
+  // chosen when not given.
+  void add_to_scene(geom::Scene& scene, std::shared_ptr<geom::ScalarVolume> volume) const;
 };
 
 }  // namespace cs::app

@@ -157,8 +157,9 @@ std::optional<Scene> builtin_scene(const std::string& name, const SceneOptions& 
     s.camera.up = Vec3{0, 0, 1};
     s.camera.fov_y = core::radians(35);
   } else if (auto volume = analytic_volume(name, options.volume_samples)) {
-    // The isosurface of a sampled analytic volume (cpu only: no shader form).
+    // The isosurface of a sampled analytic volume.
     const double iso = options.iso ? *options.iso : default_iso(name);
+    volume->set_gradient_filter(options.gradient);
     s.surfaces.push_back(std::make_shared<IsoSurface>(std::make_shared<ScalarVolume>(std::move(*volume)), iso));
     s.camera = framing_camera(s.bounds(), Vec3{0.8, -1.4, 1.0}, fov);
     s.camera.up = Vec3{0, 0, 1};

@@ -33,9 +33,12 @@ TEST(CliVolume, IsosurfacesOfAnalyticVolumesAndOfAScalarFile) {
                                          (dir / "d.png").string()});
   EXPECT_EQ(file.exit_code, 0) << file.err;
   for (const char* mode : {"dvr", "mip"}) {
-    const CliResult r = run_cycleshade({"render", (dir / "d.vti").string(), "--volume-mode", mode, "--tf", "hot", "--size",
-                                        "64x48", "-o", (dir / (std::string(mode) + ".png")).string()});
-    EXPECT_EQ(r.exit_code, 0) << mode << ": " << r.err;
+    for (const char* backend : {"cpu", "gl"}) {
+      const CliResult r = run_cycleshade({"render", (dir / "d.vti").string(), "--volume-mode", mode, "--tf", "hot", "--backend",
+                                          backend, "--gradient", "sobel", "--size", "64x48", "-o",
+                                          (dir / (std::string(mode) + backend + ".png")).string()});
+      EXPECT_EQ(r.exit_code, 0) << mode << " " << backend << ": " << r.err;
+    }
     const CliResult a = run_cycleshade({"render", "--scene", "marschner-lobb", "--volume-samples", "24", "--volume-mode", mode,
                                         "--size", "48x36", "-o", (dir / (std::string(mode) + "-ml.png")).string()});
     EXPECT_EQ(a.exit_code, 0) << mode << ": " << a.err;
@@ -74,7 +77,7 @@ TEST(CliVolume, IsosurfacesOfAnalyticVolumesAndOfAScalarFile) {
       {{(dir / "d.vti").string(), "--volume-mode", "dvr", "--tf", "jet"}, "--tf: expected grey, bone, hot"},
       {{(dir / "d.vti").string(), "--volume-mode", "dvr", "--iso", "1"}, "--iso is for --volume-mode iso"},
       {{(dir / "d.vti").string(), "--volume-mode", "mip", "--tf-window", "3,1"}, "--tf-window: expected lo,hi with lo < hi"},
-      {{(dir / "d.vti").string(), "--volume-mode", "dvr", "--backend", "gl"}, "cannot draw dvr or mip volumes yet"},
+      {{(dir / "d.vti").string(), "--volume-mode", "dvr", "--gradient", "prewitt"}, "--gradient: expected central, central-precomputed or sobel, got 'prewitt'"},
       {{"--scene", "torus", "--volume-mode", "dvr"}, "--volume-mode dvr needs a volume"},
       {{(dir / "d.vti").string(), "--volume-mode", "dvr", "--gradient-ramp", "0.5,0.1"}, "--gradient-ramp: expected lo,hi"},
       {{"--scene", "sphere-sdf", "--volume-samples", "1"}, "--volume-samples: 2 to 1024"},

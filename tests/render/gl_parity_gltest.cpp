@@ -5,6 +5,7 @@
 #include <cs/geom/builtin_scenes.h>
 #include <cs/render/renderer.h>
 #include <cs/geom/iso_surface.h>
+#include <cs/geom/sphere.h>
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -248,6 +249,83 @@ TEST_F(GlParity, IsosurfacesOfVolumesAgreeWithTheCpu) {
       std::make_shared<geom::ScalarVolume>(glm::ivec3(40, 30, 20), std::move(v), m, "torus"), 0.0));
   torus.camera = geom::framing_camera(torus.bounds(), {0.8, -1.4, 1.0}, core::radians(40));
   check("rotated-torus-sdf", torus, settings(torus, "default"), true);
+}
+
+// A torus distance field (on a rotated grid of anisotropic voxels) drawn by DVR or MIP,
+// with the unit-radius sphere's upper half poking through it and a line crossing it.
+geom::Scene volume_scene(geom::VolumeMode mode, bool integer_codes, geom::GradientFilter gradients) {
+  glm::dmat4 m = glm::rotate(glm::dmat4(1.0), 0.5, glm::normalize(glm::dvec3(1, 2, 0.5)));
+  m = glm::translate(m, glm::dvec3(-1.6, -1.6, -0.8));
+  m = glm::scale(m, glm::dvec3(3.2 / 31, 3.2 / 23, 1.6 / 15));
+  std::vector<float> v;
+  for (int k = 0; k < 16; ++k)
+    for (int j = 0; j < 24; ++j)
+      for (int i = 0; i < 32; ++i) {
+        const glm::dvec3 p(m * glm::dvec4(i, j, k, 1));
+        const double d = std::hypot(std::hypot(p.x, p.y) - 1.0, p.z) - 0.4;
+        // As a CT scan's integers (1000 a unit: codes of 16 bits on gl), or floats.
+        v.push_back(integer_codes ? static_cast<float>(std::round(1000 * d)) : static_cast<float>(d));
+      }
+  auto volume = std::make_shared<geom::ScalarVolume>(glm::ivec3(32, 24, 16), std::move(v), m, "torus");
+  volume->set_gradient_filter(gradients);
+  const auto [lo, hi] = volume->range();
+  geom::Scene scene;
+  scene.name = "torus-volume";
+  // Opaque inside the torus, clear outside: a shaded shell with soft edges.
+  const double unit = integer_codes ? 1000 : 1;
+  const double surface = -lo / (hi - lo), fringe = (0.15 * unit - lo) / (hi - lo);
+  const std::vector<geom::TransferPoint> points{
+      {0, {1, 0.9, 0.6}, 0.9}, {surface, {0.9, 0.4, 0.2}, 0.3}, {fringe, {0.2, 0.3, 0.8}, 0}, {1, {0.2, 0.3, 0.8}, 0}};
+  scene.volumes.push_back({volume, mode, std::make_shared<geom::TransferFunction>(points, lo, hi), 0.5, 0.002, 0.02});
+  scene.surfaces.push_back(std::make_shared<geom::Sphere>(core::Vec3{0, 0, -0.5}, 0.7));
+  scene.curves.push_back({{-1.8, -0.3, 0.1}, {0, 0.1, 0.3}, {1.8, 0.4, 0.0}});
+  scene.camera = geom::framing_camera({{-1.4, -1.4, -0.4}, {1.4, 1.4, 0.4}}, {0.5, -1.2, 1.4}, core::radians(40));
+  return scene;
+}
+
+TEST_F(GlParity, DirectVolumeRenderingAndMipAgreeWithTheCpu) {
+  // The same sampling, jitter (an integer hash on both), transfer function, opacity
+  // correction, gradient ramp and shading in float on gl (volume.frag) as in double on the
+  // cpu; rays stop at the sphere and the line on both. Float marching lands samples about
+  // 1e-5 voxels apart, so colours agree to well under 1/255 on average; at most 2% of the
+  // channel values (silhouettes of the sphere and the line, where one backend's sample
+  // falls on the other side) differ by more than 0.05.
+  struct Case {
+    const char* name;
+    geom::VolumeMode mode;
+    bool codes;
+    geom::GradientFilter gradients;
+    const char* preset;
+  };
+  for (const Case& c : {Case{"dvr-float-central", geom::VolumeMode::Dvr, false, geom::GradientFilter::Central, "default"},
+                        Case{"dvr-codes-sobel", geom::VolumeMode::Dvr, true, geom::GradientFilter::Sobel, "hatched"},
+                        Case{"dvr-codes-central-precomputed", geom::VolumeMode::Dvr, true,
+                             geom::GradientFilter::CentralPrecomputed, "phong"},
+                        Case{"mip-codes", geom::VolumeMode::Mip, true, geom::GradientFilter::Central, "default"}}) {
+    const geom::Scene scene = volume_scene(c.mode, c.codes, c.gradients);
+    RenderSettings s = settings(scene, c.preset);
+    s.width = 128, s.height = 96;
+    s.curve_width_px = 3;
+    const Frame cpu = make_renderer("cpu")->render(scene, s);
+    const Frame gpu = gl_->render(scene, s);
+    double sum = 0;
+    int bad = 0, changed = 0;
+    for (std::size_t i = 0; i < cpu.rgb.size(); ++i) {
+      const double d = std::abs(cpu.rgb[i] - gpu.rgb[i]);
+      sum += d;
+      bad += d > 0.05;
+      changed += std::abs(cpu.rgb[i] - s.background[static_cast<int>(i % 3)]) > 0.1;
+    }
+    const auto n = static_cast<double>(cpu.rgb.size());
+    EXPECT_GT(changed, n / 8) << c.name << ": the volume is in view";
+    EXPECT_LT(sum / n, 1.0 / 255) << c.name << ": mean difference";
+    EXPECT_LT(bad, n / 50) << c.name << ": " << bad << " channel values differ by more than 0.05";
+    if (sum / n >= 1.0 / 255 || bad >= n / 50) {
+      const auto file = std::filesystem::path(CS_TEST_OUTPUT_DIR) / ("gl-parity-" + std::string(c.name) + ".ppm");
+      write_diff(file, cpu, gpu);
+      std::printf("cpu | gl | 10 x difference written to %s\n", file.c_str());
+    }
+  }
 }
 
 TEST_F(GlParity, CurveColoursAndHalosAgreeWithTheCpu) {

@@ -94,7 +94,8 @@ struct Models {
 Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const EmbreeMeshes& meshes,
                    const Models& models) {
   // The surfaces' view depth per pixel (centre sample), for the curves drawn over them.
-  std::vector<float> depth(scene.curves.empty() ? 0 : static_cast<std::size_t>(s.width) * s.height, INFINITY);
+  const std::size_t pixels = static_cast<std::size_t>(s.width) * s.height;
+  std::vector<float> depth(scene.curves.empty() ? 0 : pixels, INFINITY);
   const core::ShadingModel& model = models.frame;  // the pattern arguments are the same for all
   Frame frame(s.width, s.height, s.aovs);
   const geom::CameraFrame cf = camera_frame(s.camera);
@@ -136,8 +137,7 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
           if (k == 0 && !depth.empty() && std::isfinite(hit.t))
             depth[pixel] = static_cast<float>(hit.t * glm::dot(ray.direction, -cf.back));
           if (!std::isfinite(hit.t)) {
-            sum += scene.volumes.empty() ? s.background
-                                         : composite_volumes(scene, ray, INFINITY, s.background, model, light, cf.up);
+            sum += s.background;
             continue;
           }
           const core::Vec3 to_viewer = -ray.direction;
@@ -145,7 +145,7 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
           const core::SurfacePoint point{n, light, to_viewer, cf.up};
           if (k == 0 && s.aa) levels = levels_at(x, y, hit, model.arguments(point));
           const core::ShadingTerms t = models.of(hit.mesh).shade(point, levels, !s.aovs.empty());
-          sum += scene.volumes.empty() ? t.colour : composite_volumes(scene, ray, hit.t, t.colour, model, light, cf.up);
+          sum += t.colour;
           if (k == 0) write_aovs(frame, pixel, t, n, hit.t * glm::dot(ray.direction, -cf.back));
         }
         const core::Rgb c = sum / static_cast<double>(s.spp);
@@ -154,7 +154,28 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
     const int done = rows_done += static_cast<int>(rows.size());
     if (s.progress) s.progress(static_cast<double>(done) / s.height);
   });
-  draw_curves(frame, depth, scene, s, model);
+  // Volumes last, over the surfaces and curves (as GL's volume pass): each sample's ray up to
+  // its surface or the nearest curve, over the pixel's colour.
+  std::vector<float> curve_depth(scene.volumes.empty() ? 0 : pixels, INFINITY);
+  draw_curves(frame, depth, scene, s, model, curve_depth.empty() ? nullptr : &curve_depth);
+  if (scene.volumes.empty()) return frame;
+  tbb::parallel_for(tbb::blocked_range<int>(0, s.height), [&](const tbb::blocked_range<int>& rows) {
+    for (int y = rows.begin(); y < rows.end(); ++y)
+      for (int x = 0; x < s.width; ++x) {
+        const std::size_t pixel = frame.pixel(x, y);
+        const core::Rgb behind{frame.rgb[3 * pixel], frame.rgb[3 * pixel + 1], frame.rgb[3 * pixel + 2]};
+        core::Rgb sum{0};
+        for (int k = 0; k < s.spp; ++k) {
+          const auto [ox, oy] = sample_offset(k);
+          const geom::Ray ray = primary_ray(s.camera, cf, s.width, s.height, x + ox, y + oy);
+          const double t_curve = curve_depth[pixel] / glm::dot(ray.direction, -cf.back);
+          const double t_limit = std::min(nearest_hit(scene, meshes, ray, exact).t, t_curve);
+          sum += composite_volumes(scene, ray, t_limit, behind, model, light, cf.up, volume_jitter(x, y, k));
+        }
+        const core::Rgb c = sum / static_cast<double>(s.spp);
+        for (int ch = 0; ch < 3; ++ch) frame.rgb[3 * pixel + ch] = static_cast<float>(c[ch]);
+      }
+  });
   return frame;
 }
 

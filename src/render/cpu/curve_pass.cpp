@@ -65,7 +65,7 @@ core::Levels segment_levels(const core::ShadingModel& model, const RenderSetting
 }  // namespace
 
 void draw_curves(Frame& frame, const std::vector<float>& surface_depth, const geom::Scene& scene,
-                 const RenderSettings& s, const core::ShadingModel& model) {
+                 const RenderSettings& s, const core::ShadingModel& model, std::vector<float>* curve_depth) {
   if (scene.curves.empty()) return;
   const geom::CameraFrame cf = geom::camera_frame(s.camera);
   const core::Vec3 light = world_light(s.light, cf);
@@ -159,6 +159,7 @@ void draw_curves(Frame& frame, const std::vector<float>& surface_depth, const ge
       const std::size_t p = frame.pixel(x, y);
       const Fragment& f = nearest[p];
       if (f.coverage <= 0) continue;
+      if (curve_depth) (*curve_depth)[p] = f.rank;
       const core::Rgb colour = f.halo ? s.background : f.terms.colour;
       for (int ch = 0; ch < 3; ++ch) {
         float& v = frame.rgb[3 * p + ch];

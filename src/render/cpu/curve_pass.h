@@ -14,8 +14,11 @@ namespace cs::render {
 
 // `surface_depth`: per pixel the view depth of the surface there (infinity where none).
 // Writes colours and, where a ribbon covers at least half a pixel, the AOVs (NX, NY, NZ
-// hold the curve's unit tangent).
+// hold the curve's unit tangent). `curve_depth` (if given, one a pixel): set to the view
+// depth of the nearest ribbon or halo where one covers the pixel (as GL's depth buffer), so
+// volumes composited afterwards stop at the curves.
 void draw_curves(Frame& frame, const std::vector<float>& surface_depth, const geom::Scene& scene,
-                 const RenderSettings& settings, const core::ShadingModel& model);
+                 const RenderSettings& settings, const core::ShadingModel& model,
+                 std::vector<float>* curve_depth = nullptr);
 
 }  // namespace cs::render

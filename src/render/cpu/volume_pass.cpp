@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include <glm/geometric.hpp>
 
@@ -32,7 +33,8 @@ double smoothstep(double a, double b, double x) {
 }  // namespace
 
 core::Rgb composite_volumes(const geom::Scene& scene, const geom::Ray& ray, double t_limit, const core::Rgb& behind,
-                            const core::ShadingModel& model, const core::Vec3& light, const core::Vec3& up) {
+                            const core::ShadingModel& model, const core::Vec3& light, const core::Vec3& up,
+                            double jitter) {
   core::Rgb out = behind;
   // Front to back over the volumes in order (each composited over what lies behind it).
   for (auto it = scene.volumes.rbegin(); it != scene.volumes.rend(); ++it) {
@@ -56,9 +58,8 @@ core::Rgb composite_volumes(const geom::Scene& scene, const geom::Ray& ray, doub
     }
     core::Rgb colour{0};
     double alpha = 0;
-    // A start jittered within the first step, the same for the same ray: neighbouring rays
-    // sample at other depths, so no wood-grain rings of equal sampling show.
-    const double jitter = std::fmod(std::abs(std::sin(glm::dot(ray.direction, core::Vec3{12.9898, 78.233, 37.719})) * 43758.5453), 1.0);
+    // A start jittered within the first step: neighbouring rays sample at other depths, so
+    // no wood-grain rings of equal sampling show.
     for (double t = lo + jitter * dt; t <= hi && alpha < 0.995; t += dt) {
       const core::Vec3 g = o + t * d;
       const auto s = v.at_index(g);
@@ -81,6 +82,15 @@ core::Rgb composite_volumes(const geom::Scene& scene, const geom::Ray& ray, doub
     out = colour + (1 - alpha) * out;
   }
   return out;
+}
+
+double volume_jitter(int x, int y, int k) {
+  std::uint32_t h = static_cast<std::uint32_t>(x) * 1973u + static_cast<std::uint32_t>(y) * 9277u +
+                    static_cast<std::uint32_t>(k) * 26699u;
+  h = h * 747796405u + 2891336453u;  // PCG (Jarzynski and Olano 2020)
+  h = ((h >> ((h >> 28u) + 4u)) ^ h) * 277803737u;
+  h = (h >> 22u) ^ h;
+  return static_cast<double>(h >> 8) / 16777216.0;
 }
 
 }  // namespace cs::render

@@ -194,22 +194,86 @@ MeshBuffers upload_curves(const std::vector<std::vector<core::Vec3>>& curves,
   return b;
 }
 
-// A volume's samples as a single-channel float 3D texture, one texel a sample.
-GLuint upload_volume(const geom::ScalarVolume& v) {
+// A volume's samples on the GPU (volume_sampling.glsl): as integer codes where they are
+// (8 or 16 bits a sample, geom::integer_coding), else floats; its stored gradients if any.
+struct VolumeTextures {
+  GLuint samples = 0, codes = 0, gradients = 0;
+  float coding[4] = {0, 1, 0, 0};  // as volume_coding
+};
+
+// A 3D texture of n texels of `format`, filled from `data` (`layout`, `type`), or an error
+// naming what did not fit.
+GLuint texture_3d(const glm::ivec3& n, GLenum format, GLenum layout, GLenum type, const void* data) {
+  GLuint t = 0;
+  glCreateTextures(GL_TEXTURE_3D, 1, &t);
+  glTextureStorage3D(t, 1, format, n.x, n.y, n.z);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows of odd widths of bytes are packed
+  glTextureSubImage3D(t, 0, 0, 0, 0, n.x, n.y, n.z, layout, type, data);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  if (glGetError() == GL_OUT_OF_MEMORY) {
+    glDeleteTextures(1, &t);
+    throw std::runtime_error("the volume's " + std::to_string(n.x) + "x" + std::to_string(n.y) + "x" +
+                             std::to_string(n.z) + " samples do not fit into GPU memory (use --backend cpu)");
+  }
+  return t;
+}
+
+template <class Code>
+std::vector<Code> codes_of(const geom::ScalarVolume& v, const geom::IntegerCoding& c) {
+  std::vector<Code> out(v.values().size());
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = static_cast<Code>(std::lround((v.values()[i] - c.offset) / c.scale));
+  return out;
+}
+
+VolumeTextures upload_volume(const geom::ScalarVolume& v) {
   GLint max_3d = 0;
   glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max_3d);
   const glm::ivec3 n = v.dims();
   if (n.x > max_3d || n.y > max_3d || n.z > max_3d)
     throw std::runtime_error("the volume's " + std::to_string(n.x) + "x" + std::to_string(n.y) + "x" + std::to_string(n.z) +
                              " samples exceed the GL limit of " + std::to_string(max_3d) + " an axis (use --backend cpu)");
-  GLuint t = 0;
-  glCreateTextures(GL_TEXTURE_3D, 1, &t);
-  glTextureStorage3D(t, 1, GL_R32F, n.x, n.y, n.z);
-  glTextureSubImage3D(t, 0, 0, 0, 0, n.x, n.y, n.z, GL_RED, GL_FLOAT, v.values().data());
-  glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  if (glGetError() == GL_OUT_OF_MEMORY) throw std::runtime_error("the volume does not fit into GPU memory");
+  VolumeTextures t;
+  if (const auto c = geom::integer_coding(v)) {
+    t.coding[0] = 1, t.coding[1] = static_cast<float>(c->scale), t.coding[2] = static_cast<float>(c->offset);
+    t.codes = c->bits == 8 ? texture_3d(n, GL_R8UI, GL_RED_INTEGER, GL_UNSIGNED_BYTE, codes_of<std::uint8_t>(v, *c).data())
+                           : texture_3d(n, GL_R16UI, GL_RED_INTEGER, GL_UNSIGNED_SHORT, codes_of<std::uint16_t>(v, *c).data());
+  } else {
+    t.samples = texture_3d(n, GL_R32F, GL_RED, GL_FLOAT, v.values().data());
+  }
+  if (!v.stored_gradients().empty()) {
+    t.coding[3] = 1;
+    t.gradients = texture_3d(n, GL_RGB32F, GL_RGB, GL_FLOAT, v.stored_gradients().data());
+  }
   return t;
+}
+
+void bind_volume(const GlProgram& p, const VolumeTextures& t) {
+  glBindTextureUnit(3, t.samples);
+  glBindTextureUnit(4, t.codes);
+  glBindTextureUnit(5, t.gradients);
+  glUniform4fv(p.uniform("volume_coding"), 1, t.coding);
+}
+
+void release(VolumeTextures& t) {
+  const GLuint all[] = {t.samples, t.codes, t.gradients};
+  glDeleteTextures(3, all);
+}
+
+// A transfer function's control points (volume.frag's transfer_at): row 0 colour and
+// opacity, row 1 position.
+GLuint upload_transfer(const geom::TransferFunction& tf) {
+  const auto& points = tf.points();
+  const auto n = points.size();
+  std::vector<float> data(n * 8, 0.0f);
+  for (std::size_t i = 0; i < n; ++i) {
+    const geom::TransferPoint& p = points[i];
+    for (int c = 0; c < 3; ++c) data[4 * i + c] = static_cast<float>(p.rgb[c]);
+    data[4 * i + 3] = static_cast<float>(p.opacity);
+    data[4 * (n + i)] = static_cast<float>(p.at);
+  }
+  return make_texture(static_cast<int>(n), 2, data.data(), false);
 }
 
 void release(MeshBuffers& b) {
@@ -219,12 +283,18 @@ void release(MeshBuffers& b) {
   glDeleteVertexArrays(1, &b.vao);
 }
 
+void bind_volume_samplers(const GlProgram& p) {
+  glUniform1i(p.uniform("volume_samples"), 3);
+  glUniform1i(p.uniform("volume_codes"), 4);
+  glUniform1i(p.uniform("volume_gradients"), 5);
+}
+
 }  // namespace
 
 // Programs by variant (see shading.glsl), compiled on first use.
 struct GlRenderer::State {
   struct Programs {
-    std::unique_ptr<GlProgram> raycast, mesh, curve;
+    std::unique_ptr<GlProgram> raycast, mesh, curve, volume;
   };
   std::map<std::pair<int, bool>, Programs> variants;
   GLuint empty_vao = 0;
@@ -237,7 +307,7 @@ struct GlRenderer::State {
       const std::string d = defines() + "#define CS_PATTERN " + std::to_string(static_cast<int>(pattern)) +
                             "\n#define CS_AOVS " + (aovs ? "1" : "0") + "\n";
       auto raycast = kFragmentCommon, mesh = kFragmentCommon;
-      raycast.insert(raycast.end(), {"surfaces.glsl", "iso_volume.glsl", "raycast.frag"});
+      raycast.insert(raycast.end(), {"surfaces.glsl", "volume_sampling.glsl", "iso_volume.glsl", "raycast.frag"});
       mesh.push_back("mesh.frag");
       p.raycast = std::make_unique<GlProgram>("raycast", std::vector<std::string>{"fullscreen.vert"}, raycast, d);
       p.mesh = std::make_unique<GlProgram>("mesh", std::vector<std::string>{"mesh.vert"}, mesh, d);
@@ -245,6 +315,9 @@ struct GlRenderer::State {
       curve.push_back("curve.frag");
       p.curve = std::make_unique<GlProgram>("curve", std::vector<std::string>{"frame_params.glsl", "curve.vert"},
                                             curve, d);
+      auto volume = kFragmentCommon;
+      volume.insert(volume.end(), {"volume_sampling.glsl", "volume.frag"});
+      p.volume = std::make_unique<GlProgram>("volume", std::vector<std::string>{"fullscreen.vert"}, volume, d);
     }
     return p;
   }
@@ -273,17 +346,16 @@ class GlRenderer::Prepared {
     if (s.width > max_size || s.height > max_size)
       throw std::runtime_error("image size " + std::to_string(s.width) + "x" + std::to_string(s.height) +
                                " exceeds the GL limit of " + std::to_string(max_size) + " (use --backend cpu)");
-    if (!scene.volumes.empty())
-      throw std::runtime_error("the GL backend cannot draw dvr or mip volumes yet (use --backend cpu; iso works on both)");
     for (const auto& surface : scene.surfaces) {
       auto f = surface->shader_form();
       if (!f) throw std::runtime_error("the GL backend cannot draw scene '" + scene.name + "' (use --backend cpu)");
       forms_.push_back(*f);
-      // An isosurface's samples as a 3D texture (0: none).
-      GLuint texture = 0;
-      if (const auto* iso = dynamic_cast<const geom::IsoSurface*>(surface.get())) texture = upload_volume(iso->volume());
-      volume_textures_.push_back(texture);
+      // An isosurface's samples as 3D textures (none for other surfaces).
+      VolumeTextures textures;
+      if (const auto* iso = dynamic_cast<const geom::IsoSurface*>(surface.get())) textures = upload_volume(iso->volume());
+      surface_volumes_.push_back(textures);
     }
+    for (const geom::VolumeObject& v : scene.volumes) volumes_.push_back({&v, upload_volume(*v.volume), upload_transfer(*v.transfer)});
     cf_ = camera_frame(s.camera);
     light_ = world_light(s.light, cf_);
     std::tie(near_, far_) = depth_range(scene, s.camera, cf_);
@@ -309,6 +381,14 @@ class GlRenderer::Prepared {
     glCreateRenderbuffers(1, &depth_);
     glNamedRenderbufferStorage(depth_, GL_DEPTH_COMPONENT32F, s.width, s.height);
     glNamedFramebufferRenderbuffer(fbo_, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+    if (!volumes_.empty()) {  // the depth copied into a texture for the volume pass to read
+      glCreateTextures(GL_TEXTURE_2D, 1, &depth_copy_);
+      glTextureStorage2D(depth_copy_, 1, GL_DEPTH_COMPONENT32F, s.width, s.height);
+      glTextureParameteri(depth_copy_, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      glTextureParameteri(depth_copy_, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+      glCreateFramebuffers(1, &depth_fbo_);
+      glNamedFramebufferTexture(depth_fbo_, GL_DEPTH_ATTACHMENT, depth_copy_, 0);
+    }
     // Without AOVs only the colour is written (the shader variant writes nothing else).
     glNamedFramebufferDrawBuffers(fbo_, s.aovs.empty() ? 1 : kAttachments, draw_buffers);
     if (glGetError() == GL_OUT_OF_MEMORY || glCheckNamedFramebufferStatus(fbo_, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
@@ -336,8 +416,13 @@ class GlRenderer::Prepared {
     glDeleteRenderbuffers(1, &depth_);
     glDeleteTextures(kAttachments, targets_);
     glDeleteTextures(3, textures_);
-    for (GLuint t : volume_textures_)
-      if (t) glDeleteTextures(1, &t);
+    for (VolumeTextures& t : surface_volumes_) release(t);
+    for (VolumePass& v : volumes_) {
+      release(v.textures);
+      glDeleteTextures(1, &v.transfer);
+    }
+    glDeleteFramebuffers(1, &depth_fbo_);
+    glDeleteTextures(1, &depth_copy_);
     glDeleteBuffers(2, ubo_);
   }
   Prepared(const Prepared&) = delete;
@@ -373,10 +458,10 @@ class GlRenderer::Prepared {
       bind_samplers(*programs_.raycast);
       glUniformMatrix4fv(programs_.raycast->uniform("view_projection"), 1, GL_FALSE, &vp[0][0]);
       glBindVertexArray(empty_vao_);
-      glUniform1i(programs_.raycast->uniform("volume_samples"), 3);
+      bind_volume_samplers(*programs_.raycast);
       for (std::size_t fi = 0; fi < forms_.size(); ++fi) {
         const geom::ShaderForm& f = forms_[fi];
-        if (volume_textures_[fi]) glBindTextureUnit(3, volume_textures_[fi]);
+        bind_volume(*programs_.raycast, surface_volumes_[fi]);
         glUniform1i(programs_.raycast->uniform("surface_kind"), static_cast<int>(f.kind));
         float params[24];
         for (int i = 0; i < 6; ++i)
@@ -423,6 +508,60 @@ class GlRenderer::Prepared {
       glDrawElements(GL_TRIANGLES, curves_.count, GL_UNSIGNED_INT, nullptr);
       glDisablei(GL_BLEND, 0);
     }
+    if (!volumes_.empty()) draw_volumes(k, vp);
+  }
+
+  // The volumes over everything drawn so far, each ray up to the frame's depth; the last
+  // volume first, as the cpu pass composites them. Colour only: mask and AOVs stay.
+  void draw_volumes(int k, const glm::mat4& vp) {
+    glBlitNamedFramebuffer(fbo_, depth_fbo_, 0, 0, s_.width, s_.height, 0, 0, s_.width, s_.height, GL_DEPTH_BUFFER_BIT,
+                           GL_NEAREST);
+    const GlProgram& p = *programs_.volume;
+    glUseProgram(p.id());
+    glUniform1i(p.uniform("lists"), 0);
+    glUniform1i(p.uniform("cycle_lut"), 1);
+    glUniform1i(p.uniform("hatch_lut"), 2);
+    bind_volume_samplers(p);
+    glUniform1i(p.uniform("transfer"), 6);
+    glUniform1i(p.uniform("scene_depth"), 7);
+    glBindTextureUnit(7, depth_copy_);
+    const glm::mat4 inverse_vp(glm::inverse(glm::dmat4(vp)));
+    glUniformMatrix4fv(p.uniform("inverse_view_projection"), 1, GL_FALSE, &inverse_vp[0][0]);
+    glUniform1i(p.uniform("sample_index"), k);
+    glBindBufferBase(GL_UNIFORM_BUFFER, 0, ubo_[0]);
+    glDisable(GL_DEPTH_TEST);
+    for (GLuint i = 1; i < GLuint{kAttachments}; ++i) glColorMaski(i, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glEnablei(GL_BLEND, 0);
+    glBindVertexArray(empty_vao_);
+    for (auto it = volumes_.rbegin(); it != volumes_.rend(); ++it) {
+      const geom::VolumeObject& v = *it->object;
+      bind_volume(p, it->textures);
+      glBindTextureUnit(6, it->transfer);
+      const glm::dmat4& m = v.volume->world_to_index();
+      float rows[12];
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 4; ++c) rows[4 * r + c] = static_cast<float>(m[c][r]);
+      glUniform4fv(p.uniform("volume_to_index"), 3, rows);
+      const glm::ivec3 n = v.volume->dims();
+      glUniform3i(p.uniform("volume_dims"), n.x, n.y, n.z);
+      const bool mip = v.mode == geom::VolumeMode::Mip;
+      glUniform1i(p.uniform("volume_mode"), mip ? 1 : 0);
+      glUniform1f(p.uniform("volume_step"), static_cast<float>(v.step));
+      glUniform2f(p.uniform("gradient_ramp"), static_cast<float>(v.gradient_lo), static_cast<float>(v.gradient_hi));
+      glUniform2f(p.uniform("transfer_window"), static_cast<float>(v.transfer->lo()), static_cast<float>(v.transfer->hi()));
+      glUniform1i(p.uniform("transfer_points"), static_cast<GLint>(v.transfer->points().size()));
+      if (mip) {
+        glBlendEquationi(0, GL_MAX);
+      } else {  // premultiplied over; the alpha channel (the mask) keeps its value
+        glBlendEquationi(0, GL_FUNC_ADD);
+        glBlendFuncSeparatei(0, GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+      }
+      glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
+    glBlendEquationi(0, GL_FUNC_ADD);
+    glDisablei(GL_BLEND, 0);
+    for (GLuint i = 0; i < GLuint{kAttachments}; ++i) glColorMaski(i, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glEnable(GL_DEPTH_TEST);
   }
 
   // Attachment `i` as RGBA floats, rows bottom-up as GL gives them.
@@ -444,7 +583,14 @@ class GlRenderer::Prepared {
   GLuint ubo_[2]{}, textures_[3]{}, targets_[kAttachments]{}, depth_ = 0, fbo_ = 0;
   std::vector<MeshBuffers> meshes_;
   MeshBuffers curves_;  // vao 0: no curves
-  std::vector<GLuint> volume_textures_;  // per surface: its 3D texture, or 0
+  std::vector<VolumeTextures> surface_volumes_;  // per surface: an isosurface's samples, else none
+  struct VolumePass {
+    const geom::VolumeObject* object;
+    VolumeTextures textures;
+    GLuint transfer;
+  };
+  std::vector<VolumePass> volumes_;
+  GLuint depth_copy_ = 0, depth_fbo_ = 0;
   double halo_gap_ = 0;
   std::vector<float> pixels_;
 };

@@ -7,6 +7,7 @@
 
 #include "cs/geom/scene.h"
 #include "cs/geom/height_field.h"
+#include "cs/geom/scalar_volume.h"
 #include "cs/geom/study_sphere.h"
 
 namespace cs::geom {
@@ -14,9 +15,10 @@ namespace cs::geom {
 struct SceneOptions {
   StudyPatch study;  // for "study"
   // For the analytic volumes (scalar_volume.h: their isosurface is the scene): the iso
-  // value (default: default_iso) and the samples an axis.
+  // value (default: default_iso), the samples an axis and how gradients are taken.
   std::optional<double> iso;
   int volume_samples = 64;
+  GradientFilter gradient = GradientFilter::Central;
 };
 
 // "sphere" (unit sphere at the origin), "torus" (R = 1, r = 0.4, axis z), "heightfield"

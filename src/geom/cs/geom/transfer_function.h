@@ -34,6 +34,7 @@ class TransferFunction {
   [[nodiscard]] Sample at(double value) const;
   [[nodiscard]] double lo() const { return lo_; }
   [[nodiscard]] double hi() const { return hi_; }
+  [[nodiscard]] const std::vector<TransferPoint>& points() const { return points_; }
 
  private:
   std::vector<TransferPoint> points_;

@@ -95,11 +95,15 @@ Terms shade_terms(vec4 a, float diffuse_cosine, vec2 levels, vec3 tint) {
   return t;
 }
 
-Terms shade(vec3 n, vec3 l, vec3 v, vec3 u, vec2 levels) {
-  Terms t = shade_terms(pattern_arguments(n, l, v, u), dot(n, l), levels, vec3(1.0));
+// `tint` multiplies the base colour (volume samples coloured by a transfer function), as
+// core's shade with a tint.
+Terms shade_tinted(vec3 n, vec3 l, vec3 v, vec3 u, vec2 levels, vec3 tint) {
+  Terms t = shade_terms(pattern_arguments(n, l, v, u), dot(n, l), levels, tint);
   if (P.flags.y == 1 && dot(n, v) < P.silhouette.w) t.colour = P.silhouette.rgb;
   return t;
 }
+
+Terms shade(vec3 n, vec3 l, vec3 v, vec3 u, vec2 levels) { return shade_tinted(n, l, v, u, levels, vec3(1.0)); }
 
 // The illuminated lines' diffuse term sqrt(1 - (L.T)^2) in place of N.L; no silhouettes.
 // `tint` multiplies the base colour (curves coloured by a scalar), as core's shade_curve.

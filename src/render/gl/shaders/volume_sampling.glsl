@@ -1,0 +1,75 @@
+// A volume's samples on the GPU, the GLSL twin of geom::ScalarVolume (scalar_volume.cpp):
+// texels read by texelFetch and interpolated here (no filtering hardware: its weights are
+// not float on every driver). The samples come as floats (R32F) or as integer codes
+// (R8UI/R16UI, value = scale * code + offset: geom::integer_coding); stored gradients
+// (Sobel or central, geom::GradientFilter) as RGB32F index-space gradients.
+uniform sampler3D volume_samples;    // unit 3
+uniform usampler3D volume_codes;     // unit 4
+uniform sampler3D volume_gradients;  // unit 5
+uniform vec4 volume_coding;          // x: 1 codes, 0 floats; y: scale; z: offset; w: 1 stored gradients
+
+float volume_texel(ivec3 c, ivec3 n) {
+  c = clamp(c, ivec3(0), n - 1);
+  if (volume_coding.x > 0.5) return float(texelFetch(volume_codes, c, 0).r) * volume_coding.y + volume_coding.z;
+  return texelFetch(volume_samples, c, 0).r;
+}
+
+bool volume_inside(vec3 g, ivec3 n) { return all(greaterThanEqual(g, vec3(0.0))) && all(lessThanEqual(g, vec3(n - 1))); }
+
+// Trilinear at index point g (inside the grid).
+float volume_value(vec3 g, ivec3 n) {
+  ivec3 c = min(ivec3(g), n - 2);
+  vec3 f = g - vec3(c);
+  float v = 0.0;
+  for (int corner = 0; corner < 8; ++corner) {
+    ivec3 o = ivec3(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1);
+    vec3 w3 = mix(vec3(1.0) - f, f, vec3(o));
+    v += w3.x * w3.y * w3.z * volume_texel(c + o, n);
+  }
+  return v;
+}
+
+// The index-space gradient at g (inside the grid): the stored one interpolated, or central
+// differences of the trilinear field half a voxel either way.
+vec3 volume_index_gradient(vec3 g, ivec3 n) {
+  vec3 hi_corner = vec3(n - 1);
+  vec3 gi;
+  if (volume_coding.w > 0.5) {
+    vec3 p = clamp(g, vec3(0.0), hi_corner);
+    ivec3 c = min(ivec3(p), n - 2);
+    vec3 f = p - vec3(c);
+    gi = vec3(0.0);
+    for (int corner = 0; corner < 8; ++corner) {
+      ivec3 o = ivec3(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1);
+      vec3 w3 = mix(vec3(1.0) - f, f, vec3(o));
+      gi += w3.x * w3.y * w3.z * texelFetch(volume_gradients, c + o, 0).xyz;
+    }
+    return gi;
+  }
+  for (int ax = 0; ax < 3; ++ax) {
+    vec3 l = g, h = g;
+    l[ax] = max(0.0, g[ax] - 0.5);
+    h[ax] = min(hi_corner[ax], g[ax] + 0.5);
+    gi[ax] = h[ax] > l[ax] ? (volume_value(h, n) - volume_value(l, n)) / (h[ax] - l[ax]) : 0.0;
+  }
+  return gi;
+}
+
+// The world-space gradient from the index-space one: M^T with M's rows r0, r1, r2
+// (world_to_index), as ScalarVolume's inverse transpose.
+vec3 volume_world_gradient(vec3 gi, vec4 r0, vec4 r1, vec4 r2) { return gi.x * r0.xyz + gi.y * r1.xyz + gi.z * r2.xyz; }
+
+// The ray o + t d (index space) clipped to the grid's box: false if it misses.
+bool volume_clip(vec3 o, vec3 d, ivec3 n, inout float lo, inout float hi) {
+  vec3 hi_corner = vec3(n - 1);
+  for (int a = 0; a < 3; ++a) {
+    if (abs(d[a]) < 1e-30) {
+      if (o[a] < 0.0 || o[a] > hi_corner[a]) return false;
+      continue;
+    }
+    float t0 = (0.0 - o[a]) / d[a], t1 = (hi_corner[a] - o[a]) / d[a];
+    lo = max(lo, min(t0, t1));
+    hi = min(hi, max(t0, t1));
+  }
+  return lo < hi;
+}
