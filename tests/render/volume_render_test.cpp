@@ -100,6 +100,30 @@ TEST(VolumeRender, DirectVolumeRenderingFollowsBeerLambertAtAnyStep) {
   EXPECT_NEAR(both.rgb[centre], a3 + (1 - a3) * alone.rgb[centre], 0.01);
 }
 
+TEST(VolumeRender, CurvesInsideAVolumeAreSeenThroughTheVolumeInFrontOfThem) {
+  // A white volume of opacity 0.1 a voxel, seen from above through 10 voxels; a line at
+  // depth k = 7 (3 voxels below the top) lies under 3 voxels of volume, one above the box
+  // under none. Each line's pixel is the volume in front of it over the line's colour.
+  const double alpha = 0.1;
+  const geom::TransferFunction tf({{0, {1, 1, 1}, alpha}, {1, {1, 1, 1}, alpha}}, 0, 2);
+  const auto one = [](int, int, int) { return 1.0; };
+  RenderSettings s = top_view();
+  s.curve_width_px = 4;
+  s.background = core::Rgb{0};
+  s.shading = *core::preset("phong");
+  for (const double z : {7.0, 12.0}) {
+    geom::Scene scene = box_volume(one, geom::VolumeMode::Dvr, tf, 0.1);
+    scene.curves.push_back({{-2, 5, z}, {12, 5, z}});
+    geom::Scene line_alone;
+    line_alone.curves = scene.curves;
+    const Frame both = make_renderer("cpu")->render(scene, s), alone = make_renderer("cpu")->render(line_alone, s);
+    const std::size_t on_line = both.pixel(30, 30) * 3 + 1;
+    const double a = 1 - std::pow(1 - alpha, std::clamp(10.0 - z, 0.0, 10.0));  // the volume in front
+    ASSERT_GT(alone.rgb[on_line], 0.2f) << "the line is lit";
+    EXPECT_NEAR(both.rgb[on_line], a + (1 - a) * alone.rgb[on_line], 0.02) << "line at z = " << z;
+  }
+}
+
 TEST(VolumeRender, MaximumIntensityProjectionIsTheMaximumAlongEachRay) {
   // f = i k / 10: along a vertical ray at x = i the largest value is i (at k = 10); grey over
   // the window [0, 10] shows it as i / 10, blended by maximum with the background.
