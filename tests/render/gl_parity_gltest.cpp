@@ -328,6 +328,50 @@ TEST_F(GlParity, DirectVolumeRenderingAndMipAgreeWithTheCpu) {
   }
 }
 
+TEST_F(GlParity, A512CubedSixteenBitVolumeRendersOnGl) {
+  // The size the issue asks for (512^3 samples of 16 bits, as a CT scan): 256 MiB of
+  // integer codes on the GPU. The sphere distance field in units of 1/1000, offset as
+  // Hounsfield units are; its isosurface at the offset is the unit sphere on both backends.
+  constexpr int n = 512;
+  const double h = 3.0 / (n - 1);
+  std::vector<float> v(static_cast<std::size_t>(n) * n * n);
+  std::size_t i = 0;
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x)
+        v[i++] = static_cast<float>(std::round(1000 * (glm::length(glm::dvec3(x, y, z) * h - 1.5) - 1.0)) - 1024);
+  glm::dmat4 m = glm::scale(glm::translate(glm::dmat4(1.0), glm::dvec3(-1.5)), glm::dvec3(h));
+  auto volume = std::make_shared<geom::ScalarVolume>(glm::ivec3(n), std::move(v), m, "ct");
+  ASSERT_TRUE(geom::integer_coding(*volume));
+  EXPECT_EQ(geom::integer_coding(*volume)->bits, 16);
+  geom::Scene scene;
+  scene.name = "ct";
+  scene.surfaces.push_back(std::make_shared<geom::IsoSurface>(volume, -1024.0));
+  RenderSettings s;
+  s.width = 48, s.height = 36;
+  s.camera.eye = {0.6, -1.2, 3.2};
+  s.shading = *core::preset("default");
+  s.aovs = {Aov::Mask, Aov::NX, Aov::NY, Aov::NZ, Aov::SC};
+  const Frame gpu = gl_->render(scene, s);
+  const Frame cpu = make_renderer("cpu")->render(scene, s);
+  // Interior pixels: at the rim a quad's neighbour misses and the anti-aliasing levels
+  // differ (as compare() leaves out).
+  int both = 0, bad = 0;
+  for (int y = 1; y + 1 < s.height; ++y)
+    for (int x = 1; x + 1 < s.width; ++x) {
+      bool inside = true;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) inside = inside && gpu.aov(x + dx, y + dy, 0) == 1 && cpu.aov(x + dx, y + dy, 0) == 1;
+      if (!inside) continue;
+      ++both;
+      double dot = 0;
+      for (int c = 1; c <= 3; ++c) dot += gpu.aov(x, y, c) * cpu.aov(x, y, c);
+      bad += dot < std::cos(0.01) || std::abs(gpu.aov(x, y, 4) - cpu.aov(x, y, 4)) > 0.05;
+    }
+  EXPECT_GT(both, 300);
+  EXPECT_LT(bad, both / 50) << bad << " of " << both << " pixels differ";
+}
+
 TEST_F(GlParity, CurveColoursAndHalosAgreeWithTheCpu) {
   // Lines coloured along their length, crossing at depths inside and outside the halo gap,
   // with 3 px halos: the colours agree pixel by pixel, but for the soft fringes (where gl
