@@ -22,6 +22,7 @@ struct BenchOptions {
   std::string backend = "auto", scenarios = "quad,car", size = "1400x1100", json;
   int frames = 0, warmup = 2;
   long long big_triangles = 10'000'000;
+  int volume_samples = 256;
 };
 
 double peak_rss_mb() {
@@ -46,6 +47,7 @@ void run_bench(const BenchOptions& o) {
   const auto [width, height] = parse_size("--size", o.size);
   if (o.frames < 0 || o.frames > 100000) throw std::invalid_argument("--frames: must be 0 (automatic) to 100000");
   if (o.warmup < 0 || o.warmup > 1000) throw std::invalid_argument("--warmup: must be 0 to 1000");
+  if (o.volume_samples < 2 || o.volume_samples > 1024) throw std::invalid_argument("--volume-samples: 2 to 1024");
   if (o.big_triangles < 2 || o.big_triangles > 200'000'000)
     throw std::invalid_argument("--big-triangles: must be between 2 and 200000000");
   std::string note;
@@ -55,8 +57,8 @@ void run_bench(const BenchOptions& o) {
   std::vector<std::string> scenarios;
   std::stringstream list(o.scenarios);
   for (std::string s; std::getline(list, s, ',');) {
-    if (s != "quad" && s != "car" && s != "big")
-      throw std::invalid_argument("--scenario: unknown scenario '" + s + "' (quad, car, big)");
+    if (s != "quad" && s != "car" && s != "big" && s != "iso" && s != "dvr")
+      throw std::invalid_argument("--scenario: unknown scenario '" + s + "' (quad, car, big, iso, dvr)");
     scenarios.push_back(s);
   }
 
@@ -68,6 +70,10 @@ void run_bench(const BenchOptions& o) {
       scene = geom::quad_scene(static_cast<double>(width) / height);
       modes = {{"phong", "direct", false}, {"cycle", "lut", false}, {"cycle", "direct", false},
                {"hatched", "lut", false}, {"cycle", "lut", true}};
+    } else if (scenario == "iso" || scenario == "dvr") {
+      std::fprintf(stderr, "sampling the %d^3 volume...\n", o.volume_samples);
+      scene = geom::volume_bench_scene(o.volume_samples, scenario == "dvr");
+      modes = {{"phong", "lut", false}, {"cycle", "lut", false}, {"hatched", "lut", false}};
     } else {
       std::fprintf(stderr, "building the %s mesh...\n", scenario.c_str());
       scene = scenario == "car" ? geom::body_scene(geom::kPaperCarTriangles, false)
@@ -129,9 +135,12 @@ void add_bench_command(CLI::App& parent) {
   CLI::App* cmd = parent.add_subcommand(
       "bench",
       "Time the paper's scenarios: quad (viewport-filling quadrilateral), car (1,143,796 triangles, "
-      "3,431,388 vertices), big (10 million triangles)");
+      "3,431,388 vertices), big (10 million triangles), iso and dvr (a 256^3 Marschner-Lobb volume: its isosurface "
+      "at 0.5, or direct volume rendering through the hot transfer function)");
   cmd->add_option("--backend", o->backend, "Renderer: cpu, gl or auto")->capture_default_str();
-  cmd->add_option("--scenario", o->scenarios, "Comma-separated: quad, car, big")->capture_default_str();
+  cmd->add_option("--scenario", o->scenarios, "Comma-separated: quad, car, big, iso, dvr")->capture_default_str();
+  cmd->add_option("--volume-samples", o->volume_samples, "Samples an axis of the iso and dvr scenarios")
+      ->capture_default_str();
   cmd->add_option("--size", o->size, "Viewport WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--frames", o->frames, "Timed frames per row (0: about 2 seconds' worth)")->capture_default_str();
   cmd->add_option("--warmup", o->warmup, "Untimed frames before timing")->capture_default_str();

@@ -4,6 +4,9 @@
 
 #include <glm/geometric.hpp>
 
+#include "cs/geom/builtin_scenes.h"
+#include "cs/geom/iso_surface.h"
+
 namespace cs::geom {
 
 Scene quad_scene(double aspect) {
@@ -52,6 +55,22 @@ Scene body_scene(std::size_t triangles, bool shared_vertices) {
   s.camera.eye = {3.6, 4.2, 2.6};
   s.camera.up = {0, 0, 1};
   s.camera.fov_y = core::radians(35);
+  return s;
+}
+
+Scene volume_bench_scene(int n, bool dvr) {
+  SceneOptions o;
+  o.volume_samples = n;
+  Scene s = *builtin_scene("marschner-lobb", o);  // the isosurface, framed
+  s.name = dvr ? "dvr" : "iso";
+  if (!dvr) return s;
+  const auto& iso = dynamic_cast<const IsoSurface&>(*s.surfaces.front());
+  VolumeObject v;
+  v.volume = iso.shared_volume();
+  const auto [lo, hi] = v.volume->range();
+  v.transfer = std::make_shared<TransferFunction>(*TransferFunction::preset("hot", lo, hi));
+  s.volumes.push_back(v);
+  s.surfaces.clear();
   return s;
 }
 

@@ -189,6 +189,14 @@ TEST(CliBench, WritesRecordsForEveryRow) {
     EXPECT_NE(json.find(key), std::string::npos) << key;
   EXPECT_EQ(std::count(json.begin(), json.end(), '{'), 5);  // phong, cycle lut, cycle direct, hatched, cycle+aa
   EXPECT_NE(r.out.find("x Phong"), std::string::npos);
+  // The volume scenarios: phong, cycle and hatched each.
+  const CliResult v = run_cycleshade({"bench", "--backend", "cpu", "--scenario", "iso,dvr", "--volume-samples", "16", "--size",
+                                      "32x32", "--frames", "1", "--warmup", "0", "--json", (dir / "v.json").string()});
+  ASSERT_EQ(v.exit_code, 0) << v.err;
+  std::ifstream vin(dir / "v.json");
+  const std::string vjson((std::istreambuf_iterator<char>(vin)), {});
+  EXPECT_EQ(std::count(vjson.begin(), vjson.end(), '{'), 6);
+  EXPECT_NE(vjson.find("\"dvr\""), std::string::npos);
 }
 
 TEST(CliBench, BadValuesAreNamed) {
@@ -196,7 +204,8 @@ TEST(CliBench, BadValuesAreNamed) {
            {{"--scenario", "teapot"}, "unknown scenario 'teapot'"},
            {{"--frames", "-1"}, "--frames"},
            {{"--size", "0x0"}, "--size"},
-           {{"--big-triangles", "1"}, "--big-triangles"}}) {
+           {{"--big-triangles", "1"}, "--big-triangles"},
+           {{"--volume-samples", "1"}, "--volume-samples: 2 to 1024"}}) {
     std::vector<std::string> full{"bench", "--backend", "cpu"};
     full.insert(full.end(), args.begin(), args.end());
     const CliResult r = run_cycleshade(full);

@@ -17,4 +17,9 @@ namespace cs::geom {
 
 inline constexpr std::size_t kPaperCarTriangles = 1143796;
 
+// The volume scenarios (the paper's Fig. 9c is a 256^3 CT scan): the Marschner-Lobb signal
+// on n^3 samples, as its isosurface at 0.5 (`dvr` false) or by DVR through the "hot"
+// transfer function over its range.
+[[nodiscard]] Scene volume_bench_scene(int n, bool dvr);
+
 }  // namespace cs::geom

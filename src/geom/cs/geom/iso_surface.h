@@ -19,6 +19,7 @@ class IsoSurface final : public AnalyticSurface {
   [[nodiscard]] Bounds bounds() const override { return volume_->bounds(); }
   [[nodiscard]] double iso() const { return iso_; }
   [[nodiscard]] const ScalarVolume& volume() const { return *volume_; }
+  [[nodiscard]] std::shared_ptr<const ScalarVolume> shared_volume() const { return volume_; }
   // params[0..2]: the rows of world_to_index (affine); [3]: dims, iso; [4].x: the step.
   [[nodiscard]] std::optional<ShaderForm> shader_form() const override;
 
