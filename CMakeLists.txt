@@ -57,7 +57,8 @@ endif()
 # installs Debian's libvtk9-dev; builds go on without).
 option(CS_WITH_VTK "Read unstructured grids (.vtu) through VTK" ON)
 if(CS_WITH_VTK)
-  find_package(VTK QUIET COMPONENTS CommonCore CommonDataModel IOXML IOLegacy FiltersCore FiltersFlowPaths FiltersVerdict)
+  find_package(VTK QUIET COMPONENTS CommonCore CommonDataModel IOXML IOLegacy FiltersCore FiltersFlowPaths FiltersVerdict
+               OPTIONAL_COMPONENTS RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2)
   if(NOT VTK_FOUND)
     message(STATUS "VTK not found: unstructured grids are off (scripts/install-deps installs it)")
     set(CS_WITH_VTK OFF)

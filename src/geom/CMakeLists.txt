@@ -12,6 +12,7 @@ add_library(cs_geom
   polyline_tangents.cpp
   scalar_volume.cpp
   iso_surface.cpp
+  brick_mask.cpp
   transfer_function.cpp)
 add_library(cs::geom ALIAS cs_geom)
 target_include_directories(cs_geom PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -9,46 +9,20 @@
 
 namespace cs::geom {
 
+namespace {
+const ScalarVolume& checked(const std::shared_ptr<const ScalarVolume>& v) {
+  if (!v) throw std::invalid_argument("an isosurface needs a volume");
+  return *v;
+}
+}  // namespace
+
 IsoSurface::IsoSurface(std::shared_ptr<const ScalarVolume> volume, double iso, double step)
-    : volume_(std::move(volume)), iso_(iso), step_(step) {
-  if (!volume_) throw std::invalid_argument("an isosurface needs a volume");
+    : volume_(std::move(volume)),
+      iso_(iso),
+      step_(step),
+      crossing_(checked(volume_), [iso](float lo, float hi) { return lo <= iso && hi >= iso; }) {
   if (!std::isfinite(iso)) throw std::invalid_argument("the iso value must be finite");
   if (!(step > 0 && step <= 1)) throw std::invalid_argument("the isosurface step must be in (0, 1] voxels");
-  const glm::ivec3 n = volume_->dims();
-  bricks_ = (n - 2) / kBrick + 1;
-  crossing_.assign(static_cast<std::size_t>(bricks_.x) * bricks_.y * bricks_.z, 0);
-  const auto& v = volume_->values();
-  for (int bz = 0; bz < bricks_.z; ++bz)
-    for (int by = 0; by < bricks_.y; ++by)
-      for (int bx = 0; bx < bricks_.x; ++bx) {
-        float lo = INFINITY, hi = -INFINITY;
-        for (int k = bz * kBrick; k <= std::min(n.z - 1, (bz + 1) * kBrick); ++k)
-          for (int j = by * kBrick; j <= std::min(n.y - 1, (by + 1) * kBrick); ++j)
-            for (int i = bx * kBrick; i <= std::min(n.x - 1, (bx + 1) * kBrick); ++i) {
-              const float s = v[(static_cast<std::size_t>(k) * n.y + j) * n.x + i];
-              lo = std::min(lo, s);
-              hi = std::max(hi, s);
-            }
-        crossing_[(static_cast<std::size_t>(bz) * bricks_.y + by) * bricks_.x + bx] = lo <= iso_ && hi >= iso_ ? 1 : 0;
-      }
-}
-
-bool IsoSurface::may_cross(const Vec3& g) const {
-  const glm::ivec3 b = glm::clamp(glm::ivec3(glm::floor(g / double(kBrick))), glm::ivec3(0), bricks_ - 1);
-  return crossing_[(static_cast<std::size_t>(b.z) * bricks_.y + b.y) * bricks_.x + b.x] != 0;
-}
-
-// The ray parameter where the ray o + t d leaves the brick holding o + t d.
-double IsoSurface::brick_exit(const Vec3& o, const Vec3& d, double t) const {
-  const Vec3 g = o + t * d;
-  const glm::ivec3 b = glm::clamp(glm::ivec3(glm::floor(g / double(kBrick))), glm::ivec3(0), bricks_ - 1);
-  double exit = INFINITY;
-  for (int a = 0; a < 3; ++a) {
-    if (std::abs(d[a]) < 1e-300) continue;
-    const double face = (d[a] > 0 ? b[a] + 1 : b[a]) * double(kBrick);
-    exit = std::min(exit, (face - o[a]) / d[a]);
-  }
-  return exit;
 }
 
 std::optional<ShaderForm> IsoSurface::shader_form() const {
@@ -94,8 +68,8 @@ std::optional<SurfaceHit> IsoSurface::intersect(const Ray& ray, double t_min, do
     // A brick without the surface: jump to the last sample inside it. The samples stay on
     // the same lattice lo + k dt as without skipping (all those skipped lie on one side of
     // iso), so the first crossing found is the same, and so is gl's (iso_volume.glsl).
-    if (!may_cross(o + t_prev * d)) {
-      const double exit = brick_exit(o, d, t_prev);
+    if (!crossing_.matters(o + t_prev * d)) {
+      const double exit = crossing_.exit(o, d, t_prev);
       if (exit >= hi) return std::nullopt;
       const double last = lo + std::floor((exit - lo) / dt) * dt;
       if (last > t_prev + 0.5 * dt) {

@@ -45,4 +45,13 @@ TransferFunction::Sample TransferFunction::at(double value) const {
   return {points_.back().rgb, points_.back().opacity};
 }
 
+double TransferFunction::max_opacity(double lo, double hi) const {
+  // Piecewise linear: the maximum is at an end or at a control point between them.
+  double m = std::max(at(lo).opacity, at(hi).opacity);
+  const double a = (lo - lo_) / (hi_ - lo_), b = (hi - lo_) / (hi_ - lo_);
+  for (const TransferPoint& p : points_)
+    if (p.at >= a && p.at <= b) m = std::max(m, p.opacity);
+  return m;
+}
+
 }  // namespace cs::geom

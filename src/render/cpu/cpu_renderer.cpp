@@ -159,6 +159,7 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
   std::vector<float> curve_depth(scene.volumes.empty() ? 0 : pixels, INFINITY);
   draw_curves(frame, depth, scene, s, model, curve_depth.empty() ? nullptr : &curve_depth);
   if (scene.volumes.empty()) return frame;
+  const VolumePass volumes(scene, model, light, cf.up);
   tbb::parallel_for(tbb::blocked_range<int>(0, s.height), [&](const tbb::blocked_range<int>& rows) {
     for (int y = rows.begin(); y < rows.end(); ++y)
       for (int x = 0; x < s.width; ++x) {
@@ -170,7 +171,7 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
           const geom::Ray ray = primary_ray(s.camera, cf, s.width, s.height, x + ox, y + oy);
           const double t_curve = curve_depth[pixel] / glm::dot(ray.direction, -cf.back);
           const double t_limit = std::min(nearest_hit(scene, meshes, ray, exact).t, t_curve);
-          sum += composite_volumes(scene, ray, t_limit, behind, model, light, cf.up, volume_jitter(x, y, k));
+          sum += volumes.composite(ray, t_limit, behind, volume_jitter(x, y, k));
         }
         const core::Rgb c = sum / static_cast<double>(s.spp);
         for (int ch = 0; ch < 3; ++ch) frame.rgb[3 * pixel + ch] = static_cast<float>(c[ch]);

@@ -32,13 +32,24 @@ double smoothstep(double a, double b, double x) {
 
 }  // namespace
 
-core::Rgb composite_volumes(const geom::Scene& scene, const geom::Ray& ray, double t_limit, const core::Rgb& behind,
-                            const core::ShadingModel& model, const core::Vec3& light, const core::Vec3& up,
-                            double jitter) {
+VolumePass::VolumePass(const geom::Scene& scene, const core::ShadingModel& model, const core::Vec3& light,
+                       const core::Vec3& up)
+    : scene_(scene), model_(model), light_(light), up_(up) {
+  for (const geom::VolumeObject& vo : scene.volumes) {
+    if (vo.mode != geom::VolumeMode::Dvr) {
+      opaque_.emplace_back();
+      continue;
+    }
+    const geom::TransferFunction& tf = *vo.transfer;
+    opaque_.emplace_back(std::in_place, *vo.volume, [&tf](float lo, float hi) { return tf.max_opacity(lo, hi) > 0; });
+  }
+}
+
+core::Rgb VolumePass::composite(const geom::Ray& ray, double t_limit, const core::Rgb& behind, double jitter) const {
   core::Rgb out = behind;
   // Front to back over the volumes in order (each composited over what lies behind it).
-  for (auto it = scene.volumes.rbegin(); it != scene.volumes.rend(); ++it) {
-    const geom::VolumeObject& vo = *it;
+  for (std::size_t vi = scene_.volumes.size(); vi-- > 0;) {
+    const geom::VolumeObject& vo = scene_.volumes[vi];
     const geom::ScalarVolume& v = *vo.volume;
     const glm::dmat4& m = v.world_to_index();
     const core::Vec3 o(m * glm::dvec4(ray.origin, 1)), d(m * glm::dvec4(ray.direction, 0));
@@ -56,12 +67,18 @@ core::Rgb composite_volumes(const geom::Scene& scene, const geom::Ray& ray, doub
       out = glm::max(out, tf.at(best).rgb);
       continue;
     }
+    const geom::BrickMask& opaque = *opaque_[vi];
     core::Rgb colour{0};
     double alpha = 0;
     // A start jittered within the first step: neighbouring rays sample at other depths, so
     // no wood-grain rings of equal sampling show.
-    for (double t = lo + jitter * dt; t <= hi && alpha < 0.995; t += dt) {
+    const double start = lo + jitter * dt;
+    for (double k = 0, t = start; t <= hi && alpha < 0.995; t = start + ++k * dt) {
       const core::Vec3 g = o + t * d;
+      if (!opaque.matters(g)) {  // on to the first sample of the lattice past the brick
+        k = std::max(k, std::ceil((opaque.exit(o, d, t) - start) / dt) - 1);
+        continue;
+      }
       const auto s = v.at_index(g);
       if (!s) continue;
       const geom::TransferFunction::Sample c = tf.at(*s);
@@ -74,7 +91,7 @@ core::Rgb composite_volumes(const geom::Scene& scene, const geom::Ray& ray, doub
         const core::Vec3 view = -ray.direction;
         core::Vec3 n = glm::normalize(grad);
         if (glm::dot(n, view) < 0) n = -n;
-        shaded = (1 - w) * c.rgb + w * model.shade({n, light, view, up}, {}, false, c.rgb).colour;
+        shaded = (1 - w) * c.rgb + w * model_.shade({n, light_, view, up_}, {}, false, c.rgb).colour;
       }
       colour += (1 - alpha) * a * shaded;
       alpha += (1 - alpha) * a;

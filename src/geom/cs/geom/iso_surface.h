@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cs/geom/analytic_surface.h"
+#include "cs/geom/brick_mask.h"
 #include "cs/geom/scalar_volume.h"
 
 namespace cs::geom {
@@ -24,17 +25,11 @@ class IsoSurface final : public AnalyticSurface {
   [[nodiscard]] std::optional<ShaderForm> shader_form() const override;
 
  private:
-  // Empty-space skipping: bricks of kBrick voxels whose samples all lie on one side of the
-  // iso value cannot hold the surface (trilinear values stay within their corners'), so rays
-  // jump across them.
-  static constexpr int kBrick = 8;
-  [[nodiscard]] bool may_cross(const Vec3& g) const;
-  [[nodiscard]] double brick_exit(const Vec3& o, const Vec3& d, double t) const;
-
   std::shared_ptr<const ScalarVolume> volume_;
   double iso_, step_;
-  glm::ivec3 bricks_{0};
-  std::vector<unsigned char> crossing_;  // per brick: 1 if its samples straddle iso
+  // Empty-space skipping: bricks whose samples all lie on one side of the iso value cannot
+  // hold the surface, so rays jump across them.
+  BrickMask crossing_;
 };
 
 }  // namespace cs::geom

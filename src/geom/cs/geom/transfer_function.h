@@ -32,6 +32,8 @@ class TransferFunction {
     double opacity;
   };
   [[nodiscard]] Sample at(double value) const;
+  // The largest opacity over the values [lo, hi] (DVR's empty-space skipping).
+  [[nodiscard]] double max_opacity(double lo, double hi) const;
   [[nodiscard]] double lo() const { return lo_; }
   [[nodiscard]] double hi() const { return hi_; }
   [[nodiscard]] const std::vector<TransferPoint>& points() const { return points_; }
