@@ -58,7 +58,7 @@ endif()
 option(CS_WITH_VTK "Read unstructured grids (.vtu) through VTK" ON)
 if(CS_WITH_VTK)
   find_package(VTK QUIET COMPONENTS CommonCore CommonDataModel IOXML IOLegacy FiltersCore FiltersFlowPaths FiltersVerdict
-               OPTIONAL_COMPONENTS RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2)
+               OPTIONAL_COMPONENTS RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2 IOImage)
   if(NOT VTK_FOUND)
     message(STATUS "VTK not found: unstructured grids are off (scripts/install-deps installs it)")
     set(CS_WITH_VTK OFF)

@@ -16,10 +16,10 @@ if(TARGET cs::ugrid)
   cs_set_warnings(flow_vs_vtk_benchmark)
 endif()
 
-if(TARGET cs::ugrid AND TARGET VTK::RenderingVolumeOpenGL2)
+if(TARGET cs::ugrid AND TARGET VTK::RenderingVolumeOpenGL2 AND TARGET VTK::IOImage)
   # Volumes on our gl backend next to VTK's GPU volume mapper (docs/benchmarks.md).
   add_executable(volume_vs_vtk_benchmark volume_vs_vtk_benchmark.cpp)
-  target_link_libraries(volume_vs_vtk_benchmark PRIVATE cs::render benchmark::benchmark_main
+  target_link_libraries(volume_vs_vtk_benchmark PRIVATE cs::render cs::io benchmark::benchmark_main VTK::IOImage
     VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume
     VTK::RenderingVolumeOpenGL2)
   vtk_module_autoinit(TARGETS volume_vs_vtk_benchmark MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)

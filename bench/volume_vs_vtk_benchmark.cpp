@@ -3,12 +3,16 @@
 // camera, transfer function and step, in one run: DVR through the "hot" transfer function
 // and the isosurface at 0.5. VTK renders through GLX, so run it under Xvfb:
 //   xvfb-run -s "-screen 0 1280x1280x24" build/bench/volume_vs_vtk_benchmark
-// On a machine without a GPU both run on Mesa's llvmpipe (see docs/benchmarks.md).
+// On a machine without a GPU both run on Mesa's llvmpipe (see docs/benchmarks.md). With
+// CS_BENCH_IMAGES=DIR each case also writes its frame there as PNG (to see that both draw
+// the same view).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <memory>
+#include <string>
 
 #include <vtkColorTransferFunction.h>
 #include <vtkContourValues.h>
@@ -23,10 +27,13 @@
 #include <vtkCamera.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
+#include <vtkPNGWriter.h>
+#include <vtkWindowToImageFilter.h>
 
 #include <cs/core/presets.h>
 #include <cs/geom/benchmark_scenes.h>
 #include <cs/geom/iso_surface.h>
+#include <cs/io/image_writers.h>
 #include <cs/render/renderer.h>
 
 namespace {
@@ -64,13 +71,16 @@ cs::render::RenderSettings settings(const cs::geom::Scene& scene, const char* pr
   return s;
 }
 
-void ours(benchmark::State& state, bool dvr, const char* preset) {
+void ours(benchmark::State& state, bool dvr, const char* preset, const char* name) {
   const Case& c = the_case();
   static const auto gl = cs::render::make_renderer("gl");
   const cs::geom::Scene& scene = dvr ? c.dvr : c.iso;
   const cs::render::RenderSettings s = settings(scene, preset);
   for (auto _ : state) state.SetIterationTime(gl->seconds_per_frame(scene, s, 1, 1));
   state.SetLabel(gl->device());
+  if (const char* dir = std::getenv("CS_BENCH_IMAGES"))
+    cs::io::write_png(std::string(dir) + "/ours-" + name + ".png", kSize, kSize,
+                      gl->render(scene, s).rgb);
 }
 
 // VTK with the same camera, opacity per voxel of path (the unit distance one voxel), the
@@ -126,15 +136,24 @@ void vtk_gpu_mapper(benchmark::State& state, bool dvr) {
     state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   state.SetLabel("vtkGPUVolumeRayCastMapper");
+  if (const char* dir = std::getenv("CS_BENCH_IMAGES")) {
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(window);
+    vtkNew<vtkPNGWriter> png;
+    png->SetInputConnection(grab->GetOutputPort());
+    png->SetFileName((std::string(dir) + (dvr ? "/vtk-dvr.png" : "/vtk-iso.png")).c_str());
+    png->Write();
+  }
 }
 
 }  // namespace
 
-BENCHMARK_CAPTURE(ours, dvr_phong, true, "phong")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK_CAPTURE(ours, dvr_cycle, true, "default")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK_CAPTURE(ours, dvr_hatched, true, "hatched")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+// VTK first: its GLX context cannot be made current once our EGL one has been (Mesa).
 BENCHMARK_CAPTURE(vtk_gpu_mapper, dvr_phong, true)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK_CAPTURE(ours, iso_phong, false, "phong")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK_CAPTURE(ours, iso_cycle, false, "default")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK_CAPTURE(ours, iso_hatched, false, "hatched")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(vtk_gpu_mapper, iso_phong, false)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(ours, dvr_phong, true, "phong", "dvr-phong")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(ours, dvr_cycle, true, "default", "dvr-cycle")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(ours, dvr_hatched, true, "hatched", "dvr-hatched")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(ours, iso_phong, false, "phong", "iso-phong")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(ours, iso_cycle, false, "default", "iso-cycle")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(ours, iso_hatched, false, "hatched", "iso-hatched")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);

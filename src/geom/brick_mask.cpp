@@ -49,4 +49,8 @@ double BrickMask::exit(const Vec3& o, const Vec3& d, double t) const {
 
 std::size_t BrickMask::marked() const { return static_cast<std::size_t>(std::count(mask_.begin(), mask_.end(), 1)); }
 
+BrickMask opaque_bricks(const ScalarVolume& volume, const TransferFunction& tf) {
+  return BrickMask(volume, [&tf](float lo, float hi) { return tf.max_opacity(lo, hi) > 0; });
+}
+
 }  // namespace cs::geom

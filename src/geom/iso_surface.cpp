@@ -71,7 +71,8 @@ std::optional<SurfaceHit> IsoSurface::intersect(const Ray& ray, double t_min, do
     if (!crossing_.matters(o + t_prev * d)) {
       const double exit = crossing_.exit(o, d, t_prev);
       if (exit >= hi) return std::nullopt;
-      const double last = lo + std::floor((exit - lo) / dt) * dt;
+      // (Rounded down a little, so gl's float finds the same sample or one before it.)
+      const double last = lo + std::floor((exit - lo) / dt - 1e-3) * dt;
       if (last > t_prev + 0.5 * dt) {
         t_prev = last;
         prev = f(t_prev);

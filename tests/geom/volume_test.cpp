@@ -3,6 +3,7 @@
 // the unit sphere; Marschner-Lobb's at 0.5 against the closed-form signal.
 #include <cs/geom/iso_surface.h>
 #include <cs/geom/scalar_volume.h>
+#include <cs/geom/transfer_function.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -103,6 +104,18 @@ TEST(ScalarVolume, IntegerCodingFindsCodesOfEightAndSixteenBits) {
   EXPECT_FALSE(volume({0.25, 0.5, 100.75, 0, 1, 2, 3, 4}));  // without the step: not integers
   EXPECT_FALSE(volume({0, 70000, 1, 2, 3, 4, 5, 6}));          // beyond 16 bits
   EXPECT_FALSE(volume({0, 0.5f, 1, 2, 3, 4, 5, 6}));
+}
+
+TEST(TransferFunction, MaxOpacityOverARangeIsTheLargestOfDenseSamples) {
+  // A transparent start, a peak in the middle, a plateau at the end, over the window [10, 20].
+  const TransferFunction tf({{0, {0, 0, 0}, 0}, {0.3, {1, 0, 0}, 0}, {0.5, {1, 1, 0}, 0.8}, {0.7, {1, 1, 1}, 0.1}, {1, {1, 1, 1}, 0.1}},
+                            10, 20);
+  for (const auto& [lo, hi] : std::vector<std::pair<double, double>>{{10, 12.9}, {10, 13.5}, {14.2, 14.8}, {16, 25}, {0, 30}, {4, 9}}) {
+    double dense = 0;
+    for (int i = 0; i <= 10000; ++i) dense = std::max(dense, tf.at(lo + (hi - lo) * i / 10000.0).opacity);
+    EXPECT_NEAR(tf.max_opacity(lo, hi), dense, 1e-3) << lo << " " << hi;
+  }
+  EXPECT_EQ(tf.max_opacity(10, 12.9), 0);  // wholly transparent: skipped by DVR
 }
 
 TEST(IsoSurface, TheSphereDistanceFieldGivesTheUnitSphere) {

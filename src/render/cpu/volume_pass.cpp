@@ -40,8 +40,7 @@ VolumePass::VolumePass(const geom::Scene& scene, const core::ShadingModel& model
       opaque_.emplace_back();
       continue;
     }
-    const geom::TransferFunction& tf = *vo.transfer;
-    opaque_.emplace_back(std::in_place, *vo.volume, [&tf](float lo, float hi) { return tf.max_opacity(lo, hi) > 0; });
+    opaque_.emplace_back(geom::opaque_bricks(*vo.volume, *vo.transfer));
   }
 }
 
@@ -76,7 +75,8 @@ core::Rgb VolumePass::composite(const geom::Ray& ray, double t_limit, const core
     for (double k = 0, t = start; t <= hi && alpha < 0.995; t = start + ++k * dt) {
       const core::Vec3 g = o + t * d;
       if (!opaque.matters(g)) {  // on to the first sample of the lattice past the brick
-        k = std::max(k, std::ceil((opaque.exit(o, d, t) - start) / dt) - 1);
+        // (Rounded down a little, as volume.frag's float does, never past a sample that counts.)
+        k = std::max(k, std::ceil((opaque.exit(o, d, t) - start) / dt - 1e-3) - 1);
         continue;
       }
       const auto s = v.at_index(g);

@@ -197,7 +197,7 @@ MeshBuffers upload_curves(const std::vector<std::vector<core::Vec3>>& curves,
 // A volume's samples on the GPU (volume_sampling.glsl): as integer codes where they are
 // (8 or 16 bits a sample, geom::integer_coding), else floats; its stored gradients if any.
 struct VolumeTextures {
-  GLuint samples = 0, codes = 0, gradients = 0;
+  GLuint samples = 0, codes = 0, gradients = 0, bricks = 0;
   float coding[4] = {0, 1, 0, 0};  // as volume_coding
 };
 
@@ -227,7 +227,8 @@ std::vector<Code> codes_of(const geom::ScalarVolume& v, const geom::IntegerCodin
   return out;
 }
 
-VolumeTextures upload_volume(const geom::ScalarVolume& v) {
+// `bricks`: the bricks rays must not skip (nullptr: none are skipped).
+VolumeTextures upload_volume(const geom::ScalarVolume& v, const geom::BrickMask* bricks) {
   GLint max_3d = 0;
   glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max_3d);
   const glm::ivec3 n = v.dims();
@@ -246,6 +247,9 @@ VolumeTextures upload_volume(const geom::ScalarVolume& v) {
     t.coding[3] = 1;
     t.gradients = texture_3d(n, GL_RGB32F, GL_RGB, GL_FLOAT, v.stored_gradients().data());
   }
+  const unsigned char all = 1;
+  t.bricks = bricks ? texture_3d(bricks->dims(), GL_R8UI, GL_RED_INTEGER, GL_UNSIGNED_BYTE, bricks->marks().data())
+                    : texture_3d({1, 1, 1}, GL_R8UI, GL_RED_INTEGER, GL_UNSIGNED_BYTE, &all);
   return t;
 }
 
@@ -253,12 +257,13 @@ void bind_volume(const GlProgram& p, const VolumeTextures& t) {
   glBindTextureUnit(3, t.samples);
   glBindTextureUnit(4, t.codes);
   glBindTextureUnit(5, t.gradients);
+  glBindTextureUnit(8, t.bricks);
   glUniform4fv(p.uniform("volume_coding"), 1, t.coding);
 }
 
 void release(VolumeTextures& t) {
-  const GLuint all[] = {t.samples, t.codes, t.gradients};
-  glDeleteTextures(3, all);
+  const GLuint all[] = {t.samples, t.codes, t.gradients, t.bricks};
+  glDeleteTextures(4, all);
 }
 
 // A transfer function's control points (volume.frag's transfer_at): row 0 colour and
@@ -287,6 +292,7 @@ void bind_volume_samplers(const GlProgram& p) {
   glUniform1i(p.uniform("volume_samples"), 3);
   glUniform1i(p.uniform("volume_codes"), 4);
   glUniform1i(p.uniform("volume_gradients"), 5);
+  glUniform1i(p.uniform("volume_bricks"), 8);
 }
 
 }  // namespace
@@ -352,10 +358,17 @@ class GlRenderer::Prepared {
       forms_.push_back(*f);
       // An isosurface's samples as 3D textures (none for other surfaces).
       VolumeTextures textures;
-      if (const auto* iso = dynamic_cast<const geom::IsoSurface*>(surface.get())) textures = upload_volume(iso->volume());
+      if (const auto* iso = dynamic_cast<const geom::IsoSurface*>(surface.get()))
+        textures = upload_volume(iso->volume(), &iso->crossing_bricks());
       surface_volumes_.push_back(textures);
     }
-    for (const geom::VolumeObject& v : scene.volumes) volumes_.push_back({&v, upload_volume(*v.volume), upload_transfer(*v.transfer)});
+    for (const geom::VolumeObject& v : scene.volumes) {
+      // DVR skips the bricks where the transfer function is nowhere opaque, as the cpu does.
+      std::optional<geom::BrickMask> opaque;
+      if (v.mode == geom::VolumeMode::Dvr)
+        opaque = geom::opaque_bricks(*v.volume, *v.transfer);
+      volumes_.push_back({&v, upload_volume(*v.volume, opaque ? &*opaque : nullptr), upload_transfer(*v.transfer)});
+    }
     cf_ = camera_frame(s.camera);
     light_ = world_light(s.light, cf_);
     std::tie(near_, far_) = depth_range(scene, s.camera, cf_);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cs/geom/scalar_volume.h"
+#include "cs/geom/transfer_function.h"
 
 namespace cs::geom {
 
@@ -23,11 +24,17 @@ class BrickMask {
   [[nodiscard]] double exit(const Vec3& o, const Vec3& d, double t) const;
   [[nodiscard]] std::size_t marked() const;
   [[nodiscard]] std::size_t bricks() const { return mask_.size(); }
+  // Bricks an axis and the marks (x fastest, 1: matters), for the GPU's copy.
+  [[nodiscard]] const glm::ivec3& dims() const { return bricks_; }
+  [[nodiscard]] const std::vector<unsigned char>& marks() const { return mask_; }
 
  private:
   [[nodiscard]] glm::ivec3 brick_of(const Vec3& g) const;
   glm::ivec3 bricks_{0};
   std::vector<unsigned char> mask_;
 };
+
+// DVR's bricks: those where `tf` is anywhere opaque over the samples' range.
+[[nodiscard]] BrickMask opaque_bricks(const ScalarVolume& volume, const TransferFunction& tf);
 
 }  // namespace cs::geom

@@ -21,6 +21,8 @@ class IsoSurface final : public AnalyticSurface {
   [[nodiscard]] double iso() const { return iso_; }
   [[nodiscard]] const ScalarVolume& volume() const { return *volume_; }
   [[nodiscard]] std::shared_ptr<const ScalarVolume> shared_volume() const { return volume_; }
+  // The bricks that may hold the surface (gl skips the others as the cpu does).
+  [[nodiscard]] const BrickMask& crossing_bricks() const { return crossing_; }
   // params[0..2]: the rows of world_to_index (affine); [3]: dims, iso; [4].x: the step.
   [[nodiscard]] std::optional<ShaderForm> shader_form() const override;
 

@@ -19,6 +19,18 @@ bool hit_iso_volume(vec3 wo, vec3 wd, out float t, out vec3 n) {
   bool have_prev = volume_inside(o + lo * d, dims);
   float f_prev = have_prev ? volume_value(o + lo * d, dims) - iso : 0.0;
   for (int i = 0; i < 20000 && t_prev < hi; ++i) {
+    // Bricks without the surface are skipped along the same lattice as on the cpu.
+    if (!brick_matters(o + t_prev * d)) {
+      float e = brick_exit(o, d, t_prev);
+      if (e >= hi) return false;
+      float last = lo + floor((e - lo) / dt - 1e-3) * dt;
+      if (last > t_prev + 0.5 * dt) {
+        t_prev = last;
+        have_prev = volume_inside(o + t_prev * d, dims);
+        f_prev = have_prev ? volume_value(o + t_prev * d, dims) - iso : 0.0;
+        continue;
+      }
+    }
     float tc = min(t_prev + dt, hi);
     vec3 g = o + tc * d;
     bool inside = volume_inside(g, dims);

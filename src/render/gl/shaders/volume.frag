@@ -72,8 +72,15 @@ void main() {
   float window = transfer_window.y - transfer_window.x;
   vec3 colour = vec3(0.0);
   float alpha = 0.0;
-  for (float t = lo + jitter * dt; t <= hi && alpha < 0.995; t += dt) {
+  float start = lo + jitter * dt;
+  for (int k = 0; k < 1000000 && alpha < 0.995; ++k) {
+    float t = start + float(k) * dt;
+    if (t > hi) break;
     vec3 g = o + t * d;
+    if (!brick_matters(g)) {  // a transparent brick: on to the lattice's first sample past it
+      k = max(k, int(ceil((brick_exit(o, d, t) - start) / dt - 1e-3)) - 1);
+      continue;
+    }
     if (!volume_inside(g, volume_dims)) continue;
     vec4 c = transfer_at(volume_value(g, volume_dims));
     if (c.a <= 0.0) continue;

@@ -7,6 +7,25 @@ uniform sampler3D volume_samples;    // unit 3
 uniform usampler3D volume_codes;     // unit 4
 uniform sampler3D volume_gradients;  // unit 5
 uniform vec4 volume_coding;          // x: 1 codes, 0 floats; y: scale; z: offset; w: 1 stored gradients
+uniform usampler3D volume_bricks;    // unit 8: geom::BrickMask's marks, one texel a brick of 8^3 cells
+
+// Whether the brick holding index point g matters to the ray (geom::BrickMask::matters).
+bool brick_matters(vec3 g) {
+  ivec3 n = textureSize(volume_bricks, 0);
+  return texelFetch(volume_bricks, clamp(ivec3(floor(g / 8.0)), ivec3(0), n - 1), 0).r != 0u;
+}
+
+// Where the ray o + t d leaves the brick holding o + t d (geom::BrickMask::exit).
+float brick_exit(vec3 o, vec3 d, float t) {
+  ivec3 b = clamp(ivec3(floor((o + t * d) / 8.0)), ivec3(0), textureSize(volume_bricks, 0) - 1);
+  float out_t = 1e30;
+  for (int a = 0; a < 3; ++a) {
+    if (abs(d[a]) < 1e-30) continue;
+    float face = float(d[a] > 0.0 ? b[a] + 1 : b[a]) * 8.0;
+    out_t = min(out_t, (face - o[a]) / d[a]);
+  }
+  return out_t;
+}
 
 float volume_texel(ivec3 c, ivec3 n) {
   c = clamp(c, ivec3(0), n - 1);
