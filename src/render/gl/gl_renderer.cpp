@@ -197,21 +197,22 @@ MeshBuffers upload_curves(const std::vector<std::vector<core::Vec3>>& curves,
 // A volume's samples on the GPU (volume_sampling.glsl): as integer codes where they are
 // (8 or 16 bits a sample, geom::integer_coding), else floats; its stored gradients if any.
 struct VolumeTextures {
-  GLuint samples = 0, codes = 0, gradients = 0, bricks = 0;
-  float coding[4] = {0, 1, 0, 0};  // as volume_coding
+  GLuint samples = 0, gradients = 0, bricks = 0;
+  float coding[4] = {1, 0, 0, 0};  // as volume_coding
 };
 
 // A 3D texture of n texels of `format`, filled from `data` (`layout`, `type`), or an error
 // naming what did not fit.
-GLuint texture_3d(const glm::ivec3& n, GLenum format, GLenum layout, GLenum type, const void* data) {
+GLuint texture_3d(const glm::ivec3& n, GLenum format, GLenum layout, GLenum type, const void* data, bool linear = false) {
   GLuint t = 0;
   glCreateTextures(GL_TEXTURE_3D, 1, &t);
   glTextureStorage3D(t, 1, format, n.x, n.y, n.z);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows of odd widths of bytes are packed
   glTextureSubImage3D(t, 0, 0, 0, 0, n.x, n.y, n.z, layout, type, data);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, linear ? GL_LINEAR : GL_NEAREST);
+  glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, linear ? GL_LINEAR : GL_NEAREST);
+  for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) glTextureParameteri(t, wrap, GL_CLAMP_TO_EDGE);
   if (glGetError() == GL_OUT_OF_MEMORY) {
     glDeleteTextures(1, &t);
     throw std::runtime_error("the volume's " + std::to_string(n.x) + "x" + std::to_string(n.y) + "x" +
@@ -236,16 +237,16 @@ VolumeTextures upload_volume(const geom::ScalarVolume& v, const geom::BrickMask*
     throw std::runtime_error("the volume's " + std::to_string(n.x) + "x" + std::to_string(n.y) + "x" + std::to_string(n.z) +
                              " samples exceed the GL limit of " + std::to_string(max_3d) + " an axis (use --backend cpu)");
   VolumeTextures t;
-  if (const auto c = geom::integer_coding(v)) {
-    t.coding[0] = 1, t.coding[1] = static_cast<float>(c->scale), t.coding[2] = static_cast<float>(c->offset);
-    t.codes = c->bits == 8 ? texture_3d(n, GL_R8UI, GL_RED_INTEGER, GL_UNSIGNED_BYTE, codes_of<std::uint8_t>(v, *c).data())
-                           : texture_3d(n, GL_R16UI, GL_RED_INTEGER, GL_UNSIGNED_SHORT, codes_of<std::uint16_t>(v, *c).data());
+  if (const auto c = geom::integer_coding(v)) {  // normalised: the texel reads code / (2^bits - 1)
+    t.coding[0] = static_cast<float>(c->scale * ((1 << c->bits) - 1)), t.coding[1] = static_cast<float>(c->offset);
+    t.samples = c->bits == 8 ? texture_3d(n, GL_R8, GL_RED, GL_UNSIGNED_BYTE, codes_of<std::uint8_t>(v, *c).data(), true)
+                             : texture_3d(n, GL_R16, GL_RED, GL_UNSIGNED_SHORT, codes_of<std::uint16_t>(v, *c).data(), true);
   } else {
-    t.samples = texture_3d(n, GL_R32F, GL_RED, GL_FLOAT, v.values().data());
+    t.samples = texture_3d(n, GL_R32F, GL_RED, GL_FLOAT, v.values().data(), true);
   }
   if (!v.stored_gradients().empty()) {
     t.coding[3] = 1;
-    t.gradients = texture_3d(n, GL_RGB32F, GL_RGB, GL_FLOAT, v.stored_gradients().data());
+    t.gradients = texture_3d(n, GL_RGB32F, GL_RGB, GL_FLOAT, v.stored_gradients().data(), true);
   }
   const unsigned char all = 1;
   t.bricks = bricks ? texture_3d(bricks->dims(), GL_R8UI, GL_RED_INTEGER, GL_UNSIGNED_BYTE, bricks->marks().data())
@@ -255,15 +256,14 @@ VolumeTextures upload_volume(const geom::ScalarVolume& v, const geom::BrickMask*
 
 void bind_volume(const GlProgram& p, const VolumeTextures& t) {
   glBindTextureUnit(3, t.samples);
-  glBindTextureUnit(4, t.codes);
   glBindTextureUnit(5, t.gradients);
   glBindTextureUnit(8, t.bricks);
   glUniform4fv(p.uniform("volume_coding"), 1, t.coding);
 }
 
 void release(VolumeTextures& t) {
-  const GLuint all[] = {t.samples, t.codes, t.gradients, t.bricks};
-  glDeleteTextures(4, all);
+  const GLuint all[] = {t.samples, t.gradients, t.bricks};
+  glDeleteTextures(3, all);
 }
 
 // A transfer function's control points (volume.frag's transfer_at): row 0 colour and
@@ -290,7 +290,6 @@ void release(MeshBuffers& b) {
 
 void bind_volume_samplers(const GlProgram& p) {
   glUniform1i(p.uniform("volume_samples"), 3);
-  glUniform1i(p.uniform("volume_codes"), 4);
   glUniform1i(p.uniform("volume_gradients"), 5);
   glUniform1i(p.uniform("volume_bricks"), 8);
 }

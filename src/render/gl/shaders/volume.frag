@@ -59,10 +59,10 @@ void main() {
     bool any = false;
     for (float t = lo; t <= hi; t += dt) {
       vec3 g = o + t * d;
-      if (volume_inside(g, volume_dims)) best = max(best, volume_value(g, volume_dims)), any = true;
+      if (volume_inside(g, volume_dims)) best = max(best, volume_filtered(g, volume_dims)), any = true;
     }
     vec3 g = o + hi * d;
-    if (volume_inside(g, volume_dims)) best = max(best, volume_value(g, volume_dims)), any = true;
+    if (volume_inside(g, volume_dims)) best = max(best, volume_filtered(g, volume_dims)), any = true;
     if (!any) discard;
     out_colour = vec4(transfer_at(best).rgb, 0.0);  // blended by maximum; the mask keeps its value
     return;
@@ -82,11 +82,11 @@ void main() {
       continue;
     }
     if (!volume_inside(g, volume_dims)) continue;
-    vec4 c = transfer_at(volume_value(g, volume_dims));
+    vec3 gi;
+    vec4 c = transfer_at(volume_filtered_value_gradient(g, volume_dims, gi));
     if (c.a <= 0.0) continue;
     float a = 1.0 - pow(1.0 - c.a, volume_step);  // opacity is per voxel of path
     vec3 shaded = c.rgb;
-    vec3 gi = volume_index_gradient(g, volume_dims);
     float w = smoothstep(gradient_ramp.x, gradient_ramp.y, length(gi) / window);
     if (w > 0.0) {
       vec3 n = normalize(volume_world_gradient(gi, volume_to_index[0], volume_to_index[1], volume_to_index[2]));

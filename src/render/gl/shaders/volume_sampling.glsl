@@ -1,12 +1,17 @@
-// A volume's samples on the GPU, the GLSL twin of geom::ScalarVolume (scalar_volume.cpp):
-// texels read by texelFetch and interpolated here (no filtering hardware: its weights are
-// not float on every driver). The samples come as floats (R32F) or as integer codes
-// (R8UI/R16UI, value = scale * code + offset: geom::integer_coding); stored gradients
-// (Sobel or central, geom::GradientFilter) as RGB32F index-space gradients.
-uniform sampler3D volume_samples;    // unit 3
-uniform usampler3D volume_codes;     // unit 4
-uniform sampler3D volume_gradients;  // unit 5
-uniform vec4 volume_coding;          // x: 1 codes, 0 floats; y: scale; z: offset; w: 1 stored gradients
+// A volume's samples on the GPU, the GLSL twin of geom::ScalarVolume (scalar_volume.cpp).
+// The samples come as floats (R32F) or as integer codes (R8/R16 normalised: value = scale *
+// code + offset, geom::integer_coding); stored gradients (Sobel or central,
+// geom::GradientFilter) as RGB32F index-space gradients. Two ways to interpolate:
+// - volume_value, volume_index_gradient: texels read by texelFetch and interpolated here,
+//   in float on every driver, as the cpu does (isosurfaces, whose bisection and normals
+//   need it);
+// - volume_filtered_value_gradient: the texture units' trilinear filtering, one read a
+//   value (DVR, which reads seven values at every sample: 4x faster on llvmpipe). Its
+//   weights are float on llvmpipe, but 8-bit fixed point on NVIDIA GPUs (an error of at most
+//   1/512 of the change across a voxel), below DVR's own sampling error.
+uniform sampler3D volume_samples;    // unit 3, linear filtering
+uniform sampler3D volume_gradients;  // unit 5, linear filtering
+uniform vec4 volume_coding;          // x: scale, y: offset of the texel values; w: 1 stored gradients
 uniform usampler3D volume_bricks;    // unit 8: geom::BrickMask's marks, one texel a brick of 8^3 cells
 
 // Whether the brick holding index point g matters to the ray (geom::BrickMask::matters).
@@ -28,9 +33,7 @@ float brick_exit(vec3 o, vec3 d, float t) {
 }
 
 float volume_texel(ivec3 c, ivec3 n) {
-  c = clamp(c, ivec3(0), n - 1);
-  if (volume_coding.x > 0.5) return float(texelFetch(volume_codes, c, 0).r) * volume_coding.y + volume_coding.z;
-  return texelFetch(volume_samples, c, 0).r;
+  return texelFetch(volume_samples, clamp(c, ivec3(0), n - 1), 0).r * volume_coding.x + volume_coding.y;
 }
 
 bool volume_inside(vec3 g, ivec3 n) { return all(greaterThanEqual(g, vec3(0.0))) && all(lessThanEqual(g, vec3(n - 1))); }
@@ -72,6 +75,27 @@ vec3 volume_index_gradient(vec3 g, ivec3 n) {
     gi[ax] = h[ax] > l[ax] ? (volume_value(h, n) - volume_value(l, n)) / (h[ax] - l[ax]) : 0.0;
   }
   return gi;
+}
+
+// The trilinear value at g (inside the grid) by the texture unit.
+float volume_filtered(vec3 g, ivec3 n) { return texture(volume_samples, (g + 0.5) / vec3(n)).r * volume_coding.x + volume_coding.y; }
+
+// The value and index-space gradient at g (inside the grid) by the texture units: the same
+// definitions as volume_value and volume_index_gradient (the gradient's points clamped to
+// the grid, as the cpu does at its borders).
+float volume_filtered_value_gradient(vec3 g, ivec3 n, out vec3 gi) {
+  vec3 hi_corner = vec3(n - 1);
+  if (volume_coding.w > 0.5) {
+    gi = texture(volume_gradients, (clamp(g, vec3(0.0), hi_corner) + 0.5) / vec3(n)).xyz;
+  } else {
+    for (int ax = 0; ax < 3; ++ax) {
+      vec3 l = g, h = g;
+      l[ax] = max(0.0, g[ax] - 0.5);
+      h[ax] = min(hi_corner[ax], g[ax] + 0.5);
+      gi[ax] = h[ax] > l[ax] ? (volume_filtered(h, n) - volume_filtered(l, n)) / (h[ax] - l[ax]) : 0.0;
+    }
+  }
+  return volume_filtered(g, n);
 }
 
 // The world-space gradient from the index-space one: M^T with M's rows r0, r1, r2
