@@ -106,3 +106,11 @@ if(TARGET cs::ugrid)
     ugrid/vtk_interop_test.cpp
     LIBS cs::ugrid cs::io VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy)
 endif()
+
+if(TARGET cycleshade-view)
+  cs_test(view_test unit view/orbit_camera_test.cpp view/render_command_line_test.cpp LIBS cs_view)
+  # The real viewer under Xvfb with xdotool's input events.
+  cs_test(viewer_test integration view/viewer_xvfb_test.cpp LIBS cs::io)
+  target_compile_definitions(viewer_test PRIVATE CS_VIEWER_EXE="$<TARGET_FILE:cycleshade-view>")
+  add_dependencies(viewer_test cycleshade-view cycleshade)
+endif()

@@ -1,22 +1,31 @@
-add_executable(cycleshade
-  main.cpp
+# The options and what they make (scenes, render settings), shared by cycleshade and
+# cycleshade-view.
+add_library(cs_cli STATIC
   cli_values.cpp
   shading_options.cpp
-  render_command.cpp
-  plot_command.cpp
-  bench_command.cpp
+  view_options.cpp
   cad_options.cpp
-  streamlines_command.cpp
   flow_options.cpp
   curve_options.cpp
   progress.cpp
   volume_options.cpp)
-target_link_libraries(cycleshade PRIVATE cs::core cs::geom cs::flow cs::io cs::render CLI11::CLI11
+add_library(cs::cli ALIAS cs_cli)
+target_include_directories(cs_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cs_cli PUBLIC cs::core cs::geom cs::flow cs::io cs::render CLI11::CLI11
   nlohmann_json::nlohmann_json)
 if(TARGET cs::cad)
-  target_link_libraries(cycleshade PRIVATE cs::cad)
+  target_link_libraries(cs_cli PUBLIC cs::cad)
 endif()
 if(TARGET cs::ugrid)
-  target_link_libraries(cycleshade PRIVATE cs::ugrid)
+  target_link_libraries(cs_cli PUBLIC cs::ugrid)
 endif()
+cs_set_warnings(cs_cli)
+
+add_executable(cycleshade
+  main.cpp
+  render_command.cpp
+  plot_command.cpp
+  bench_command.cpp
+  streamlines_command.cpp)
+target_link_libraries(cycleshade PRIVATE cs::cli)
 cs_set_warnings(cycleshade)

@@ -328,9 +328,15 @@ struct GlRenderer::State {
   }
 };
 
-GlRenderer::GlRenderer() : context_(create_headless_context()) {
+GlRenderer::GlRenderer() : owned_(create_headless_context()), context_(owned_.get()) {
   state_ = std::make_unique<State>();
   (void)state_->programs(core::Pattern::Cycle, true);  // shader errors show at start-up
+}
+
+GlRenderer::GlRenderer(GlContext& context) : context_(&context) {
+  context_->make_current();
+  state_ = std::make_unique<State>();
+  (void)state_->programs(core::Pattern::Cycle, true);
 }
 GlRenderer::~GlRenderer() {
   if (context_) context_->make_current();

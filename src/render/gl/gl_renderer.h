@@ -13,6 +13,8 @@ class GlRenderer : public Renderer {
  public:
   // Makes its own headless context; throws std::runtime_error (see create_headless_context).
   GlRenderer();
+  // Renders in `context` (a window's, which must outlive the renderer): the viewer's.
+  explicit GlRenderer(GlContext& context);
   ~GlRenderer() override;
   [[nodiscard]] Frame render(const geom::Scene& scene, const RenderSettings& settings) override;
   [[nodiscard]] std::string backend() const override { return "gl"; }
@@ -23,7 +25,8 @@ class GlRenderer : public Renderer {
  private:
   struct State;
   class Prepared;
-  std::unique_ptr<GlContext> context_;
+  std::unique_ptr<GlContext> owned_;
+  GlContext* context_;
   std::unique_ptr<State> state_;
 };
 

@@ -1,0 +1,26 @@
+// cycleshade-view: the interactive viewer (docs/viewer.md).
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+
+#include "viewer.h"
+
+int main(int argc, char** argv) {
+  CLI::App app("cycleshade-view: turn a model and watch the cycle-shading stripes (H in the window for help)");
+  cs::view::ViewerOptions o;
+  cs::app::add_view_options(app, o.view);
+  app.add_option("--screenshot-dir", o.screenshot_dir, "Where S writes screenshots (and C names its output)")
+      ->capture_default_str();
+  for (int i = 1; i < argc; ++i) o.args.emplace_back(argv[i]);
+  try {
+    app.parse(argc, argv);
+    cs::view::run_viewer(o);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "cycleshade-view: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

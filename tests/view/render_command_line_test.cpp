@@ -1,0 +1,63 @@
+// "Copy render command": the viewer's own arguments keep what it does not change and lose
+// what it sets (camera, shading, size), which follow with the current values, exactly.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+
+#include "render_command_line.h"
+
+namespace cs::view {
+namespace {
+
+TEST(RenderCommandLine, StripsWhatTheViewerSetsAndKeepsTheRest) {
+  const std::vector<std::string> args{"part.step", "--eye", "1,2,3", "--fov=30", "--silhouettes", "--edges", "continuity",
+                                      "--spacing", "12", "--light", "0,1,1"};
+  EXPECT_EQ(without_options(args, {"--eye", "--fov", "--spacing"}, {"--silhouettes"}),
+            (std::vector<std::string>{"part.step", "--edges", "continuity", "--light", "0,1,1"}));
+  EXPECT_EQ(shell_quoted("a b"), "'a b'");
+  EXPECT_EQ(shell_quoted("it's"), "'it'\\''s'");
+  EXPECT_EQ(shell_quoted("/data/part-1.step"), "/data/part-1.step");
+}
+
+TEST(RenderCommandLine, CarriesTheViewExactly) {
+  ViewState v;
+  v.camera.eye = {0.1, -2.0 / 3, 1e-7};
+  v.camera.target = {0, 0, 0};
+  v.camera.up = {0, 0, 1};
+  v.camera.fov_y = 0.5;
+  v.shading.preset = "kinks";
+  v.shading.spacing = 7.25;
+  v.shading.silhouettes = true;
+  v.aa = false;
+  v.width = 320, v.height = 200;
+  const std::vector<std::string> out =
+      render_arguments({"--scene", "torus", "--spacing", "30", "--size", "90x90", "--screenshot-dir", "/tmp"}, v, "o.png");
+  const auto value = [&](const std::string& name) {
+    for (std::size_t i = 0; i + 1 < out.size(); ++i)
+      if (out[i] == name) return out[i + 1];
+    return std::string("(none)");
+  };
+  EXPECT_EQ(out[0], "cycleshade");
+  EXPECT_EQ(out[1], "render");
+  EXPECT_EQ(value("--scene"), "torus");
+  EXPECT_EQ(value("--spacing"), "7.25");  // the viewer's, not the 30 it was given
+  EXPECT_EQ(value("--size"), "320x200");
+  EXPECT_EQ(value("--preset"), "kinks");
+  EXPECT_EQ(value("--aa"), "off");
+  EXPECT_EQ(value("--backend"), "gl");
+  EXPECT_EQ(value("-o"), "o.png");
+  EXPECT_EQ(value("--screenshot-dir"), "(none)");
+  // Numbers read back to the same doubles.
+  const std::string eye = value("--eye");
+  EXPECT_EQ(std::strtod(eye.c_str(), nullptr), 0.1);
+  EXPECT_EQ(std::strtod(eye.substr(eye.find(',') + 1).c_str(), nullptr), -2.0 / 3);
+  EXPECT_DOUBLE_EQ(std::strtod(value("--fov").c_str(), nullptr) * 3.14159265358979323846 / 180, 0.5);
+  int spacings = 0;
+  for (const std::string& a : out) spacings += a == "--spacing";
+  EXPECT_EQ(spacings, 1);
+  EXPECT_NE(std::find(out.begin(), out.end(), "--silhouettes"), out.end());
+}
+
+}  // namespace
+}  // namespace cs::view
