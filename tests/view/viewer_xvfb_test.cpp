@@ -153,9 +153,10 @@ TEST_F(Viewer, DragTurnsTheViewAndTheCopiedCommandRendersTheSameImage) {
   ASSERT_EQ(std::system(("env -u DISPLAY " + command + " >/dev/null 2>&1").c_str()), 0) << command;
   const std::size_t o = command.rfind(" -o ");
   const io::RgbImage rendered = io::read_png(command.substr(o + 4));
-  // The same renderer on the same view: equal but for rounding (the values printed with 17
-  // digits read back exactly); 0.5 of 255 on average allows llvmpipe's thread tiling.
-  EXPECT_LT(mean_difference(after, rendered), 0.5) << command;
+  // The same renderer on the same view (the numbers printed with 17 digits read back
+  // exactly): identical here; 0.05 of 255 on average leaves room for a driver that rounds
+  // differently between runs, while a camera 2% further away already differs by 0.53.
+  EXPECT_LT(mean_difference(after, rendered), 0.05) << command;
 
   // A file that is not a model, typed into the open field (O focuses it): an error in the
   // window (echoed to stderr), and the viewer goes on: a click on the view, a screenshot.
