@@ -6,6 +6,7 @@
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
+#include <imgui_internal.h>  // ClearActiveID
 
 #include <algorithm>
 #include <chrono>
@@ -51,6 +52,10 @@ struct Viewer {
   char open_path[1024] = "";
   bool focus_open = false;
   bool window_shot = false;  // shift+S: the whole window, panels included, after drawing
+  bool shot = false, command = false;  // S, C
+  // Keys pressed since the last frame (key, mods), from GLFW's callback: a press and its
+  // release within one slow frame would be lost to a per-frame look at the keys.
+  std::vector<std::pair<int, int>> keys;
   std::string pending_open;  // a file dropped on the window
 
   explicit Viewer(const ViewerOptions& o) : options(o), view(o.view), args(o.args), shading(o.view.shading) {
@@ -144,15 +149,24 @@ void handle_input(Viewer& v, int height) {
     }
     v.dirty = true;
   }
-  if (io.WantCaptureKeyboard) return;
-  const auto key = [](int k) { return ImGui::IsKeyPressed(k, false); };
-  if (key(GLFW_KEY_F)) v.camera.frame(v.scene.bounds()), v.dirty = true;
-  if (key(GLFW_KEY_1)) v.camera.look_from(StandardView::Front), v.dirty = true;
-  if (key(GLFW_KEY_2)) v.camera.look_from(StandardView::Top), v.dirty = true;
-  if (key(GLFW_KEY_3)) v.camera.look_from(StandardView::Side), v.dirty = true;
-  if (key(GLFW_KEY_4)) v.camera.look_from(StandardView::Iso), v.dirty = true;
-  if (key(GLFW_KEY_P)) v.camera.orthographic = !v.camera.orthographic, v.dirty = true;
-  if (key(GLFW_KEY_H) || key(GLFW_KEY_F1)) v.show_help = !v.show_help;
+  const std::vector<std::pair<int, int>> keys = std::exchange(v.keys, {});
+  if (io.WantCaptureKeyboard) return;  // typed into a field
+  for (const auto& [key, mods] : keys) {
+    switch (key) {
+      case GLFW_KEY_F: v.camera.frame(v.scene.bounds()), v.dirty = true; break;
+      case GLFW_KEY_1: v.camera.look_from(StandardView::Front), v.dirty = true; break;
+      case GLFW_KEY_2: v.camera.look_from(StandardView::Top), v.dirty = true; break;
+      case GLFW_KEY_3: v.camera.look_from(StandardView::Side), v.dirty = true; break;
+      case GLFW_KEY_4: v.camera.look_from(StandardView::Iso), v.dirty = true; break;
+      case GLFW_KEY_P: v.camera.orthographic = !v.camera.orthographic, v.dirty = true; break;
+      case GLFW_KEY_H:
+      case GLFW_KEY_F1: v.show_help = !v.show_help; break;
+      case GLFW_KEY_S: ((mods & GLFW_MOD_SHIFT) ? v.window_shot : v.shot) = true; break;
+      case GLFW_KEY_C: v.command = true; break;
+      case GLFW_KEY_O: v.focus_open = true; break;
+      default: break;
+    }
+  }
 }
 
 void screenshot(render::Renderer& r, Viewer& v, int width, int height) {
@@ -246,9 +260,7 @@ void panels(GLFWwindow* window, render::Renderer& r, Viewer& v, int width, int h
   ImGui::SameLine();
   changed |= ImGui::Checkbox("silhouettes", &v.shading.silhouettes);
   plot_mapping(p);
-  const bool s_key = !ImGui::GetIO().WantCaptureKeyboard && ImGui::IsKeyPressed(GLFW_KEY_S, false);
-  if (s_key && ImGui::GetIO().KeyShift) v.window_shot = true;
-  if (ImGui::Button("Screenshot (S)") || (s_key && !ImGui::GetIO().KeyShift)) {
+  if (ImGui::Button("Screenshot (S)") || std::exchange(v.shot, false)) {
     try {
       screenshot(r, v, width, height);
     } catch (const std::exception& e) {
@@ -256,14 +268,14 @@ void panels(GLFWwindow* window, render::Renderer& r, Viewer& v, int width, int h
     }
   }
   ImGui::SameLine();
-  if (ImGui::Button("Copy render command (C)") ||
-      (!ImGui::GetIO().WantCaptureKeyboard && ImGui::IsKeyPressed(GLFW_KEY_C, false)))
+  if (ImGui::Button("Copy render command (C)") || std::exchange(v.command, false))
     copy_command(window, v, width, height);
   ImGui::SetNextItemWidth(-70);
-  if (!ImGui::GetIO().WantCaptureKeyboard && ImGui::IsKeyPressed(GLFW_KEY_O, false)) v.focus_open = true;
   if (std::exchange(v.focus_open, false)) ImGui::SetKeyboardFocusHere();
-  if (ImGui::InputText("##open", v.open_path, sizeof v.open_path, ImGuiInputTextFlags_EnterReturnsTrue))
+  if (ImGui::InputText("##open", v.open_path, sizeof v.open_path, ImGuiInputTextFlags_EnterReturnsTrue)) {
     open_model(v, v.open_path);
+    ImGui::ClearActiveID();  // the keys are the view's again (S, C, ...), not the field's
+  }
   ImGui::SameLine();
   if (ImGui::Button("Open")) open_model(v, v.open_path);
   ImGui::Text("%s  %dx%d  %.0f ms a frame", v.moving ? "moving: half resolution" : "still", width, height, v.frame_ms);
@@ -293,6 +305,11 @@ void run_viewer(const ViewerOptions& o) {
   render::gl::GlfwContext window(w0, h0, "cycleshade-view: " + (v.scene.name.empty() ? "scene" : v.scene.name));
   window.make_current();
   render::gl::GlRenderer renderer(window);
+  // Our key callback first: ImGui's, installed next, calls it after its own.
+  glfwSetWindowUserPointer(window.window(), &v);
+  glfwSetKeyCallback(window.window(), [](GLFWwindow* w, int key, int, int action, int mods) {
+    if (action == GLFW_PRESS) static_cast<Viewer*>(glfwGetWindowUserPointer(w))->keys.emplace_back(key, mods);
+  });
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini in the user's directory
@@ -300,7 +317,6 @@ void run_viewer(const ViewerOptions& o) {
   ImGui_ImplOpenGL3_Init("#version 450");
   std::cout << "cycleshade-view: " << renderer.device() << std::endl;
   // Files dropped on the window open as the model.
-  glfwSetWindowUserPointer(window.window(), &v);
   glfwSetDropCallback(window.window(), [](GLFWwindow* w, int count, const char** paths) {
     if (count > 0) static_cast<Viewer*>(glfwGetWindowUserPointer(w))->pending_open = paths[0];
   });

@@ -150,7 +150,11 @@ TEST_F(Viewer, DragTurnsTheViewAndTheCopiedCommandRendersTheSameImage) {
   std::string command = line_after(log, "command ", 1);
   ASSERT_EQ(command.rfind("cycleshade render ", 0), 0u) << command;
   command = std::string(CS_CYCLESHADE_EXE) + command.substr(std::string("cycleshade").size());
-  ASSERT_EQ(std::system(("env -u DISPLAY " + command + " >/dev/null 2>&1").c_str()), 0) << command;
+  // (Under the sanitizers, without leak checks: Mesa's llvmpipe leaves 112 bytes from its
+  // unloaded driver at 640x420, an allocation in no module LSan can name or suppress.)
+  const fs::path render_log = dir / "render.log";
+  ASSERT_EQ(std::system(("env -u DISPLAY ASAN_OPTIONS=detect_leaks=0 " + command + " >" + render_log.string() + " 2>&1").c_str()), 0)
+      << command << "\n" << slurp(render_log);
   const std::size_t o = command.rfind(" -o ");
   const io::RgbImage rendered = io::read_png(command.substr(o + 4));
   // The same renderer on the same view (the numbers printed with 17 digits read back
@@ -167,7 +171,10 @@ TEST_F(Viewer, DragTurnsTheViewAndTheCopiedCommandRendersTheSameImage) {
   xdotool("type --delay 20 " + bad.string());
   xdotool("key Return");
   EXPECT_TRUE(wait_for(log, "cycleshade-view: error: " + bad.string(), 1, 30)) << slurp(log);
+  // (A pause as a person makes: the frame after Enter still gives the keys to the field.)
+  std::this_thread::sleep_for(1s);
   xdotool("mousemove 500 330 click 1");
+  std::this_thread::sleep_for(500ms);
   xdotool("key s");
   EXPECT_TRUE(wait_for(log, "screenshot ", 3, 30)) << slurp(log);
   EXPECT_TRUE(viewer.running());
