@@ -32,11 +32,17 @@ TEST(CliVolume, IsosurfacesOfAnalyticVolumesAndOfAScalarFile) {
   const CliResult file = run_cycleshade({"render", (dir / "d.vti").string(), "--iso", "0.9", "--size", "64x48", "-o",
                                          (dir / "d.png").string()});
   EXPECT_EQ(file.exit_code, 0) << file.err;
+  // (The gl runs without leak checks under the sanitizers: `cycleshade --backend gl` leaves
+  // 112 bytes, now and then, from the EGL driver unloaded at exit, in no module LeakSanitizer
+  // can name or suppress; the in-process gl tests keep their leak checks.)
+  const std::vector<std::string> gl_env{"ASAN_OPTIONS=detect_leaks=0"};
   for (const char* mode : {"dvr", "mip"}) {
     for (const char* backend : {"cpu", "gl"}) {
+      const bool gl = std::string(backend) == "gl";
       const CliResult r = run_cycleshade({"render", (dir / "d.vti").string(), "--volume-mode", mode, "--tf", "hot", "--backend",
                                           backend, "--gradient", "sobel", "--size", "64x48", "-o",
-                                          (dir / (std::string(mode) + backend + ".png")).string()});
+                                          (dir / (std::string(mode) + backend + ".png")).string()},
+                                         gl ? gl_env : std::vector<std::string>{});
       EXPECT_EQ(r.exit_code, 0) << mode << " " << backend << ": " << r.err;
     }
     const CliResult a = run_cycleshade({"render", "--scene", "marschner-lobb", "--volume-samples", "24", "--volume-mode", mode,

@@ -150,8 +150,8 @@ TEST_F(Viewer, DragTurnsTheViewAndTheCopiedCommandRendersTheSameImage) {
   std::string command = line_after(log, "command ", 1);
   ASSERT_EQ(command.rfind("cycleshade render ", 0), 0u) << command;
   command = std::string(CS_CYCLESHADE_EXE) + command.substr(std::string("cycleshade").size());
-  // (Under the sanitizers, without leak checks: Mesa's llvmpipe leaves 112 bytes from its
-  // unloaded driver at 640x420, an allocation in no module LSan can name or suppress.)
+  // (Under the sanitizers, without leak checks: `cycleshade --backend gl` leaves 112 bytes,
+  // now and then, from the EGL driver unloaded at exit, in no module LSan can name.)
   const fs::path render_log = dir / "render.log";
   ASSERT_EQ(std::system(("env -u DISPLAY ASAN_OPTIONS=detect_leaks=0 " + command + " >" + render_log.string() + " 2>&1").c_str()), 0)
       << command << "\n" << slurp(render_log);
