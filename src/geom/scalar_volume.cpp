@@ -9,6 +9,24 @@
 #include <glm/matrix.hpp>
 
 namespace cs::geom {
+namespace {
+
+// The trilinear blend of `at(i, j, k)` (a value or a gradient) at index point g inside a
+// grid of `dims` samples.
+template <class T, class At>
+T trilinear(const glm::ivec3& dims, const Vec3& g, At at) {
+  const glm::ivec3 c = glm::min(glm::ivec3(g), dims - 2);
+  const Vec3 f = g - Vec3(c);
+  T v(0);
+  for (int corner = 0; corner < 8; ++corner) {
+    const int ox = corner & 1, oy = (corner >> 1) & 1, oz = (corner >> 2) & 1;
+    const double w = (ox ? f.x : 1 - f.x) * (oy ? f.y : 1 - f.y) * (oz ? f.z : 1 - f.z);
+    if (w != 0) v += w * T(at(c.x + ox, c.y + oy, c.z + oz));
+  }
+  return v;
+}
+
+}  // namespace
 
 ScalarVolume::ScalarVolume(const glm::ivec3& dims, std::vector<float> values, const glm::dmat4& index_to_world,
                            std::string name)
@@ -36,15 +54,7 @@ float ScalarVolume::sample(int i, int j, int k) const {
 std::optional<double> ScalarVolume::at_index(const Vec3& g) const {
   if (!(g.x >= 0 && g.y >= 0 && g.z >= 0 && g.x <= dims_.x - 1 && g.y <= dims_.y - 1 && g.z <= dims_.z - 1))
     return std::nullopt;
-  const glm::ivec3 c = glm::min(glm::ivec3(g), dims_ - 2);
-  const Vec3 f = g - Vec3(c);
-  double v = 0;
-  for (int corner = 0; corner < 8; ++corner) {
-    const int ox = corner & 1, oy = (corner >> 1) & 1, oz = (corner >> 2) & 1;
-    const double w = (ox ? f.x : 1 - f.x) * (oy ? f.y : 1 - f.y) * (oz ? f.z : 1 - f.z);
-    if (w != 0) v += w * sample(c.x + ox, c.y + oy, c.z + oz);
-  }
-  return v;
+  return trilinear<double>(dims_, g, [this](int i, int j, int k) { return sample(i, j, k); });
 }
 
 Vec3 ScalarVolume::gradient_at_index(const Vec3& g) const {
@@ -65,17 +75,9 @@ Vec3 ScalarVolume::index_gradient(const Vec3& g) const {
 }
 
 Vec3 ScalarVolume::stored_gradient(const Vec3& g) const {
-  const Vec3 p = glm::clamp(g, Vec3(0), Vec3(dims_ - 1));
-  const glm::ivec3 c = glm::min(glm::ivec3(p), dims_ - 2);
-  const Vec3 f = p - Vec3(c);
-  Vec3 d(0);
-  for (int corner = 0; corner < 8; ++corner) {
-    const int ox = corner & 1, oy = (corner >> 1) & 1, oz = (corner >> 2) & 1;
-    const double w = (ox ? f.x : 1 - f.x) * (oy ? f.y : 1 - f.y) * (oz ? f.z : 1 - f.z);
-    if (w != 0)
-      d += w * Vec3(gradients_[(static_cast<std::size_t>(c.z + oz) * dims_.y + c.y + oy) * dims_.x + c.x + ox]);
-  }
-  return d;
+  return trilinear<Vec3>(dims_, glm::clamp(g, Vec3(0), Vec3(dims_ - 1)), [this](int i, int j, int k) {
+    return gradients_[(static_cast<std::size_t>(k) * dims_.y + j) * dims_.x + i];
+  });
 }
 
 void ScalarVolume::set_gradient_filter(GradientFilter filter) {

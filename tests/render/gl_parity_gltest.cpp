@@ -222,6 +222,24 @@ TEST_F(GlParity, CurvesAsRibbonsAgreeWithTheCpu) {
   }
 }
 
+// The distance field of the torus R = 1, r = 0.4 about z on n samples of a grid turned by
+// `angle` about (1, 2, 0.5) over [-1.6, 1.6]^2 x [-0.8, 0.8] (anisotropic voxels); with
+// `unit` > 0 as integers of 1/unit, as a CT scan's (codes of 16 bits on gl).
+std::shared_ptr<geom::ScalarVolume> rotated_torus(double angle, const glm::ivec3& n, double unit = 0) {
+  glm::dmat4 m = glm::rotate(glm::dmat4(1.0), angle, glm::normalize(glm::dvec3(1, 2, 0.5)));
+  m = glm::translate(m, glm::dvec3(-1.6, -1.6, -0.8));
+  m = glm::scale(m, glm::dvec3(3.2, 3.2, 1.6) / glm::dvec3(n - 1));
+  std::vector<float> v;
+  for (int k = 0; k < n.z; ++k)
+    for (int j = 0; j < n.y; ++j)
+      for (int i = 0; i < n.x; ++i) {
+        const glm::dvec3 p(m * glm::dvec4(i, j, k, 1));
+        const double d = std::hypot(std::hypot(p.x, p.y) - 1.0, p.z) - 0.4;
+        v.push_back(static_cast<float>(unit > 0 ? std::round(unit * d) : d));
+      }
+  return std::make_shared<geom::ScalarVolume>(n, std::move(v), m, "torus");
+}
+
 TEST_F(GlParity, IsosurfacesOfVolumesAgreeWithTheCpu) {
   // The same marching, bisection and gradient in float on gl (iso_volume.glsl) as in double
   // on the cpu, on a smooth and a wildly oscillating volume.
@@ -233,20 +251,9 @@ TEST_F(GlParity, IsosurfacesOfVolumesAgreeWithTheCpu) {
   }
   // A torus' distance field on a rotated grid of anisotropic voxels: the gradient goes
   // through the inverse transpose of the index-to-world map on both.
-  glm::dmat4 m = glm::rotate(glm::dmat4(1.0), 0.6, glm::normalize(glm::dvec3(1, 2, 0.5)));
-  m = glm::translate(m, glm::dvec3(-1.6, -1.6, -0.8));
-  m = glm::scale(m, glm::dvec3(3.2 / 39, 3.2 / 29, 1.6 / 19));
-  std::vector<float> v;
-  for (int k = 0; k < 20; ++k)
-    for (int j = 0; j < 30; ++j)
-      for (int i = 0; i < 40; ++i) {
-        const glm::dvec3 p(m * glm::dvec4(i, j, k, 1));
-        v.push_back(static_cast<float>(std::hypot(std::hypot(p.x, p.y) - 1.0, p.z) - 0.4));
-      }
   geom::Scene torus;
   torus.name = "rotated-torus-sdf";
-  torus.surfaces.push_back(std::make_shared<geom::IsoSurface>(
-      std::make_shared<geom::ScalarVolume>(glm::ivec3(40, 30, 20), std::move(v), m, "torus"), 0.0));
+  torus.surfaces.push_back(std::make_shared<geom::IsoSurface>(rotated_torus(0.6, {40, 30, 20}), 0.0));
   torus.camera = geom::framing_camera(torus.bounds(), {0.8, -1.4, 1.0}, core::radians(40));
   check("rotated-torus-sdf", torus, settings(torus, "default"), true);
 }
@@ -254,19 +261,7 @@ TEST_F(GlParity, IsosurfacesOfVolumesAgreeWithTheCpu) {
 // A torus distance field (on a rotated grid of anisotropic voxels) drawn by DVR or MIP,
 // with the unit-radius sphere's upper half poking through it and a line crossing it.
 geom::Scene volume_scene(geom::VolumeMode mode, bool integer_codes, geom::GradientFilter gradients) {
-  glm::dmat4 m = glm::rotate(glm::dmat4(1.0), 0.5, glm::normalize(glm::dvec3(1, 2, 0.5)));
-  m = glm::translate(m, glm::dvec3(-1.6, -1.6, -0.8));
-  m = glm::scale(m, glm::dvec3(3.2 / 31, 3.2 / 23, 1.6 / 15));
-  std::vector<float> v;
-  for (int k = 0; k < 16; ++k)
-    for (int j = 0; j < 24; ++j)
-      for (int i = 0; i < 32; ++i) {
-        const glm::dvec3 p(m * glm::dvec4(i, j, k, 1));
-        const double d = std::hypot(std::hypot(p.x, p.y) - 1.0, p.z) - 0.4;
-        // As a CT scan's integers (1000 a unit: codes of 16 bits on gl), or floats.
-        v.push_back(integer_codes ? static_cast<float>(std::round(1000 * d)) : static_cast<float>(d));
-      }
-  auto volume = std::make_shared<geom::ScalarVolume>(glm::ivec3(32, 24, 16), std::move(v), m, "torus");
+  auto volume = rotated_torus(0.5, {32, 24, 16}, integer_codes ? 1000 : 0);
   volume->set_gradient_filter(gradients);
   const auto [lo, hi] = volume->range();
   geom::Scene scene;

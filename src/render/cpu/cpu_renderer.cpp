@@ -96,6 +96,8 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
   // The surfaces' view depth per pixel (centre sample), for the curves drawn over them.
   const std::size_t pixels = static_cast<std::size_t>(s.width) * s.height;
   std::vector<float> depth(scene.curves.empty() ? 0 : pixels, INFINITY);
+  // Each sample's surface hit, where the volume pass ends its ray (kept, not traced again).
+  std::vector<double> surface_t(scene.volumes.empty() ? 0 : pixels * static_cast<std::size_t>(s.spp), INFINITY);
   const core::ShadingModel& model = models.frame;  // the pattern arguments are the same for all
   Frame frame(s.width, s.height, s.aovs);
   const geom::CameraFrame cf = camera_frame(s.camera);
@@ -134,6 +136,7 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
           const auto [ox, oy] = sample_offset(k);
           const geom::Ray ray = primary_ray(s.camera, cf, s.width, s.height, x + ox, y + oy);
           const Hit hit = nearest_hit(scene, meshes, ray, exact);
+          if (!surface_t.empty()) surface_t[pixel * static_cast<std::size_t>(s.spp) + k] = hit.t;
           if (k == 0 && !depth.empty() && std::isfinite(hit.t))
             depth[pixel] = static_cast<float>(hit.t * glm::dot(ray.direction, -cf.back));
           if (!std::isfinite(hit.t)) {
@@ -170,7 +173,7 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
           const auto [ox, oy] = sample_offset(k);
           const geom::Ray ray = primary_ray(s.camera, cf, s.width, s.height, x + ox, y + oy);
           const double t_curve = curve_depth[pixel] / glm::dot(ray.direction, -cf.back);
-          const double t_limit = std::min(nearest_hit(scene, meshes, ray, exact).t, t_curve);
+          const double t_limit = std::min(surface_t[pixel * static_cast<std::size_t>(s.spp) + k], t_curve);
           sum += volumes.composite(ray, t_limit, behind, volume_jitter(x, y, k));
         }
         const core::Rgb c = sum / static_cast<double>(s.spp);

@@ -288,6 +288,14 @@ void release(MeshBuffers& b) {
   glDeleteVertexArrays(1, &b.vao);
 }
 
+// Uses `p` with the shading tables on units 0 to 2 (as shading.glsl expects).
+void bind_samplers(const GlProgram& p) {
+  glUseProgram(p.id());
+  glUniform1i(p.uniform("lists"), 0);
+  glUniform1i(p.uniform("cycle_lut"), 1);
+  glUniform1i(p.uniform("hatch_lut"), 2);
+}
+
 void bind_volume_samplers(const GlProgram& p) {
   glUniform1i(p.uniform("volume_samples"), 3);
   glUniform1i(p.uniform("volume_gradients"), 5);
@@ -465,12 +473,6 @@ class GlRenderer::Prepared {
     for (int i = 1; i < kAttachments; ++i) glClearNamedFramebufferfv(fbo_, GL_COLOR, i, zero);
     glClearNamedFramebufferfi(fbo_, GL_DEPTH_STENCIL, 0, 1.0f, 0);
 
-    const auto bind_samplers = [](const GlProgram& p) {
-      glUseProgram(p.id());
-      glUniform1i(p.uniform("lists"), 0);
-      glUniform1i(p.uniform("cycle_lut"), 1);
-      glUniform1i(p.uniform("hatch_lut"), 2);
-    };
     const glm::mat4 vp = view_projection(s_.camera, cf_, s_.width, s_.height, ox, oy, near_, far_);
     if (!forms_.empty()) {
       bind_samplers(*programs_.raycast);
@@ -535,10 +537,7 @@ class GlRenderer::Prepared {
     glBlitNamedFramebuffer(fbo_, depth_fbo_, 0, 0, s_.width, s_.height, 0, 0, s_.width, s_.height, GL_DEPTH_BUFFER_BIT,
                            GL_NEAREST);
     const GlProgram& p = *programs_.volume;
-    glUseProgram(p.id());
-    glUniform1i(p.uniform("lists"), 0);
-    glUniform1i(p.uniform("cycle_lut"), 1);
-    glUniform1i(p.uniform("hatch_lut"), 2);
+    bind_samplers(p);
     bind_volume_samplers(p);
     glUniform1i(p.uniform("transfer"), 6);
     glUniform1i(p.uniform("scene_depth"), 7);
