@@ -53,6 +53,7 @@ struct Viewer {
   bool focus_open = false;
   bool window_shot = false;  // shift+S: the whole window, panels included, after drawing
   bool shot = false, command = false;  // S, C
+  bool enter = false;  // Enter pressed this frame (a field's press may fall within one slow frame)
   // Keys pressed since the last frame (key, mods), from GLFW's callback: a press and its
   // release within one slow frame would be lost to a per-frame look at the keys.
   std::vector<std::pair<int, int>> keys;
@@ -150,6 +151,8 @@ void handle_input(Viewer& v, int height) {
     v.dirty = true;
   }
   const std::vector<std::pair<int, int>> keys = std::exchange(v.keys, {});
+  v.enter = false;
+  for (const auto& k : keys) v.enter = v.enter || k.first == GLFW_KEY_ENTER || k.first == GLFW_KEY_KP_ENTER;
   if (io.WantCaptureKeyboard) return;  // typed into a field
   for (const auto& [key, mods] : keys) {
     switch (key) {
@@ -272,7 +275,11 @@ void panels(GLFWwindow* window, render::Renderer& r, Viewer& v, int width, int h
     copy_command(window, v, width, height);
   ImGui::SetNextItemWidth(-70);
   if (std::exchange(v.focus_open, false)) ImGui::SetKeyboardFocusHere();
-  if (ImGui::InputText("##open", v.open_path, sizeof v.open_path, ImGuiInputTextFlags_EnterReturnsTrue)) {
+  bool submitted = ImGui::InputText("##open", v.open_path, sizeof v.open_path, ImGuiInputTextFlags_EnterReturnsTrue);
+  // ImGui looks at the keys once a frame; the queue has every Enter, even one pressed and
+  // released between two slow frames.
+  submitted = submitted || (ImGui::IsItemActive() && v.enter);
+  if (submitted) {
     open_model(v, v.open_path);
     ImGui::ClearActiveID();  // the keys are the view's again (S, C, ...), not the field's
   }
