@@ -35,6 +35,7 @@ if(CS_WITH_GL)
     gl/egl_context.cpp
     gl/gl_program.cpp
     gl/gpu_params.cpp
+    gl/scene_buffers.cpp
     gl/gl_renderer.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
   target_link_libraries(cs_render PRIVATE PkgConfig::EPOXY)

@@ -21,6 +21,7 @@
 #include "gl_context.h"
 #include "gl_program.h"
 #include "gpu_params.h"
+#include "scene_buffers.h"
 
 namespace cs::render::gl {
 namespace {
@@ -30,20 +31,6 @@ const std::vector<std::string> kFragmentCommon{"shading_params.glsl", "frame_par
                                                 "shading.glsl", "outputs.glsl"};
 
 std::string defines() { return "#define ROWS_PER_LEVEL " + std::to_string(core::kTableRowsPerLevel) + "\n"; }
-
-// A texture of RGBA float texels, linear filtering, clamped at the edges.
-GLuint make_texture(int width, int height, const float* data, bool linear) {
-  GLuint t = 0;
-  glCreateTextures(GL_TEXTURE_2D, 1, &t);
-  glTextureStorage2D(t, 1, GL_RGBA32F, width, height);
-  glTextureSubImage2D(t, 0, 0, 0, width, height, GL_RGBA, GL_FLOAT, data);
-  const GLint filter = linear ? GL_LINEAR : GL_NEAREST;
-  glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, filter);
-  glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, filter);
-  glTextureParameteri(t, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTextureParameteri(t, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  return t;
-}
 
 // Row 0 the 1D table, then the rows of the 2D table (as mapping.glsl's lookup expects).
 GLuint make_lut(const core::MappingFunction& g, int max_width) {
@@ -107,186 +94,6 @@ glm::mat4 view_projection(const geom::Camera& c, const geom::CameraFrame& f, int
   return glm::mat4(jitter * proj * view);
 }
 
-struct MeshBuffers {
-  GLuint vao = 0, positions = 0, normals = 0, indices = 0;
-  GLuint shading_ubo = 0;  // the object's own (tinted) parameters; 0: the frame's
-  GLuint extra[5]{};       // curves: tangents, sides, the other end's tangents, colours at both ends
-  GLsizei count = 0;
-  bool has_normals = false;
-};
-
-// A buffer of vec3 as vertex attribute `location` of the VAO.
-GLuint vec3_attribute(GLuint vao, GLuint location, const std::vector<glm::vec3>& data) {
-  GLuint buffer = 0;
-  glCreateBuffers(1, &buffer);
-  glNamedBufferStorage(buffer, static_cast<GLsizeiptr>(data.size() * sizeof(glm::vec3)), data.data(), 0);
-  glVertexArrayVertexBuffer(vao, location, buffer, 0, sizeof(glm::vec3));
-  glEnableVertexArrayAttrib(vao, location);
-  glVertexArrayAttribFormat(vao, location, 3, GL_FLOAT, GL_FALSE, 0);
-  glVertexArrayAttribBinding(vao, location, location);
-  return buffer;
-}
-
-MeshBuffers upload(const geom::TriangleMesh& m) {
-  MeshBuffers b;
-  glCreateVertexArrays(1, &b.vao);
-  b.positions = vec3_attribute(b.vao, 0, m.positions);  // locations as in mesh.vert
-  b.has_normals = !m.normals.empty();
-  if (b.has_normals) b.normals = vec3_attribute(b.vao, 1, m.normals);
-  glCreateBuffers(1, &b.indices);
-  glNamedBufferStorage(b.indices, static_cast<GLsizeiptr>(m.indices.size() * sizeof(std::uint32_t)),
-                       m.indices.data(), 0);
-  glVertexArrayElementBuffer(b.vao, b.indices);
-  b.count = static_cast<GLsizei>(m.indices.size());
-  if (glGetError() == GL_OUT_OF_MEMORY) throw std::runtime_error("mesh does not fit into GPU memory");
-  return b;
-}
-
-// The scene's curves as ribbon quads (curve.vert): four vertices a segment, two at each end.
-MeshBuffers upload_curves(const std::vector<std::vector<core::Vec3>>& curves,
-                          const std::vector<std::vector<core::Rgb>>& colours) {
-  std::vector<glm::vec3> position, other, tangent, other_tangent, colour, other_colour;
-  std::vector<glm::vec2> side;  // (edge of the ribbon -1 | +1, end: +1 at a, -1 at b)
-  std::vector<std::uint32_t> indices;
-  for (std::size_t ci = 0; ci < curves.size(); ++ci) {
-    const auto& c = curves[ci];
-    if (c.size() < 2) continue;
-    const std::vector<core::Vec3> tangents = geom::polyline_tangents(c);  // as the cpu pass
-    // As the cpu pass: colours where every point has one, else white (the model's own).
-    const bool tinted = colours.size() == curves.size() && colours[ci].size() == c.size();
-    const auto colour_at = [&](std::size_t k) { return tinted ? glm::vec3(colours[ci][k]) : glm::vec3(1.0f); };
-    for (std::size_t i = 0; i + 1 < c.size(); ++i) {
-      const auto base = static_cast<std::uint32_t>(position.size());
-      // Ends a (i) and b (i + 1); at b the image direction to the other end flips, so does the side.
-      for (const auto& [here, there, end_sign] : {std::tuple{i, i + 1, 1.0f}, std::tuple{i + 1, i, -1.0f}})
-        for (float edge : {-1.0f, 1.0f}) {
-          position.emplace_back(c[here]);
-          other.emplace_back(c[there]);
-          tangent.emplace_back(tangents[here]);
-          other_tangent.emplace_back(tangents[there]);
-          colour.push_back(colour_at(here));
-          other_colour.push_back(colour_at(there));
-          side.emplace_back(edge, end_sign);
-        }
-      // Vertices: a-, a+, b-, b+ (edges in one frame: curve.vert flips b's image direction back).
-      indices.insert(indices.end(), {base, base + 1, base + 2, base + 1, base + 3, base + 2});
-    }
-  }
-  MeshBuffers b;
-  glCreateVertexArrays(1, &b.vao);
-  b.positions = vec3_attribute(b.vao, 0, position);
-  b.normals = vec3_attribute(b.vao, 1, other);
-  b.extra[0] = vec3_attribute(b.vao, 2, tangent);
-  b.extra[2] = vec3_attribute(b.vao, 4, other_tangent);
-  b.extra[3] = vec3_attribute(b.vao, 5, colour);
-  b.extra[4] = vec3_attribute(b.vao, 6, other_colour);
-  glCreateBuffers(1, &b.extra[1]);
-  glNamedBufferStorage(b.extra[1], static_cast<GLsizeiptr>(side.size() * sizeof(glm::vec2)), side.data(), 0);
-  glVertexArrayVertexBuffer(b.vao, 3, b.extra[1], 0, sizeof(glm::vec2));
-  glEnableVertexArrayAttrib(b.vao, 3);
-  glVertexArrayAttribFormat(b.vao, 3, 2, GL_FLOAT, GL_FALSE, 0);
-  glVertexArrayAttribBinding(b.vao, 3, 3);
-  glCreateBuffers(1, &b.indices);
-  glNamedBufferStorage(b.indices, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(), 0);
-  glVertexArrayElementBuffer(b.vao, b.indices);
-  b.count = static_cast<GLsizei>(indices.size());
-  if (glGetError() == GL_OUT_OF_MEMORY) throw std::runtime_error("curves do not fit into GPU memory");
-  return b;
-}
-
-// A volume's samples on the GPU (volume_sampling.glsl): as integer codes where they are
-// (8 or 16 bits a sample, geom::integer_coding), else floats; its stored gradients if any.
-struct VolumeTextures {
-  GLuint samples = 0, gradients = 0, bricks = 0;
-  float coding[4] = {1, 0, 0, 0};  // as volume_coding
-};
-
-// A 3D texture of n texels of `format`, filled from `data` (`layout`, `type`), or an error
-// naming what did not fit.
-GLuint texture_3d(const glm::ivec3& n, GLenum format, GLenum layout, GLenum type, const void* data, bool linear = false) {
-  GLuint t = 0;
-  glCreateTextures(GL_TEXTURE_3D, 1, &t);
-  glTextureStorage3D(t, 1, format, n.x, n.y, n.z);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows of odd widths of bytes are packed
-  glTextureSubImage3D(t, 0, 0, 0, 0, n.x, n.y, n.z, layout, type, data);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, linear ? GL_LINEAR : GL_NEAREST);
-  glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, linear ? GL_LINEAR : GL_NEAREST);
-  for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) glTextureParameteri(t, wrap, GL_CLAMP_TO_EDGE);
-  if (glGetError() == GL_OUT_OF_MEMORY) {
-    glDeleteTextures(1, &t);
-    throw std::runtime_error("the volume's " + std::to_string(n.x) + "x" + std::to_string(n.y) + "x" +
-                             std::to_string(n.z) + " samples do not fit into GPU memory (use --backend cpu)");
-  }
-  return t;
-}
-
-template <class Code>
-std::vector<Code> codes_of(const geom::ScalarVolume& v, const geom::IntegerCoding& c) {
-  std::vector<Code> out(v.values().size());
-  for (std::size_t i = 0; i < out.size(); ++i) out[i] = static_cast<Code>(std::lround((v.values()[i] - c.offset) / c.scale));
-  return out;
-}
-
-// `bricks`: the bricks rays must not skip (nullptr: none are skipped).
-VolumeTextures upload_volume(const geom::ScalarVolume& v, const geom::BrickMask* bricks) {
-  GLint max_3d = 0;
-  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max_3d);
-  const glm::ivec3 n = v.dims();
-  if (n.x > max_3d || n.y > max_3d || n.z > max_3d)
-    throw std::runtime_error("the volume's " + std::to_string(n.x) + "x" + std::to_string(n.y) + "x" + std::to_string(n.z) +
-                             " samples exceed the GL limit of " + std::to_string(max_3d) + " an axis (use --backend cpu)");
-  VolumeTextures t;
-  if (const auto c = geom::integer_coding(v)) {  // normalised: the texel reads code / (2^bits - 1)
-    t.coding[0] = static_cast<float>(c->scale * ((1 << c->bits) - 1)), t.coding[1] = static_cast<float>(c->offset);
-    t.samples = c->bits == 8 ? texture_3d(n, GL_R8, GL_RED, GL_UNSIGNED_BYTE, codes_of<std::uint8_t>(v, *c).data(), true)
-                             : texture_3d(n, GL_R16, GL_RED, GL_UNSIGNED_SHORT, codes_of<std::uint16_t>(v, *c).data(), true);
-  } else {
-    t.samples = texture_3d(n, GL_R32F, GL_RED, GL_FLOAT, v.values().data(), true);
-  }
-  if (!v.stored_gradients().empty()) {
-    t.coding[3] = 1;
-    t.gradients = texture_3d(n, GL_RGB32F, GL_RGB, GL_FLOAT, v.stored_gradients().data(), true);
-  }
-  const unsigned char all = 1;
-  t.bricks = bricks ? texture_3d(bricks->dims(), GL_R8UI, GL_RED_INTEGER, GL_UNSIGNED_BYTE, bricks->marks().data())
-                    : texture_3d({1, 1, 1}, GL_R8UI, GL_RED_INTEGER, GL_UNSIGNED_BYTE, &all);
-  return t;
-}
-
-void bind_volume(const GlProgram& p, const VolumeTextures& t) {
-  glBindTextureUnit(3, t.samples);
-  glBindTextureUnit(5, t.gradients);
-  glBindTextureUnit(8, t.bricks);
-  glUniform4fv(p.uniform("volume_coding"), 1, t.coding);
-}
-
-void release(VolumeTextures& t) {
-  const GLuint all[] = {t.samples, t.gradients, t.bricks};
-  glDeleteTextures(3, all);
-}
-
-// A transfer function's control points (volume.frag's transfer_at): row 0 colour and
-// opacity, row 1 position.
-GLuint upload_transfer(const geom::TransferFunction& tf) {
-  const auto& points = tf.points();
-  const auto n = points.size();
-  std::vector<float> data(n * 8, 0.0f);
-  for (std::size_t i = 0; i < n; ++i) {
-    const geom::TransferPoint& p = points[i];
-    for (int c = 0; c < 3; ++c) data[4 * i + c] = static_cast<float>(p.rgb[c]);
-    data[4 * i + 3] = static_cast<float>(p.opacity);
-    data[4 * (n + i)] = static_cast<float>(p.at);
-  }
-  return make_texture(static_cast<int>(n), 2, data.data(), false);
-}
-
-void release(MeshBuffers& b) {
-  const GLuint buffers[] = {b.positions, b.normals,  b.indices,  b.shading_ubo, b.extra[0],
-                            b.extra[1],  b.extra[2], b.extra[3], b.extra[4]};
-  glDeleteBuffers(9, buffers);
-  glDeleteVertexArrays(1, &b.vao);
-}
 
 // Uses `p` with the shading tables on units 0 to 2 (as shading.glsl expects).
 void bind_samplers(const GlProgram& p) {
@@ -311,6 +118,8 @@ struct GlRenderer::State {
   };
   std::map<std::pair<int, bool>, Programs> variants;
   GLuint empty_vao = 0;
+  const geom::Scene* kept_scene = nullptr;  // keep_uploaded's scene and, once drawn, its buffers
+  std::unique_ptr<SceneBuffers> kept;
   State() { glCreateVertexArrays(1, &empty_vao); }
   ~State() { glDeleteVertexArrays(1, &empty_vao); }
 
@@ -346,6 +155,12 @@ GlRenderer::GlRenderer(GlContext& context) : context_(&context) {
   state_ = std::make_unique<State>();
   (void)state_->programs(core::Pattern::Cycle, true);
 }
+void GlRenderer::keep_uploaded(const geom::Scene* scene) {
+  context_->make_current();
+  state_->kept.reset();
+  state_->kept_scene = scene;
+}
+
 GlRenderer::~GlRenderer() {
   if (context_) context_->make_current();
   state_.reset();
@@ -365,22 +180,12 @@ class GlRenderer::Prepared {
     if (s.width > max_size || s.height > max_size)
       throw std::runtime_error("image size " + std::to_string(s.width) + "x" + std::to_string(s.height) +
                                " exceeds the GL limit of " + std::to_string(max_size) + " (use --backend cpu)");
-    for (const auto& surface : scene.surfaces) {
-      auto f = surface->shader_form();
-      if (!f) throw std::runtime_error("the GL backend cannot draw scene '" + scene.name + "' (use --backend cpu)");
-      forms_.push_back(*f);
-      // An isosurface's samples as 3D textures (none for other surfaces).
-      VolumeTextures textures;
-      if (const auto* iso = dynamic_cast<const geom::IsoSurface*>(surface.get()))
-        textures = upload_volume(iso->volume(), &iso->crossing_bricks());
-      surface_volumes_.push_back(textures);
-    }
-    for (const geom::VolumeObject& v : scene.volumes) {
-      // DVR skips the bricks where the transfer function is nowhere opaque, as the cpu does.
-      std::optional<geom::BrickMask> opaque;
-      if (v.mode == geom::VolumeMode::Dvr)
-        opaque = geom::opaque_bricks(*v.volume, *v.transfer);
-      volumes_.push_back({&v, upload_volume(*v.volume, opaque ? &*opaque : nullptr), upload_transfer(*v.transfer)});
+    if (state.kept_scene == &scene) {  // kept between frames (keep_uploaded)
+      if (!state.kept) state.kept = std::make_unique<SceneBuffers>(scene);
+      buffers_ = state.kept.get();
+    } else {
+      own_ = std::make_unique<SceneBuffers>(scene);
+      buffers_ = own_.get();
     }
     cf_ = camera_frame(s.camera);
     light_ = world_light(s.light, cf_);
@@ -407,7 +212,7 @@ class GlRenderer::Prepared {
     glCreateRenderbuffers(1, &depth_);
     glNamedRenderbufferStorage(depth_, GL_DEPTH_COMPONENT32F, s.width, s.height);
     glNamedFramebufferRenderbuffer(fbo_, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
-    if (!volumes_.empty()) {  // the depth copied into a texture for the volume pass to read
+    if (!buffers_->volumes.empty()) {  // the depth copied into a texture for the volume pass to read
       glCreateTextures(GL_TEXTURE_2D, 1, &depth_copy_);
       glTextureStorage2D(depth_copy_, 1, GL_DEPTH_COMPONENT32F, s.width, s.height);
       glTextureParameteri(depth_copy_, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -420,33 +225,25 @@ class GlRenderer::Prepared {
     if (glGetError() == GL_OUT_OF_MEMORY || glCheckNamedFramebufferStatus(fbo_, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw std::runtime_error("cannot allocate a " + std::to_string(s.width) + "x" + std::to_string(s.height) +
                                " frame on the GPU");
-    if (!scene.curves.empty()) {
-      curves_ = upload_curves(scene.curves, scene.curve_colours);
-      halo_gap_ = curve_halo_gap(s_, scene);
-    }
+    if (!scene.curves.empty()) halo_gap_ = curve_halo_gap(s_, scene);
     for (const auto& m : scene.meshes) {
-      meshes_.push_back(upload(m));
+      GLuint own = 0;
       if (m.colour) {  // an object of its own colour draws with its own parameter block
-        const GpuShadingParams own = pack_shading(core::tinted(s.shading, core::Rgb{*m.colour}), lut);
-        glCreateBuffers(1, &meshes_.back().shading_ubo);
-        glNamedBufferStorage(meshes_.back().shading_ubo, sizeof own, &own, 0);
+        const GpuShadingParams tinted = pack_shading(core::tinted(s.shading, core::Rgb{*m.colour}), lut);
+        glCreateBuffers(1, &own);
+        glNamedBufferStorage(own, sizeof tinted, &tinted, 0);
       }
+      mesh_shading_.push_back(own);
     }
   }
 
   ~Prepared() {
-    for (MeshBuffers& b : meshes_) release(b);
-    if (curves_.vao) release(curves_);
+    glDeleteBuffers(static_cast<GLsizei>(mesh_shading_.size()), mesh_shading_.data());
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glDeleteFramebuffers(1, &fbo_);
     glDeleteRenderbuffers(1, &depth_);
     glDeleteTextures(kAttachments, targets_);
     glDeleteTextures(3, textures_);
-    for (VolumeTextures& t : surface_volumes_) release(t);
-    for (VolumePass& v : volumes_) {
-      release(v.textures);
-      glDeleteTextures(1, &v.transfer);
-    }
     glDeleteFramebuffers(1, &depth_fbo_);
     glDeleteTextures(1, &depth_copy_);
     glDeleteBuffers(2, ubo_);
@@ -474,14 +271,14 @@ class GlRenderer::Prepared {
     glClearNamedFramebufferfi(fbo_, GL_DEPTH_STENCIL, 0, 1.0f, 0);
 
     const glm::mat4 vp = view_projection(s_.camera, cf_, s_.width, s_.height, ox, oy, near_, far_);
-    if (!forms_.empty()) {
+    if (!buffers_->forms.empty()) {
       bind_samplers(*programs_.raycast);
       glUniformMatrix4fv(programs_.raycast->uniform("view_projection"), 1, GL_FALSE, &vp[0][0]);
       glBindVertexArray(empty_vao_);
       bind_volume_samplers(*programs_.raycast);
-      for (std::size_t fi = 0; fi < forms_.size(); ++fi) {
-        const geom::ShaderForm& f = forms_[fi];
-        bind_volume(*programs_.raycast, surface_volumes_[fi]);
+      for (std::size_t fi = 0; fi < buffers_->forms.size(); ++fi) {
+        const geom::ShaderForm& f = buffers_->forms[fi];
+        bind_volume(*programs_.raycast, buffers_->surface_volumes[fi]);
         glUniform1i(programs_.raycast->uniform("surface_kind"), static_cast<int>(f.kind));
         float params[24];
         for (int i = 0; i < 6; ++i)
@@ -490,17 +287,18 @@ class GlRenderer::Prepared {
         glDrawArrays(GL_TRIANGLES, 0, 3);
       }
     }
-    if (!meshes_.empty()) {
+    if (!buffers_->meshes.empty()) {
       bind_samplers(*programs_.mesh);
       glUniformMatrix4fv(programs_.mesh->uniform("view_projection"), 1, GL_FALSE, &vp[0][0]);
-      for (const MeshBuffers& b : meshes_) {
+      for (std::size_t mi = 0; mi < buffers_->meshes.size(); ++mi) {
+        const MeshBuffers& b = buffers_->meshes[mi];
         glUniform1i(programs_.mesh->uniform("flat_normals"), s_.flat_normals || !b.has_normals ? 1 : 0);
-        glBindBufferBase(GL_UNIFORM_BUFFER, 0, b.shading_ubo ? b.shading_ubo : ubo_[0]);
+        glBindBufferBase(GL_UNIFORM_BUFFER, 0, mesh_shading_[mi] ? mesh_shading_[mi] : ubo_[0]);
         glBindVertexArray(b.vao);
         glDrawElements(GL_TRIANGLES, b.count, GL_UNSIGNED_INT, nullptr);
       }
     }
-    if (curves_.vao) {
+    if (buffers_->curves.vao) {
       // Ribbons after the surfaces, depth-tested; their soft edges blend into the colour
       // only (the AOV attachments take the fragment as it is).
       glBindBufferBase(GL_UNIFORM_BUFFER, 0, ubo_[0]);
@@ -514,21 +312,21 @@ class GlRenderer::Prepared {
                   static_cast<float>(s_.background.g), static_cast<float>(s_.background.b));
       glEnablei(GL_BLEND, 0);
       glBlendFuncSeparatei(0, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-      glBindVertexArray(curves_.vao);
+      glBindVertexArray(buffers_->curves.vao);
       if (s_.curve_halo_px > 0) {
         // Halos first, into the colour and depth only (the mask and AOVs keep what lies
         // below): curves drawn next pass where they lie within the gap behind a halo.
         glUniform1i(programs_.curve->uniform("halo_pass"), 1);
         glColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
         for (GLuint i = 1; i < GLuint{kAttachments}; ++i) glColorMaski(i, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-        glDrawElements(GL_TRIANGLES, curves_.count, GL_UNSIGNED_INT, nullptr);
+        glDrawElements(GL_TRIANGLES, buffers_->curves.count, GL_UNSIGNED_INT, nullptr);
         for (GLuint i = 0; i < GLuint{kAttachments}; ++i) glColorMaski(i, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
       }
       glUniform1i(programs_.curve->uniform("halo_pass"), 0);
-      glDrawElements(GL_TRIANGLES, curves_.count, GL_UNSIGNED_INT, nullptr);
+      glDrawElements(GL_TRIANGLES, buffers_->curves.count, GL_UNSIGNED_INT, nullptr);
       glDisablei(GL_BLEND, 0);
     }
-    if (!volumes_.empty()) draw_volumes(k, vp);
+    if (!buffers_->volumes.empty()) draw_volumes(k, vp);
   }
 
   // The volumes over everything drawn so far, each ray up to the frame's depth; the last
@@ -550,7 +348,7 @@ class GlRenderer::Prepared {
     for (GLuint i = 1; i < GLuint{kAttachments}; ++i) glColorMaski(i, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     glEnablei(GL_BLEND, 0);
     glBindVertexArray(empty_vao_);
-    for (auto it = volumes_.rbegin(); it != volumes_.rend(); ++it) {
+    for (auto it = buffers_->volumes.rbegin(); it != buffers_->volumes.rend(); ++it) {
       const geom::VolumeObject& v = *it->object;
       bind_volume(p, it->textures);
       glBindTextureUnit(6, it->transfer);
@@ -593,20 +391,13 @@ class GlRenderer::Prepared {
   State::Programs& programs_;
   GLuint empty_vao_;
   const RenderSettings& s_;
-  std::vector<geom::ShaderForm> forms_;
   geom::CameraFrame cf_;
   core::Vec3 light_;
   double near_ = 0, far_ = 1;
   GLuint ubo_[2]{}, textures_[3]{}, targets_[kAttachments]{}, depth_ = 0, fbo_ = 0;
-  std::vector<MeshBuffers> meshes_;
-  MeshBuffers curves_;  // vao 0: no curves
-  std::vector<VolumeTextures> surface_volumes_;  // per surface: an isosurface's samples, else none
-  struct VolumePass {
-    const geom::VolumeObject* object;
-    VolumeTextures textures;
-    GLuint transfer;
-  };
-  std::vector<VolumePass> volumes_;
+  std::unique_ptr<SceneBuffers> own_;  // the scene's buffers, unless kept between frames
+  const SceneBuffers* buffers_ = nullptr;
+  std::vector<GLuint> mesh_shading_;  // per mesh: its own (tinted) parameter block, or 0
   GLuint depth_copy_ = 0, depth_fbo_ = 0;
   double halo_gap_ = 0;
   std::vector<float> pixels_;

@@ -19,6 +19,10 @@ class GlRenderer : public Renderer {
   [[nodiscard]] Frame render(const geom::Scene& scene, const RenderSettings& settings) override;
   [[nodiscard]] std::string backend() const override { return "gl"; }
   [[nodiscard]] std::string device() const override;
+  // Keeps `scene`'s geometry on the GPU from its next render() on, until called again
+  // (nullptr: none): the viewer draws one model many times. The caller must not change or
+  // destroy the scene meanwhile without calling this first.
+  void keep_uploaded(const geom::Scene* scene);
   [[nodiscard]] double seconds_per_frame(const geom::Scene& scene, const RenderSettings& settings, int warmup,
                                          int frames) override;
 
