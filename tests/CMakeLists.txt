@@ -60,6 +60,7 @@ cs_test(io_test unit
 
 cs_test(render_test unit
   render/cpu_renderer_test.cpp
+  render/locked_patterns_test.cpp
   render/mapping_plot_test.cpp
   render/antialiasing_test.cpp
   render/curve_pass_test.cpp

@@ -249,6 +249,16 @@ render::RenderSettings make_settings(const ViewOptions& o, const geom::Scene& sc
   }
   if (!o.light.empty()) s.light.direction = parse_vec3("--light", o.light);
   s.light.world_space = o.world_light;
+  if (!o.lock_eye.empty()) {
+    geom::Camera lock = s.camera;
+    lock.eye = parse_vec3("--lock-eye", o.lock_eye);
+    lock.target = o.lock_target.empty() ? s.camera.target : parse_vec3("--lock-target", o.lock_target);
+    lock.up = o.lock_up.empty() ? s.camera.up : parse_vec3("--lock-up", o.lock_up);
+    lock.projection = o.lock_ortho ? geom::Projection::Orthographic : geom::Projection::Perspective;
+    s.pattern_camera = lock;
+  } else if (!o.lock_target.empty() || !o.lock_up.empty() || o.lock_ortho) {
+    throw std::invalid_argument("--lock-target, --lock-up and --lock-ortho need --lock-eye");
+  }
   s.flat_normals = o.flat;
   o.curves.apply(s);
   // Lines on a surface lie in it: ahead of it in depth by their half width and a pixel.
@@ -296,6 +306,12 @@ void add_view_options(CLI::App& cmd, ViewOptions& o) {
                   "Direction towards the light x,y,z; camera space (x right, y up, z to the viewer) "
                   "unless --world-light; default 0.5,0.7,1 (top right)");
   cmd.add_flag("--world-light", o.world_light, "--light is in world space");
+  cmd.add_option("--lock-eye", o.lock_eye,
+                 "Lock patterns: shade the stripes as seen from this eye x,y,z (and its camera-relative "
+                 "light), so they stay on the object while --eye moves");
+  cmd.add_option("--lock-target", o.lock_target, "Lock patterns: the locked camera's target (default --target)");
+  cmd.add_option("--lock-up", o.lock_up, "Lock patterns: the locked camera's up (default --up)");
+  cmd.add_flag("--lock-ortho", o.lock_ortho, "Lock patterns: the locked camera is orthographic");
   cmd.add_option("--spp", o.spp, "Samples per pixel (1 .. 4096; the first at the pixel centre)")
       ->capture_default_str();
   cmd.add_flag("--flat", o.flat, "Meshes: flat (face) normals instead of interpolated ones");

@@ -25,6 +25,8 @@ struct ViewOptions {
   double aa_spacing = 8.0;
   double crease = 40.0;
   std::string eye, target, up, light, eval = "direct";
+  std::string lock_eye, lock_target, lock_up;  // lock patterns: the camera they are shaded from
+  bool lock_ortho = false;
   std::optional<double> fov, ortho;  // only when given, so a NaN reaches validation
   bool world_light = false, flat = false, verbose = false, exact_normals = false;
   std::string edges = "none";

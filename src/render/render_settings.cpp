@@ -40,12 +40,34 @@ std::string validate(const RenderSettings& s) {
   if (!(s.curve_depth_bias_px >= 0 && s.curve_depth_bias_px <= 100)) return "curve depth bias must be between 0 and 100 pixels";
   if (s.flat_normals && s.exact_normals) return "flat normals and exact normals exclude each other";
   if (auto e = geom::validate(s.camera); !e.empty()) return e;
+  if (s.pattern_camera)
+    if (auto e = geom::validate(*s.pattern_camera); !e.empty()) return "pattern camera: " + e;
   return core::validate(s.shading);
 }
 
 core::Vec3 world_light(const Light& light, const geom::CameraFrame& frame) {
   const core::Vec3 d = glm::normalize(light.direction);
   return light.world_space ? d : glm::normalize(frame.to_world(d));
+}
+
+PatternFrame pattern_frame(const RenderSettings& s) {
+  PatternFrame p;
+  const geom::Camera& c = s.pattern_camera ? *s.pattern_camera : s.camera;
+  const geom::CameraFrame f = geom::camera_frame(c);
+  p.up = f.up;
+  p.light = world_light(s.light, f);
+  if (!s.pattern_camera) return p;
+  p.lock = c.projection == geom::Projection::Orthographic ? PatternFrame::Lock::Orthographic
+                                                          : PatternFrame::Lock::Perspective;
+  p.eye = c.eye, p.back = f.back;
+  if (s.shading.silhouette.enabled) p.silhouette_threshold = s.shading.silhouette.threshold;
+  return p;
+}
+
+core::ShadingParams pattern_shading(const RenderSettings& s) {
+  core::ShadingParams p = s.shading;
+  if (s.pattern_camera) p.silhouette.enabled = false;
+  return p;
 }
 
 double curve_halo_gap(const RenderSettings& s, const geom::Scene& scene) {

@@ -4,6 +4,7 @@
 #include <cs/core/presets.h>
 #include <cs/geom/builtin_scenes.h>
 #include <cs/render/renderer.h>
+#include "gl/gl_renderer.h"
 #include <cs/geom/iso_surface.h>
 #include <cs/geom/sphere.h>
 #include <gtest/gtest.h>
@@ -160,6 +161,24 @@ TEST_F(GlParity, MeshesAndAnalyticSurfacesOccludeEachOther) {
   check("mixed", scene, settings(scene, "fig8b"));
 }
 
+TEST_F(GlParity, LockedPatternsAgreeWithTheCpu) {
+  // Lock patterns: both backends shade with the locked camera's V, up and light, and draw
+  // the silhouettes where the real view grazes; analytic surfaces and meshes, perspective
+  // and orthographic locks.
+  geom::Scene scene = *geom::builtin_scene("sphere");
+  scene.meshes.push_back(geom::tessellate_sphere(core::Vec3{0.7, 0.2, 0.4}, 0.6, 64, 128));
+  RenderSettings s = settings(scene, "fig8b");
+  s.shading.silhouette.enabled = true;
+  s.pattern_camera = s.camera;
+  s.pattern_camera->eye = {2.0, 1.0, 2.5};
+  s.aa = false;
+  check("locked-perspective-noaa", scene, s);
+  s.aa = true;
+  check("locked-perspective", scene, s);
+  s.pattern_camera->projection = geom::Projection::Orthographic;
+  check("locked-orthographic", scene, s);
+}
+
 TEST_F(GlParity, ObjectsOfTheirOwnColourAreTintedAlike) {
   // Two meshes, one in a file's colour (a CAD part's), one without: both backends tint
   // only the first, in Phong and in cool/warm.
@@ -190,7 +209,8 @@ TEST_F(GlParity, CurvesAsRibbonsAgreeWithTheCpu) {
     helix.push_back({0.9 * std::cos(2 * t), -1.2 + 0.4 * t, 0.9 * std::sin(2 * t)});
   }
   scene.curves.push_back(helix);
-  for (const auto projection : {geom::Projection::Perspective, geom::Projection::Orthographic}) {
+  for (const auto projection : {geom::Projection::Perspective, geom::Projection::Orthographic})
+  for (const bool locked : {false, true}) {
     RenderSettings s;
     s.width = 160, s.height = 120;
     s.camera.eye = {0.3, 0.4, 4.5};
@@ -198,6 +218,10 @@ TEST_F(GlParity, CurvesAsRibbonsAgreeWithTheCpu) {
     s.shading = *core::preset("default");
     s.curve_width_px = 4;
     s.aovs = {Aov::SC, Aov::Alpha, Aov::Mask};
+    if (locked) {  // lock patterns: shaded as from another eye
+      s.pattern_camera = s.camera;
+      s.pattern_camera->eye = {3.0, 1.0, 2.5};
+    }
     const Frame cpu = make_renderer("cpu")->render(scene, s);
     const Frame gpu = gl_->render(scene, s);
     int both = 0, only_one = 0, bad = 0;
@@ -212,7 +236,8 @@ TEST_F(GlParity, CurvesAsRibbonsAgreeWithTheCpu) {
         sum += d;
         bad += d > 0.01;
       }
-    const std::string name = projection == geom::Projection::Perspective ? "perspective" : "orthographic";
+    const std::string name = std::string(projection == geom::Projection::Perspective ? "perspective" : "orthographic") +
+                             (locked ? ", locked" : "");
     EXPECT_GT(both, 600) << name;
     EXPECT_LT(sum / both, 2e-3) << name << ": mean alpha difference";
     EXPECT_LT(bad, both / 50) << name << ": " << bad << " of " << both;
@@ -435,6 +460,34 @@ TEST(GlBackend, ReportsItsRendererAndRejectsUnknownSurfaces) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("cannot draw scene 'custom'"), std::string::npos) << e.what();
   }
+}
+
+TEST(GlBackend, KeptScenesDrawTheirOwnGeometryUntilReplaced) {
+  // The viewer keeps its model on the GPU between frames: a kept scene must render as a
+  // fresh upload does, frame after frame, and keeping another must drop the first's buffers.
+  gl::GlRenderer gl;  // one context at a time, as the parity tests share theirs
+  geom::Scene a, b;
+  a.meshes.push_back(geom::tessellate_sphere(core::Vec3{-0.4, 0, 0}, 0.6, 24, 48));
+  b.meshes.push_back(geom::tessellate_sphere(core::Vec3{0.5, 0.2, 0}, 0.4, 24, 48));
+  a.camera = b.camera = geom::builtin_scene("sphere")->camera;
+  RenderSettings s;
+  s.width = 64, s.height = 48;
+  s.camera = a.camera;
+  const Frame fresh_a = gl.render(a, s), fresh_b = gl.render(b, s);
+  ASSERT_NE(fresh_a.rgb, fresh_b.rgb);
+  gl.keep_uploaded(&a);
+  EXPECT_EQ(gl.render(a, s).rgb, fresh_a.rgb);
+  s.shading.cycle.g.spacing *= 0.5;  // new shading, same kept geometry
+  const Frame narrower = gl.render(a, s);
+  EXPECT_NE(narrower.rgb, fresh_a.rgb);
+  s.shading.cycle.g.spacing *= 2;
+  EXPECT_EQ(gl.render(b, s).rgb, fresh_b.rgb);  // not the kept scene: its own upload
+  gl.keep_uploaded(&b);
+  EXPECT_EQ(gl.render(b, s).rgb, fresh_b.rgb);
+  gl.keep_uploaded(nullptr);
+  EXPECT_EQ(gl.render(a, s).rgb, fresh_a.rgb);
+  s.shading.cycle.g.spacing *= 0.5;
+  EXPECT_EQ(gl.render(a, s).rgb, narrower.rgb);
 }
 
 }  // namespace

@@ -81,9 +81,9 @@ namespace {
 struct Models {
   core::ShadingModel frame;
   std::vector<std::unique_ptr<core::ShadingModel>> own;
-  Models(const geom::Scene& scene, const RenderSettings& s) : frame(s.shading, s.eval) {
+  Models(const geom::Scene& scene, const RenderSettings& s) : frame(pattern_shading(s), s.eval) {
     for (const geom::TriangleMesh& m : scene.meshes)
-      own.push_back(m.colour ? std::make_unique<core::ShadingModel>(core::tinted(s.shading, core::Rgb{*m.colour}), s.eval)
+      own.push_back(m.colour ? std::make_unique<core::ShadingModel>(core::tinted(pattern_shading(s), core::Rgb{*m.colour}), s.eval)
                              : nullptr);
   }
   [[nodiscard]] const core::ShadingModel& of(int mesh) const {
@@ -101,7 +101,7 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
   const core::ShadingModel& model = models.frame;  // the pattern arguments are the same for all
   Frame frame(s.width, s.height, s.aovs);
   const geom::CameraFrame cf = camera_frame(s.camera);
-  const core::Vec3 light = world_light(s.light, cf);
+  const PatternFrame pf = pattern_frame(s);
   std::atomic<int> rows_done{0};
   const geom::ExactNormals* exact = s.exact_normals ? scene.exact_normals.get() : nullptr;
 
@@ -110,13 +110,15 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
   const auto arguments_through = [&](int x, int y, const Hit& like) -> std::optional<core::PatternArguments> {
     const geom::Ray ray = primary_ray(s.camera, cf, s.width, s.height, x + 0.5, y + 0.5);
     std::optional<geom::Vec3> n;
+    double t = like.t;  // where V is taken when locked: a mesh's neighbour on the triangle's plane
     if (like.mesh >= 0) {
-      n = meshes.extrapolated_normal(static_cast<unsigned>(like.mesh), like.triangle, ray, exact);
+      n = meshes.extrapolated_normal(static_cast<unsigned>(like.mesh), like.triangle, ray, exact, &t);
     } else if (const Hit h = nearest_hit(scene, meshes, ray, exact); std::isfinite(h.t)) {
-      n = h.normal;
+      n = h.normal, t = h.t;
     }
     if (!n) return std::nullopt;
-    return model.arguments({facing(*n, -ray.direction), light, -ray.direction, cf.up});
+    const core::Vec3 v = pf.view(ray.origin + t * ray.direction, ray.direction);
+    return model.arguments({facing(*n, -ray.direction), pf.light, v, pf.up});
   };
   const auto levels_at = [&](int x, int y, const Hit& hit, const core::PatternArguments& own) {
     const QuadPartners q = quad_partners(x, y, s.width, s.height);
@@ -143,11 +145,11 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
             sum += s.background;
             continue;
           }
-          const core::Vec3 to_viewer = -ray.direction;
-          const core::Vec3 n = facing(hit.normal, to_viewer);  // shade the side facing the viewer
-          const core::SurfacePoint point{n, light, to_viewer, cf.up};
+          const core::Vec3 n = facing(hit.normal, -ray.direction);  // shade the side facing the viewer
+          const core::SurfacePoint point{n, pf.light, pf.view(ray.origin + hit.t * ray.direction, ray.direction), pf.up};
           if (k == 0 && s.aa) levels = levels_at(x, y, hit, model.arguments(point));
-          const core::ShadingTerms t = models.of(hit.mesh).shade(point, levels, !s.aovs.empty());
+          core::ShadingTerms t = models.of(hit.mesh).shade(point, levels, !s.aovs.empty());
+          if (glm::dot(n, -ray.direction) < pf.silhouette_threshold) t.colour = s.shading.silhouette.colour;
           sum += t.colour;
           if (k == 0) write_aovs(frame, pixel, t, n, hit.t * glm::dot(ray.direction, -cf.back));
         }
@@ -162,7 +164,7 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
   std::vector<float> curve_depth(scene.volumes.empty() ? 0 : pixels, INFINITY);
   draw_curves(frame, depth, scene, s, model, curve_depth.empty() ? nullptr : &curve_depth);
   if (scene.volumes.empty()) return frame;
-  const VolumePass volumes(scene, model, light, cf.up);
+  const VolumePass volumes(scene, model, pf);
   tbb::parallel_for(tbb::blocked_range<int>(0, s.height), [&](const tbb::blocked_range<int>& rows) {
     for (int y = rows.begin(); y < rows.end(); ++y)
       for (int x = 0; x < s.width; ++x) {

@@ -48,10 +48,10 @@ struct SegmentEnd {
 // Anti-aliasing levels of a segment (spec section 4): the rate of the pattern arguments per
 // pixel along its image, from their values at the two ends (curve.frag does the same).
 core::Levels segment_levels(const core::ShadingModel& model, const RenderSettings& s, const geom::CameraFrame& cf,
-                            const core::Vec3& light, const SegmentEnd& a, const SegmentEnd& b) {
+                            const PatternFrame& pf, const SegmentEnd& a, const SegmentEnd& b) {
   const auto arguments = [&](const SegmentEnd& e) {
-    const core::Vec3 v = s.camera.projection == geom::Projection::Orthographic ? cf.back : glm::normalize(s.camera.eye - e.point);
-    return model.curve_arguments({e.tangent, light, v, cf.up});
+    const core::Vec3 dir = s.camera.projection == geom::Projection::Orthographic ? -cf.back : glm::normalize(e.point - s.camera.eye);
+    return model.curve_arguments({e.tangent, pf.light, pf.view(e.point, dir), pf.up});
   };
   const core::PatternArguments pa = arguments(a), pb = arguments(b);
   const double pixels = std::max(std::hypot(b.image.x - a.image.x, b.image.y - a.image.y), 1e-6);
@@ -68,7 +68,7 @@ void draw_curves(Frame& frame, const std::vector<float>& surface_depth, const ge
                  const RenderSettings& s, const core::ShadingModel& model, std::vector<float>* curve_depth) {
   if (scene.curves.empty()) return;
   const geom::CameraFrame cf = geom::camera_frame(s.camera);
-  const core::Vec3 light = world_light(s.light, cf);
+  const PatternFrame pf = pattern_frame(s);
   const double half = 0.5 * s.curve_width_px;
   const double halo = s.curve_halo_px;
   const double halo_gap = halo > 0 ? curve_halo_gap(s, scene) : 0.0;
@@ -89,7 +89,7 @@ void draw_curves(Frame& frame, const std::vector<float>& surface_depth, const ge
     if (!s.aa) continue;
     for (std::size_t i = 0; i + 1 < c.size(); ++i)
       if (im[i] && im[i + 1])
-        lv[i] = segment_levels(model, s, cf, light, {c[i], tangents_of.back()[i], *im[i]},
+        lv[i] = segment_levels(model, s, cf, pf, {c[i], tangents_of.back()[i], *im[i]},
                                {c[i + 1], tangents_of.back()[i + 1], *im[i + 1]});
   }
   tbb::parallel_for(tbb::blocked_range<int>(0, frame.height, 16), [&](const tbb::blocked_range<int>& rows) {
@@ -137,9 +137,9 @@ void draw_curves(Frame& frame, const std::vector<float>& surface_depth, const ge
           const double tl = glm::length(tangent);
           if (!(tl > 0)) return;
           tangent /= tl;
-          const core::Vec3 to_viewer = s.camera.projection == geom::Projection::Orthographic
-                                           ? cf.back
-                                           : glm::normalize(s.camera.eye - point);
+          const core::Vec3 dir = s.camera.projection == geom::Projection::Orthographic
+                                     ? -cf.back
+                                     : glm::normalize(point - s.camera.eye);
           f.rank = static_cast<float>(rank);
           f.depth = static_cast<float>(depth);
           f.coverage = static_cast<float>(coverage);
@@ -149,7 +149,7 @@ void draw_curves(Frame& frame, const std::vector<float>& surface_depth, const ge
           f.tangent = tangent;
           const core::Rgb tint =
               tinted ? (1 - u) * scene.curve_colours[ci][i] + u * scene.curve_colours[ci][i + 1] : core::Rgb{1.0};
-          f.terms = model.shade_curve({tangent, light, to_viewer, cf.up}, levels_of[ci][i], !frame.aovs.empty(), tint);
+          f.terms = model.shade_curve({tangent, pf.light, pf.view(point, dir), pf.up}, levels_of[ci][i], !frame.aovs.empty(), tint);
         });
       }
     }

@@ -93,15 +93,17 @@ std::optional<EmbreeMeshes::MeshHit> EmbreeMeshes::intersect(const geom::Ray& ra
 
 std::optional<geom::Vec3> EmbreeMeshes::extrapolated_normal(unsigned mesh, unsigned triangle,
                                                             const geom::Ray& ray,
-                                                            const geom::ExactNormals* exact) const {
+                                                            const geom::ExactNormals* exact, double* plane_t) const {
   const geom::TriangleMesh& m = meshes_[mesh];
   const std::uint32_t* tri = &m.indices[3 * std::size_t{triangle}];
   const geom::Vec3 a{m.positions[tri[0]]}, b{m.positions[tri[1]]}, c{m.positions[tri[2]]};
   const geom::Vec3 face = glm::cross(b - a, c - a);
-  if (!exact && (flat_normals_ || m.normals.empty())) return glm::normalize(face);
   const double denom = glm::dot(face, ray.direction);
   if (std::abs(denom) < 1e-300) return std::nullopt;
-  const geom::Vec3 p = ray.at(glm::dot(face, a - ray.origin) / denom);
+  const double t = glm::dot(face, a - ray.origin) / denom;
+  if (plane_t) *plane_t = t;
+  if (!exact && (flat_normals_ || m.normals.empty())) return glm::normalize(face);
+  const geom::Vec3 p = ray.at(t);
   // Barycentric coordinates of p in the plane (any sign).
   const double area = glm::dot(face, face);
   const double u = glm::dot(glm::cross(p - a, c - a), face) / area;  // weight of b

@@ -28,12 +28,14 @@ class EmbreeMeshes {
   [[nodiscard]] std::optional<MeshHit> intersect(const geom::Ray& ray, double t_min, double t_max) const;
   // The normal where `ray` meets the plane of the given triangle, interpolated with the
   // barycentric coordinates there even outside the triangle: what a GPU's helper pixel
-  // computes for a derivative. nullopt if the ray runs parallel to the plane.
+  // computes for a derivative. nullopt if the ray runs parallel to the plane. `plane_t`: where
+  // the ray meets that plane (the helper pixel's point).
   // With `exact`, the normal comes from exact->normal at those barycentric coordinates
   // where it has one.
   [[nodiscard]] std::optional<geom::Vec3> extrapolated_normal(unsigned mesh, unsigned triangle,
                                                               const geom::Ray& ray,
-                                                              const geom::ExactNormals* exact = nullptr) const;
+                                                              const geom::ExactNormals* exact = nullptr,
+                                                              double* plane_t = nullptr) const;
   [[nodiscard]] bool empty() const { return meshes_.empty(); }
 
  private:

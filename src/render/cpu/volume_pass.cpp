@@ -32,9 +32,8 @@ double smoothstep(double a, double b, double x) {
 
 }  // namespace
 
-VolumePass::VolumePass(const geom::Scene& scene, const core::ShadingModel& model, const core::Vec3& light,
-                       const core::Vec3& up)
-    : scene_(scene), model_(model), light_(light), up_(up) {
+VolumePass::VolumePass(const geom::Scene& scene, const core::ShadingModel& model, const PatternFrame& pattern)
+    : scene_(scene), model_(model), pattern_(pattern) {
   for (const geom::VolumeObject& vo : scene.volumes) {
     if (vo.mode != geom::VolumeMode::Dvr) {
       opaque_.emplace_back();
@@ -88,10 +87,10 @@ core::Rgb VolumePass::composite(const geom::Ray& ray, double t_limit, const core
       const double w = smoothstep(vo.gradient_lo, vo.gradient_hi, glm::length(v.index_gradient(g)) / window);
       if (w > 0) {
         const core::Vec3 grad = v.gradient_at_index(g);
-        const core::Vec3 view = -ray.direction;
         core::Vec3 n = glm::normalize(grad);
-        if (glm::dot(n, view) < 0) n = -n;
-        shaded = (1 - w) * c.rgb + w * model_.shade({n, light_, view, up_}, {}, false, c.rgb).colour;
+        if (glm::dot(n, ray.direction) > 0) n = -n;  // towards the viewer
+        const core::Vec3 view = pattern_.view(ray.origin + t * ray.direction, ray.direction);
+        shaded = (1 - w) * c.rgb + w * model_.shade({n, pattern_.light, view, pattern_.up}, {}, false, c.rgb).colour;
       }
       colour += (1 - alpha) * a * shaded;
       alpha += (1 - alpha) * a;

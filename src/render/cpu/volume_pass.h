@@ -8,13 +8,14 @@
 #include <cs/geom/brick_mask.h>
 #include <cs/geom/camera.h>
 #include <cs/geom/scene.h>
+#include <cs/render/render_settings.h>
 
 namespace cs::render {
 
 class VolumePass {
  public:
   // Marks, per DVR volume, the bricks where its transfer function is anywhere opaque.
-  VolumePass(const geom::Scene& scene, const core::ShadingModel& model, const core::Vec3& light, const core::Vec3& up);
+  VolumePass(const geom::Scene& scene, const core::ShadingModel& model, const PatternFrame& pattern);
 
   // `behind`: the colour at the end of the ray (what lies at t_limit, or the background).
   // DVR: front-to-back compositing of the transfer function's colours, each sample shaded by
@@ -29,7 +30,7 @@ class VolumePass {
  private:
   const geom::Scene& scene_;
   const core::ShadingModel& model_;
-  core::Vec3 light_, up_;
+  PatternFrame pattern_;
   std::vector<std::optional<geom::BrickMask>> opaque_;  // per volume (DVR only)
 };
 

@@ -188,12 +188,12 @@ class GlRenderer::Prepared {
       buffers_ = own_.get();
     }
     cf_ = camera_frame(s.camera);
-    light_ = world_light(s.light, cf_);
+    pattern_ = pattern_frame(s);
     std::tie(near_, far_) = depth_range(scene, s.camera, cf_);
     const bool lut = s.eval == core::Eval::Lut;
 
     glCreateBuffers(2, ubo_);
-    const GpuShadingParams shading = pack_shading(s.shading, lut);
+    const GpuShadingParams shading = pack_shading(pattern_shading(s), lut);
     glNamedBufferStorage(ubo_[0], sizeof shading, &shading, 0);
     glNamedBufferStorage(ubo_[1], sizeof(GpuFrameParams), nullptr, GL_DYNAMIC_STORAGE_BIT);
     const std::vector<float> none(4, 0.0f);
@@ -229,7 +229,7 @@ class GlRenderer::Prepared {
     for (const auto& m : scene.meshes) {
       GLuint own = 0;
       if (m.colour) {  // an object of its own colour draws with its own parameter block
-        const GpuShadingParams tinted = pack_shading(core::tinted(s.shading, core::Rgb{*m.colour}), lut);
+        const GpuShadingParams tinted = pack_shading(core::tinted(pattern_shading(s), core::Rgb{*m.colour}), lut);
         glCreateBuffers(1, &own);
         glNamedBufferStorage(own, sizeof tinted, &tinted, 0);
       }
@@ -254,7 +254,7 @@ class GlRenderer::Prepared {
   // Draws sample k (sample_offset(k) within each pixel) into the attachments.
   void draw(int k) {
     const auto [ox, oy] = sample_offset(k);
-    const GpuFrameParams fp = pack_frame(s_.camera, cf_, light_, s_.width, s_.height, ox, oy, near_, far_,
+    const GpuFrameParams fp = pack_frame(s_.camera, cf_, pattern_, s_.width, s_.height, ox, oy, near_, far_,
                                          s_.aa ? s_.aa_min_spacing_px : 0.0);
     glNamedBufferSubData(ubo_[1], 0, sizeof fp, &fp);
     glBindBufferBase(GL_UNIFORM_BUFFER, 0, ubo_[0]);
@@ -392,7 +392,7 @@ class GlRenderer::Prepared {
   GLuint empty_vao_;
   const RenderSettings& s_;
   geom::CameraFrame cf_;
-  core::Vec3 light_;
+  PatternFrame pattern_;
   double near_ = 0, far_ = 1;
   GLuint ubo_[2]{}, textures_[3]{}, targets_[kAttachments]{}, depth_ = 0, fbo_ = 0;
   std::unique_ptr<SceneBuffers> own_;  // the scene's buffers, unless kept between frames

@@ -42,7 +42,7 @@ GpuShadingParams pack_shading(const core::ShadingParams& p, bool lut) {
   return g;
 }
 
-GpuFrameParams pack_frame(const geom::Camera& c, const geom::CameraFrame& f, const core::Vec3& light, int width,
+GpuFrameParams pack_frame(const geom::Camera& c, const geom::CameraFrame& f, const PatternFrame& pattern, int width,
                           int height, double sample_x, double sample_y, double near, double far,
                           double aa_min_spacing_px) {
   GpuFrameParams g;
@@ -55,7 +55,10 @@ GpuFrameParams pack_frame(const geom::Camera& c, const geom::CameraFrame& f, con
                     static_cast<double>(width) / height);
   // Sample offsets from the pixel centre; the CPU's y runs down, the window's up.
   g.viewport = v4(width, height, sample_x - 0.5, 0.5 - sample_y);
-  g.light = v4(light);
+  g.light = v4(pattern.light);
+  g.pattern_eye = v4(pattern.eye.x, pattern.eye.y, pattern.eye.z, static_cast<int>(pattern.lock));
+  g.pattern_back = v4(pattern.back);
+  g.pattern_up = v4(pattern.up.x, pattern.up.y, pattern.up.z, pattern.silhouette_threshold);
   g.depth_range = v4(near, far, aa_min_spacing_px);
   return g;
 }

@@ -7,6 +7,8 @@
 #include <cs/core/shading_params.h>
 #include <cs/geom/camera.h>
 
+#include <cs/render/render_settings.h>
+
 namespace cs::render::gl {
 
 struct alignas(16) Vec4f {
@@ -32,13 +34,14 @@ static_assert(sizeof(GpuShadingParams) == 11 * 16 + 2 * 48);
 
 struct GpuFrameParams {
   Vec4f eye, right, up, back, projection, viewport, light, depth_range;
+  Vec4f pattern_eye, pattern_back, pattern_up;  // RenderSettings::pattern_camera (PatternFrame)
 };
-static_assert(sizeof(GpuFrameParams) == 8 * 16);
+static_assert(sizeof(GpuFrameParams) == 11 * 16);
 
 // `lut` selects table lookups; the list texture keeps g_c's lists in rows 0-1, g_h's in 2-3.
 [[nodiscard]] GpuShadingParams pack_shading(const core::ShadingParams& p, bool lut);
 [[nodiscard]] GpuFrameParams pack_frame(const geom::Camera& camera, const geom::CameraFrame& frame,
-                                        const core::Vec3& light, int width, int height, double sample_x,
+                                        const PatternFrame& pattern, int width, int height, double sample_x,
                                         double sample_y, double near, double far,
                                         double aa_min_spacing_px);
 

@@ -2,8 +2,11 @@
 // Everything a renderer needs besides the scene.
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include <glm/geometric.hpp>
 
 #include <cs/core/shading_model.h>
 #include <cs/geom/camera.h>
@@ -22,6 +25,10 @@ struct RenderSettings {
   int width = 800, height = 600;
   int spp = 1;  // samples per pixel; the first at the pixel centre
   geom::Camera camera;
+  // Lock patterns (Alias' "lock texture", Rhino's static zebra): the patterns are shaded with
+  // this camera's view vectors, image up and camera-relative light instead of `camera`'s, so
+  // the stripes stay on the object while the view turns. Empty: the camera's own.
+  std::optional<geom::Camera> pattern_camera;
   Light light;
   core::ShadingParams shading;
   core::Eval eval = core::Eval::Direct;
@@ -64,5 +71,25 @@ inline constexpr int kMaxSpp = 4096;
 
 // The light direction in world space, unit length, for a camera frame.
 [[nodiscard]] core::Vec3 world_light(const Light& light, const geom::CameraFrame& frame);
+
+// What the patterns are shaded with (RenderSettings::pattern_camera): the camera's view
+// vector, image up and light, or the locked camera's.
+struct PatternFrame {
+  enum class Lock { None, Perspective, Orthographic } lock = Lock::None;
+  core::Vec3 eye{0}, back{0, 0, 1};  // the locked camera's
+  core::Vec3 up{0, 1, 0}, light{0, 0, 1};  // world, unit
+  // Silhouettes stay where the real view grazes: with patterns locked the renderers draw
+  // them where N.V (the camera's V) < this (0: none), and the model's own are off.
+  double silhouette_threshold = 0;
+
+  // V at `point`, seen along `dir` by the camera: -dir, or towards the locked eye.
+  [[nodiscard]] core::Vec3 view(const core::Vec3& point, const core::Vec3& dir) const {
+    if (lock == Lock::None) return -dir;
+    return lock == Lock::Orthographic ? back : glm::normalize(eye - point);
+  }
+};
+[[nodiscard]] PatternFrame pattern_frame(const RenderSettings& s);
+// The parameters the renderers shade with: s.shading, its silhouettes off while locked.
+[[nodiscard]] core::ShadingParams pattern_shading(const RenderSettings& s);
 
 }  // namespace cs::render

@@ -19,10 +19,10 @@ float window_depth(vec3 point, float depth, float extra) {
 // the pattern arguments per pixel along its image, from their values at the two ends.
 vec2 segment_levels() {
   if (F.depth_range.z <= 0.0) return vec2(0.0);
-  vec3 va = F.projection.x > 0.5 ? F.back.xyz : normalize(F.eye.xyz - end_a);
-  vec3 vb = F.projection.x > 0.5 ? F.back.xyz : normalize(F.eye.xyz - end_b);
-  vec4 pa = curve_pattern_arguments(tangent_a, F.light.xyz, va, F.up.xyz);
-  vec4 pb = curve_pattern_arguments(tangent_b, F.light.xyz, vb, F.up.xyz);
+  vec3 da = F.projection.x > 0.5 ? -F.back.xyz : normalize(end_a - F.eye.xyz);
+  vec3 db = F.projection.x > 0.5 ? -F.back.xyz : normalize(end_b - F.eye.xyz);
+  vec4 pa = curve_pattern_arguments(tangent_a, F.light.xyz, pattern_view(end_a, da), F.pattern_up.xyz);
+  vec4 pb = curve_pattern_arguments(tangent_b, F.light.xyz, pattern_view(end_b, db), F.pattern_up.xyz);
   float pixels = max(length(pixel_b - pixel_a), 1e-6);
   float hatch = pa.w > 0.5 && pb.w > 0.5 ? level_from_rate(P.g_h, abs(pb.z - pa.z) / pixels) : 0.0;
   return vec2(level_from_rate(P.g_c, abs(pb.y - pa.y) / pixels), hatch);
@@ -57,7 +57,8 @@ void main() {
   // Ranked as a tube: deeper by the cross-section off the centre line.
   float q = min(1.0, offset / half_width);
   gl_FragDepth = window_depth(point, depth, half_width * pixel * (1.0 - sqrt(1.0 - q * q)) - bias);
-  Terms s = shade_curve(tangent, F.light.xyz, -dir, F.up.xyz, segment_levels(), mix(tint_a, tint_b, u));
+  Terms s = shade_curve(tangent, F.light.xyz, pattern_view(point, dir), F.pattern_up.xyz, segment_levels(),
+                        mix(tint_a, tint_b, u));
   out_colour = vec4(s.colour, coverage);  // blended by coverage (attachment 0 only)
 #if CS_AOVS
   out_terms = vec4(s.s_c, s.s_h, s.fade, s.alpha);

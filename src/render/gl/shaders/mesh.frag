@@ -7,5 +7,5 @@ void main() {
   float t = F.projection.x > 0.5 ? dot(world_position - F.eye.xyz, d) : length(world_position - F.eye.xyz);
   vec3 n = flat_normals == 1 ? cross(dFdx(world_position), dFdy(world_position)) : world_normal;
   n = normalize(n);
-  write_hit(n, d, t, aa_levels(n, d, true));
+  write_hit(n, d, world_position, t, aa_levels(n, d, world_position, true));
 }

@@ -15,22 +15,23 @@ float level_from_rate(Mapping g, float rate) {
 // Anti-aliasing levels of g_c and g_h from the screen-space rate of their arguments
 // (core::level_from_rate; the CPU renderer takes the same fine differences). Must be
 // called in uniform control flow: before any discard.
-vec2 aa_levels(vec3 n, vec3 dir, bool hit) {
+vec2 aa_levels(vec3 n, vec3 dir, vec3 point, bool hit) {
 #if !CS_NEEDS_CYCLE
   return vec2(0.0);
 #endif
   if (F.depth_range.z <= 0.0) return vec2(0.0);
-  vec2 a = hit ? pattern_arguments(facing(n, dir), F.light.xyz, -dir, F.up.xyz).yz : vec2(0.0);
+  vec2 a = hit ? pattern_arguments(facing(n, dir), F.light.xyz, pattern_view(point, dir), F.pattern_up.xyz).yz
+              : vec2(0.0);
   vec2 dx = dFdxFine(a), dy = dFdyFine(a);
   vec2 rate = sqrt(dx * dx + dy * dy);  // gradient length per argument, as pattern_levels.cpp
   return vec2(level_from_rate(P.g_c, rate.x), level_from_rate(P.g_h, rate.y));
 }
 
-// Shades a hit with normal `n` (any orientation) seen along `dir` at parameter t.
-void write_hit(vec3 n, vec3 dir, float t, vec2 levels) {
-  vec3 v = -dir;
+// Shades a hit at `point` with normal `n` (any orientation) seen along `dir` at parameter t.
+void write_hit(vec3 n, vec3 dir, vec3 point, float t, vec2 levels) {
   n = facing(n, dir);
-  Terms s = shade(n, F.light.xyz, v, F.up.xyz, levels);
+  Terms s = shade(n, F.light.xyz, pattern_view(point, dir), F.pattern_up.xyz, levels);
+  if (dot(n, -dir) < F.pattern_up.w) s.colour = P.silhouette.rgb;  // locked: the camera's silhouettes
   out_colour = vec4(s.colour, 1.0);
 #if CS_AOVS
   out_terms = vec4(s.s_c, s.s_h, s.fade, s.alpha);

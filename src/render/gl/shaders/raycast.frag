@@ -6,9 +6,9 @@ void main() {
   float t;
   vec3 n;
   bool hit = hit_surface(o, d, t, n);
-  vec2 levels = aa_levels(n, d, hit);
+  vec2 levels = aa_levels(n, d, o + t * d, hit);
   if (!hit) discard;
-  write_hit(n, d, t, levels);
+  write_hit(n, d, o + t * d, t, levels);
   // The depth the rasteriser would give this point, so meshes and analytic surfaces
   // occlude each other while meshes keep early depth testing.
   vec4 clip = view_projection * vec4(o + t * d, 1.0);

@@ -90,9 +90,9 @@ void main() {
     float w = smoothstep(gradient_ramp.x, gradient_ramp.y, length(gi) / window);
     if (w > 0.0) {
       vec3 n = normalize(volume_world_gradient(gi, volume_to_index[0], volume_to_index[1], volume_to_index[2]));
-      vec3 v = -wd;
-      if (dot(n, v) < 0.0) n = -n;
-      shaded = (1.0 - w) * c.rgb + w * shade_tinted(n, F.light.xyz, v, F.up.xyz, vec2(0.0), c.rgb).colour;
+      if (dot(n, wd) > 0.0) n = -n;  // towards the viewer
+      vec3 v = pattern_view(wo + t * wd, wd);
+      shaded = (1.0 - w) * c.rgb + w * shade_tinted(n, F.light.xyz, v, F.pattern_up.xyz, vec2(0.0), c.rgb).colour;
     }
     colour += (1.0 - alpha) * a * shaded;
     alpha += (1.0 - alpha) * a;
