@@ -80,13 +80,14 @@ NoSurface read_vtk_surface(const std::string& file, const std::string&) {
 #endif
 
 // A model file framed from the front-right-above, with --up (default y) as its up axis.
-geom::Scene model_scene(const ViewOptions& o) {
+geom::Scene model_scene(const ViewOptions& o, const std::function<void(double)>& progress = {}) {
   if (!o.scene.empty()) throw std::invalid_argument("give either MODEL or --scene, not both");
   geom::Scene scene;
   scene.name = fs::path(o.model).stem().string();
   io::MeshImportOptions import;
   if (!(o.crease >= 0 && o.crease <= 180)) throw std::invalid_argument("--crease: must be between 0 and 180 degrees");
   import.crease = core::radians(o.crease);
+  import.progress = progress;
   import.warning = [file = o.model](const std::string& w) {
     std::fprintf(stderr, "cycleshade: warning: %s: %s\n", file.c_str(), w.c_str());
   };
@@ -176,7 +177,7 @@ bool is_volume(const std::string& model) {
   return io::lower_extension(model) == ".vtk" && io::legacy_vtk_dataset(model) == "STRUCTURED_POINTS";
 }
 
-geom::Scene scene_without_volume(const ViewOptions& o) {
+geom::Scene scene_without_volume(const ViewOptions& o, const std::function<void(double)>& progress) {
   if (!o.field.empty() || !o.surface_vectors.empty()) return field_scene(o);
   if (is_volume(o.model) || (!o.model.empty() && !o.volume.raw_dims.empty())) return volume_scene(o);
   if (o.volume.mode != "iso" && o.volume_file.empty()) {  // an analytic volume by dvr or mip
@@ -191,7 +192,7 @@ geom::Scene scene_without_volume(const ViewOptions& o) {
     scene.camera.up = core::Vec3{0, 0, 1};
     return scene;
   }
-  if (!o.model.empty()) return model_scene(o);
+  if (!o.model.empty()) return model_scene(o, progress);
   const std::string name = o.scene.empty() ? geom::kDefaultScene : o.scene;
   geom::SceneOptions so;
   geom::Imperfection type;
@@ -227,8 +228,8 @@ geom::Scene scene_without_volume(const ViewOptions& o) {
 
 }  // namespace
 
-geom::Scene make_scene(const ViewOptions& o) {
-  geom::Scene scene = scene_without_volume(o);
+geom::Scene make_scene(const ViewOptions& o, const std::function<void(double)>& progress) {
+  geom::Scene scene = scene_without_volume(o, progress);
   if (!o.volume_file.empty()) o.volume.add_to_scene(scene, o.volume.load(o.volume_file));
   return scene;
 }

@@ -2,6 +2,7 @@
 // The options that say what to draw and how (scene, camera, light, shading, lines,
 // volumes), shared by `cycleshade render` and `cycleshade-view`, and the scene and render
 // settings they make.
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -49,7 +50,8 @@ struct ViewOptions {
 // Registers MODEL and the options of ViewOptions but --aov (which `render` adds).
 void add_view_options(CLI::App& cmd, ViewOptions& o);
 // The scene (with --volume's volume added); throws std::invalid_argument or IoError.
-[[nodiscard]] geom::Scene make_scene(const ViewOptions& o);
+// `progress` is told the fraction done where the reader knows it (mesh files), else never.
+[[nodiscard]] geom::Scene make_scene(const ViewOptions& o, const std::function<void(double)>& progress = {});
 [[nodiscard]] render::RenderSettings make_settings(const ViewOptions& o, const geom::Scene& scene);
 // How CAD edges are drawn over the image.
 [[nodiscard]] render::LineStyle line_style(const geom::Scene& scene);

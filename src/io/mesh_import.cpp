@@ -6,6 +6,7 @@
 #include <assimp/DefaultLogger.hpp>
 #include <assimp/Importer.hpp>
 #include <assimp/LogStream.hpp>
+#include <assimp/ProgressHandler.hpp>
 #include <cctype>
 #include <cmath>
 #include <fstream>
@@ -126,6 +127,19 @@ std::vector<geom::TriangleMesh> import_meshes(const std::filesystem::path& file,
   AssimpErrors& errors = AssimpErrors::instance();
   errors.messages.clear();
   Assimp::Importer importer;
+  // Reading takes most of the time; welding and normals the last tenth.
+  struct Progress : Assimp::ProgressHandler {
+    std::function<void(double)> report;
+    bool Update(float fraction) override {
+      if (report && fraction >= 0) report(0.9 * std::min(fraction, 1.0f));
+      return true;  // never cancel
+    }
+  };
+  if (options.progress) {
+    auto* handler = new Progress;  // the importer owns and deletes it
+    handler->report = options.progress;
+    importer.SetProgressHandler(handler);
+  }
   // Points and lines are removed rather than kept as degenerate triangles.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   // No aiProcess_JoinIdenticalVertices: it takes most of the load time of a large STL, and
@@ -155,7 +169,9 @@ std::vector<geom::TriangleMesh> import_meshes(const std::filesystem::path& file,
   // An STL's normals are its facets' (every corner of a facet has the facet's normal):
   // they would keep every triangle apart. Smooth normals with creases are computed instead.
   const std::string ext = lower_extension(file);
-  for (geom::TriangleMesh& m : meshes) {
+  for (std::size_t i = 0; i < meshes.size(); ++i) {
+    geom::TriangleMesh& m = meshes[i];
+    if (options.progress) options.progress(0.9 + 0.1 * static_cast<double>(i) / static_cast<double>(meshes.size()));
     if (ext == ".stl") m.normals.clear();
     if (!usable_normals(m)) m.normals.clear();
     geom::weld_vertices(m);
@@ -166,6 +182,7 @@ std::vector<geom::TriangleMesh> import_meshes(const std::filesystem::path& file,
     m.indices.shrink_to_fit();
     if (auto e = geom::validate(m); !e.empty()) throw IoError(file, e);
   }
+  if (options.progress) options.progress(1.0);
   return meshes;
 }
 

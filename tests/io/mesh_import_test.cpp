@@ -2,6 +2,8 @@
 #include <cs/io/mesh_import.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -129,11 +131,25 @@ TEST(MeshImport, ComputedNormalsKeepCreasesAndFileNormalsAreKept) {
   // The cube without normals: its edges are 90 degrees, sharper than the 40-degree crease.
   const auto cube = import_meshes(write_cube(test::temp_dir()));
   EXPECT_EQ(cube[0].positions.size(), 24u);
-  const auto smooth = import_meshes(write_cube(test::temp_dir()), {core::radians(180), {}});
+  MeshImportOptions wide;
+  wide.crease = core::radians(180);
+  const auto smooth = import_meshes(write_cube(test::temp_dir()), wide);
   EXPECT_EQ(smooth[0].positions.size(), 8u);
   // A file's own normals win.
   const auto given = load("n.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0.6 0 0.8\nf 1//1 2//1 3//1\n");
   for (const glm::vec3& n : given[0].normals) EXPECT_NEAR(n.x, 0.6f, 1e-6f);
+}
+
+TEST(MeshImport, ReportsProgressUpToCompletion) {
+  // The viewer's progress bar: fractions in [0, 1], never going back, the last one 1.
+  std::vector<double> told;
+  MeshImportOptions o;
+  o.progress = [&](double f) { told.push_back(f); };
+  (void)import_meshes(write_cube(test::temp_dir()), o);
+  ASSERT_GE(told.size(), 2u);
+  EXPECT_TRUE(std::is_sorted(told.begin(), told.end()));
+  EXPECT_GE(told.front(), 0.0);
+  EXPECT_EQ(told.back(), 1.0);
 }
 
 TEST(MeshImport, ErrorsNameTheFileAndTheProblem) {

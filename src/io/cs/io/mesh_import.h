@@ -17,6 +17,8 @@ struct MeshImportOptions {
   // Told about what was skipped or repaired while the rest loads (degenerate triangles, the
   // errors assimp's readers recovered from); may be empty.
   std::function<void(const std::string&)> warning;
+  // Told the fraction done (0..1) while the file is read and its normals computed; may be empty.
+  std::function<void(double)> progress;
 };
 
 // Every mesh of the file as a separate object, with its node transforms applied (normals
