@@ -19,6 +19,7 @@ function(cs_fuzz_target name source iterations)
 endfunction()
 
 cs_fuzz_target(preset_json_fuzz preset_json_fuzz.cpp 4000 cs::io)
+cs_fuzz_target(camera_json_fuzz camera_json_fuzz.cpp 4000 cs::io)
 cs_fuzz_target(npy_fuzz npy_fuzz.cpp 4000 cs::io)
 cs_fuzz_target(grid_fuzz grid_fuzz.cpp 6000 cs::io)
 cs_fuzz_target(volume_fuzz volume_fuzz.cpp 3000 cs::io nifti::nifti)

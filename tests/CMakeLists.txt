@@ -51,6 +51,7 @@ cs_test(flow_test unit
 cs_test(io_test unit
   io/image_writers_test.cpp
   io/preset_json_test.cpp
+  io/camera_json_test.cpp
   io/mesh_import_test.cpp
   io/vtk_field_test.cpp
   io/grid_readers_test.cpp

@@ -58,18 +58,17 @@ void set_angle(double& target, const std::optional<double>& degrees) {
 
 }  // namespace
 
-core::ShadingParams ShadingOptions::resolve() const {
-  core::ShadingParams p;
-  if (preset_is_file()) {
-    p = io::read_preset_file(preset);
-  } else if (auto named = core::preset(preset)) {
-    p = *named;
-  } else {
-    std::string names;
-    for (const auto& n : core::preset_names()) names += (names.empty() ? "" : ", ") + n;
-    throw std::invalid_argument("--preset: unknown preset '" + preset + "' (" + names +
-                                ", or a FILE.json)");
-  }
+core::ShadingParams ShadingOptions::preset_params() const {
+  if (preset_is_file()) return io::read_preset_file(preset);
+  if (auto named = core::preset(preset)) return *named;
+  std::string names;
+  for (const auto& n : core::preset_names()) names += (names.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("--preset: unknown preset '" + preset + "' (" + names + ", or a FILE.json)");
+}
+
+core::ShadingParams ShadingOptions::resolve() const { return applied_to(preset_params()); }
+
+core::ShadingParams ShadingOptions::applied_to(core::ShadingParams p) const {
   if (!mode.empty()) {
     if (mode == "phong" || mode == "coolwarm") {
       p.pattern = core::Pattern::None;

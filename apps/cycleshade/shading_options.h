@@ -20,6 +20,10 @@ struct ShadingOptions {
   void add_to(CLI::App& app);
   // The preset with the overrides applied; throws std::invalid_argument or IoError.
   [[nodiscard]] core::ShadingParams resolve() const;
+  // The preset alone (a built-in one or a file's); throws likewise.
+  [[nodiscard]] core::ShadingParams preset_params() const;
+  // The overrides applied to `p` (the viewer's edited preset); throws std::invalid_argument.
+  [[nodiscard]] core::ShadingParams applied_to(core::ShadingParams p) const;
   // True if `preset` names a file rather than a built-in preset.
   [[nodiscard]] bool preset_is_file() const;
 };

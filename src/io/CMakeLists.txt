@@ -5,6 +5,7 @@ add_library(cs_io
   npy_image.cpp
   exr_image.cpp
   preset_json.cpp
+  camera_json.cpp
   mesh_import.cpp
   bench_report.cpp
   line_export.cpp
