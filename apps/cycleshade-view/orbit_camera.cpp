@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 
 namespace cs::view {
 namespace {
@@ -94,6 +95,15 @@ void OrbitCamera::look_from(StandardView v) {
     case StandardView::Side: set_direction(e1); break;
     case StandardView::Iso: set_direction(front + e1 + up); break;
   }
+}
+
+core::Vec3 drag_light(const core::Vec3& direction, double dx, double dy, int height) {
+  const double per_pixel = kPi / std::max(height, 1);
+  // Right: about +y, so that a drag to the right moves the light to the right (x grows).
+  const glm::dmat4 yaw = glm::rotate(glm::dmat4(1.0), dx * per_pixel, core::Vec3{0, 1, 0});
+  // Down: about +x, so that a drag down (dy > 0) moves the light down (y falls).
+  const glm::dmat4 pitch = glm::rotate(glm::dmat4(1.0), dy * per_pixel, core::Vec3{1, 0, 0});
+  return glm::normalize(core::Vec3(pitch * yaw * glm::dvec4(glm::normalize(direction), 0.0)));
 }
 
 }  // namespace cs::view

@@ -33,4 +33,9 @@ struct OrbitCamera {
   void look_from(StandardView v);
 };
 
+// The light direction after a ctrl+drag of (dx, dy) pixels in a window `height` pixels high,
+// in camera space (x right, y up, z towards the viewer): it follows the cursor, half a turn
+// per window height about the view's up axis (dx) and right axis (dy). Unit length.
+[[nodiscard]] core::Vec3 drag_light(const core::Vec3& direction, double dx, double dy, int height);
+
 }  // namespace cs::view

@@ -47,14 +47,23 @@ std::vector<std::string> render_arguments(const std::vector<std::string>& viewer
   const std::set<std::string> with_value{"--eye",    "--target",  "--up",     "--fov",     "--ortho",  "--size",
                                          "--preset", "--mode",    "--spacing", "--width",  "--profile", "--hspacing",
                                          "--hwidth", "--hprofile", "--strength", "--hstrength", "--aa", "--backend",
-                                         "-o",       "--output",  "--screenshot-dir"};
-  const std::set<std::string> flags{"--silhouettes"};
+                                         "-o",       "--output",  "--screenshot-dir", "--camera", "--light",
+                                         "--lock-eye", "--lock-target", "--lock-up", "--edges"};
+  const std::set<std::string> flags{"--silhouettes", "--world-light", "--lock-ortho"};
   std::vector<std::string> out{"cycleshade", "render"};
   for (const std::string& a : without_options(viewer_args, with_value, flags)) out.push_back(a);
   const geom::Camera& c = v.camera;
   out.insert(out.end(), {"--eye", vec3(c.eye), "--target", vec3(c.target), "--up", vec3(c.up)});
   if (c.projection == geom::Projection::Orthographic) out.insert(out.end(), {"--ortho", exact(c.view_height)});
   else out.insert(out.end(), {"--fov", exact(c.fov_y * 180 / 3.14159265358979323846)});
+  if (v.lock) {
+    out.insert(out.end(), {"--lock-eye", vec3(v.lock->eye), "--lock-target", vec3(v.lock->target), "--lock-up",
+                           vec3(v.lock->up)});
+    if (v.lock->projection == geom::Projection::Orthographic) out.push_back("--lock-ortho");
+  }
+  out.insert(out.end(), {"--light", vec3(v.light)});
+  if (v.world_light) out.push_back("--world-light");
+  if (v.edges != "none") out.insert(out.end(), {"--edges", v.edges});
   const app::ShadingOptions& s = v.shading;
   out.insert(out.end(), {"--preset", s.preset});
   const auto text = [&](const char* name, const std::string& value) {

@@ -2,6 +2,7 @@
 // "Copy render command": the `cycleshade render` command line that reproduces the viewer's
 // image: the viewer's own arguments with what it changed replaced (camera, shading, size),
 // rendered on the gl backend as the viewer does.
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -23,7 +24,11 @@ namespace cs::view {
 
 struct ViewState {
   geom::Camera camera;
-  app::ShadingOptions shading;
+  std::optional<geom::Camera> lock;  // lock patterns: the camera they are shaded from
+  app::ShadingOptions shading;  // its preset a file where the viewer's edits were saved to one
+  core::Vec3 light{0.5, 0.7, 1.0};
+  bool world_light = false;
+  std::string edges = "none";
   bool aa = true;
   int width = 800, height = 600;
 };

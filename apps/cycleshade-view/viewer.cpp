@@ -19,14 +19,18 @@
 #include <cs/core/mapping_function.h>
 #include <cs/core/presets.h>
 #include <cs/geom/camera.h>
+#include <cs/io/camera_json.h>
 #include <cs/io/image_writers.h>
+#include <cs/io/preset_json.h>
 #include <cs/render/line_overlay.h>
 #include "gl/gl_renderer.h"
 #include "gl/glfw_context.h"
 
 #include "cli_values.h"
+#include "file_browser.h"
 #include "orbit_camera.h"
 #include "render_command_line.h"
+#include "scene_loader.h"
 
 namespace cs::view {
 namespace {
@@ -40,9 +44,20 @@ struct Viewer {
   std::vector<std::string> args;  // likewise, for the render command
   geom::Scene scene;
   render::RenderSettings settings;
-  app::ShadingOptions shading;
+  app::ShadingOptions shading;  // the overrides (spacing, mode, ...) on top of `preset`
+  core::ShadingParams preset;   // the preset, as edited in "Colours and light"
+  bool preset_edited = false;   // then the render command takes it from a file
   OrbitCamera camera;
+  std::optional<geom::Camera> lock;  // lock patterns: the camera they are shaded from
+  render::gl::GlRenderer* renderer = nullptr;
+  SceneLoader loader;
+  FileBrowser browser;
+  enum class Browse { Model, Preset, Camera } browsing = Browse::Model;
   bool dirty = true, moving = false, show_help = false;
+  bool high_res = false;  // R: the view at `scale` times the window's size
+  bool quit = false;      // Esc (with no dialog open: then Esc closes that)
+  int scale = 4;
+  char preset_path[1024] = "preset.json", camera_path[1024] = "camera.json";
   std::string error;     // the last problem, shown in the panel
   std::string message;   // the last screenshot or command
   double frame_ms = 0;
@@ -63,44 +78,70 @@ struct Viewer {
     scene = app::make_scene(view);
     settings = app::make_settings(view, scene);
     camera = OrbitCamera::from(settings.camera);
+    lock = settings.pattern_camera;
+    preset = shading.preset_params();
   }
+
+  // The parameters shown: the (edited) preset with the overrides applied.
+  [[nodiscard]] core::ShadingParams params() const { return shading.applied_to(preset); }
 };
 
-// Opens `file` in place of the current model; on failure keeps the scene and says why.
+void show_error(Viewer& v, const std::string& e) {
+  v.error = e;
+  std::cerr << "cycleshade-view: error: " << e << std::endl;
+}
+
+// Starts loading `next` on the worker thread; the scene shown stays until it is done.
+void start_loading(Viewer& v, app::ViewOptions next) {
+  if (!v.loader.start(std::move(next))) show_error(v, "still loading " + v.loader.file() + ": wait for it");
+}
+
+// Opens `file` in place of the current model (loaded on the worker thread).
 void open_model(Viewer& v, const std::string& file) {
   app::ViewOptions next = v.view;
   next.model = file;
   next.scene.clear();
-  try {
-    geom::Scene scene = app::make_scene(next);
-    render::RenderSettings settings = app::make_settings(next, scene);
-    v.scene = std::move(scene);
-    v.settings.camera = settings.camera;
-    v.camera = OrbitCamera::from(settings.camera);
+  start_loading(v, std::move(next));
+}
+
+// A finished load replaces the scene (and the camera, for another model); a failed one
+// keeps the scene and says why.
+void finish_loading(Viewer& v) {
+  std::optional<SceneLoader::Result> r = v.loader.take();
+  if (!r) return;
+  if (!r->scene) return show_error(v, r->error);
+  const bool same_model = r->options.model == v.view.model && r->options.scene == v.view.scene;
+  v.renderer->keep_uploaded(nullptr);  // the old scene's buffers go before it does
+  v.scene = std::move(*r->scene);
+  v.renderer->keep_uploaded(&v.scene);
+  if (!same_model) {
+    v.settings.camera = r->settings->camera;
+    v.camera = OrbitCamera::from(r->settings->camera);
+    v.lock.reset();
     // The render command names the new model where the old one stood (or in --scene's place).
-    std::vector<std::string> args =
-        v.view.model.empty() ? without_options(v.args, {"--scene"}, {}) : v.args;
+    const std::string& file = r->options.model;
+    std::vector<std::string> args = v.view.model.empty() ? without_options(v.args, {"--scene"}, {}) : v.args;
     bool replaced = false;
     for (std::string& a : args)
       if (!v.view.model.empty() && a == v.view.model && !replaced) a = file, replaced = true;
     if (!replaced) args.insert(args.begin(), file);
     v.args = std::move(args);
-    v.view = std::move(next);
-    v.error.clear();
-    v.message = "opened " + file;
-    v.dirty = true;
-  } catch (const std::exception& e) {
-    v.error = e.what();
-    if (v.error.find(file) == std::string::npos) v.error = file + ": " + v.error;
-    std::cerr << "cycleshade-view: error: " << v.error << std::endl;
   }
+  v.message = "opened " + (r->options.model.empty() ? r->options.scene : r->options.model);
+  v.view = std::move(r->options);
+  v.error.clear();
+  v.dirty = true;
 }
 
 // The view state as `render` takes it: camera, shading options, size.
 ViewState state_of(const Viewer& v, int width, int height) {
   ViewState s;
   s.camera = v.camera.camera();
+  s.lock = v.lock;
   s.shading = v.shading;
+  s.light = v.settings.light.direction;
+  s.world_light = v.settings.light.world_space;
+  s.edges = v.view.edges;
   s.aa = v.settings.aa;
   s.width = width, s.height = height;
   return s;
@@ -111,7 +152,8 @@ render::Frame render_frame(render::Renderer& r, Viewer& v, int width, int height
   render::RenderSettings s = v.settings;
   s.width = width, s.height = height;
   s.camera = v.camera.camera();
-  s.shading = v.shading.resolve();
+  s.pattern_camera = v.lock;
+  s.shading = v.params();
   s.aovs.clear();
   if (auto e = render::validate(s); !e.empty()) throw std::invalid_argument(e);
   return render::render_with_lines(r, v.scene, s, app::line_style(v.scene));
@@ -130,12 +172,46 @@ void upload(Viewer& v, const render::Frame& f) {
   glTextureSubImage2D(v.texture, 0, 0, 0, f.width, f.height, GL_RGB, GL_FLOAT, f.rgb.data());
 }
 
+// Ctrl+drag: the light follows the cursor, in camera space (or, fixed in the world, about
+// the view's axes all the same).
+void move_light(Viewer& v, double dx, double dy, int height) {
+  render::Light& l = v.settings.light;
+  if (!l.world_space) {
+    l.direction = drag_light(l.direction, dx, dy, height);
+    return;
+  }
+  const geom::CameraFrame f = geom::camera_frame(v.camera.camera());
+  const core::Vec3 d = glm::normalize(l.direction);
+  const core::Vec3 moved = drag_light({glm::dot(d, f.right), glm::dot(d, f.up), glm::dot(d, f.back)}, dx, dy, height);
+  l.direction = f.to_world(moved);
+}
+
+// The light's space switched, its world direction kept (it does not jump).
+void set_world_light(Viewer& v, bool world) {
+  render::Light& l = v.settings.light;
+  if (l.world_space == world) return;
+  const geom::CameraFrame f = geom::camera_frame(v.camera.camera());
+  const core::Vec3 d = glm::normalize(l.direction);
+  l.direction = world ? f.to_world(d) : core::Vec3{glm::dot(d, f.right), glm::dot(d, f.up), glm::dot(d, f.back)};
+  l.world_space = world;
+  v.dirty = true;
+}
+
+// L: the patterns locked to the current camera, or free again.
+void toggle_lock(Viewer& v) {
+  if (v.lock) v.lock.reset();
+  else v.lock = v.camera.camera();
+  v.message = v.lock ? "patterns locked: they stay on the object while it turns" : "patterns follow the view";
+  v.dirty = true;
+}
+
 // Mouse and keys the panels do not take: orbit, pan, zoom; ctrl+wheel steers the spacing.
 void handle_input(Viewer& v, int height) {
   const ImGuiIO& io = ImGui::GetIO();
   const bool dragging = !io.WantCaptureMouse && (ImGui::IsMouseDown(0) || ImGui::IsMouseDown(2));
   if (dragging && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) {
     if (ImGui::IsMouseDown(2) || io.KeyShift) v.camera.pan(io.MouseDelta.x, io.MouseDelta.y, height);
+    else if (io.KeyCtrl) move_light(v, io.MouseDelta.x, io.MouseDelta.y, height);
     else v.camera.orbit(io.MouseDelta.x, io.MouseDelta.y, height);
     v.dirty = true;
   }
@@ -143,7 +219,7 @@ void handle_input(Viewer& v, int height) {
   v.moving = dragging;
   if (!io.WantCaptureMouse && io.MouseWheel != 0) {
     if (io.KeyCtrl) {
-      const double spacing = v.shading.resolve().cycle.g.spacing * 180 / kPi;
+      const double spacing = v.params().cycle.g.spacing * 180 / kPi;
       v.shading.spacing = std::clamp(spacing * std::pow(1.1, io.MouseWheel), 0.5, 180.0);
     } else {
       v.camera.zoom(io.MouseWheel);
@@ -152,8 +228,13 @@ void handle_input(Viewer& v, int height) {
   }
   const std::vector<std::pair<int, int>> keys = std::exchange(v.keys, {});
   v.enter = false;
-  for (const auto& k : keys) v.enter = v.enter || k.first == GLFW_KEY_ENTER || k.first == GLFW_KEY_KP_ENTER;
-  if (io.WantCaptureKeyboard) return;  // typed into a field
+  for (const auto& k : keys) {
+    v.enter = v.enter || k.first == GLFW_KEY_ENTER || k.first == GLFW_KEY_KP_ENTER;
+    if (k.first != GLFW_KEY_ESCAPE) continue;
+    if (v.browser.is_open()) v.browser.close();
+    else v.quit = true;
+  }
+  if (io.WantTextInput) return;  // typed into a field (a dialog open leaves the keys to the view)
   for (const auto& [key, mods] : keys) {
     switch (key) {
       case GLFW_KEY_F: v.camera.frame(v.scene.bounds()), v.dirty = true; break;
@@ -167,14 +248,21 @@ void handle_input(Viewer& v, int height) {
       case GLFW_KEY_S: ((mods & GLFW_MOD_SHIFT) ? v.window_shot : v.shot) = true; break;
       case GLFW_KEY_C: v.command = true; break;
       case GLFW_KEY_O: v.focus_open = true; break;
+      case GLFW_KEY_L: toggle_lock(v); break;
+      case GLFW_KEY_R: v.high_res = true; break;
       default: break;
     }
   }
 }
 
+// The output file's name for the n-th render command or image: in the screenshot directory.
+std::filesystem::path output_file(const Viewer& v, const std::string& stem, const std::string& extension) {
+  return std::filesystem::path(v.options.screenshot_dir) / (stem + "-" + std::to_string(v.shots + 1) + extension);
+}
+
 void screenshot(render::Renderer& r, Viewer& v, int width, int height) {
-  const std::filesystem::path file =
-      std::filesystem::path(v.options.screenshot_dir) / ("cycleshade-view-" + std::to_string(++v.shots) + ".png");
+  const std::filesystem::path file = output_file(v, "cycleshade-view", ".png");
+  ++v.shots;
   const render::Frame f = render_frame(r, v, width, height);
   io::write_png(file, f.width, f.height, f.rgb);
   v.message = file.string();
@@ -182,13 +270,62 @@ void screenshot(render::Renderer& r, Viewer& v, int width, int height) {
 }
 
 void copy_command(GLFWwindow* window, Viewer& v, int width, int height) {
-  const std::string file =
-      (std::filesystem::path(v.options.screenshot_dir) / ("cycleshade-render-" + std::to_string(v.shots + 1) + ".png"))
-          .string();
-  const std::string line = render_command_line(v.args, state_of(v, width, height), file);
+  ViewState state = state_of(v, width, height);
+  if (v.preset_edited) {  // the edited colours and weights travel as a preset file
+    const std::filesystem::path preset = output_file(v, "cycleshade-render", ".json");
+    io::write_preset_file(preset, v.preset);
+    state.shading.preset = preset.string();
+  }
+  const std::string line = render_command_line(v.args, state, output_file(v, "cycleshade-render", ".png").string());
   glfwSetClipboardString(window, line.c_str());
   v.message = "copied: " + line;
   std::cout << "command " << line << std::endl;
+}
+
+// R: the view at `scale` times the window's size, rendered offscreen in the same context.
+void high_res_render(render::Renderer& r, Viewer& v, int width, int height) {
+  const std::filesystem::path file = output_file(v, "cycleshade-view-" + std::to_string(v.scale) + "x", ".png");
+  const render::Frame f = render_frame(r, v, width * v.scale, height * v.scale);
+  io::write_png(file, f.width, f.height, f.rgb);
+  ++v.shots;
+  v.message = file.string() + " (" + std::to_string(f.width) + "x" + std::to_string(f.height) + ")";
+  std::cout << "render " << file.string() << std::endl;
+}
+
+void save_camera(Viewer& v) {
+  io::write_camera_file(v.camera_path, v.camera.camera());
+  v.message = "camera saved to " + std::string(v.camera_path);
+  std::cout << "camera " << v.camera_path << std::endl;
+}
+
+void load_camera(Viewer& v, const std::string& file) {
+  const geom::Camera c = io::read_camera_file(file);
+  v.camera = OrbitCamera::from(c);
+  v.message = "camera from " + file;
+  v.dirty = true;
+}
+
+// The parameters shown, overrides and edits included, become the preset FILE.
+void save_preset(Viewer& v) {
+  const core::ShadingParams p = v.params();
+  io::write_preset_file(v.preset_path, p);
+  v.shading = app::ShadingOptions{};
+  v.shading.preset = v.preset_path;
+  v.shading.silhouettes = p.silhouette.enabled;
+  v.preset = p;
+  v.preset_edited = false;
+  v.message = "preset saved to " + std::string(v.preset_path);
+  std::cout << "preset " << v.preset_path << std::endl;
+}
+
+// A preset (a name or a FILE.json) in place of the current one, the overrides dropped.
+void load_preset(Viewer& v, const std::string& preset) {
+  app::ShadingOptions next;
+  next.preset = preset;
+  v.preset = next.preset_params();  // throws before anything changes
+  v.shading = next;
+  v.preset_edited = false;
+  v.dirty = true;
 }
 
 // The window as drawn, panels included (rows bottom-up in GL, top-down in the PNG).
@@ -236,13 +373,114 @@ bool combo(const char* label, std::string& value, const std::vector<std::string>
   return changed;
 }
 
+// Runs `action`, showing what it throws as the error (the viewer goes on).
+template <class Action>
+void guarded(Viewer& v, Action action) {
+  try {
+    action();
+  } catch (const std::exception& e) {
+    show_error(v, e.what());
+  }
+}
+
+bool colour_edit(const char* label, core::Rgb& c) {
+  float rgb[3] = {static_cast<float>(c.r), static_cast<float>(c.g), static_cast<float>(c.b)};
+  if (!ImGui::ColorEdit3(label, rgb, ImGuiColorEditFlags_Float)) return false;
+  c = core::Rgb{rgb[0], rgb[1], rgb[2]};
+  return true;
+}
+
+// The light's direction as a point on the disc of the hemisphere facing the viewer (camera
+// space; hollow when behind): drag it there, or ctrl+drag in the view.
+bool light_disc(Viewer& v) {
+  render::Light& l = v.settings.light;
+  const geom::CameraFrame f = geom::camera_frame(v.camera.camera());
+  core::Vec3 d = glm::normalize(l.direction);
+  if (l.world_space) d = {glm::dot(d, f.right), glm::dot(d, f.up), glm::dot(d, f.back)};
+  const float radius = 36;
+  const ImVec2 corner = ImGui::GetCursorScreenPos();
+  const ImVec2 centre(corner.x + radius, corner.y + radius);
+  ImGui::InvisibleButton("light", ImVec2(2 * radius, 2 * radius));
+  bool changed = false;
+  if (ImGui::IsItemActive()) {
+    const ImVec2 m = ImGui::GetIO().MousePos;
+    double x = (m.x - centre.x) / radius, y = (centre.y - m.y) / radius;
+    const double r = std::hypot(x, y);
+    if (r > 0.999) x *= 0.999 / r, y *= 0.999 / r;
+    const double z = std::sqrt(std::max(0.0, 1 - x * x - y * y)) * (d.z < 0 ? -1 : 1);
+    d = {x, y, z};
+    l.direction = l.world_space ? f.to_world(d) : d;
+    changed = true;
+  }
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  draw->AddCircle(centre, radius, IM_COL32(160, 160, 160, 255), 48);
+  const ImVec2 dot(centre.x + static_cast<float>(d.x) * radius, centre.y - static_cast<float>(d.y) * radius);
+  if (d.z >= 0) draw->AddCircleFilled(dot, 5, IM_COL32(255, 220, 120, 255));
+  else draw->AddCircle(dot, 5, IM_COL32(255, 220, 120, 255));
+  return changed;
+}
+
+// Lambert weight, strengths, base and colours of the preset (then taken as edited), the light.
+bool appearance_panel(Viewer& v) {
+  bool changed = false, edited = false;
+  core::ShadingParams& p = v.preset;
+  float lambert = static_cast<float>(p.cycle.lambert_weight);
+  if (ImGui::SliderFloat("Lambert weight", &lambert, 0, 1)) p.cycle.lambert_weight = lambert, edited = true;
+  float kc = static_cast<float>(v.shading.strength.value_or(p.cycle.strength));
+  if (ImGui::SliderFloat("cycle strength", &kc, 0, 1)) v.shading.strength = kc, changed = true;
+  if (p.pattern == core::Pattern::Hatched || v.shading.mode == "hatched") {
+    float kh = static_cast<float>(v.shading.hstrength.value_or(p.hatch.strength));
+    if (ImGui::SliderFloat("hatch strength", &kh, 0, 1)) v.shading.hstrength = kh, changed = true;
+  }
+  std::string base = core::to_string(p.base);
+  if (combo("base", base, {"none", "phong", "coolwarm"}, "phong")) p.base = *core::base_from_string(base), edited = true;
+  edited |= colour_edit("surface (Phong)", p.phong.colour);
+  edited |= colour_edit("cool", p.cool_warm.cool);
+  edited |= colour_edit("warm", p.cool_warm.warm);
+  edited |= colour_edit("object (cool/warm)", p.cool_warm.object);
+  ImGui::Text("light");
+  changed |= light_disc(v);
+  ImGui::SameLine();
+  ImGui::BeginGroup();
+  bool world = v.settings.light.world_space;
+  if (ImGui::Checkbox("fixed in the world", &world)) set_world_light(v, world);
+  ImGui::TextDisabled("ctrl+drag in the view\nmoves it too");
+  ImGui::EndGroup();
+  if (edited) v.preset_edited = true;
+  return changed || edited;
+}
+
+// Presets and cameras from and to JSON files (typed, or chosen in the file dialog).
+void files_panel(Viewer& v) {
+  ImGui::SetNextItemWidth(-150);
+  ImGui::InputText("##preset", v.preset_path, sizeof v.preset_path);
+  ImGui::SameLine();
+  if (ImGui::Button("Save##preset")) guarded(v, [&] { save_preset(v); });
+  ImGui::SameLine();
+  if (ImGui::Button("Load##preset")) guarded(v, [&] { load_preset(v, v.preset_path); });
+  ImGui::SameLine();
+  if (ImGui::Button("...##preset")) v.browsing = Viewer::Browse::Preset, v.browser.open("Load preset", {}, false);
+  ImGui::SameLine();
+  ImGui::TextDisabled("preset");
+  ImGui::SetNextItemWidth(-150);
+  ImGui::InputText("##camera", v.camera_path, sizeof v.camera_path);
+  ImGui::SameLine();
+  if (ImGui::Button("Save##camera")) guarded(v, [&] { save_camera(v); });
+  ImGui::SameLine();
+  if (ImGui::Button("Load##camera")) guarded(v, [&] { load_camera(v, v.camera_path); });
+  ImGui::SameLine();
+  if (ImGui::Button("...##camera")) v.browsing = Viewer::Browse::Camera, v.browser.open("Load camera", {}, false);
+  ImGui::SameLine();
+  ImGui::TextDisabled("camera");
+}
+
 void panels(GLFWwindow* window, render::Renderer& r, Viewer& v, int width, int height) {
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
   ImGui::Begin("Shading", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
   core::ShadingParams p;
   try {
-    p = v.shading.resolve();
+    p = v.params();
   } catch (const std::exception& e) {
     v.error = e.what();
     p = *core::preset("default");
@@ -251,7 +489,8 @@ void panels(GLFWwindow* window, render::Renderer& r, Viewer& v, int width, int h
   // The spacing first: the one parameter the user must steer (ctrl+wheel over the view).
   ImGui::SetNextItemWidth(-70);
   changed |= angle_slider("spacing", v.shading.spacing, p.cycle.g.spacing, 1.0f, 90.0f);
-  changed |= combo("preset", v.shading.preset, core::preset_names(), "default");
+  std::string preset = v.shading.preset_is_file() ? std::string() : v.shading.preset;
+  if (combo("preset", preset, core::preset_names(), v.shading.preset.c_str())) guarded(v, [&] { load_preset(v, preset); });
   changed |= combo("mode", v.shading.mode, {"phong", "coolwarm", "cycle", "hatched"}, "(preset's)");
   changed |= angle_slider("width", v.shading.width, p.cycle.g.profile.width, 0.1f, 90.0f);
   changed |= combo("profile", v.shading.profile, {"gauss", "hat", "box", "ramp"}, "(preset's)");
@@ -262,18 +501,30 @@ void panels(GLFWwindow* window, render::Renderer& r, Viewer& v, int width, int h
   changed |= ImGui::Checkbox("anti-aliasing", &v.settings.aa);
   ImGui::SameLine();
   changed |= ImGui::Checkbox("silhouettes", &v.shading.silhouettes);
-  plot_mapping(p);
-  if (ImGui::Button("Screenshot (S)") || std::exchange(v.shot, false)) {
-    try {
-      screenshot(r, v, width, height);
-    } catch (const std::exception& e) {
-      v.error = e.what();
+  bool locked = v.lock.has_value();
+  if (ImGui::Checkbox("lock patterns (L)", &locked)) toggle_lock(v);
+  if (v.scene.exact_normals) {  // a CAD part: its edges by continuity class, loaded with them
+    ImGui::SameLine();
+    bool edges = v.view.edges == "continuity";
+    if (ImGui::Checkbox("edges by continuity", &edges)) {
+      app::ViewOptions next = v.view;
+      next.edges = edges ? "continuity" : "none";
+      start_loading(v, std::move(next));
     }
   }
+  plot_mapping(p);
+  if (ImGui::CollapsingHeader("Colours and light")) changed |= appearance_panel(v);
+  if (ImGui::CollapsingHeader("Presets and cameras")) files_panel(v);
+  if (ImGui::Button("Screenshot (S)") || std::exchange(v.shot, false)) guarded(v, [&] { screenshot(r, v, width, height); });
   ImGui::SameLine();
   if (ImGui::Button("Copy render command (C)") || std::exchange(v.command, false))
-    copy_command(window, v, width, height);
-  ImGui::SetNextItemWidth(-70);
+    guarded(v, [&] { copy_command(window, v, width, height); });
+  if (ImGui::Button("Render (R)") || std::exchange(v.high_res, false))
+    guarded(v, [&] { high_res_render(r, v, width, height); });
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(80);
+  ImGui::SliderInt("x the window", &v.scale, 1, 8);
+  ImGui::SetNextItemWidth(-120);
   if (std::exchange(v.focus_open, false)) ImGui::SetKeyboardFocusHere();
   bool submitted = ImGui::InputText("##open", v.open_path, sizeof v.open_path, ImGuiInputTextFlags_EnterReturnsTrue);
   // ImGui looks at the keys once a frame; the queue has every Enter, even one pressed and
@@ -285,21 +536,39 @@ void panels(GLFWwindow* window, render::Renderer& r, Viewer& v, int width, int h
   }
   ImGui::SameLine();
   if (ImGui::Button("Open")) open_model(v, v.open_path);
+  ImGui::SameLine();
+  if (ImGui::Button("Browse")) v.browsing = Viewer::Browse::Model, v.browser.open("Open model", {}, true);
+  if (v.loader.busy()) {
+    const double f = v.loader.progress();
+    char text[64];
+    std::snprintf(text, sizeof text, "%.1f s", v.loader.seconds());
+    ImGui::ProgressBar(f >= 0 ? static_cast<float>(f) : 0.0f, ImVec2(-1, 0), text);
+    ImGui::TextDisabled("loading %s%s", v.loader.file().c_str(), f >= 0 ? "" : " (no progress known)");
+  }
   ImGui::Text("%s  %dx%d  %.0f ms a frame", v.moving ? "moving: half resolution" : "still", width, height, v.frame_ms);
   if (!v.message.empty()) ImGui::TextWrapped("%s", v.message.c_str());
   if (!v.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", v.error.c_str());
   ImGui::TextDisabled("H: help");
+  if (auto file = v.browser.draw()) {
+    switch (v.browsing) {
+      case Viewer::Browse::Model: open_model(v, *file); break;
+      case Viewer::Browse::Preset: guarded(v, [&] { load_preset(v, *file); }); break;
+      case Viewer::Browse::Camera: guarded(v, [&] { load_camera(v, *file); }); break;
+    }
+  }
   ImGui::End();
   if (changed) v.dirty = true, v.error.clear();
 
   if (v.show_help) {
-    ImGui::SetNextWindowPos(ImVec2(static_cast<float>(width) - 330, 8), ImGuiCond_Always);
+    ImGui::SetNextWindowPos(ImVec2(static_cast<float>(width) - 340, 8), ImGuiCond_Always);
     ImGui::Begin("Help", &v.show_help, ImGuiWindowFlags_AlwaysAutoResize);
-    ImGui::Text("left drag         orbit\nshift+left, middle  pan\nwheel             zoom\nctrl+wheel        spacing\n"
-                "F                 frame the model\n1 2 3 4           front, top, side, iso\n"
-                "P                 perspective / orthographic\nS                 screenshot (shift: with the panels)\n"
-                "C                 copy the render command\nO                 open a file (or drop one)\n"
-                "H, F1             this help\nEsc               quit");
+    ImGui::Text("left drag          orbit\nshift+left, middle pan\nctrl+left drag     move the light\n"
+                "wheel              zoom\nctrl+wheel         spacing\n"
+                "F                  frame the model\n1 2 3 4            front, top, side, iso\n"
+                "P                  perspective / orthographic\nL                  lock patterns to the object\n"
+                "S                  screenshot (shift: with the panels)\nR                  render at N x the window\n"
+                "C                  copy the render command\nO                  open a file (or drop one)\n"
+                "H, F1              this help\nEsc                quit");
     ImGui::End();
   }
 }
@@ -312,6 +581,8 @@ void run_viewer(const ViewerOptions& o) {
   render::gl::GlfwContext window(w0, h0, "cycleshade-view: " + (v.scene.name.empty() ? "scene" : v.scene.name));
   window.make_current();
   render::gl::GlRenderer renderer(window);
+  v.renderer = &renderer;
+  renderer.keep_uploaded(&v.scene);  // uploaded once, not every frame
   // Our key callback first: ImGui's, installed next, calls it after its own.
   glfwSetWindowUserPointer(window.window(), &v);
   glfwSetKeyCallback(window.window(), [](GLFWwindow* w, int key, int, int action, int mods) {
@@ -329,9 +600,9 @@ void run_viewer(const ViewerOptions& o) {
   });
 
   while (!glfwWindowShouldClose(window.window())) {
-    if (v.dirty) glfwPollEvents();
+    if (v.dirty || v.loader.busy()) glfwPollEvents();  // the progress bar moves while loading
     else glfwWaitEventsTimeout(0.1);
-    if (glfwGetKey(window.window(), GLFW_KEY_ESCAPE) == GLFW_PRESS) break;
+    if (v.quit) break;
     int width = 0, height = 0;
     glfwGetFramebufferSize(window.window(), &width, &height);
     if (width <= 0 || height <= 0) continue;
@@ -339,6 +610,7 @@ void run_viewer(const ViewerOptions& o) {
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
     if (!v.pending_open.empty()) open_model(v, std::exchange(v.pending_open, std::string()));
+    finish_loading(v);
     handle_input(v, height);
     panels(window.window(), renderer, v, width, height);
     if (v.dirty || v.texture_width == 0) {

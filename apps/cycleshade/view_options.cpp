@@ -18,6 +18,7 @@
 #include <cs/geom/iso_surface.h>
 #include <cs/geom/scalar_volume.h>
 #include <cs/io/atomic_write.h>
+#include <cs/io/camera_json.h>
 #include <cs/io/image_writers.h>
 #include <cs/io/file_extension.h>
 #include <cs/io/grid_data.h>
@@ -239,6 +240,7 @@ render::RenderSettings make_settings(const ViewOptions& o, const geom::Scene& sc
   std::tie(s.width, s.height) = parse_size("--size", o.size);
   s.spp = o.spp;
   s.camera = scene.camera;
+  if (!o.camera_file.empty()) s.camera = io::read_camera_file(o.camera_file);
   if (!o.eye.empty()) s.camera.eye = parse_vec3("--eye", o.eye);
   if (!o.target.empty()) s.camera.target = parse_vec3("--target", o.target);
   if (!o.up.empty()) s.camera.up = parse_vec3("--up", o.up);
@@ -298,6 +300,9 @@ void add_view_options(CLI::App& cmd, ViewOptions& o) {
   cmd.add_option("--volume", o.volume_file,
                   "Add a volume (a file as for MODEL) to the scene, drawn by --volume-mode with the surfaces and lines");
   cmd.add_option("--size", o.size, "Image size WIDTHxHEIGHT in pixels")->capture_default_str();
+  cmd.add_option("--camera", o.camera_file,
+                 "Camera from a JSON file (as cycleshade-view saves it); --eye, --target, --up, --fov, --ortho "
+                 "override parts of it");
   cmd.add_option("--eye", o.eye, "Camera position x,y,z (world units; default frames the scene)");
   cmd.add_option("--target", o.target, "Point looked at x,y,z (world units)");
   cmd.add_option("--up", o.up, "Camera up vector x,y,z");

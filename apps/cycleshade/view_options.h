@@ -25,6 +25,7 @@ struct ViewOptions {
   std::string model, scene, aov_list, size = "800x600", aa = "on";
   double aa_spacing = 8.0;
   double crease = 40.0;
+  std::string camera_file;  // --camera: a camera saved as JSON (the viewer's "save camera")
   std::string eye, target, up, light, eval = "direct";
   std::string lock_eye, lock_target, lock_up;  // lock patterns: the camera they are shaded from
   bool lock_ortho = false;

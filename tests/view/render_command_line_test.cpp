@@ -57,6 +57,36 @@ TEST(RenderCommandLine, CarriesTheViewExactly) {
   for (const std::string& a : out) spacings += a == "--spacing";
   EXPECT_EQ(spacings, 1);
   EXPECT_NE(std::find(out.begin(), out.end(), "--silhouettes"), out.end());
+  EXPECT_EQ(value("--light"), "0.5,0.69999999999999996,1");  // the default, said
+  EXPECT_EQ(value("--lock-eye"), "(none)");
+  EXPECT_EQ(std::find(out.begin(), out.end(), "--world-light"), out.end());
+}
+
+TEST(RenderCommandLine, CarriesLockedPatternsLightAndEdges) {
+  ViewState v;
+  v.lock = geom::Camera{};
+  v.lock->eye = {3, 0.25, 1};
+  v.lock->projection = geom::Projection::Orthographic;
+  v.light = {0, 1, 0};
+  v.world_light = true;
+  v.edges = "continuity";
+  const std::vector<std::string> out = render_arguments(
+      {"part.step", "--lock-eye", "9,9,9", "--light", "1,1,1", "--edges", "none", "--camera", "c.json"}, v, "o.png");
+  const auto count = [&](const std::string& a) { return std::count(out.begin(), out.end(), a); };
+  const auto value = [&](const std::string& name) {
+    const auto it = std::find(out.begin(), out.end(), name);
+    return it == out.end() || it + 1 == out.end() ? std::string("(none)") : *(it + 1);
+  };
+  EXPECT_EQ(value("--lock-eye"), "3,0.25,1");
+  EXPECT_EQ(count("--lock-eye"), 1);
+  EXPECT_EQ(count("--lock-ortho"), 1);
+  EXPECT_EQ(value("--light"), "0,1,0");
+  EXPECT_EQ(count("--light"), 1);
+  EXPECT_EQ(count("--world-light"), 1);
+  EXPECT_EQ(value("--edges"), "continuity");
+  EXPECT_EQ(count("--edges"), 1);
+  EXPECT_EQ(count("--camera"), 0);  // the camera is given in full by --eye, --target, --up
+  EXPECT_EQ(out[2], "part.step");
 }
 
 }  // namespace
