@@ -128,6 +128,7 @@ void finish_loading(Viewer& v) {
     v.args = std::move(args);
   }
   v.message = "opened " + (r->options.model.empty() ? r->options.scene : r->options.model);
+  std::cout << v.message << std::endl;
   v.view = std::move(r->options);
   v.error.clear();
   v.dirty = true;

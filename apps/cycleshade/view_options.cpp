@@ -1,5 +1,9 @@
 #include "view_options.h"
 
+// All of CLI11 once in the library: the out-of-line parts (Formatter's and ConfigBase's
+// vtables) its users need, the tests that link cs::cli without a main of their own too.
+#include <CLI/CLI.hpp>
+
 #include <unistd.h>
 
 #include <chrono>

@@ -105,9 +105,13 @@ class Viewer : public ::testing::Test {
     for (int i = 0; i < 100 && !fs::exists("/tmp/.X11-unix/X" + std::to_string(display)); ++i) std::this_thread::sleep_for(50ms);
     ASSERT_TRUE(fs::exists("/tmp/.X11-unix/X" + std::to_string(display))) << slurp(dir / "xvfb.log");
   }
+
+ public:
   int xdotool(const std::string& args) const {
     return std::system(("DISPLAY=:" + std::to_string(display) + " xdotool " + args + " >/dev/null 2>&1").c_str());
   }
+
+ protected:
   int display = 90;
   fs::path dir;
   std::unique_ptr<Child> xvfb;
@@ -177,6 +181,80 @@ TEST_F(Viewer, DragTurnsTheViewAndTheCopiedCommandRendersTheSameImage) {
   std::this_thread::sleep_for(500ms);
   xdotool("key s");
   EXPECT_TRUE(wait_for(log, "screenshot ", 3, 30)) << slurp(log);
+  EXPECT_TRUE(viewer.running());
+}
+
+// A drag of `dx` pixels to the right at height y, in steps as a hand makes it, with
+// `modifier` (xdotool's name, or empty) held.
+void drag(const Viewer& t, int x, int y, int dx, const std::string& modifier = "") {
+  if (!modifier.empty()) t.xdotool("keydown " + modifier);
+  t.xdotool("mousemove " + std::to_string(x) + " " + std::to_string(y) + " mousedown 1");
+  std::this_thread::sleep_for(300ms);
+  for (int step = 10; step <= dx; step += 10) {
+    t.xdotool("mousemove " + std::to_string(x + step) + " " + std::to_string(y));
+    std::this_thread::sleep_for(60ms);
+  }
+  std::this_thread::sleep_for(300ms);
+  t.xdotool("mouseup 1");
+  if (!modifier.empty()) t.xdotool("keyup " + modifier);
+  std::this_thread::sleep_for(2s);  // the full-resolution frame once still
+}
+
+TEST_F(Viewer, LockedPatternsTheLightAHighResolutionRenderAndLoadingAnotherPart) {
+  const std::string part = "/usr/share/opencascade/data/stl/propeller.stl";
+  const std::string other = "/usr/share/opencascade/data/stl/sh1.stl";
+  ASSERT_TRUE(fs::exists(part) && fs::exists(other)) << "occt-misc is needed";
+  const fs::path log = dir / "viewer.log";
+  Child viewer({CS_VIEWER_EXE, part, "--size", "640x420", "--screenshot-dir", dir.string()},
+               {"DISPLAY=:" + std::to_string(display)}, log);
+  ASSERT_TRUE(wait_for(log, "cycleshade-view: ", 1, 60)) << slurp(log);
+  ASSERT_EQ(xdotool("search --sync --name cycleshade-view"), 0);
+  std::this_thread::sleep_for(1s);
+  xdotool("mousemove 500 330");
+  for (int i = 0; i < 6; ++i) xdotool("click 4");  // the wheel: nearer, the part fills more of the view
+  xdotool("key l");  // lock the patterns, then turn the part
+  drag(*this, 480, 330, 80);
+  xdotool("key s");
+  ASSERT_TRUE(wait_for(log, "screenshot ", 1, 30)) << slurp(log);
+  drag(*this, 480, 330, 100, "ctrl");  // the light moves, the view does not
+  xdotool("key s");
+  ASSERT_TRUE(wait_for(log, "screenshot ", 2, 30)) << slurp(log);
+  const io::RgbImage turned = io::read_png(line_after(log, "screenshot ", 1));
+  const io::RgbImage lit = io::read_png(line_after(log, "screenshot ", 2));
+  EXPECT_GT(mean_difference(turned, lit), 2.0) << "ctrl+drag moved the light";
+
+  // The copied command carries the lock and the light, and renders the screenshot.
+  xdotool("key c");
+  ASSERT_TRUE(wait_for(log, "command ", 1, 30)) << slurp(log);
+  std::string command = line_after(log, "command ", 1);
+  EXPECT_NE(command.find(" --lock-eye "), std::string::npos) << command;
+  EXPECT_EQ(command.find(" --light 0.5,0.69999999999999996,1 "), std::string::npos) << "the light moved: " << command;
+  command = std::string(CS_CYCLESHADE_EXE) + command.substr(std::string("cycleshade").size());
+  const fs::path render_log = dir / "render.log";
+  ASSERT_EQ(std::system(("env -u DISPLAY ASAN_OPTIONS=detect_leaks=0 " + command + " >" + render_log.string() + " 2>&1").c_str()), 0)
+      << command << "\n" << slurp(render_log);
+  const io::RgbImage rendered = io::read_png(command.substr(command.rfind(" -o ") + 4));
+  EXPECT_LT(mean_difference(lit, rendered), 0.05) << command;  // as the first test's bound
+
+  // R: the same view at 4 x the window's size.
+  xdotool("key r");
+  ASSERT_TRUE(wait_for(log, "\nrender ", 1, 120)) << slurp(log);
+  const io::RgbImage big = io::read_png(line_after(log, "\nrender ", 1));
+  EXPECT_EQ(big.width, 4 * 640);
+  EXPECT_EQ(big.height, 4 * 420);
+
+  // Another part, typed into the open field: loaded on the worker thread, then shown.
+  xdotool("key o");
+  std::this_thread::sleep_for(500ms);
+  xdotool("type --delay 20 " + other);
+  xdotool("key Return");
+  ASSERT_TRUE(wait_for(log, "opened " + other, 1, 60)) << slurp(log);
+  std::this_thread::sleep_for(1s);
+  xdotool("mousemove 500 330 click 1");
+  std::this_thread::sleep_for(500ms);
+  xdotool("key s");
+  ASSERT_TRUE(wait_for(log, "screenshot ", 3, 30)) << slurp(log);
+  EXPECT_GT(mean_difference(lit, io::read_png(line_after(log, "screenshot ", 3))), 2.0) << "the other part shows";
   EXPECT_TRUE(viewer.running());
 }
 

@@ -1,0 +1,97 @@
+// The viewer's parts that need no window: the light's drag, the worker-thread loader, the
+// file dialog's listing.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <thread>
+
+#include <glm/geometric.hpp>
+
+#include "file_browser.h"
+#include "orbit_camera.h"
+#include "scene_loader.h"
+#include "support/temp_dir.h"
+
+namespace cs::view {
+namespace {
+
+using namespace std::chrono_literals;
+
+TEST(DragLight, FollowsTheCursorHalfATurnPerWindowHeight) {
+  const core::Vec3 head{0, 0, 1};
+  const core::Vec3 right = drag_light(head, 50, 0, 100);  // a quarter turn to the right
+  EXPECT_NEAR(right.x, 1, 1e-12);
+  EXPECT_NEAR(right.z, 0, 1e-12);
+  const core::Vec3 down = drag_light(head, 0, 25, 100);  // an eighth of a turn down
+  EXPECT_NEAR(down.y, -std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(down.z, std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(glm::length(drag_light({3, 4, 0}, 17, -9, 300)), 1, 1e-12);
+  // There and back: the same direction.
+  const core::Vec3 back = drag_light(drag_light(glm::normalize(core::Vec3{0.5, 0.7, 1}), 0, 30, 200), 0, -30, 200);
+  EXPECT_NEAR(glm::length(back - glm::normalize(core::Vec3{0.5, 0.7, 1})), 0, 1e-12);
+}
+
+SceneLoader::Result wait(SceneLoader& loader) {
+  for (int i = 0; i < 600; ++i) {
+    if (auto r = loader.take()) return std::move(*r);
+    std::this_thread::sleep_for(50ms);
+  }
+  ADD_FAILURE() << "the load did not finish";
+  return {};
+}
+
+TEST(SceneLoader, LoadsOnAWorkerAndOneAtATime) {
+  SceneLoader loader;
+  app::ViewOptions o;
+  o.scene = "torus";
+  ASSERT_TRUE(loader.start(o));
+  const bool second = loader.start(o);  // refused while the first runs (or started after it)
+  SceneLoader::Result r = wait(loader);
+  ASSERT_TRUE(r.scene) << r.error;
+  EXPECT_FALSE(r.scene->surfaces.empty());
+  ASSERT_TRUE(r.settings);
+  EXPECT_EQ(r.options.scene, "torus");
+  if (second) (void)wait(loader);
+  EXPECT_FALSE(loader.busy());
+}
+
+TEST(SceneLoader, ReportsAMeshFilesProgressAndErrorsNamingTheFile) {
+  const auto dir = test::temp_dir();
+  std::ofstream(dir / "tri.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  std::ofstream(dir / "bad.stl") << "not an stl";
+  SceneLoader loader;
+  app::ViewOptions o;
+  o.model = (dir / "tri.obj").string();
+  ASSERT_TRUE(loader.start(o));
+  SceneLoader::Result r = wait(loader);
+  ASSERT_TRUE(r.scene) << r.error;
+  EXPECT_EQ(r.scene->meshes.size(), 1u);
+  EXPECT_EQ(loader.progress(), 1.0);
+  o.model = (dir / "bad.stl").string();
+  ASSERT_TRUE(loader.start(o));
+  r = wait(loader);
+  EXPECT_FALSE(r.scene);
+  EXPECT_NE(r.error.find("bad.stl"), std::string::npos) << r.error;
+}
+
+TEST(FileBrowser, ListsFoldersFirstThenWhatTheViewerOpens) {
+  const auto dir = test::temp_dir();
+  std::filesystem::create_directory(dir / "parts");
+  std::ofstream(dir / "b.STEP") << "";
+  std::ofstream(dir / "a.stl") << "";
+  std::ofstream(dir / "notes.txt") << "";
+  std::ofstream(dir / ".hidden.stl") << "";
+  const auto openable = list_directory(dir, true);
+  ASSERT_EQ(openable.size(), 3u);
+  EXPECT_EQ(openable[0].name, "parts");
+  EXPECT_TRUE(openable[0].directory);
+  EXPECT_EQ(openable[1].name, "a.stl");
+  EXPECT_EQ(openable[2].name, "b.STEP");
+  EXPECT_EQ(list_directory(dir, false).size(), 4u);  // notes.txt too, never the hidden file
+  EXPECT_THROW((void)list_directory(dir / "missing", true), std::filesystem::filesystem_error);
+}
+
+}  // namespace
+}  // namespace cs::view
