@@ -25,3 +25,11 @@ if(TARGET cs::ugrid AND TARGET VTK::RenderingVolumeOpenGL2 AND TARGET VTK::IOIma
   vtk_module_autoinit(TARGETS volume_vs_vtk_benchmark MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
   cs_set_warnings(volume_vs_vtk_benchmark)
 endif()
+
+if(TARGET cs::render AND CS_WITH_GL)
+  # One frame of cycleshade-view on the paper's car (docs/benchmarks.md).
+  add_executable(viewer_frame_benchmark viewer_frame_benchmark.cpp)
+  target_include_directories(viewer_frame_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/src/render)
+  target_link_libraries(viewer_frame_benchmark PRIVATE cs::render cs::geom cs::core benchmark::benchmark_main)
+  cs_set_warnings(viewer_frame_benchmark)
+endif()

@@ -1,0 +1,46 @@
+// What one frame of cycleshade-view costs on the paper's car (1,143,796 triangles): the gl
+// backend's render() with its read-back, as the viewer calls it, at the window's size when
+// still and at half of it while dragging; with the model kept on the GPU (as the viewer
+// does) and uploaded again each frame (as before). docs/benchmarks.md quotes the figures.
+#include <benchmark/benchmark.h>
+
+#include <cs/core/presets.h>
+#include <cs/geom/benchmark_scenes.h>
+#include <cs/geom/camera.h>
+
+#include "gl/gl_renderer.h"
+
+namespace {
+
+using namespace cs;
+
+const geom::Scene& car() {
+  static const geom::Scene scene = geom::body_scene(geom::kPaperCarTriangles, false);
+  return scene;
+}
+
+render::gl::GlRenderer& renderer() {
+  static render::gl::GlRenderer gl;
+  return gl;
+}
+
+// args: window width (height 3/4 of it), divisor (1 still, 2 dragging), kept on the GPU.
+void BM_ViewerFrame(benchmark::State& state) {
+  const geom::Scene& scene = car();
+  render::RenderSettings s;
+  s.width = static_cast<int>(state.range(0) / state.range(1));
+  s.height = s.width * 3 / 4;
+  s.camera = scene.camera;
+  s.shading = *core::preset("default");
+  renderer().keep_uploaded(state.range(2) ? &scene : nullptr);
+  for (auto _ : state) benchmark::DoNotOptimize(renderer().render(scene, s));
+  state.SetLabel(std::to_string(s.width) + "x" + std::to_string(s.height) + (state.range(2) ? " kept" : " uploaded"));
+  renderer().keep_uploaded(nullptr);
+}
+BENCHMARK(BM_ViewerFrame)
+    ->ArgsProduct({{800, 1400}, {1, 2}, {1, 0}})
+    ->ArgNames({"window", "divisor", "kept"})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
+
+}  // namespace
