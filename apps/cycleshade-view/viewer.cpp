@@ -451,28 +451,29 @@ bool appearance_panel(Viewer& v) {
   return changed || edited;
 }
 
+// One file row: the path typed, Save, Load, "..." for the dialog.
+template <class Save, class Load>
+void file_row(Viewer& v, const char* what, char* path, std::size_t size, Viewer::Browse browse, Save save, Load load) {
+  ImGui::PushID(what);
+  ImGui::SetNextItemWidth(-150);
+  ImGui::InputText("##path", path, size);
+  ImGui::SameLine();
+  if (ImGui::Button("Save")) guarded(v, save);
+  ImGui::SameLine();
+  if (ImGui::Button("Load")) guarded(v, load);
+  ImGui::SameLine();
+  if (ImGui::Button("...")) v.browsing = browse, v.browser.open(std::string("Load ") + what, {}, false);
+  ImGui::SameLine();
+  ImGui::TextDisabled("%s", what);
+  ImGui::PopID();
+}
+
 // Presets and cameras from and to JSON files (typed, or chosen in the file dialog).
 void files_panel(Viewer& v) {
-  ImGui::SetNextItemWidth(-150);
-  ImGui::InputText("##preset", v.preset_path, sizeof v.preset_path);
-  ImGui::SameLine();
-  if (ImGui::Button("Save##preset")) guarded(v, [&] { save_preset(v); });
-  ImGui::SameLine();
-  if (ImGui::Button("Load##preset")) guarded(v, [&] { load_preset(v, v.preset_path); });
-  ImGui::SameLine();
-  if (ImGui::Button("...##preset")) v.browsing = Viewer::Browse::Preset, v.browser.open("Load preset", {}, false);
-  ImGui::SameLine();
-  ImGui::TextDisabled("preset");
-  ImGui::SetNextItemWidth(-150);
-  ImGui::InputText("##camera", v.camera_path, sizeof v.camera_path);
-  ImGui::SameLine();
-  if (ImGui::Button("Save##camera")) guarded(v, [&] { save_camera(v); });
-  ImGui::SameLine();
-  if (ImGui::Button("Load##camera")) guarded(v, [&] { load_camera(v, v.camera_path); });
-  ImGui::SameLine();
-  if (ImGui::Button("...##camera")) v.browsing = Viewer::Browse::Camera, v.browser.open("Load camera", {}, false);
-  ImGui::SameLine();
-  ImGui::TextDisabled("camera");
+  file_row(v, "preset", v.preset_path, sizeof v.preset_path, Viewer::Browse::Preset, [&] { save_preset(v); },
+           [&] { load_preset(v, v.preset_path); });
+  file_row(v, "camera", v.camera_path, sizeof v.camera_path, Viewer::Browse::Camera, [&] { save_camera(v); },
+           [&] { load_camera(v, v.camera_path); });
 }
 
 void panels(GLFWwindow* window, render::Renderer& r, Viewer& v, int width, int height) {
