@@ -18,7 +18,7 @@ bool SceneLoader::start(app::ViewOptions options) {
   worker_ = std::thread([this, o = std::move(options)]() mutable {
     Result r;
     try {
-      geom::Scene scene = app::make_scene(o, [this](double f) { progress_ = f; });
+      geom::Scene scene = load_(o, [this](double f) { progress_ = f; });
       r.settings = app::make_settings(o, scene);
       r.scene = std::move(scene);
     } catch (const std::exception& e) {

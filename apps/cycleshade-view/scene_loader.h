@@ -3,6 +3,7 @@
 // (and its progress can be shown).
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -24,7 +25,10 @@ class SceneLoader {
     std::string error;  // one line, naming the file, when the scene is empty
   };
 
-  SceneLoader() = default;
+  // What loads a scene (app::make_scene; a test gives one it can hold back).
+  using Load = std::function<geom::Scene(const app::ViewOptions&, const std::function<void(double)>& progress)>;
+
+  explicit SceneLoader(Load load = app::make_scene) : load_(std::move(load)) {}
   ~SceneLoader();
   SceneLoader(const SceneLoader&) = delete;
   SceneLoader& operator=(const SceneLoader&) = delete;
@@ -40,6 +44,7 @@ class SceneLoader {
   [[nodiscard]] std::optional<Result> take();
 
  private:
+  Load load_;
   std::thread worker_;
   std::atomic<bool> running_{false};
   std::atomic<double> progress_{-1};

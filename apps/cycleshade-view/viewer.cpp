@@ -43,6 +43,7 @@ struct Viewer {
   app::ViewOptions view;          // as given, MODEL replaced by what was opened since
   std::vector<std::string> args;  // likewise, for the render command
   geom::Scene scene;
+  render::LineStyle lines;  // how its CAD edges are drawn (from its bounds: once per load)
   render::RenderSettings settings;
   app::ShadingOptions shading;  // the overrides (spacing, mode, ...) on top of `preset`
   core::ShadingParams preset;   // the preset, as edited in "Colours and light"
@@ -76,6 +77,7 @@ struct Viewer {
 
   explicit Viewer(const ViewerOptions& o) : options(o), view(o.view), args(o.args), shading(o.view.shading) {
     scene = app::make_scene(view);
+    lines = app::line_style(scene);
     settings = app::make_settings(view, scene);
     camera = OrbitCamera::from(settings.camera);
     lock = settings.pattern_camera;
@@ -113,6 +115,7 @@ void finish_loading(Viewer& v) {
   const bool same_model = r->options.model == v.view.model && r->options.scene == v.view.scene;
   v.renderer->keep_uploaded(nullptr);  // the old scene's buffers go before it does
   v.scene = std::move(*r->scene);
+  v.lines = app::line_style(v.scene);
   v.renderer->keep_uploaded(&v.scene);
   if (!same_model) {
     v.settings.camera = r->settings->camera;
@@ -157,7 +160,7 @@ render::Frame render_frame(render::Renderer& r, Viewer& v, int width, int height
   s.shading = v.params();
   s.aovs.clear();
   if (auto e = render::validate(s); !e.empty()) throw std::invalid_argument(e);
-  return render::render_with_lines(r, v.scene, s, app::line_style(v.scene));
+  return render::render_with_lines(r, v.scene, s, v.lines);
 }
 
 void upload(Viewer& v, const render::Frame& f) {
@@ -173,28 +176,32 @@ void upload(Viewer& v, const render::Frame& f) {
   glTextureSubImage2D(v.texture, 0, 0, 0, f.width, f.height, GL_RGB, GL_FLOAT, f.rgb.data());
 }
 
-// Ctrl+drag: the light follows the cursor, in camera space (or, fixed in the world, about
-// the view's axes all the same).
-void move_light(Viewer& v, double dx, double dy, int height) {
-  render::Light& l = v.settings.light;
-  if (!l.world_space) {
-    l.direction = drag_light(l.direction, dx, dy, height);
-    return;
-  }
-  const geom::CameraFrame f = geom::camera_frame(v.camera.camera());
+// The frame a camera-relative light turns with: the locked camera's while the patterns are
+// locked (render::pattern_frame), else the view's.
+geom::CameraFrame light_frame(const Viewer& v) { return geom::camera_frame(v.lock ? *v.lock : v.camera.camera()); }
+
+// The light's direction in that frame, whichever space it is kept in.
+core::Vec3 light_in_camera_space(const Viewer& v) {
+  const render::Light& l = v.settings.light;
   const core::Vec3 d = glm::normalize(l.direction);
-  const core::Vec3 moved = drag_light({glm::dot(d, f.right), glm::dot(d, f.up), glm::dot(d, f.back)}, dx, dy, height);
-  l.direction = f.to_world(moved);
+  return l.world_space ? light_frame(v).to_camera(d) : d;
 }
 
-// The light's space switched, its world direction kept (it does not jump).
-void set_world_light(Viewer& v, bool world) {
+void set_light_from_camera_space(Viewer& v, const core::Vec3& d) {
   render::Light& l = v.settings.light;
-  if (l.world_space == world) return;
-  const geom::CameraFrame f = geom::camera_frame(v.camera.camera());
-  const core::Vec3 d = glm::normalize(l.direction);
-  l.direction = world ? f.to_world(d) : core::Vec3{glm::dot(d, f.right), glm::dot(d, f.up), glm::dot(d, f.back)};
-  l.world_space = world;
+  l.direction = l.world_space ? light_frame(v).to_world(d) : d;
+}
+
+// Ctrl+drag: the light follows the cursor, about the view's axes (fixed in the world too).
+void move_light(Viewer& v, double dx, double dy, int height) {
+  set_light_from_camera_space(v, drag_light(light_in_camera_space(v), dx, dy, height));
+}
+
+// The light's space switched, its direction kept (it does not jump).
+void set_world_light(Viewer& v, bool world) {
+  const core::Vec3 d = light_in_camera_space(v);
+  v.settings.light.world_space = world;
+  set_light_from_camera_space(v, d);
   v.dirty = true;
 }
 
@@ -256,16 +263,16 @@ void handle_input(Viewer& v, int height) {
   }
 }
 
-// The output file's name for the n-th render command or image: in the screenshot directory.
+// The next output file's name in the screenshot directory (each written one counts).
 std::filesystem::path output_file(const Viewer& v, const std::string& stem, const std::string& extension) {
   return std::filesystem::path(v.options.screenshot_dir) / (stem + "-" + std::to_string(v.shots + 1) + extension);
 }
 
 void screenshot(render::Renderer& r, Viewer& v, int width, int height) {
   const std::filesystem::path file = output_file(v, "cycleshade-view", ".png");
-  ++v.shots;
   const render::Frame f = render_frame(r, v, width, height);
   io::write_png(file, f.width, f.height, f.rgb);
+  ++v.shots;
   v.message = file.string();
   std::cout << "screenshot " << file.string() << std::endl;
 }
@@ -338,9 +345,9 @@ void save_window(Viewer& v, int width, int height) {
   for (int y = 0; y < height; ++y)
     std::copy_n(pixels.begin() + static_cast<std::ptrdiff_t>((height - 1 - y) * row), row,
                 rgb.begin() + static_cast<std::ptrdiff_t>(y * row));
-  const std::filesystem::path file =
-      std::filesystem::path(v.options.screenshot_dir) / ("cycleshade-view-window-" + std::to_string(++v.shots) + ".png");
+  const std::filesystem::path file = output_file(v, "cycleshade-view-window", ".png");
   io::write_png(file, width, height, rgb);
+  ++v.shots;
   v.message = file.string();
   std::cout << "window " << file.string() << std::endl;
 }
@@ -394,10 +401,7 @@ bool colour_edit(const char* label, core::Rgb& c) {
 // The light's direction as a point on the disc of the hemisphere facing the viewer (camera
 // space; hollow when behind): drag it there, or ctrl+drag in the view.
 bool light_disc(Viewer& v) {
-  render::Light& l = v.settings.light;
-  const geom::CameraFrame f = geom::camera_frame(v.camera.camera());
-  core::Vec3 d = glm::normalize(l.direction);
-  if (l.world_space) d = {glm::dot(d, f.right), glm::dot(d, f.up), glm::dot(d, f.back)};
+  core::Vec3 d = light_in_camera_space(v);
   const float radius = 36;
   const ImVec2 corner = ImGui::GetCursorScreenPos();
   const ImVec2 centre(corner.x + radius, corner.y + radius);
@@ -410,7 +414,7 @@ bool light_disc(Viewer& v) {
     if (r > 0.999) x *= 0.999 / r, y *= 0.999 / r;
     const double z = std::sqrt(std::max(0.0, 1 - x * x - y * y)) * (d.z < 0 ? -1 : 1);
     d = {x, y, z};
-    l.direction = l.world_space ? f.to_world(d) : d;
+    set_light_from_camera_space(v, d);
     changed = true;
   }
   ImDrawList* draw = ImGui::GetWindowDrawList();
@@ -492,7 +496,13 @@ void panels(GLFWwindow* window, render::Renderer& r, Viewer& v, int width, int h
   ImGui::SetNextItemWidth(-70);
   changed |= angle_slider("spacing", v.shading.spacing, p.cycle.g.spacing, 1.0f, 90.0f);
   std::string preset = v.shading.preset_is_file() ? std::string() : v.shading.preset;
-  if (combo("preset", preset, core::preset_names(), v.shading.preset.c_str())) guarded(v, [&] { load_preset(v, preset); });
+  if (combo("preset", preset, core::preset_names(), v.shading.preset.c_str())) {
+    // Another built-in preset under the same overrides (spacing, width, ...), as --preset does.
+    v.shading.preset = preset;
+    v.preset = v.shading.preset_params();
+    v.preset_edited = false;
+    changed = true;
+  }
   changed |= combo("mode", v.shading.mode, {"phong", "coolwarm", "cycle", "hatched"}, "(preset's)");
   changed |= angle_slider("width", v.shading.width, p.cycle.g.profile.width, 0.1f, 90.0f);
   changed |= combo("profile", v.shading.profile, {"gauss", "hat", "box", "ramp"}, "(preset's)");

@@ -6,6 +6,7 @@ add_library(cs_io
   exr_image.cpp
   preset_json.cpp
   camera_json.cpp
+  text_file.cpp
   mesh_import.cpp
   bench_report.cpp
   line_export.cpp

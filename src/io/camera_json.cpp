@@ -1,14 +1,13 @@
 #include "cs/io/camera_json.h"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
 #include "cs/io/atomic_write.h"
 #include "cs/io/io_error.h"
+#include "cs/io/text_file.h"
 
 namespace cs::io {
 
@@ -77,15 +76,7 @@ std::string camera_to_json(const geom::Camera& c) {
 }
 
 geom::Camera read_camera_file(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw IoError(file, "cannot open camera file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  try {
-    return camera_from_json(text.str());
-  } catch (const std::runtime_error& e) {
-    throw IoError(file, e.what());
-  }
+  return parse_text_file(file, "camera file", camera_from_json);
 }
 
 void write_camera_file(const std::filesystem::path& file, const geom::Camera& camera) {

@@ -1,14 +1,12 @@
 #include "cs/io/preset_json.h"
 
-#include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
 
 #include <cs/core/presets.h>
 
 #include "cs/io/atomic_write.h"
 #include "cs/io/io_error.h"
+#include "cs/io/text_file.h"
 
 namespace cs::io {
 
@@ -220,15 +218,7 @@ std::string preset_to_json(const core::ShadingParams& p) {
 }
 
 core::ShadingParams read_preset_file(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw IoError(file, "cannot open preset file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  try {
-    return preset_from_json(text.str());
-  } catch (const std::runtime_error& e) {
-    throw IoError(file, e.what());
-  }
+  return parse_text_file(file, "preset file", preset_from_json);
 }
 
 void write_preset_file(const std::filesystem::path& file, const core::ShadingParams& p) {

@@ -46,6 +46,10 @@ TEST(Camera, FrameIsRightHandedWithZTowardsViewer) {
   EXPECT_NEAR(glm::dot(glm::cross(f.right, f.up), f.back), 1, 1e-12);
   EXPECT_GT(glm::dot(f.back, c.eye - c.target), 0);
   EXPECT_NEAR(glm::length(f.to_world({0, 0, 1}) - f.back), 0, 1e-15);
+  // to_camera undoes to_world (the viewer keeps a world-fixed light in camera terms).
+  const Vec3 d{0.3, -0.8, 0.5};
+  EXPECT_NEAR(glm::length(f.to_camera(f.to_world(d)) - d), 0, 1e-15);
+  EXPECT_NEAR(glm::length(f.to_camera(f.right) - Vec3{1, 0, 0}), 0, 1e-15);
 }
 
 TEST(Camera, ValidateNamesTheProblem) {

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <future>
 #include <thread>
 
 #include <glm/geometric.hpp>
@@ -43,18 +44,32 @@ SceneLoader::Result wait(SceneLoader& loader) {
 }
 
 TEST(SceneLoader, LoadsOnAWorkerAndOneAtATime) {
-  SceneLoader loader;
+  // A load held back until the test lets it go: meanwhile the loader is busy, says how far
+  // it got, and refuses a second load.
+  std::promise<void> go;
+  std::shared_future<void> released = go.get_future().share();
+  SceneLoader loader([released](const app::ViewOptions& o, const std::function<void(double)>& progress) {
+    progress(0.25);
+    released.wait();
+    return app::make_scene(o, progress);
+  });
   app::ViewOptions o;
   o.scene = "torus";
   ASSERT_TRUE(loader.start(o));
-  const bool second = loader.start(o);  // refused while the first runs (or started after it)
+  for (int i = 0; i < 200 && loader.progress() < 0; ++i) std::this_thread::sleep_for(10ms);
+  EXPECT_EQ(loader.progress(), 0.25);
+  EXPECT_TRUE(loader.busy());
+  EXPECT_FALSE(loader.start(o)) << "a second load while the first runs";
+  EXPECT_FALSE(loader.take());
+  go.set_value();
   SceneLoader::Result r = wait(loader);
   ASSERT_TRUE(r.scene) << r.error;
   EXPECT_FALSE(r.scene->surfaces.empty());
   ASSERT_TRUE(r.settings);
   EXPECT_EQ(r.options.scene, "torus");
-  if (second) (void)wait(loader);
   EXPECT_FALSE(loader.busy());
+  EXPECT_TRUE(loader.start(o));  // free again
+  (void)wait(loader);
 }
 
 TEST(SceneLoader, ReportsAMeshFilesProgressAndErrorsNamingTheFile) {

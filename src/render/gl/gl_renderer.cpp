@@ -66,8 +66,7 @@ GLuint make_lists(const core::ShadingParams& p) {
 }
 
 // The scene's extent along the view axis, for the depth buffer.
-std::pair<double, double> depth_range(const geom::Scene& scene, const geom::Camera& c, const geom::CameraFrame& f) {
-  const geom::Bounds b = scene.bounds();
+std::pair<double, double> depth_range(const geom::Bounds& b, const geom::Camera& c, const geom::CameraFrame& f) {
   double lo = INFINITY, hi = -INFINITY;
   for (int k = 0; k < 8; ++k) {
     const core::Vec3 corner{k & 1 ? b.hi.x : b.lo.x, k & 2 ? b.hi.y : b.lo.y, k & 4 ? b.hi.z : b.lo.z};
@@ -93,7 +92,6 @@ glm::mat4 view_projection(const geom::Camera& c, const geom::CameraFrame& f, int
   const glm::dmat4 jitter = glm::translate(glm::dmat4(1.0), {2.0 * (sx - 0.5) / width, 2.0 * (0.5 - sy) / height, 0.0});
   return glm::mat4(jitter * proj * view);
 }
-
 
 // Uses `p` with the shading tables on units 0 to 2 (as shading.glsl expects).
 void bind_samplers(const GlProgram& p) {
@@ -189,7 +187,7 @@ class GlRenderer::Prepared {
     }
     cf_ = camera_frame(s.camera);
     pattern_ = pattern_frame(s);
-    std::tie(near_, far_) = depth_range(scene, s.camera, cf_);
+    std::tie(near_, far_) = depth_range(buffers_->bounds, s.camera, cf_);
     const bool lut = s.eval == core::Eval::Lut;
 
     glCreateBuffers(2, ubo_);

@@ -202,7 +202,7 @@ void release(MeshBuffers& b) {
 
 }  // namespace
 
-SceneBuffers::SceneBuffers(const geom::Scene& scene) {
+SceneBuffers::SceneBuffers(const geom::Scene& scene) : bounds(scene.bounds()) {
   try {
     for (const auto& surface : scene.surfaces) {
       auto f = surface->shader_form();

@@ -51,6 +51,7 @@ class SceneBuffers {
   std::vector<MeshBuffers> meshes;
   MeshBuffers curves;  // vao 0: no curves
   std::vector<Volume> volumes;
+  geom::Bounds bounds;  // the scene's, for the depth range (a big mesh's take a pass over it)
 
  private:
   void release_all();

@@ -4,6 +4,8 @@
 #include <optional>
 #include <string>
 
+#include <glm/geometric.hpp>
+
 #include "cs/geom/ray.h"
 
 namespace cs::geom {
@@ -25,6 +27,10 @@ struct CameraFrame {
   // A camera-space direction (x right, y up, z towards the viewer) in world space.
   [[nodiscard]] Vec3 to_world(const Vec3& camera_space) const {
     return camera_space.x * right + camera_space.y * up + camera_space.z * back;
+  }
+  // A world-space direction in camera space (the inverse of to_world).
+  [[nodiscard]] Vec3 to_camera(const Vec3& world) const {
+    return {glm::dot(world, right), glm::dot(world, up), glm::dot(world, back)};
   }
 };
 
