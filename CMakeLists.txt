@@ -53,15 +53,38 @@ if(CS_WITH_OCCT)
   endif()
 endif()
 
-# Unstructured grids and the stream tracer comparison through VTK (scripts/install-deps
-# installs Debian's libvtk9-dev; builds go on without).
+# ParaView (Debian 12's paraview-dev, python3-paraview): the Cycle Shading plugin
+# (src/paraview), and the VTK that cs::ugrid uses. Debian 12's libvtk9-dev cannot sit
+# beside python3-paraview (their Python modules conflict), and paraview-dev's CMake files
+# need python3-paraview, so with ParaView installed its VTK serves both (docs/paraview.md).
+option(CS_WITH_PARAVIEW "Build the Cycle Shading plugin for ParaView (src/paraview)" ON)
 option(CS_WITH_VTK "Read unstructured grids (.vtu) through VTK" ON)
+if(CS_WITH_PARAVIEW OR CS_WITH_VTK)
+  enable_language(C)  # ParaView's CMake files look for MPI's C interface
+  # and name Python3::Module (python3-dev) in VTK's Python target without finding it.
+  find_package(Python3 QUIET COMPONENTS Interpreter Development.Module)
+  find_package(ParaView 5.11 QUIET COMPONENTS RemotingViews)
+endif()
+if(CS_WITH_PARAVIEW AND NOT ParaView_FOUND)
+  message(STATUS "ParaView not found: no ParaView plugin (scripts/install-deps installs paraview-dev)")
+  set(CS_WITH_PARAVIEW OFF)
+endif()
+if(CS_WITH_PARAVIEW AND CS_SANITIZE)
+  # It loads into ParaView's programs, which are not built with the sanitizers' runtime.
+  message(STATUS "CS_SANITIZE: no ParaView plugin")
+  set(CS_WITH_PARAVIEW OFF)
+endif()
+
+# Unstructured grids and the stream tracer comparison through VTK: ParaView's (above) or
+# Debian's libvtk9-dev; builds go on without.
 if(CS_WITH_VTK)
   find_package(VTK QUIET COMPONENTS CommonCore CommonDataModel IOXML IOLegacy FiltersCore FiltersFlowPaths FiltersVerdict
                OPTIONAL_COMPONENTS RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2 IOImage)
   if(NOT VTK_FOUND)
-    message(STATUS "VTK not found: unstructured grids are off (scripts/install-deps installs it)")
+    message(STATUS "VTK not found: unstructured grids are off (scripts/install-deps installs ParaView's)")
     set(CS_WITH_VTK OFF)
+  else()
+    message(STATUS "VTK ${VTK_VERSION} from ${VTK_DIR}")
   endif()
 endif()
 
@@ -76,6 +99,9 @@ if(CS_WITH_OCCT)
 endif()
 if(CS_WITH_VTK)
   add_subdirectory(src/ugrid)
+endif()
+if(CS_WITH_PARAVIEW)
+  add_subdirectory(src/paraview)
 endif()
 # Dear ImGui for the windows, and its font for the study report's plots.
 include(DearImGui)

@@ -1,16 +1,8 @@
-# What the ParaView scripts share (scripts/paraview-*.py, tests/paraview/*.py): ParaView's
-# Python where scripts/install-deps unpacks it, a render view like cycleshade's, a source
-# shown with one of our shader-replacement presets, the camera, the screenshot.
-import os
-import sys
-
-# Debian 12's python3-paraview conflicts with python3-vtk9 (which libvtk9-dev needs), so
-# scripts/install-deps unpacks it beside the project instead: its modules come first.
-if os.environ.get('CS_PARAVIEW_PYTHON'):
-    sys.path.insert(0, os.environ['CS_PARAVIEW_PYTHON'])
-
-from paraview.simple import *  # noqa: E402,F401,F403
-import paraview.simple as pv  # noqa: E402
+# What the ParaView scripts share (scripts/paraview-*.py, tests/paraview/*.py): a render
+# view like cycleshade's, a source shown with one of our shader-replacement presets or the
+# Cycle Shading plugin's representation, the camera, the screenshot.
+from paraview.simple import *  # noqa: F401,F403
+import paraview.simple as pv
 
 
 def make_view(width, height):
@@ -27,9 +19,16 @@ def make_view(width, height):
     return view
 
 
-def show_with_preset(source, view, preset, line_width=1.0, solid=True):
-    """Shows `source` in `view` with the preset file's shader replacements; `solid`: in
-    white, so that the preset's own colours show (else the caller colours it)."""
+def is_plugin(spec):
+    """A shading spec is a preset file (FILE.json, for Shader Replacements) or
+    'plugin:PRESET[,Property=VALUE...]': the Cycle Shading plugin's representation with
+    that preset and properties (VALUE: a number, or numbers joined by ':')."""
+    return spec.startswith('plugin:')
+
+
+def show_shaded(source, view, spec, line_width=1.0, solid=True):
+    """Shows `source` in `view` shaded by `spec`; `solid`: in white, so that the preset's
+    own colours show (else the caller colours it)."""
     display = pv.Show(source, view)
     display.Interpolation = 'Gouraud'  # point normals, interpolated per pixel
     if solid:
@@ -37,10 +36,33 @@ def show_with_preset(source, view, preset, line_width=1.0, solid=True):
     display.DiffuseColor = [1.0, 1.0, 1.0]
     display.AmbientColor = [1.0, 1.0, 1.0]
     display.LineWidth = line_width
-    display.UseShaderReplacements = 1
-    with open(preset) as f:
-        display.ShaderReplacements = f.read()
+    if is_plugin(spec):
+        fields = spec[len('plugin:'):].split(',')
+        display.SetRepresentationType('Cycle Shading')
+        display.CycleShadingPreset = fields[0]
+        for field in fields[1:]:
+            name, value = field.split('=')
+            numbers = [float(x) if '.' in x else int(x) for x in value.split(':')]
+            setattr(display, name, numbers if len(numbers) > 1 else numbers[0])
+    else:
+        display.UseShaderReplacements = 1
+        with open(spec) as f:
+            display.ShaderReplacements = f.read()
     return display
+
+
+def with_tangents(lines, spec, tangent_expression):
+    """Lines whose point normals are their unit tangents, as both ways of shading lines
+    take them: the plugin's Line Tangents filter, or for a preset file a Calculator of
+    `tangent_expression` (Float32: VTK's shaders take no other)."""
+    if is_plugin(spec):
+        return pv.LineTangents(Input=lines)
+    tangents = pv.Calculator(Input=lines)
+    tangents.Function = tangent_expression
+    tangents.ResultArrayName = 'tangent_normals'
+    tangents.ResultNormals = 1
+    tangents.ResultArrayType = 'Float'
+    return tangents
 
 
 def set_camera(view, eye, target, up, fov):

@@ -12,6 +12,6 @@ width, height = int(sys.argv[4]), int(sys.argv[5])
 normals = GenerateSurfaceNormals(Input=ExtractSurface(Input=OpenDataFile(model)))
 normals.FeatureAngle = 60.0
 view = make_view(width, height)
-show_with_preset(normals, view, preset)
+show_shaded(normals, view, preset)
 set_camera(view, vec3(sys.argv[6]), vec3(sys.argv[7]), vec3(sys.argv[8]), 30.0)
 save(view, out, width, height)

@@ -127,10 +127,9 @@ endif()
 cs_test(study_cli_test integration study/study_analyze_cli_test.cpp LIBS cs::study cs::io)
 add_dependencies(study_cli_test cycleshade)
 
-# ParaView (pvpython, mpirun pvbatch) under Xvfb with our shader-replacement presets.
-# (pvpython and ParaView's Python modules: unpacked by scripts/install-deps into build-deps/.)
+# ParaView (pvpython, mpirun pvbatch) under Xvfb with our shader-replacement presets, and
+# with the Cycle Shading plugin where it is built.
 cs_test(paraview_test integration paraview/paraview_test.cpp LIBS cs::io LOCK xvfb)
-target_compile_definitions(paraview_test PRIVATE CS_PARAVIEW_PYTHON_DIR="${PROJECT_SOURCE_DIR}/build-deps/python3-paraview")
 add_dependencies(paraview_test cycleshade paraview_presets)
 
 if(TARGET cycleshade-study)

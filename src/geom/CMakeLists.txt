@@ -17,4 +17,5 @@ add_library(cs_geom
 add_library(cs::geom ALIAS cs_geom)
 target_include_directories(cs_geom PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cs_geom PUBLIC cs::core)
+set_target_properties(cs_geom PROPERTIES POSITION_INDEPENDENT_CODE ON)  # the ParaView plugin links it
 cs_set_warnings(cs_geom)

@@ -1,3 +1,20 @@
+# cs::render_glsl: our GLSL (gl/shaders, embedded into the binary), the shading parameters
+# packed for it, and ParaView's shader replacements made from it. No GL calls, so it is
+# built always, and position independent for the ParaView plugin (src/paraview).
+set(shader_dir ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders)
+file(GLOB shader_files CONFIGURE_DEPENDS ${shader_dir}/*.glsl ${shader_dir}/*.vert ${shader_dir}/*.frag)
+include(EmbedShaders)
+cs_embed_shaders(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp FILES ${shader_files})
+add_library(cs_render_glsl
+  gl/gpu_shading_params.cpp
+  gl/paraview_shaders.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
+add_library(cs::render_glsl ALIAS cs_render_glsl)
+target_include_directories(cs_render_glsl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cs_render_glsl PUBLIC cs::core)
+set_target_properties(cs_render_glsl PROPERTIES POSITION_INDEPENDENT_CODE ON)
+cs_set_warnings(cs_render_glsl)
+
 # cs::render: the renderer interface and its backends: cpu/ (Embree + TBB) and gl/
 # (OpenGL 4.5 through libepoxy; EGL headless). Only gl/ includes GL or EGL headers.
 add_library(cs_render
@@ -14,7 +31,7 @@ add_library(cs_render
   cpu/pattern_levels.cpp)
 add_library(cs::render ALIAS cs_render)
 target_include_directories(cs_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cs_render PUBLIC cs::core cs::geom PRIVATE embree TBB::tbb)
+target_link_libraries(cs_render PUBLIC cs::core cs::geom cs::render_glsl PRIVATE embree TBB::tbb)
 cs_set_warnings(cs_render)
 
 option(CS_WITH_GL "Build the OpenGL 4.5 backend (libepoxy, EGL)" ON)
@@ -27,18 +44,12 @@ if(CS_WITH_GL)
   endif()
 endif()
 if(CS_WITH_GL)
-  set(shader_dir ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders)
-  file(GLOB shader_files CONFIGURE_DEPENDS ${shader_dir}/*.glsl ${shader_dir}/*.vert ${shader_dir}/*.frag)
-  include(EmbedShaders)
-  cs_embed_shaders(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp FILES ${shader_files})
   target_sources(cs_render PRIVATE
     gl/egl_context.cpp
     gl/gl_program.cpp
     gl/gpu_params.cpp
     gl/scene_buffers.cpp
-    gl/gl_renderer.cpp
-    gl/paraview_shaders.cpp
-    ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
+    gl/gl_renderer.cpp)
   target_link_libraries(cs_render PRIVATE PkgConfig::EPOXY)
   target_compile_definitions(cs_render PRIVATE CS_HAVE_GL=1)
   # The windowed context (for the viewer) needs GLFW; headless rendering does not.

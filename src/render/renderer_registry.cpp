@@ -41,20 +41,3 @@ std::unique_ptr<Renderer> make_renderer(const std::string& backend, std::string*
 }
 
 }  // namespace cs::render
-
-#if !CS_HAVE_GL
-#include <cs/render/paraview_shaders.h>
-
-namespace cs::render {
-std::vector<ShaderReplacement> paraview_surface_replacements(const ParaViewShading&) {
-  throw std::invalid_argument("built without the OpenGL backend (libepoxy): no shaders to give ParaView");
-}
-}  // namespace cs::render
-#endif
-#if !CS_HAVE_GL
-namespace cs::render {
-std::vector<ShaderReplacement> paraview_line_replacements(const ParaViewShading& s) {
-  return paraview_surface_replacements(s);  // throws: no shaders without the OpenGL backend
-}
-}  // namespace cs::render
-#endif

@@ -21,10 +21,7 @@ namespace cs::test {
 namespace {
 
 const std::string kScript = std::string(CS_SOURCE_DIR) + "/tests/paraview/render_sphere.py";
-// pvpython and ParaView's modules as scripts/install-deps unpacks them (Debian 12's
-// python3-paraview conflicts with the python3-vtk9 that libvtk9-dev needs).
-const std::string kPvpython = std::string(CS_PARAVIEW_PYTHON_DIR) + "/usr/bin/pvpython";
-const std::string kPythonPath = "CS_PARAVIEW_PYTHON=" + std::string(CS_PARAVIEW_PYTHON_DIR) + "/usr/lib/python3/dist-packages";
+const std::string kPvpython = "pvpython";
 
 struct Difference {
   double mean = 0;   // over the pixels either image covers, in 1/255
@@ -67,13 +64,12 @@ class ParaView : public XvfbTest {
  protected:
   void SetUp() override {
     XvfbTest::SetUp();
-    ASSERT_TRUE(fs::exists(kPvpython)) << kPvpython << ": run scripts/install-deps (it unpacks python3-paraview there)";
-    ASSERT_EQ(std::system("command -v pvbatch >/dev/null && command -v mpirun >/dev/null"), 0)
-        << "ParaView and Open MPI are needed (scripts/install-deps installs paraview and openmpi-bin)";
+    ASSERT_EQ(std::system("command -v pvpython >/dev/null && command -v pvbatch >/dev/null && command -v mpirun >/dev/null"), 0)
+        << "ParaView and Open MPI are needed (scripts/install-deps installs python3-paraview and openmpi-bin)";
   }
   // Runs a shell command with this test's display; its output goes to `log`.
   int run(const std::string& command, const std::string& log) const {
-    return std::system((display_env() + " " + kPythonPath + " " + command + " >" + (dir / log).string() + " 2>&1").c_str());
+    return std::system((display_env() + " " + command + " >" + (dir / log).string() + " 2>&1").c_str());
   }
   fs::path preset(const std::string& name, const std::string& args) const {
     const fs::path file = dir / (name + ".json");
@@ -118,7 +114,7 @@ TEST_F(ParaView, PresetsShadeTheSphereAsCycleshadeRenderDoes) {
 TEST_F(ParaView, TwoPvbatchRanksCompositeTheImageOfOneProcess) {
   const fs::path json = preset("default", "");
   const fs::path one = dir / "one.png", two = dir / "two.png", ranks = dir / "ranks.png";
-  const std::string mpirun = "mpirun --allow-run-as-root --oversubscribe -x CS_PARAVIEW_PYTHON -np 2 pvbatch " + kScript + " " + json.string();
+  const std::string mpirun = "mpirun --allow-run-as-root --oversubscribe -np 2 pvbatch " + kScript + " " + json.string();
   ASSERT_EQ(run(kPvpython + " " + kScript + " " + json.string() + " " + one.string() + " 300 300", "one.log"), 0)
       << slurp(dir / "one.log");
   ASSERT_EQ(run(mpirun + " " + two.string() + " 300 300", "two.log"), 0) << slurp(dir / "two.log");

@@ -24,11 +24,15 @@ struct ParaViewShading {
   core::ShadingParams params;
   core::Vec3 light{0.5, 0.7, 1.0};  // towards the light in camera space (fixed to the camera)
   double aa_spacing_px = 8.0;       // anti-aliasing as RenderSettings::aa_min_spacing_px; 0: off
+  // The ParaView plugin's mapper sets the light each frame (it may be fixed to the world):
+  // then it is the uniform kParaViewLightUniform, and `light` is not used.
+  bool light_uniform = false;
 };
 
+inline constexpr const char* kParaViewLightUniform = "cs_light_vc";  // vec3, unit, camera space
+
 // Surfaces (N-based: cycle, hatched, zebra, or plain illumination). Throws
-// std::invalid_argument if the parameters do not pass core::validate or the GL backend is
-// not built (then there are no shaders to take).
+// std::invalid_argument if the parameters do not pass core::validate.
 [[nodiscard]] std::vector<ShaderReplacement> paraview_surface_replacements(const ParaViewShading& s);
 
 // Lines (T-based: Eq. 7 and 8, the illuminated lines' diffuse term), for polylines whose

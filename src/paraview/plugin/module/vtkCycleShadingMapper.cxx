@@ -1,0 +1,105 @@
+#include "vtkCycleShadingMapper.h"
+
+#include <cmath>
+
+#include "vtkCamera.h"
+#include "vtkCompositeMapperHelper2.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLHelper.h"
+#include "vtkOpenGLVertexBufferObjectGroup.h"
+#include "vtkRenderer.h"
+#include "vtkShader.h"
+#include "vtkShaderProgram.h"
+
+#include <glm/geometric.hpp>
+
+namespace {
+
+// One block kind's mapper: VTK's own, with our terms spliced into its fragment shader.
+class vtkCycleShadingMapperHelper : public vtkCompositeMapperHelper2 {
+ public:
+  static vtkCycleShadingMapperHelper* New();
+  vtkTypeMacro(vtkCycleShadingMapperHelper, vtkCompositeMapperHelper2);
+
+  void SetShaders(const std::shared_ptr<const vtkCycleShadingShaders>& shaders) {
+    if (shaders == this->Shaders) return;
+    this->Shaders = shaders;
+    this->Modified();  // VTK rebuilds the shaders of a mapper modified since it built them
+  }
+
+ protected:
+  void ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override {
+    // Ours go first, before VTK fills its tags: each replacement keeps the tag it is at.
+    if (const auto* r = this->Replacements()) {
+      for (const cs::render::ShaderReplacement& s : *r)
+        vtkShaderProgram::Substitute(shaders[vtkShader::Fragment], s.original, s.replacement, false);
+    }
+    this->Superclass::ReplaceShaderValues(shaders, ren, act);
+  }
+
+  void SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override {
+    this->Superclass::SetMapperShaderParameters(cellBO, ren, act);
+    if (!this->Shaders || !cellBO.Program->IsUniformUsed(cs::render::kParaViewLightUniform)) return;
+    cs::core::Vec3 l = this->Shaders->light;
+    if (this->Shaders->light_fixed_to_world) {
+      // Into VTK's view coordinates, where the shader works: the camera's rotation.
+      vtkMatrix4x4* view = ren->GetActiveCamera()->GetModelViewTransformMatrix();
+      const cs::core::Vec3 w = l;
+      for (int i = 0; i < 3; ++i) l[i] = view->GetElement(i, 0) * w.x + view->GetElement(i, 1) * w.y + view->GetElement(i, 2) * w.z;
+      l = glm::normalize(l);
+    }
+    const float v[3] = {static_cast<float>(l.x), static_cast<float>(l.y), static_cast<float>(l.z)};
+    cellBO.Program->SetUniform3f(cs::render::kParaViewLightUniform, v);
+  }
+
+ private:
+  // The replacements for what this helper draws now (LastBoundBO: the primitive whose
+  // shader is being built), or none where VTK's shading stays.
+  const std::vector<cs::render::ShaderReplacement>* Replacements() {
+    if (!this->Shaders || !this->LastBoundBO || this->DrawingVertices) return nullptr;
+    const int primitive = this->LastBoundBO->PrimitiveType;
+    const bool lines = primitive == PrimitiveLines;
+    if (!lines && primitive != PrimitiveTris && primitive != PrimitiveTriStrips) return nullptr;
+    if (this->VBOs->GetNumberOfComponents("normalMC") != 3) {
+      if (!this->WarnedNoNormals) {
+        vtkWarningMacro(<< "Cycle Shading: " << (lines ? "lines" : "surfaces")
+                        << " without point normals keep ParaView's shading (apply "
+                        << (lines ? "Line Tangents" : "Generate Surface Normals") << " first)");
+        this->WarnedNoNormals = true;
+      }
+      return nullptr;
+    }
+    return lines ? &this->Shaders->lines : &this->Shaders->surfaces;
+  }
+
+  std::shared_ptr<const vtkCycleShadingShaders> Shaders;
+  bool WarnedNoNormals = false;
+};
+
+vtkStandardNewMacro(vtkCycleShadingMapperHelper);
+
+}  // namespace
+
+vtkStandardNewMacro(vtkCycleShadingMapper);
+
+void vtkCycleShadingMapper::SetShading(const cs::render::ParaViewShading& shading, bool light_fixed_to_world) {
+  auto shaders = std::make_shared<vtkCycleShadingShaders>();
+  cs::render::ParaViewShading s = shading;
+  s.light_uniform = true;
+  shaders->surfaces = cs::render::paraview_surface_replacements(s);  // throws on bad parameters
+  shaders->lines = cs::render::paraview_line_replacements(s);
+  const double length = glm::length(shading.light);
+  if (!(length > 0) || !std::isfinite(length)) throw std::invalid_argument("the light direction must be a non-zero vector");
+  shaders->light = shading.light / length;
+  shaders->light_fixed_to_world = light_fixed_to_world;
+  this->Shaders = std::move(shaders);
+  this->Modified();
+}
+
+vtkCompositeMapperHelper2* vtkCycleShadingMapper::CreateHelper() { return vtkCycleShadingMapperHelper::New(); }
+
+void vtkCycleShadingMapper::CopyMapperValuesToHelper(vtkCompositeMapperHelper2* helper) {
+  this->Superclass::CopyMapperValuesToHelper(helper);
+  static_cast<vtkCycleShadingMapperHelper*>(helper)->SetShaders(this->Shaders);
+}
