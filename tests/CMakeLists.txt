@@ -131,6 +131,10 @@ add_dependencies(study_cli_test cycleshade)
 # with the Cycle Shading plugin where it is built.
 cs_test(paraview_test integration paraview/paraview_test.cpp LIBS cs::io LOCK xvfb)
 add_dependencies(paraview_test cycleshade paraview_presets)
+if(TARGET CycleShading)
+  target_compile_definitions(paraview_test PRIVATE CS_PARAVIEW_PLUGIN_DIR="${CMAKE_BINARY_DIR}/paraview-plugins/CycleShading")
+  add_dependencies(paraview_test CycleShading)
+endif()
 
 if(TARGET cycleshade-study)
   # The study program under Xvfb, scripted.

@@ -1,11 +1,15 @@
-// cycleshade inside ParaView 5.11 (Debian 12's), under Xvfb: the JSON that `cycleshade
-// paraview-preset` writes, loaded into a representation's Shader Replacements by pvpython,
-// shades the sphere as `cycleshade render` does; and `mpirun -np 2 pvbatch`, each rank
-// drawing its piece and IceT compositing them, gives the image of one process.
+// cycleshade inside ParaView 5.11 (Debian 12's), under Xvfb, by both routes (Route): the
+// JSON that `cycleshade paraview-preset` writes, loaded into a representation's Shader
+// Replacements, and the Cycle Shading plugin's representation (src/paraview), where it is
+// built. Each shades the sphere as `cycleshade render` does; `mpirun -np 2 pvbatch`, each
+// rank drawing its piece and IceT compositing them, gives the image of one process; a
+// client of a two-rank pvserver works with remote rendering on and off; lines are shaded
+// by Eq. 7. The plugin's own properties, light and errors are tested after those.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdlib>
+#include <sstream>
 
 #include <cs/core/presets.h>
 #include <cs/core/shading_model.h>
@@ -15,73 +19,15 @@
 
 #include <glm/geometric.hpp>
 
-#include "support/xvfb.h"
+#include "paraview/paraview_fixture.h"
 
 namespace cs::test {
 namespace {
 
-const std::string kScript = std::string(CS_SOURCE_DIR) + "/tests/paraview/render_sphere.py";
-const std::string kPvpython = "pvpython";
-
-struct Difference {
-  double mean = 0;   // over the pixels either image covers, in 1/255
-  double bad = 0;    // share of them differing by more than 13/255 (0.05) in a channel
-  int pixels = 0;
-};
-
-Difference compare(const io::RgbImage& a, const io::RgbImage& b) {
-  Difference d;
-  if (a.width != b.width || a.height != b.height) return {1e9, 1, 0};
-  const float* bg_a = &a.rgb[0];
-  const float* bg_b = &b.rgb[0];
-  double sum = 0;
-  int bad = 0;
-  for (std::size_t p = 0; p < a.rgb.size(); p += 3) {
-    bool covered = false;
-    for (int c = 0; c < 3; ++c) covered = covered || a.rgb[p + c] != bg_a[c] || b.rgb[p + c] != bg_b[c];
-    if (!covered) continue;
-    float worst = 0;
-    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(a.rgb[p + c] - b.rgb[p + c]));
-    sum += 255.0 * worst, bad += worst > 0.05f, ++d.pixels;
-  }
-  d.mean = sum / std::max(d.pixels, 1);
-  d.bad = static_cast<double>(bad) / std::max(d.pixels, 1);
-  return d;
-}
-
-// The share of the image's pixels that are clearly red, and clearly blue.
-std::pair<double, double> red_and_blue(const io::RgbImage& img) {
-  int red = 0, blue = 0;
-  for (std::size_t p = 0; p < img.rgb.size(); p += 3) {
-    red += img.rgb[p] > img.rgb[p + 2] + 0.15f;
-    blue += img.rgb[p + 2] > img.rgb[p] + 0.15f;
-  }
-  const double n = static_cast<double>(img.rgb.size() / 3);
-  return {red / n, blue / n};
-}
-
-class ParaView : public XvfbTest {
- protected:
-  void SetUp() override {
-    XvfbTest::SetUp();
-    ASSERT_EQ(std::system("command -v pvpython >/dev/null && command -v pvbatch >/dev/null && command -v mpirun >/dev/null"), 0)
-        << "ParaView and Open MPI are needed (scripts/install-deps installs python3-paraview and openmpi-bin)";
-  }
-  // Runs a shell command with this test's display; its output goes to `log`.
-  int run(const std::string& command, const std::string& log) const {
-    return std::system((display_env() + " " + command + " >" + (dir / log).string() + " 2>&1").c_str());
-  }
-  fs::path preset(const std::string& name, const std::string& args) const {
-    const fs::path file = dir / (name + ".json");
-    EXPECT_EQ(run(std::string(CS_CYCLESHADE_EXE) + " paraview-preset " + args + " -o " + file.string(), name + ".log"), 0)
-        << slurp(dir / (name + ".log"));
-    return file;
-  }
-};
-
-TEST_F(ParaView, PresetsShadeTheSphereAsCycleshadeRenderDoes) {
+TEST_P(ParaView, TheSphereIsShadedAsCycleshadeRenderDoes) {
   struct Case {
-    std::string name, args;
+    std::string name;
+    Shading shading;
     double mean, bad;
   };
   // Tolerances: ParaView draws a 512 x 256 sphere with interpolated normals, cycleshade the
@@ -90,20 +36,16 @@ TEST_F(ParaView, PresetsShadeTheSphereAsCycleshadeRenderDoes) {
   // 1e-3 of their height: seen, 0.12/255 on average, and below 0.01% of the pixels past
   // 0.05 (the rim, rasterised a little differently). With anti-aliasing, VTK's dFdx (coarse,
   // per 2 x 2 quad) meets the CPU's one-sided differences: levels differ where they change
-  // fast, seen 0.54/255 and 0.6% of the pixels.
-  const Case cases[] = {{"default", "--aa off", 0.5, 0.002},
-                        {"default-aa", "--aa on", 1.5, 0.015},
-                        {"hatched", "--preset hatched --aa off", 0.5, 0.002},
-                        {"zebra", "--preset zebra --aa off", 1.0, 0.005},
-                        {"fig8b", "--preset fig8b --aa off --light 0.2,0.9,0.6", 0.5, 0.002}};
+  // fast, seen 0.54/255 and 0.6% of the pixels. Both routes run the same GLSL.
+  const Case cases[] = {{"default", {"default", false, ""}, 0.5, 0.002},
+                        {"default-aa", {"default", true, ""}, 1.5, 0.015},
+                        {"hatched", {"hatched", false, ""}, 0.5, 0.002},
+                        {"zebra", {"zebra", false, ""}, 1.0, 0.005},
+                        {"fig8b", {"fig8b", false, "0.2,0.9,0.6"}, 0.5, 0.002}};
   for (const Case& c : cases) {
-    const fs::path json = preset(c.name, c.args);
     const fs::path pv = dir / (c.name + "-paraview.png"), cs = dir / (c.name + "-cycleshade.png");
-    ASSERT_EQ(run(kPvpython + " " + kScript + " " + json.string() + " " + pv.string() + " 300 300", c.name + "-pv.log"), 0)
-        << slurp(dir / (c.name + "-pv.log"));
-    std::string render = std::string(CS_CYCLESHADE_EXE) + " render --scene sphere --backend cpu --size 300x300 -o " +
-                         cs.string() + " " + c.args;
-    ASSERT_EQ(run(render, c.name + "-cs.log"), 0) << slurp(dir / (c.name + "-cs.log"));
+    paraview_sphere(spec(c.name, c.shading), pv);
+    cycleshade_sphere(cycleshade_args(c.shading), cs);
     const Difference d = compare(io::read_png(pv), io::read_png(cs));
     EXPECT_GT(d.pixels, 300 * 300 / 3) << c.name;  // the sphere fills 80% of the height
     EXPECT_LT(d.mean, c.mean) << c.name;
@@ -111,44 +53,38 @@ TEST_F(ParaView, PresetsShadeTheSphereAsCycleshadeRenderDoes) {
   }
 }
 
-TEST_F(ParaView, TwoPvbatchRanksCompositeTheImageOfOneProcess) {
-  const fs::path json = preset("default", "");
+TEST_P(ParaView, TwoPvbatchRanksCompositeTheImageOfOneProcess) {
+  const std::string shading = spec("default", {});
   const fs::path one = dir / "one.png", two = dir / "two.png", ranks = dir / "ranks.png";
-  const std::string mpirun = "mpirun --allow-run-as-root --oversubscribe -np 2 pvbatch " + kScript + " " + json.string();
-  ASSERT_EQ(run(kPvpython + " " + kScript + " " + json.string() + " " + one.string() + " 300 300", "one.log"), 0)
-      << slurp(dir / "one.log");
-  ASSERT_EQ(run(mpirun + " " + two.string() + " 300 300", "two.log"), 0) << slurp(dir / "two.log");
+  const std::string pvbatch = mpirun(2, "pvbatch " + kScript + " " + shading);
+  paraview_sphere(shading, one);
+  ASSERT_EQ(run(pvbatch + " " + two.string() + " 300 300", "two.log"), 0) << slurp(dir / "two.log");
   const Difference d = compare(io::read_png(one), io::read_png(two));
   EXPECT_LT(d.mean, 0.05) << "two ranks composited differ from one process";
   EXPECT_EQ(d.bad, 0.0);
   // Both ranks drew: coloured by the rank, red (rank 0) and blue (rank 1) halves.
-  ASSERT_EQ(run(mpirun + " " + ranks.string() + " 300 300 by-rank", "ranks.log"), 0) << slurp(dir / "ranks.log");
+  ASSERT_EQ(run(pvbatch + " " + ranks.string() + " 300 300 by-rank", "ranks.log"), 0) << slurp(dir / "ranks.log");
   const auto [red, blue] = red_and_blue(io::read_png(ranks));
   EXPECT_GT(red, 0.12);
   EXPECT_GT(blue, 0.12);
 }
 
-TEST_F(ParaView, AClientOfATwoRankPvserverRendersRemotelyAndLocally) {
-  const fs::path json = preset("default", "");
+TEST_P(ParaView, AClientOfATwoRankPvserverRendersRemotelyAndLocally) {
+  const std::string shading = spec("default", {});
   const fs::path one = dir / "one.png";
-  ASSERT_EQ(run(kPvpython + " " + kScript + " " + json.string() + " " + one.string() + " 300 300", "one.log"), 0)
-      << slurp(dir / "one.log");
+  paraview_sphere(shading, one);
   for (const std::string remote : {"on", "off"}) {
     // A server on two ranks for one client (it ends when the client goes).
-    const int port = 21000 + 10 * display + (remote == "on" ? 1 : 2);
+    const int port = 21000 + 10 * display + (remote == "on" ? 1 : 2) + (plugin() ? 4 : 0);
     const fs::path server_log = dir / ("server-" + remote + ".log");
-    Child server({"mpirun", "--allow-run-as-root", "--oversubscribe", "-np", "2", "pvserver",
-                  "--server-port=" + std::to_string(port)},
-                 {display_env()}, server_log);
+    Child server({"sh", "-c", "exec env " + env() + " " + mpirun(2, "pvserver --server-port=" + std::to_string(port))}, {},
+                 server_log);
     ASSERT_TRUE(wait_for(server_log, "Accepting connection", 1, 60)) << slurp(server_log);
     const fs::path out = dir / ("client-" + remote + ".png");
     // Remote rendering: coloured by rank, so the picture shows both server ranks drew it.
-    const std::string extra = remote == "on" ? " by-rank" : "";
-    ASSERT_EQ(run(kPvpython + " " + kScript + " " + json.string() + " " + out.string() + " 300 300" + extra +
-                      " server=localhost:" + std::to_string(port) + " remote=" + remote,
-                  "client-" + remote + ".log"),
-              0)
-        << slurp(dir / ("client-" + remote + ".log")) << slurp(server_log);
+    paraview_sphere(shading, out,
+                    std::string(remote == "on" ? "by-rank" : "") + " server=localhost:" + std::to_string(port) +
+                        " remote=" + remote);
     if (remote == "on") {
       const auto [red, blue] = red_and_blue(io::read_png(out));
       EXPECT_GT(red, 0.12);
@@ -161,7 +97,7 @@ TEST_F(ParaView, AClientOfATwoRankPvserverRendersRemotelyAndLocally) {
   }
 }
 
-TEST_F(ParaView, LinesWithTheirTangentsAsNormalsAreShadedByEquation7) {
+TEST_P(ParaView, LinesWithTheirTangentsAsNormalsAreShadedByEquation7) {
   // Straight lines in many directions, written with their tangents as `cycleshade
   // streamlines` writes them, seen in parallel projection: along each line T, V = (0, 0, 1)
   // and the light are constant, so ParaView's colour at its middle must be core's
@@ -182,10 +118,10 @@ TEST_F(ParaView, LinesWithTheirTangentsAsNormalsAreShadedByEquation7) {
   const int w = 400, h = 300;
   const double scale = 1.6;  // world units from the centre to the top
   for (const std::string preset_name : {"visualization", "kinks"}) {
-    const fs::path json = preset("lines-" + preset_name, "--lines --aa off --preset " + preset_name);
+    const std::string shading = spec("lines-" + preset_name, {preset_name, false, ""}, true);
     const fs::path pv = dir / ("lines-" + preset_name + ".png");
     ASSERT_EQ(run(kPvpython + " " + std::string(CS_SOURCE_DIR) + "/tests/paraview/render_lines.py " + vtp.string() + " " +
-                      json.string() + " " + pv.string() + " " + std::to_string(w) + " " + std::to_string(h) +
+                      shading + " " + pv.string() + " " + std::to_string(w) + " " + std::to_string(h) +
                       " 0,0,5 0,0,0 0,1,0 parallel:" + std::to_string(scale) + " 7",
                   "lines-" + preset_name + ".log"),
               0)
@@ -204,7 +140,7 @@ TEST_F(ParaView, LinesWithTheirTangentsAsNormalsAreShadedByEquation7) {
   }
 }
 
-TEST_F(ParaView, StreamTracerLinesOfTheMotorbikeAreCycleShaded) {
+TEST_P(ParaView, StreamTracerLinesOfTheMotorbikeAreCycleShaded) {
   // ParaView's own StreamTracer through the solver's cells (../shared/data/motorbike, not in
   // every checkout: skipped without it, as the other motorbike tests are), its lines in a
   // lines preset. Upstream of the bike only lines are on screen: cycle shading puts stripes
@@ -212,16 +148,16 @@ TEST_F(ParaView, StreamTracerLinesOfTheMotorbikeAreCycleShaded) {
   // (`--lines --preset phong`, the same pipeline).
   const fs::path data = fs::path(CS_SOURCE_DIR) / ".." / "shared" / "data" / "motorbike";
   if (!fs::exists(data / "near_cells.vtu")) GTEST_SKIP() << data << " is not here";
-  const fs::path surface = preset("surface", "");
+  const std::string surface = spec("surface", {});
   double sd[2] = {0, 0};
   const char* presets[2] = {"kinks", "phong"};
   for (int k = 0; k < 2; ++k) {
-    const fs::path lines = preset(std::string("lines-") + presets[k], std::string("--lines --preset ") + presets[k]);
+    const std::string lines = spec(std::string("lines-") + presets[k], {presets[k], true, ""}, true);
     const fs::path out = dir / (std::string("streamlines-") + presets[k] + ".png");
     const std::string log = std::string("streamlines-") + presets[k] + ".log";
     ASSERT_EQ(run(kPvpython + " " + std::string(CS_SOURCE_DIR) + "/scripts/paraview-streamlines.py " +
                       (data / "near_cells.vtu").string() + " " + (data / "surface.stl").string() + " " +
-                      surface.string() + " " + lines.string() + " " + out.string() + " 640 400",
+                      surface + " " + lines + " " + out.string() + " 640 400",
                   log),
               0)
         << slurp(dir / log);
@@ -241,6 +177,141 @@ TEST_F(ParaView, StreamTracerLinesOfTheMotorbikeAreCycleShaded) {
   // Seen: 0.17 against 0.04.
   EXPECT_GT(sd[0], 0.1) << "stripes along the lines";
   EXPECT_GT(sd[0], 2.5 * sd[1]) << "cycle " << sd[0] << ", illuminated lines " << sd[1];
+}
+
+// The plugin alone: its properties, its light fixed to the world, its filter, its errors.
+class ParaViewPlugin : public ParaView {};
+
+TEST_P(ParaViewPlugin, ItsPropertiesChangeThePresetAsCycleshadesOptionsDo) {
+  struct Case {
+    std::string name, properties, args;
+  };
+  const Case cases[] = {
+      {"spacing-profile", ",CycleSpacing=20.0,CycleWidth=4.0,CycleProfile=1", "--spacing 20 --width 4 --profile hat"},
+      {"mode-hatched", ",CycleShadingMode=2,HatchSpacing=15.0,HatchWidth=3.0", "--mode hatched --hspacing 15 --hwidth 3"},
+      {"mode-zebra", ",CycleShadingMode=3", "--mode zebra"},
+      {"mode-phong", ",CycleShadingMode=4", "--mode phong"}};
+  for (const Case& c : cases) {
+    const fs::path pv = dir / (c.name + "-paraview.png"), cs = dir / (c.name + "-cycleshade.png");
+    paraview_sphere("plugin:default,CyclePatternAntiAliasing=0" + c.properties, pv);
+    cycleshade_sphere("--preset default --aa off " + c.args, cs);
+    const Difference d = compare(io::read_png(pv), io::read_png(cs));
+    EXPECT_LT(d.mean, 1.0) << c.name;  // as the presets' cases
+    EXPECT_LT(d.bad, 0.005) << c.name;
+  }
+}
+
+TEST_P(ParaViewPlugin, ALightFixedToTheWorldIsTheCameraLightOfTheView) {
+  // From the eye E looking at the centre with y up, VTK's view rotation has the rows right,
+  // up and back: the world's light w is (right.w, up.w, back.w) to the camera.
+  const core::Vec3 eye{2.1, 1.2, 2.5}, world{-0.4, 0.8, 0.3};
+  const core::Vec3 back = glm::normalize(eye), right = glm::normalize(glm::cross(core::Vec3{0, 1, 0}, back));
+  const core::Vec3 up = glm::cross(back, right);
+  const auto colon = [](const core::Vec3& v) {
+    return std::to_string(v.x) + ":" + std::to_string(v.y) + ":" + std::to_string(v.z);
+  };
+  const std::string camera = "camera=2.1,1.2,2.5", base = "plugin:default,CyclePatternAntiAliasing=0,";
+  const fs::path fixed_to_world = dir / "world.png", its_camera_light = dir / "camera.png", other = dir / "other.png";
+  paraview_sphere(base + "CycleLightFixedTo=1,CycleLightDirection=" + colon(world), fixed_to_world, camera);
+  paraview_sphere(base + "CycleLightDirection=" + colon({glm::dot(right, world), glm::dot(up, world), glm::dot(back, world)}),
+                  its_camera_light, camera);
+  paraview_sphere(base + "CycleLightDirection=" + colon(world), other, camera);
+  EXPECT_LT(compare(io::read_png(fixed_to_world), io::read_png(its_camera_light)).mean, 0.05);
+  // The same vector fixed to the camera is another light: the stripes move.
+  EXPECT_GT(compare(io::read_png(fixed_to_world), io::read_png(other)).mean, 5.0);
+}
+
+TEST_P(ParaViewPlugin, ABadValueIsReportedAndTheLastGoodShadingStays) {
+  // ParaView sets the properties in the XML's order: the shading before a bad value is
+  // the default preset's (the representation starts with it), and it stays.
+  const fs::path good = dir / "good.png";
+  paraview_sphere("plugin:default", good);
+  struct Case {
+    std::string name, spec, message;
+  };
+  const Case cases[] = {
+      {"spacing", "plugin:default,CycleSpacing=500.0",
+       "Cycle Shading: cycle spacing must be between 0.01 and 180 degrees, got 500"},
+      {"preset", "plugin:nonsense", "Cycle Shading: unknown preset 'nonsense'"},
+      {"light", "plugin:default,CycleLightDirection=0.0:0.0:0.0",
+       "Cycle Shading: the light direction must be a non-zero vector"},
+      {"mode", "plugin:default,CycleShadingMode=9", "Cycle Shading: mode: 0 to 5, got 9"}};
+  for (const Case& c : cases) {
+    const fs::path out = dir / ("bad-" + c.name + ".png");
+    paraview_sphere(c.spec, out);
+    EXPECT_NE(slurp(dir / ("bad-" + c.name + ".log")).find(c.message), std::string::npos)
+        << c.name << ": " << slurp(dir / ("bad-" + c.name + ".log"));
+    EXPECT_LT(compare(io::read_png(good), io::read_png(out)).mean, 0.05) << c.name;
+  }
+}
+
+TEST_P(ParaViewPlugin, LineTangentsAreUnitCentralDifferencesAndFillRepeatedPoints) {
+  // A line bent at a right angle, its first point repeated (so that its one-sided
+  // difference is zero): Line Tangents, through pvpython (line_tangents.py prints the point
+  // normals it made), against cs::geom's differences, p[i+1] - p[i-1] inside.
+  flow::FieldLine line;
+  line.points = {{0, 0, 0}, {0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {2, 2, 0}};
+  line.times = {0, 1, 2, 3, 4};
+  const fs::path vtp = dir / "bent.vtp";
+  io::write_lines_vtp(vtp, {line});
+  ASSERT_EQ(run(kPvpython + " " + std::string(CS_SOURCE_DIR) + "/tests/paraview/line_tangents.py " + vtp.string(),
+                "tangents.log"),
+            0)
+      << slurp(dir / "tangents.log");
+  std::istringstream in(slurp(dir / "tangents.log"));
+  std::vector<core::Vec3> t;
+  std::string word;
+  while (in >> word)
+    if (word == "tangent") {
+      core::Vec3 v;
+      in >> v.x >> v.y >> v.z;
+      t.push_back(v);
+    }
+  ASSERT_EQ(t.size(), 5u) << slurp(dir / "tangents.log");
+  EXPECT_NE(slurp(dir / "tangents.log").find("array Tangents"), std::string::npos);
+  const double r = 1 / std::sqrt(5.0);
+  // The first takes the second's tangent; (2, 0, 0) lies between (1, 0, 0) and (2, 2, 0).
+  const core::Vec3 expected[] = {{1, 0, 0}, {1, 0, 0}, {1, 0, 0}, {r, 2 * r, 0}, {0, 1, 0}};
+  for (std::size_t i = 0; i < 5; ++i)
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(t[i][c], expected[i][c], 1e-6) << "point " << i << " component " << c;
+}
+
+TEST_P(ParaViewPlugin, LinesWithoutNormalsKeepParaViewsShadingWithAWarning) {
+  flow::FieldLine line;
+  for (int i = 0; i <= 10; ++i) line.points.push_back({0.1 * i - 0.5, 0.05 * i, 0}), line.times.push_back(i);
+  const fs::path vtp = dir / "raw.vtp";
+  io::write_lines_vtp(vtp, {line});
+  ASSERT_EQ(run(kPvpython + " " + std::string(CS_SOURCE_DIR) + "/tests/paraview/render_lines.py " + vtp.string() +
+                    " plugin:default " + (dir / "raw.png").string() + " 200 200 0,0,5 0,0,0 0,1,0 40 3 raw",
+                "raw.log"),
+            0)
+      << slurp(dir / "raw.log");
+  EXPECT_NE(slurp(dir / "raw.log").find("lines without point normals keep ParaView's shading (apply Line Tangents first)"),
+            std::string::npos)
+      << slurp(dir / "raw.log");
+}
+
+// Named Presets/ParaView.Case/0 and Plugin/ParaView.Case/0.
+const auto kIndex = [](const testing::TestParamInfo<Route>& info) { return std::to_string(info.index); };
+INSTANTIATE_TEST_SUITE_P(Presets, ParaView, testing::Values(Route::Presets), kIndex);
+#ifdef CS_PARAVIEW_PLUGIN_DIR
+INSTANTIATE_TEST_SUITE_P(Plugin, ParaView, testing::Values(Route::Plugin), kIndex);
+INSTANTIATE_TEST_SUITE_P(Plugin, ParaViewPlugin, testing::Values(Route::Plugin), kIndex);
+#else
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(ParaViewPlugin);
+#endif
+
+TEST(ParaViewPluginXml, ItsPresetListIsCores) {
+  // The representation's Preset property offers core's presets, no more, no fewer.
+  const std::string xml = slurp(fs::path(CS_SOURCE_DIR) / "src/paraview/plugin/module/CycleShading.xml");
+  const std::size_t from = xml.find("<StringListDomain"), to = xml.find("</StringListDomain>");
+  ASSERT_NE(from, std::string::npos);
+  std::vector<std::string> listed;
+  for (std::size_t at = xml.find("<String value=\"", from); at < to; at = xml.find("<String value=\"", at + 1)) {
+    const std::size_t begin = at + 15;
+    listed.push_back(xml.substr(begin, xml.find('"', begin) - begin));
+  }
+  EXPECT_EQ(listed, core::preset_names());
 }
 
 TEST(ParaViewPresets, EveryBuiltInPresetIsGeneratedAtBuildTime) {
