@@ -276,19 +276,31 @@ TEST_P(ParaViewPlugin, LineTangentsAreUnitCentralDifferencesAndFillRepeatedPoint
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(t[i][c], expected[i][c], 1e-6) << "point " << i << " component " << c;
 }
 
-TEST_P(ParaViewPlugin, LinesWithoutNormalsKeepParaViewsShadingWithAWarning) {
+TEST_P(ParaViewPlugin, WhereOurTermsCannotBeShadedParaViewsShadingStaysWithAWarning) {
+  // Lines without normals (VTK declares none for them), and lines drawn as tubes (VTK's
+  // shader then has no point normal): a GLSL error would end pvbatch, so the plugin keeps
+  // VTK's shading there and says why.
   flow::FieldLine line;
   for (int i = 0; i <= 10; ++i) line.points.push_back({0.1 * i - 0.5, 0.05 * i, 0}), line.times.push_back(i);
   const fs::path vtp = dir / "raw.vtp";
   io::write_lines_vtp(vtp, {line});
-  ASSERT_EQ(run(kPvpython + " " + std::string(CS_SOURCE_DIR) + "/tests/paraview/render_lines.py " + vtp.string() +
-                    " plugin:default " + (dir / "raw.png").string() + " 200 200 0,0,5 0,0,0 0,1,0 40 3 raw",
-                "raw.log"),
-            0)
-      << slurp(dir / "raw.log");
-  EXPECT_NE(slurp(dir / "raw.log").find("lines without point normals keep ParaView's shading (apply Line Tangents first)"),
-            std::string::npos)
-      << slurp(dir / "raw.log");
+  struct Case {
+    std::string name, options, message;
+  };
+  const Case cases[] = {
+      {"raw", "raw", "Cycle Shading: lines without point normals (apply Line Tangents first): ParaView's shading stays"},
+      {"tubes", "tubes", "Cycle Shading: ParaView's shader here has no point normal or view position (Render Lines As Tubes?)"}};
+  for (const Case& c : cases) {
+    const std::string log = c.name + ".log";
+    ASSERT_EQ(run(kPvpython + " " + std::string(CS_SOURCE_DIR) + "/tests/paraview/render_lines.py " + vtp.string() +
+                      " plugin:default " + (dir / (c.name + ".png")).string() + " 200 200 0,0,5 0,0,0 0,1,0 40 6 " +
+                      c.options,
+                  log),
+              0)
+        << slurp(dir / log);
+    EXPECT_NE(slurp(dir / log).find(c.message), std::string::npos) << slurp(dir / log);
+    EXPECT_TRUE(fs::exists(dir / (c.name + ".png"))) << c.name;
+  }
 }
 
 // Named Presets/ParaView.Case/0 and Plugin/ParaView.Case/0.

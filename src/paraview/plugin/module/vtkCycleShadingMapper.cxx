@@ -30,11 +30,23 @@ class vtkCycleShadingMapperHelper : public vtkCompositeMapperHelper2 {
 
  protected:
   void ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override {
-    // Ours go first, before VTK fills its tags: each replacement keeps the tag it is at.
-    if (const auto* r = this->Replacements()) {
-      for (const cs::render::ShaderReplacement& s : *r)
-        vtkShaderProgram::Substitute(shaders[vtkShader::Fragment], s.original, s.replacement, false);
+    const auto* replacements = this->Replacements();
+    if (!replacements) {
+      this->Superclass::ReplaceShaderValues(shaders, ren, act);
+      return;
     }
+    std::map<vtkShader::Type, std::string> templates;
+    for (const auto& [type, shader] : shaders)
+      if (shader) templates[type] = shader->GetSource();
+    // Ours go first, before VTK fills its tags: each replacement keeps the tag it is at.
+    for (const cs::render::ShaderReplacement& r : *replacements)
+      vtkShaderProgram::Substitute(shaders[vtkShader::Fragment], r.original, r.replacement, false);
+    this->Superclass::ReplaceShaderValues(shaders, ren, act);
+    if (DeclaresWhatWeUse(shaders[vtkShader::Fragment]->GetSource())) return;
+    // VTK made a shader without what our terms read (lines drawn as tubes do): a GLSL error
+    // would end the program (pvbatch, pvserver), so VTK's own shading stays.
+    this->Warn("ParaView's shader here has no point normal or view position (Render Lines As Tubes?)");
+    for (const auto& [type, source] : templates) shaders[type]->SetSource(source);
     this->Superclass::ReplaceShaderValues(shaders, ren, act);
   }
 
@@ -62,19 +74,29 @@ class vtkCycleShadingMapperHelper : public vtkCompositeMapperHelper2 {
     const bool lines = primitive == PrimitiveLines;
     if (!lines && primitive != PrimitiveTris && primitive != PrimitiveTriStrips) return nullptr;
     if (this->VBOs->GetNumberOfComponents("normalMC") != 3) {
-      if (!this->WarnedNoNormals) {
-        vtkWarningMacro(<< "Cycle Shading: " << (lines ? "lines" : "surfaces")
-                        << " without point normals keep ParaView's shading (apply "
-                        << (lines ? "Line Tangents" : "Generate Surface Normals") << " first)");
-        this->WarnedNoNormals = true;
-      }
+      this->Warn(std::string(lines ? "lines" : "surfaces") + " without point normals (apply " +
+                 (lines ? "Line Tangents" : "Generate Surface Normals") + " first)");
       return nullptr;
     }
     return lines ? &this->Shaders->lines : &this->Shaders->surfaces;
   }
 
+  // The fragment shader, VTK's tags filled, declares the normal (VS or, with a geometry
+  // shader, GS output), the view position and the projection flag that paraview.glsl reads.
+  static bool DeclaresWhatWeUse(const std::string& fs) {
+    const auto has = [&fs](const char* s) { return fs.find(s) != std::string::npos; };
+    return (has("vec3 normalVCVSOutput;") || has("vec3 normalVCGSOutput;")) &&
+           (has("vec4 vertexVCVSOutput;") || has("vec4 vertexVCGSOutput;")) && has("uniform int cameraParallel;");
+  }
+
+  void Warn(const std::string& what) {
+    if (this->Warned) return;  // once per helper, not every frame
+    vtkWarningMacro(<< "Cycle Shading: " << what << ": ParaView's shading stays there");
+    this->Warned = true;
+  }
+
   std::shared_ptr<const vtkCycleShadingShaders> Shaders;
-  bool WarnedNoNormals = false;
+  bool Warned = false;
 };
 
 vtkStandardNewMacro(vtkCycleShadingMapperHelper);
