@@ -7,7 +7,8 @@ import paraview.simple as pv
 
 def make_view(width, height):
     """A render view of cycleshade's background, without axes or FXAA."""
-    view = pv.CreateView('RenderView')
+    # In the Qt client, the view it shows (it draws no other); else a new one.
+    view = pv.GetActiveView() or pv.CreateView('RenderView')
     view.ViewSize = [width, height]
     view.OrientationAxesVisibility = 0
     view.UseFXAA = 0

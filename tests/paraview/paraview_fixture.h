@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <ostream>
 #include <string>
 #include <utility>
 
@@ -60,6 +61,7 @@ inline std::pair<double, double> red_and_blue(const io::RgbImage& img) {
 // The two ways our shading gets into ParaView: shader-replacement presets (JSON files of
 // `cycleshade paraview-preset`) and the Cycle Shading plugin's representation.
 enum class Route { Presets, Plugin };
+inline void PrintTo(Route r, std::ostream* os) { *os << (r == Route::Plugin ? "the plugin" : "preset files"); }
 
 // What a case shades with, in terms both routes and `cycleshade render` understand.
 struct Shading {

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <sstream>
 
 #include <cs/core/presets.h>
@@ -181,6 +182,22 @@ TEST_P(ParaView, StreamTracerLinesOfTheMotorbikeAreCycleShaded) {
 
 // The plugin alone: its properties, its light fixed to the world, its filter, its errors.
 class ParaViewPlugin : public ParaView {};
+
+TEST_P(ParaViewPlugin, TheGuiClientLoadsItAndShadesAsPvpythonDoes) {
+  // The Qt client (paraview) runs render_sphere.py as its startup script and exits; the
+  // script's arguments come through a small wrapper, since --script takes none.
+  const fs::path gui = dir / "gui.png", batch = dir / "pvpython.png", wrapper = dir / "gui.py";
+  std::ofstream(wrapper) << "import sys\nsys.argv = ['render_sphere.py', 'plugin:hatched', '" << gui.string()
+                         << "', '300', '300']\nexec(open('" << kScript << "').read(), {'__file__': '" << kScript
+                         << "', '__name__': '__main__'})\n";
+  // (timeout: a client that waits on a dialog must not hold the suite.)
+  ASSERT_EQ(run("timeout 120 paraview --script=" + wrapper.string() + " --exit", "gui.log"), 0) << slurp(dir / "gui.log");
+  ASSERT_TRUE(fs::exists(gui)) << slurp(dir / "gui.log");
+  paraview_sphere("plugin:hatched", batch);
+  const Difference d = compare(io::read_png(gui), io::read_png(batch));
+  EXPECT_GT(d.pixels, 300 * 300 / 3);
+  EXPECT_LT(d.mean, 0.05);
+}
 
 TEST_P(ParaViewPlugin, ItsPropertiesChangeThePresetAsCycleshadesOptionsDo) {
   struct Case {
