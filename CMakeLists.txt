@@ -65,6 +65,12 @@ if(CS_WITH_PARAVIEW OR CS_WITH_VTK)
   find_package(Python3 QUIET COMPONENTS Interpreter Development.Module)
   find_package(ParaView 5.11 QUIET COMPONENTS RemotingViews)
 endif()
+# CI requires it (scripts/build), so that a missing package fails the build, not the plugin's
+# tests quietly; then CMake says what it missed.
+option(CS_REQUIRE_PARAVIEW "Fail when ParaView's development files are not found" OFF)
+if(CS_REQUIRE_PARAVIEW AND NOT ParaView_FOUND)
+  find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingViews)
+endif()
 if(CS_WITH_PARAVIEW AND NOT ParaView_FOUND)
   message(STATUS "ParaView not found: no ParaView plugin (scripts/install-deps installs paraview-dev)")
   set(CS_WITH_PARAVIEW OFF)

@@ -71,20 +71,9 @@ core::ShadingParams ShadingOptions::resolve() const { return applied_to(preset_p
 
 core::ShadingParams ShadingOptions::applied_to(core::ShadingParams p) const {
   if (!mode.empty()) {
-    if (mode == "phong" || mode == "coolwarm") {
-      p.pattern = core::Pattern::None;
-      p.base = mode == "phong" ? core::Base::Phong : core::Base::CoolWarm;
-      p.highlights = true;
-    } else if (mode == "cycle") {
-      p.pattern = core::Pattern::Cycle;
-    } else if (mode == "hatched") {
-      p.pattern = core::Pattern::Hatched;
-    } else if (mode == "zebra") {
-      p.pattern = core::Pattern::Zebra;
-    } else {
-      throw std::invalid_argument("--mode: unknown mode '" + mode +
-                                  "' (phong, coolwarm, cycle, hatched, zebra)");
-    }
+    const auto m = core::mode_from_string(mode);
+    if (!m) throw std::invalid_argument("--mode: unknown mode '" + mode + "' (phong, coolwarm, cycle, hatched, zebra)");
+    core::apply_mode(p, *m);
   }
   if (!base.empty()) {
     const auto b = core::base_from_string(base);

@@ -45,6 +45,29 @@ std::optional<Base> base_from_string(const std::string& s) {
   return std::nullopt;
 }
 
+std::optional<Mode> mode_from_string(const std::string& s) {
+  if (s == "phong") return Mode::Phong;
+  if (s == "coolwarm") return Mode::CoolWarm;
+  if (s == "cycle") return Mode::Cycle;
+  if (s == "hatched") return Mode::Hatched;
+  if (s == "zebra") return Mode::Zebra;
+  return std::nullopt;
+}
+
+void apply_mode(ShadingParams& p, Mode m) {
+  switch (m) {
+    case Mode::Phong:
+    case Mode::CoolWarm:
+      p.pattern = Pattern::None;
+      p.base = m == Mode::Phong ? Base::Phong : Base::CoolWarm;
+      p.highlights = true;
+      break;
+    case Mode::Cycle: p.pattern = Pattern::Cycle; break;
+    case Mode::Hatched: p.pattern = Pattern::Hatched; break;
+    case Mode::Zebra: p.pattern = Pattern::Zebra; break;
+  }
+}
+
 std::optional<HatchCombine> hatch_combine_from_string(const std::string& s) {
   if (s == "modulate") return HatchCombine::Modulate;
   if (s == "add") return HatchCombine::Add;

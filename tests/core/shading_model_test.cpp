@@ -151,6 +151,34 @@ TEST(ShadingModel, FilteredLevelsFollowTheExplicitConstruction) {
 namespace cs::core {
 namespace {
 
+TEST(ShadingModes, EachModeSetsItsPatternAndPlainIlluminationItsBase) {
+  // On a preset whose base is neither (fig8a: no base), each mode as --mode documents it.
+  struct Case {
+    std::string name;
+    Pattern pattern;
+    Base base;
+    bool highlights;
+  };
+  const ShadingParams start = *preset("fig8a");
+  const Case cases[] = {{"phong", Pattern::None, Base::Phong, true},
+                        {"coolwarm", Pattern::None, Base::CoolWarm, true},
+                        {"cycle", Pattern::Cycle, start.base, start.highlights},
+                        {"hatched", Pattern::Hatched, start.base, start.highlights},
+                        {"zebra", Pattern::Zebra, start.base, start.highlights}};
+  for (const Case& c : cases) {
+    ShadingParams p = start;
+    const auto m = mode_from_string(c.name);
+    ASSERT_TRUE(m) << c.name;
+    apply_mode(p, *m);
+    EXPECT_EQ(p.pattern, c.pattern) << c.name;
+    EXPECT_EQ(p.base, c.base) << c.name;
+    EXPECT_EQ(p.highlights, c.highlights) << c.name;
+    EXPECT_EQ(p.cycle.g.spacing, start.cycle.g.spacing) << c.name << ": the rest stays";
+  }
+  EXPECT_FALSE(mode_from_string("Phong"));
+  EXPECT_FALSE(mode_from_string(""));
+}
+
 TEST(CurveShading, Eq7IntoGcWithTheIlluminatedLinesDiffuseTerm) {
   // Independent evaluation: the reflection vectors of a curve form a cone about T, and the
   // one nearest V gives (Eq. 7) R.V = sqrt(1 - (L.T)^2) sqrt(1 - (V.T)^2) - (L.T)(V.T).

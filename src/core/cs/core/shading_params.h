@@ -72,6 +72,13 @@ struct ShadingParams {
 [[nodiscard]] std::optional<Base> base_from_string(const std::string& s);
 [[nodiscard]] std::optional<HatchCombine> hatch_combine_from_string(const std::string& s);
 
+// The programs' --mode and the ParaView plugin's Mode, applied to a preset: a pattern over
+// the preset's base illumination, or plain illumination (Phong or cool/warm, no pattern,
+// with highlights).
+enum class Mode { Phong, CoolWarm, Cycle, Hatched, Zebra };
+[[nodiscard]] std::optional<Mode> mode_from_string(const std::string& s);  // "phong" .. "zebra"
+void apply_mode(ShadingParams& p, Mode m);
+
 // The parameters for an object of its own colour (a CAD file's colours): the surface
 // colour of Phong and the object colour of cool/warm multiplied by `tint`, the rest kept.
 [[nodiscard]] ShadingParams tinted(const ShadingParams& p, const Rgb& tint);

@@ -1,6 +1,7 @@
 #include "vtkCycleShadingMapper.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "vtkCamera.h"
 #include "vtkCompositeMapperHelper2.h"
@@ -106,13 +107,13 @@ vtkStandardNewMacro(vtkCycleShadingMapperHelper);
 vtkStandardNewMacro(vtkCycleShadingMapper);
 
 void vtkCycleShadingMapper::SetShading(const cs::render::ParaViewShading& shading, bool light_fixed_to_world) {
-  auto shaders = std::make_shared<vtkCycleShadingShaders>();
-  cs::render::ParaViewShading s = shading;
-  s.light_uniform = true;
-  shaders->surfaces = cs::render::paraview_surface_replacements(s);  // throws on bad parameters
-  shaders->lines = cs::render::paraview_line_replacements(s);
   const double length = glm::length(shading.light);
   if (!(length > 0) || !std::isfinite(length)) throw std::invalid_argument("the light direction must be a non-zero vector");
+  auto shaders = std::make_shared<vtkCycleShadingShaders>();
+  cs::render::ParaViewShading s = shading;
+  s.light_uniform = true;  // set each frame by the helpers
+  shaders->surfaces = cs::render::paraview_surface_replacements(s);  // throws core::validate's message
+  shaders->lines = cs::render::paraview_line_replacements(s);
   shaders->light = shading.light / length;
   shaders->light_fixed_to_world = light_fixed_to_world;
   this->Shaders = std::move(shaders);

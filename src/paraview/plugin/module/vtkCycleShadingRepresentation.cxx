@@ -25,19 +25,11 @@ namespace {
 // The representation's properties on a preset, as `cycleshade render`'s options are.
 cs::core::ShadingParams apply(cs::core::ShadingParams p, int mode, int profile, double spacing, double width,
                               double hatch_spacing, double hatch_width) {
-  switch (mode) {
-    case 0: break;
-    case 1: p.pattern = cs::core::Pattern::Cycle; break;
-    case 2: p.pattern = cs::core::Pattern::Hatched; break;
-    case 3: p.pattern = cs::core::Pattern::Zebra; break;
-    case 4:
-    case 5:
-      p.pattern = cs::core::Pattern::None;
-      p.base = mode == 4 ? cs::core::Base::Phong : cs::core::Base::CoolWarm;
-      p.highlights = true;
-      break;
-    default: throw std::invalid_argument("mode: 0 to 5, got " + std::to_string(mode));
-  }
+  // The XML's order: 1 cycle, 2 hatched, 3 zebra, 4 Phong, 5 cool/warm.
+  constexpr cs::core::Mode modes[] = {cs::core::Mode::Cycle, cs::core::Mode::Hatched, cs::core::Mode::Zebra,
+                                      cs::core::Mode::Phong, cs::core::Mode::CoolWarm};
+  if (mode < 0 || mode > 5) throw std::invalid_argument("mode: 0 to 5, got " + std::to_string(mode));
+  if (mode > 0) cs::core::apply_mode(p, modes[mode - 1]);
   if (profile < 0 || profile > 4) throw std::invalid_argument("profile: 0 to 4, got " + std::to_string(profile));
   if (profile > 0) p.cycle.g.profile.kind = static_cast<cs::core::ProfileKind>(profile - 1);
   if (spacing != 0) p.cycle.g.spacing = cs::core::radians(spacing);
@@ -67,50 +59,20 @@ void vtkCycleShadingRepresentation::UpdateShading() {
   this->Modified();
 }
 
-void vtkCycleShadingRepresentation::SetCycleShadingPreset(const char* name) {
-  this->Preset = name ? name : "";
-  this->UpdateShading();
-}
-void vtkCycleShadingRepresentation::SetCycleShadingMode(int mode) {
-  this->Mode = mode;
-  this->UpdateShading();
-}
-void vtkCycleShadingRepresentation::SetCycleSpacing(double degrees) {
-  this->Spacing = degrees;
-  this->UpdateShading();
-}
-void vtkCycleShadingRepresentation::SetCycleWidth(double degrees) {
-  this->Width = degrees;
-  this->UpdateShading();
-}
-void vtkCycleShadingRepresentation::SetHatchSpacing(double degrees) {
-  this->HatchSpacingDegrees = degrees;
-  this->UpdateShading();
-}
-void vtkCycleShadingRepresentation::SetHatchWidth(double degrees) {
-  this->HatchWidthDegrees = degrees;
-  this->UpdateShading();
-}
-void vtkCycleShadingRepresentation::SetCycleProfile(int profile) {
-  this->Profile = profile;
-  this->UpdateShading();
-}
+// Each property: the value, then the shading made anew from all of them.
+void vtkCycleShadingRepresentation::SetCycleShadingPreset(const char* name) { this->Set(this->Preset, std::string(name ? name : "")); }
+void vtkCycleShadingRepresentation::SetCycleShadingMode(int mode) { this->Set(this->Mode, mode); }
+void vtkCycleShadingRepresentation::SetCycleSpacing(double degrees) { this->Set(this->Spacing, degrees); }
+void vtkCycleShadingRepresentation::SetCycleWidth(double degrees) { this->Set(this->Width, degrees); }
+void vtkCycleShadingRepresentation::SetHatchSpacing(double degrees) { this->Set(this->HatchSpacingDegrees, degrees); }
+void vtkCycleShadingRepresentation::SetHatchWidth(double degrees) { this->Set(this->HatchWidthDegrees, degrees); }
+void vtkCycleShadingRepresentation::SetCycleProfile(int profile) { this->Set(this->Profile, profile); }
 void vtkCycleShadingRepresentation::SetCycleLightDirection(double x, double y, double z) {
-  this->Light[0] = x, this->Light[1] = y, this->Light[2] = z;
-  this->UpdateShading();
+  this->Set(this->Light, std::array<double, 3>{x, y, z});
 }
-void vtkCycleShadingRepresentation::SetCycleLightFixedTo(int frame) {
-  this->LightFixedTo = frame;
-  this->UpdateShading();
-}
-void vtkCycleShadingRepresentation::SetCyclePatternAntiAliasing(int on) {
-  this->AntiAliasing = on;
-  this->UpdateShading();
-}
-void vtkCycleShadingRepresentation::SetCycleAntiAliasingSpacing(double pixels) {
-  this->AntiAliasingSpacing = pixels;
-  this->UpdateShading();
-}
+void vtkCycleShadingRepresentation::SetCycleLightFixedTo(int frame) { this->Set(this->LightFixedTo, frame); }
+void vtkCycleShadingRepresentation::SetCyclePatternAntiAliasing(int on) { this->Set(this->AntiAliasing, on); }
+void vtkCycleShadingRepresentation::SetCycleAntiAliasingSpacing(double pixels) { this->Set(this->AntiAliasingSpacing, pixels); }
 
 void vtkCycleShadingRepresentation::PrintSelf(ostream& os, vtkIndent indent) {
   this->Superclass::PrintSelf(os, indent);

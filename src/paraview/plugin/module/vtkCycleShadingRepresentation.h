@@ -12,6 +12,7 @@
 #ifndef vtkCycleShadingRepresentation_h
 #define vtkCycleShadingRepresentation_h
 
+#include <array>
 #include <string>
 
 #include "CycleShadingRepresentationsModule.h"  // for the export macro
@@ -51,11 +52,16 @@ class CYCLESHADINGREPRESENTATIONS_EXPORT vtkCycleShadingRepresentation : public 
   void operator=(const vtkCycleShadingRepresentation&) = delete;
   // Hands the parameters to both mappers; on a bad value reports it and keeps the last.
   void UpdateShading();
+  template <class T>
+  void Set(T& property, const T& value) {
+    property = value;
+    this->UpdateShading();
+  }
 
   std::string Preset = "default";
   int Mode = 0, Profile = 0, LightFixedTo = 0, AntiAliasing = 1;
   double Spacing = 0, Width = 0, HatchSpacingDegrees = 0, HatchWidthDegrees = 0;
-  double Light[3] = {0.5, 0.7, 1.0};
+  std::array<double, 3> Light = {0.5, 0.7, 1.0};
   double AntiAliasingSpacing = 8.0;
 };
 
