@@ -1,6 +1,7 @@
 # Frame times in ParaView with the Cycle Shading plugin against ParaView's own surface
 # shading (docs/benchmarks.md): a sphere of about 2 x RES^2 triangles, turned a little
-# every frame, drawn by each representation in turn after two untimed frames.
+# every frame, drawn by each representation in turn after two untimed frames; ParaView's
+# own again at the end shows how much the machine drifted during the run.
 #   PV_PLUGIN_PATH=build/paraview-plugins/CycleShading pvpython scripts/paraview-bench.py [RES] [FRAMES]
 import os
 import sys
@@ -20,7 +21,8 @@ triangles = source.GetDataInformation().GetNumberOfCells()
 rows = [('ParaView Surface', 'Surface', {}),
         ('Cycle Shading, default, aa off', 'Cycle Shading', {'CyclePatternAntiAliasing': 0}),
         ('Cycle Shading, default, aa on', 'Cycle Shading', {'CyclePatternAntiAliasing': 1}),
-        ('Cycle Shading, hatched, aa on', 'Cycle Shading', {'CycleShadingPreset': 'hatched'})]
+        ('Cycle Shading, hatched, aa on', 'Cycle Shading', {'CycleShadingPreset': 'hatched'}),
+        ('ParaView Surface, again (the spread of the run)', 'Surface', {})]
 print('| representation | triangles | ms/frame | x Surface |')
 print('|---|---:|---:|---:|')
 base = None
