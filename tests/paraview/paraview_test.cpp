@@ -218,6 +218,17 @@ TEST_P(ParaViewPlugin, ItsPropertiesChangeThePresetAsCycleshadesOptionsDo) {
   }
 }
 
+TEST_P(ParaViewPlugin, AChangeAfterTheFirstFramesRebuildsTheShader) {
+  // As in the GUI: drawn with one preset, then switched to another and drawn again, it
+  // shows the other, as if it had started with it.
+  const fs::path changed = dir / "changed.png", fresh = dir / "fresh.png", before = dir / "before.png";
+  paraview_sphere("plugin:default", changed, "then=CycleShadingPreset=hatched");
+  paraview_sphere("plugin:hatched", fresh);
+  paraview_sphere("plugin:default", before);
+  EXPECT_LT(compare(io::read_png(changed), io::read_png(fresh)).mean, 0.05);
+  EXPECT_GT(compare(io::read_png(changed), io::read_png(before)).mean, 5.0);
+}
+
 TEST_P(ParaViewPlugin, ALightFixedToTheWorldIsTheCameraLightOfTheView) {
   // From the eye E looking at the centre with y up, VTK's view rotation has the rows right,
   // up and back: the world's light w is (right.w, up.w, back.w) to the camera.

@@ -3,11 +3,13 @@
 # camera of cycleshade's `sphere` scene (eye (0, 0, 3.5), 40 degrees), for
 # paraview_test.cpp. Works in pvpython, in `mpirun -np N pvbatch`, where each rank makes
 # its piece of the sphere and IceT composites them, and as a client of a pvserver.
-#   render_sphere.py SPEC OUT.png WIDTH HEIGHT [by-rank] [server=HOST:PORT] [remote=on|off] [camera=EYE]
+#   render_sphere.py SPEC OUT.png WIDTH HEIGHT [by-rank] [server=HOST:PORT] [remote=on|off]
+#                    [camera=EYE] [then=PROPERTY=VALUE]
 # by-rank: coloured by the rank that drew each piece (red rank 0, blue rank 1), which the
 # preset's base takes as its tint. server: connect to a pvserver first; remote: render on
 # the server (on) or deliver the geometry and render in the client (off). camera: the eye
-# (x,y,z; default 0,0,3.5), looking at the centre with y up.
+# (x,y,z; default 0,0,3.5), looking at the centre with y up. then: sets a string property
+# of the display after the first frames and draws again (a GUI user's change).
 import os
 import sys
 
@@ -37,4 +39,9 @@ if by_rank:
     display.MapScalars = 1
 eye = [vec3(o[len('camera='):]) for o in options if o.startswith('camera=')] or [[0.0, 0.0, 3.5]]
 set_camera(view, eye[0], [0.0, 0.0, 0.0], [0.0, 1.0, 0.0], 40.0)
+for o in options:
+    if o.startswith('then='):
+        name, value = o[len('then='):].split('=')
+        setattr(display, name, value)
+        Render(view)
 save(view, out, width, height)

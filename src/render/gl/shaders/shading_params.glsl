@@ -1,7 +1,7 @@
-// The shading parameters, packed from core::ShadingParams by gpu_params.cpp (std140; the
-// C++ twin is GpuShadingParams in gpu_params.h: change both together). With
-// CS_CONSTANT_PARAMS defined (ParaView's shader replacements, paraview_preset.cpp) P is a
-// constant of that value instead of a uniform block.
+// The shading parameters, packed from core::ShadingParams by gpu_shading_params.cpp (std140;
+// the C++ twin is GpuShadingParams in gpu_shading_params.h: change both together). With
+// CS_CONSTANT_PARAMS defined (ParaView's shader replacements and plugin,
+// paraview_shaders.cpp) P is a constant of that value instead of a uniform block.
 struct Mapping {
   vec4 shape;   // x: profile (0 hat, 1 box, 2 gauss, 3 ramp), y: width, z: spacing, w: last index
   vec4 gap;     // rgb: gap colour, w: support of the prototype
