@@ -106,7 +106,8 @@ vtkStandardNewMacro(vtkCycleShadingMapperHelper);
 
 vtkStandardNewMacro(vtkCycleShadingMapper);
 
-void vtkCycleShadingMapper::SetShading(const cs::render::ParaViewShading& shading, bool light_fixed_to_world) {
+std::shared_ptr<const vtkCycleShadingShaders> vtkCycleShadingMapper::MakeShaders(
+    const cs::render::ParaViewShading& shading, bool light_fixed_to_world) {
   const double length = glm::length(shading.light);
   if (!(length > 0) || !std::isfinite(length)) throw std::invalid_argument("the light direction must be a non-zero vector");
   auto shaders = std::make_shared<vtkCycleShadingShaders>();
@@ -116,6 +117,10 @@ void vtkCycleShadingMapper::SetShading(const cs::render::ParaViewShading& shadin
   shaders->lines = cs::render::paraview_line_replacements(s);
   shaders->light = shading.light / length;
   shaders->light_fixed_to_world = light_fixed_to_world;
+  return shaders;
+}
+
+void vtkCycleShadingMapper::SetShaders(std::shared_ptr<const vtkCycleShadingShaders> shaders) {
   this->Shaders = std::move(shaders);
   this->Modified();
 }

@@ -27,8 +27,11 @@ class vtkCycleShadingMapper : public vtkCompositePolyDataMapper2 {
   static vtkCycleShadingMapper* New();
   vtkTypeMacro(vtkCycleShadingMapper, vtkCompositePolyDataMapper2);
 
-  // Throws std::invalid_argument (core::validate's message) and keeps the shading it had.
-  void SetShading(const cs::render::ParaViewShading& shading, bool light_fixed_to_world);
+  // The replacements for `shading`, made once and shared by every mapper that draws with
+  // it. Throws std::invalid_argument (core::validate's message) on bad parameters.
+  static std::shared_ptr<const vtkCycleShadingShaders> MakeShaders(const cs::render::ParaViewShading& shading,
+                                                                   bool light_fixed_to_world);
+  void SetShaders(std::shared_ptr<const vtkCycleShadingShaders> shaders);
 
  protected:
   vtkCycleShadingMapper() = default;

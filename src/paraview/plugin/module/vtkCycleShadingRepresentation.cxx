@@ -51,8 +51,8 @@ void vtkCycleShadingRepresentation::UpdateShading() {
     s.light = {this->Light[0], this->Light[1], this->Light[2]};
     if (!(this->AntiAliasingSpacing > 0)) throw std::invalid_argument("anti-aliasing spacing must be positive");
     s.aa_spacing_px = this->AntiAliasing ? this->AntiAliasingSpacing : 0.0;
-    for (vtkMapper* m : {this->Mapper, this->LODMapper})
-      static_cast<vtkCycleShadingMapper*>(m)->SetShading(s, this->LightFixedTo == 1);
+    const auto shaders = vtkCycleShadingMapper::MakeShaders(s, this->LightFixedTo == 1);
+    for (vtkMapper* m : {this->Mapper, this->LODMapper}) static_cast<vtkCycleShadingMapper*>(m)->SetShaders(shaders);
   } catch (const std::exception& e) {
     vtkErrorMacro(<< "Cycle Shading: " << e.what() << " (the last good parameters stay)");
   }
