@@ -4,15 +4,15 @@
 #include <cstdio>
 #include <exception>
 
+#include "cli_options.h"
 #include "viewer.h"
 
 int main(int argc, char** argv) {
   CLI::App app("cycleshade-view: turn a model and watch the cycle-shading stripes (H in the window for help)");
   cs::view::ViewerOptions o;
-  cs::app::add_view_options(app, o.view);
+  cs::app::add_options(app, o.view, cs::app::kViewGroups);
   app.add_option("--screenshot-dir", o.screenshot_dir, "Where S writes screenshots (and C names its output)")
       ->capture_default_str();
-  for (int i = 1; i < argc; ++i) o.args.emplace_back(argv[i]);
   try {
     app.parse(argc, argv);
     cs::view::run_viewer(o);

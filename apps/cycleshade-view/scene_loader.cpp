@@ -5,11 +5,37 @@
 
 namespace cs::view {
 
-SceneLoader::~SceneLoader() {
-  if (worker_.joinable()) worker_.join();  // a load cannot be cancelled; the window is gone by now
+// What the worker reports to: progress into the loader, warnings into the result, and the
+// loader's cancel flag.
+class SceneLoader::Watcher : public scene::Reporter {
+ public:
+  Watcher(std::atomic<double>& progress, const std::atomic<bool>& cancel, std::vector<std::string>& lines)
+      : progress_(progress), cancel_(cancel), lines_(lines) {}
+  void message(scene::Level level, const std::string& line) override {
+    if (level == scene::Level::Status) return;
+    const std::lock_guard lock(mutex_);
+    lines_.push_back((level == scene::Level::Warning ? "warning: " : "note: ") + line);
+  }
+  void progress(const std::string&, double fraction) override { progress_ = fraction; }
+  [[nodiscard]] bool cancelled() const override { return cancel_; }
+
+ private:
+  std::atomic<double>& progress_;
+  const std::atomic<bool>& cancel_;
+  std::vector<std::string>& lines_;
+  std::mutex mutex_;
+};
+
+SceneLoader::Load SceneLoader::default_load() {
+  return [](const scene::SceneRequest& r, scene::Reporter& reporter) { return scene::load_scene(r, reporter); };
 }
 
-bool SceneLoader::start(app::ViewOptions options) {
+SceneLoader::~SceneLoader() {
+  cancel_ = true;  // the window is gone: a load still running stops at its next progress report
+  if (worker_.joinable()) worker_.join();
+}
+
+bool SceneLoader::start(scene::SceneRequest options) {
   if (running_) return false;
   if (worker_.joinable()) worker_.join();
   running_ = true, progress_ = -1;
@@ -17,9 +43,10 @@ bool SceneLoader::start(app::ViewOptions options) {
   file_ = options.model.empty() ? options.scene : options.model;
   worker_ = std::thread([this, o = std::move(options)]() mutable {
     Result r;
+    Watcher watcher(progress_, cancel_, r.warnings);
     try {
-      geom::Scene scene = load_(o, [this](double f) { progress_ = f; });
-      r.settings = app::make_settings(o, scene);
+      geom::Scene scene = load_(o, watcher);
+      r.settings = scene::render_settings(o, scene);
       r.scene = std::move(scene);
     } catch (const std::exception& e) {
       r.error = e.what();

@@ -1,6 +1,7 @@
 #pragma once
 // Loads a scene on a worker thread, so the window stays responsive while a big file is read
-// (and its progress can be shown).
+// (and its progress can be shown). The library's warnings come back with the result; a
+// loader destroyed mid-load cancels it.
 #include <atomic>
 #include <chrono>
 #include <functional>
@@ -8,33 +9,35 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <cs/geom/scene.h>
 #include <cs/render/render_settings.h>
 
-#include "view_options.h"
+#include <cs/scene/scene_request.h>
 
 namespace cs::view {
 
 class SceneLoader {
  public:
   struct Result {
-    app::ViewOptions options;  // what was loaded
+    scene::SceneRequest options;  // what was loaded
     std::optional<geom::Scene> scene;
     std::optional<render::RenderSettings> settings;
     std::string error;  // one line, naming the file, when the scene is empty
+    std::vector<std::string> warnings;  // the library's warnings and notes, one line each
   };
 
-  // What loads a scene (app::make_scene; a test gives one it can hold back).
-  using Load = std::function<geom::Scene(const app::ViewOptions&, const std::function<void(double)>& progress)>;
+  // What loads a scene (scene::load_scene; a test gives one it can hold back).
+  using Load = std::function<geom::Scene(const scene::SceneRequest&, scene::Reporter& reporter)>;
 
-  explicit SceneLoader(Load load = app::make_scene) : load_(std::move(load)) {}
+  explicit SceneLoader(Load load = default_load()) : load_(std::move(load)) {}
   ~SceneLoader();
   SceneLoader(const SceneLoader&) = delete;
   SceneLoader& operator=(const SceneLoader&) = delete;
 
   // Starts loading `options`' scene; false (and nothing starts) while a load is running.
-  bool start(app::ViewOptions options);
+  bool start(scene::SceneRequest options);
   [[nodiscard]] bool busy() const { return running_; }
   // The fraction done, or a negative value where the reader does not say.
   [[nodiscard]] double progress() const { return progress_; }
@@ -44,7 +47,11 @@ class SceneLoader {
   [[nodiscard]] std::optional<Result> take();
 
  private:
+  class Watcher;
+  static Load default_load();
+
   Load load_;
+  std::atomic<bool> cancel_{false};
   std::thread worker_;
   std::atomic<bool> running_{false};
   std::atomic<double> progress_{-1};

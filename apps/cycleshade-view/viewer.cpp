@@ -27,7 +27,9 @@
 #include "gl/gl_renderer.h"
 #include "gl/glfw_context.h"
 
-#include "cli_values.h"
+#include <cs/scene/values.h>
+
+#include "terminal_reporter.h"
 #include "file_browser.h"
 #include "orbit_camera.h"
 #include "render_command_line.h"
@@ -41,12 +43,11 @@ constexpr double kPi = 3.14159265358979323846;
 // The scene, what the panels edit, and the image last drawn.
 struct Viewer {
   const ViewerOptions& options;
-  app::ViewOptions view;          // as given, MODEL replaced by what was opened since
-  std::vector<std::string> args;  // likewise, for the render command
+  scene::SceneRequest view;  // as given, MODEL replaced by what was opened since
   geom::Scene scene;
   render::LineStyle lines;  // how its CAD edges are drawn (from its bounds: once per load)
   render::RenderSettings settings;
-  app::ShadingOptions shading;  // the overrides (spacing, mode, ...) on top of `preset`
+  scene::ShadingRequest shading;  // the overrides (spacing, mode, ...) on top of `preset`
   core::ShadingParams preset;   // the preset, as edited in "Colours and light"
   bool preset_edited = false;   // then the render command takes it from a file
   OrbitCamera camera;
@@ -75,10 +76,11 @@ struct Viewer {
   std::vector<std::pair<int, int>> keys;
   std::string pending_open;  // a file dropped on the window
 
-  explicit Viewer(const ViewerOptions& o) : options(o), view(o.view), args(o.args), shading(o.view.shading) {
-    scene = app::make_scene(view);
-    lines = app::line_style(scene);
-    settings = app::make_settings(view, scene);
+  explicit Viewer(const ViewerOptions& o) : options(o), view(o.view), shading(o.view.shading) {
+    app::TerminalReporter reporter("cycleshade-view", false);
+    scene = scene::load_scene(view, reporter);
+    lines = scene::line_style(scene);
+    settings = scene::render_settings(view, scene);
     camera = OrbitCamera::from(settings.camera);
     lock = settings.pattern_camera;
     preset = shading.preset_params();
@@ -94,13 +96,13 @@ void show_error(Viewer& v, const std::string& e) {
 }
 
 // Starts loading `next` on the worker thread; the scene shown stays until it is done.
-void start_loading(Viewer& v, app::ViewOptions next) {
+void start_loading(Viewer& v, scene::SceneRequest next) {
   if (!v.loader.start(std::move(next))) show_error(v, "still loading " + v.loader.file() + ": wait for it");
 }
 
 // Opens `file` in place of the current model (loaded on the worker thread).
 void open_model(Viewer& v, const std::string& file) {
-  app::ViewOptions next = v.view;
+  scene::SceneRequest next = v.view;
   next.model = file;
   next.scene.clear();
   start_loading(v, std::move(next));
@@ -111,27 +113,21 @@ void open_model(Viewer& v, const std::string& file) {
 void finish_loading(Viewer& v) {
   std::optional<SceneLoader::Result> r = v.loader.take();
   if (!r) return;
+  for (const std::string& w : r->warnings) std::cerr << "cycleshade-view: " << w << std::endl;
   if (!r->scene) return show_error(v, r->error);
   const bool same_model = r->options.model == v.view.model && r->options.scene == v.view.scene;
   v.renderer->keep_uploaded(nullptr);  // the old scene's buffers go before it does
   v.scene = std::move(*r->scene);
-  v.lines = app::line_style(v.scene);
+  v.lines = scene::line_style(v.scene);
   v.renderer->keep_uploaded(&v.scene);
   if (!same_model) {
     v.settings.camera = r->settings->camera;
     v.camera = OrbitCamera::from(r->settings->camera);
     v.lock.reset();
-    // The render command names the new model where the old one stood (or in --scene's place).
-    const std::string& file = r->options.model;
-    std::vector<std::string> args = v.view.model.empty() ? without_options(v.args, {"--scene"}, {}) : v.args;
-    bool replaced = false;
-    for (std::string& a : args)
-      if (!v.view.model.empty() && a == v.view.model && !replaced) a = file, replaced = true;
-    if (!replaced) args.insert(args.begin(), file);
-    v.args = std::move(args);
   }
-  v.message = "opened " + (r->options.model.empty() ? r->options.scene : r->options.model);
-  std::cout << v.message << std::endl;
+  const std::string opened = "opened " + (r->options.model.empty() ? r->options.scene : r->options.model);
+  std::cout << opened << std::endl;
+  v.message = r->warnings.empty() ? opened : r->warnings.back();  // the panel shows the last warning
   v.view = std::move(r->options);
   v.error.clear();
   v.dirty = true;
@@ -271,7 +267,7 @@ void copy_command(GLFWwindow* window, Viewer& v, int width, int height) {
     io::write_preset_file(preset, v.preset);
     state.shading.preset = preset.string();
   }
-  const std::string line = render_command_line(v.args, state, output_file(v, "cycleshade-render", ".png").string());
+  const std::string line = render_command_line(v.view, state, output_file(v, "cycleshade-render", ".png").string());
   glfwSetClipboardString(window, line.c_str());
   v.message = "copied: " + line;
   std::cout << "command " << line << std::endl;
@@ -304,7 +300,7 @@ void load_camera(Viewer& v, const std::string& file) {
 void save_preset(Viewer& v) {
   const core::ShadingParams p = v.params();
   io::write_preset_file(v.preset_path, p);
-  v.shading = app::ShadingOptions{};
+  v.shading = scene::ShadingRequest{};
   v.shading.preset = v.preset_path;
   v.shading.silhouettes = p.silhouette.enabled;
   v.preset = p;
@@ -315,7 +311,7 @@ void save_preset(Viewer& v) {
 
 // A preset (a name or a FILE.json) in place of the current one, the overrides dropped.
 void load_preset(Viewer& v, const std::string& preset) {
-  app::ShadingOptions next;
+  scene::ShadingRequest next;
   next.preset = preset;
   v.preset = next.preset_params();  // throws before anything changes
   v.shading = next;
@@ -503,7 +499,7 @@ void panels(GLFWwindow* window, render::Renderer& r, Viewer& v, int width, int h
     ImGui::SameLine();
     bool edges = v.view.edges == "continuity";
     if (ImGui::Checkbox("edges by continuity", &edges)) {
-      app::ViewOptions next = v.view;
+      scene::SceneRequest next = v.view;
       next.edges = edges ? "continuity" : "none";
       start_loading(v, std::move(next));
     }
@@ -573,7 +569,7 @@ void panels(GLFWwindow* window, render::Renderer& r, Viewer& v, int width, int h
 
 void run_viewer(const ViewerOptions& o) {
   Viewer v(o);
-  const auto [w0, h0] = app::parse_size("--size", o.view.size);
+  const auto [w0, h0] = scene::parse_size("--size", o.view.size);
   render::gl::GlfwContext window(w0, h0, "cycleshade-view: " + (v.scene.name.empty() ? "scene" : v.scene.name));
   window.make_current();
   render::gl::GlRenderer renderer(window);

@@ -4,15 +4,13 @@
 #include <string>
 #include <vector>
 
-#include "view_options.h"
+#include <cs/scene/scene_request.h>
 
 namespace cs::view {
 
 struct ViewerOptions {
-  app::ViewOptions view;
+  scene::SceneRequest view;
   std::string screenshot_dir = ".";
-  // The arguments the viewer was given (for "copy render command").
-  std::vector<std::string> args;
 };
 
 // Runs until the window is closed (or Esc). Throws std::runtime_error with one line when

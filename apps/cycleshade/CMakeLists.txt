@@ -1,24 +1,11 @@
-# The options and what they make (scenes, render settings), shared by cycleshade and
-# cycleshade-view.
+# The command line's side of cs::scene, shared by cycleshade and cycleshade-view: the
+# option table registered with CLI11, and a Reporter that writes to the terminal.
 add_library(cs_cli STATIC
-  cli_values.cpp
-  shading_options.cpp
-  view_options.cpp
-  cad_options.cpp
-  flow_options.cpp
-  curve_options.cpp
-  progress.cpp
-  volume_options.cpp)
+  cli_options.cpp
+  terminal_reporter.cpp)
 add_library(cs::cli ALIAS cs_cli)
 target_include_directories(cs_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cs_cli PUBLIC cs::core cs::geom cs::flow cs::io cs::render CLI11::CLI11
-  nlohmann_json::nlohmann_json)
-if(TARGET cs::cad)
-  target_link_libraries(cs_cli PUBLIC cs::cad)
-endif()
-if(TARGET cs::ugrid)
-  target_link_libraries(cs_cli PUBLIC cs::ugrid)
-endif()
+target_link_libraries(cs_cli PUBLIC cs::scene CLI11::CLI11)
 cs_set_warnings(cs_cli)
 
 add_executable(cycleshade
@@ -28,10 +15,11 @@ add_executable(cycleshade
   bench_command.cpp
   streamlines_command.cpp
   study_analyze_command.cpp
+  continuity_command.cpp
   box_plot.cpp
   paraview_preset_command.cpp)
 # imgui: only its font atlas, for the box plots' labels (cmake/DearImGui.cmake).
-target_link_libraries(cycleshade PRIVATE cs::cli cs::study imgui::imgui)
+target_link_libraries(cycleshade PRIVATE cs::cli cs::study imgui::imgui nlohmann_json::nlohmann_json)
 cs_set_warnings(cycleshade)
 
 # ParaView presets of every built-in preset, generated from our GLSL by the program itself

@@ -13,7 +13,7 @@
 #include <cs/io/bench_report.h>
 #include <cs/render/renderer.h>
 
-#include "cli_values.h"
+#include <cs/scene/values.h>
 
 namespace cs::app {
 namespace {
@@ -45,7 +45,7 @@ core::ShadingParams mode_params(const std::string& name) {
 }
 
 void run_bench(const BenchOptions& o) {
-  const auto [width, height] = parse_size("--size", o.size);
+  const auto [width, height] = scene::parse_size("--size", o.size);
   if (o.frames < 0 || o.frames > 100000) throw std::invalid_argument("--frames: must be 0 (automatic) to 100000");
   if (o.warmup < 0 || o.warmup > 1000) throw std::invalid_argument("--warmup: must be 0 to 1000");
   if (o.volume_samples < 2 || o.volume_samples > 1024) throw std::invalid_argument("--volume-samples: 2 to 1024");

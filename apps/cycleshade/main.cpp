@@ -6,7 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "bench_command.h"
-#include "cad_options.h"
+#include "continuity_command.h"
 #include "paraview_preset_command.h"
 #include "plot_command.h"
 #include "render_command.h"

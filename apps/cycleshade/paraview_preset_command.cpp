@@ -8,8 +8,9 @@
 #include <cs/io/atomic_write.h>
 #include <cs/render/paraview_shaders.h>
 
-#include "cli_values.h"
-#include "shading_options.h"
+#include <cs/scene/values.h>
+
+#include "cli_options.h"
 
 namespace cs::app {
 namespace {
@@ -18,14 +19,15 @@ struct ParaViewPresetOptions {
   std::string output = "cycleshade-paraview.json", light = "0.5,0.7,1", aa = "on";
   double aa_spacing = 8.0;
   bool lines = false;
-  ShadingOptions shading;
+  scene::SceneRequest request;  // its shading
+  const scene::ShadingRequest& shading() const { return request.shading; }
 };
 
 void run_paraview_preset(const ParaViewPresetOptions& o) {
-  if (o.shading.preset_is_file()) io::ensure_not_same_file(o.output, o.shading.preset);
+  if (o.shading().preset_is_file()) io::ensure_not_same_file(o.output, o.shading().preset);
   render::ParaViewShading s;
-  s.params = o.shading.resolve();
-  s.light = parse_vec3("--light", o.light);
+  s.params = o.shading().resolve();
+  s.light = scene::parse_vec3("--light", o.light);
   if (o.aa != "on" && o.aa != "off") throw std::invalid_argument("--aa: expected on or off, got '" + o.aa + "'");
   s.aa_spacing_px = o.aa == "on" ? o.aa_spacing : 0.0;
   nlohmann::json j = nlohmann::json::array();
@@ -53,7 +55,7 @@ void add_paraview_preset_command(CLI::App& parent) {
   cmd->add_flag("--lines", o->lines,
                 "For lines (streamlines) whose point normals are their unit tangents: Eq. 7 and 8 "
                 "(docs/paraview.md)");
-  o->shading.add_to(*cmd);
+  add_options(*cmd, o->request, {scene::Group::Shading});
   cmd->callback([o] { run_paraview_preset(*o); });
 }
 

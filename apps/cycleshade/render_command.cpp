@@ -1,7 +1,5 @@
 #include "render_command.h"
 
-#include <unistd.h>
-
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -9,7 +7,6 @@
 #include <memory>
 #include <stdexcept>
 
-#include <cs/geom/builtin_scenes.h>
 #include <cs/io/atomic_write.h>
 #include <cs/io/file_extension.h>
 #include <cs/io/image_writers.h>
@@ -18,26 +15,28 @@
 #include <cs/render/line_overlay.h>
 #include <cs/render/renderer.h>
 
-#include "cli_values.h"
-#include "progress.h"
-#include "view_options.h"
+#include <cs/scene/scene_request.h>
+#include <cs/scene/values.h>
+
+#include "cli_options.h"
+#include "terminal_reporter.h"
 
 namespace cs::app {
 namespace fs = std::filesystem;
 namespace {
 
 struct RenderOptions {
-  ViewOptions view;
+  scene::SceneRequest view;
   std::string output, aov_out, backend = "cpu";
 };
 
 // Fails before any work if `file` could not be written, or is one of the inputs.
 void check_output(const std::string& option, const fs::path& file, const std::vector<std::string>& extensions,
-                  const ViewOptions& o) {
+                  const scene::SceneRequest& o) {
   const std::string ext = io::lower_extension(file);
   bool ok = false;
   for (const auto& e : extensions) ok = ok || ext == e;
-  if (!ok) throw std::invalid_argument(option + ": " + file.string() + ": expected a file ending in " + join(extensions));
+  if (!ok) throw std::invalid_argument(option + ": " + file.string() + ": expected a file ending in " + scene::join(extensions));
   const fs::path dir = file.has_parent_path() ? file.parent_path() : fs::path(".");
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw io::IoError(file, "directory does not exist");
@@ -48,25 +47,23 @@ void check_output(const std::string& option, const fs::path& file, const std::ve
 }
 
 void run_render(const RenderOptions& r) {
-  const ViewOptions& o = r.view;
-  const std::string stem = !o.field.empty() && o.model.empty() ? o.field
-                           : !o.model.empty() ? fs::path(o.model).stem().string()
-                           : o.scene.empty() ? std::string(geom::kDefaultScene) : o.scene;
-  const fs::path output = r.output.empty() ? fs::path(stem + ".png") : fs::path(r.output);
+  const scene::SceneRequest& o = r.view;
+  const fs::path output = r.output.empty() ? fs::path(scene::output_stem(o) + ".png") : fs::path(r.output);
   check_output("-o", output, {".png"}, o);
   if (o.aov_list.empty() != r.aov_out.empty())
     throw std::invalid_argument("--aov and --aov-out go together");
   if (!r.aov_out.empty()) check_output("--aov-out", r.aov_out, {".npy", ".exr"}, o);
   if (!o.shading.save_preset.empty()) check_output("--save-preset", o.shading.save_preset, {".json"}, o);
 
-  geom::Scene scene = make_scene(o);
-  render::RenderSettings settings = make_settings(o, scene);
-  settings.progress = progress_printer(o.verbose || ::isatty(STDERR_FILENO), "rendering");
+  TerminalReporter reporter("cycleshade", o.verbose);
+  geom::Scene scene = scene::load_scene(o, reporter);
+  render::RenderSettings settings = scene::render_settings(o, scene);
+  settings.progress = scene::progress_of(reporter, "rendering");
   std::string note;
   auto renderer = render::make_renderer(r.backend, &note);
   if (!note.empty()) std::fprintf(stderr, "cycleshade: note: %s\n", note.c_str());
   const auto start = std::chrono::steady_clock::now();
-  const render::Frame frame = render::render_with_lines(*renderer, scene, settings, line_style(scene));
+  const render::Frame frame = render::render_with_lines(*renderer, scene, settings, scene::line_style(scene));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (o.verbose)
     std::fprintf(stderr, "%s (%s): %dx%d, %d spp, %.3f s\n", renderer->backend().c_str(),
@@ -96,13 +93,14 @@ void run_render(const RenderOptions& r) {
 void add_render_command(CLI::App& parent) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* cmd = parent.add_subcommand("render", "Render a model or a built-in scene to PNG (and AOVs)");
-  add_view_options(*cmd, o->view);
+  add_options(*cmd, o->view, {scene::Group::Scene, scene::Group::Camera, scene::Group::Render, scene::Group::Output,
+                              scene::Group::Shading, scene::Group::Cad, scene::Group::Continuity, scene::Group::Curves,
+                              scene::Group::Flow, scene::Group::Volume, scene::Group::Study});
   cmd->add_option("-o,--output", o->output, "Output PNG (default SCENE.png); written atomically");
   cmd->add_option("--backend", o->backend,
-                  "Renderer: " + join(render::backend_names()) +
+                  "Renderer: " + scene::join(render::backend_names()) +
                       " (auto: gl where an OpenGL 4.5 context can be made, else cpu; --verbose names it)")
       ->capture_default_str();
-  cmd->add_option("--aov", o->view.aov_list, "Float channels to write, comma-separated: " + join(render::aov_names()));
   cmd->add_option("--aov-out", o->aov_out, "AOV file: .npy (H, W, C float32) or .exr (named channels)");
   cmd->add_flag("-v,--verbose", o->view.verbose, "Report the renderer and timing");
   cmd->callback([o] { run_render(*o); });

@@ -1,7 +1,5 @@
 #include "streamlines_command.h"
 
-#include <unistd.h>
-
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -16,7 +14,8 @@
 #include <cs/io/line_export.h>
 #include <cs/io/mesh_import.h>
 
-#include "flow_options.h"
+#include "cli_options.h"
+#include "terminal_reporter.h"
 
 namespace cs::app {
 namespace fs = std::filesystem;
@@ -25,30 +24,30 @@ namespace {
 struct StreamlineOptions {
   std::string field, output, surface;
   bool verbose = false;
-  FlowOptions flow;
+  scene::SceneRequest request;  // its flow options
 };
 
 void run_streamlines(const StreamlineOptions& o) {
-  const auto field = o.flow.field(o.field);
+  const scene::FlowRequest& flow = o.request.flow;
+  TerminalReporter reporter("cycleshade", o.verbose);
+  const auto field = flow.field(o.field, reporter);
   const fs::path output = o.output.empty() ? fs::path(o.field + ".vtp") : fs::path(o.output);
   const std::string ext = output.extension().string();
   if (ext != ".vtp" && ext != ".csv") throw std::invalid_argument("-o: " + output.string() + ": expected .vtp or .csv");
-  if (!o.flow.seeds_file.empty()) io::ensure_not_same_file(output, o.flow.seeds_file);
+  if (!flow.seeds_file.empty()) io::ensure_not_same_file(output, flow.seeds_file);
   const auto start = std::chrono::steady_clock::now();
-  FlowOptions flow = o.flow;
-  flow.report_progress = o.verbose || ::isatty(STDERR_FILENO);
   std::vector<flow::FieldLine> lines;
   if (o.surface.empty()) {
-    lines = flow.trace(*field);
+    lines = flow.trace(*field, reporter);
   } else {
     io::ensure_not_same_file(output, o.surface);
-    lines = flow.trace_on_surface(*field, io::import_meshes(o.surface, {}));
+    lines = flow.trace_on_surface(*field, io::import_meshes(o.surface, {}), reporter);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (ext == ".csv") io::write_lines_csv(output, lines);
   else io::write_lines_vtp(output, lines);
   std::cout << output.string() << "\n";
-  if (o.verbose || ::isatty(STDERR_FILENO)) {
+  if (reporter.watched()) {
     std::map<std::string, int> ends;
     long long steps = 0;
     for (const auto& l : lines) {
@@ -69,7 +68,8 @@ void add_streamlines_command(CLI::App& parent) {
   CLI::App* cmd = parent.add_subcommand("streamlines", "Integrate streamlines or pathlines of a vector field");
   cmd->add_option("FIELD", o->field, "A built-in field (abc, tornado, double-gyre, resolution-change) or a file: .vti, .vtk, .vtu, .nrrd, .nhdr, .pvd, U_###.vti")->required();
   cmd->add_option("-o,--output", o->output, "Lines out: .vtp (VTK PolyData, for ParaView) or .csv (default FIELD.vtp)");
-  o->flow.add_to(*cmd, true);
+  add_options(*cmd, o->request, {scene::Group::Flow});
+  cmd->add_option("--seed", o->request.flow.seed, "Random generator seed")->capture_default_str();
   cmd->add_option("--surface", o->surface, "Trace on this mesh's surface (the field projected onto it): a mesh file");
   cmd->add_flag("-v,--verbose", o->verbose, "Report lines, steps, time and why lines ended");
   cmd->callback([o] { run_streamlines(*o); });

@@ -10,7 +10,7 @@
 #include <cs/study/study_analysis.h>
 
 #include "box_plot.h"
-#include "cli_values.h"
+#include <cs/scene/values.h>
 
 namespace cs::app {
 namespace {
@@ -38,7 +38,7 @@ void run_analyze(const AnalyzeOptions& o) {
   const std::filesystem::path plot =
       o.plot.empty() ? std::filesystem::path(report).replace_extension(".png") : std::filesystem::path(o.plot);
   for (const auto& f : files) io::ensure_not_same_file(report, f), io::ensure_not_same_file(plot, f);
-  const auto [w, h] = parse_size("--size", o.size);
+  const auto [w, h] = scene::parse_size("--size", o.size);
   if (w < 320 || h < 240) throw std::invalid_argument("--size: a box plot needs at least 320x240 pixels");
 
   const study::StudyAnalysis a = study::analyse_study(study::read_study_results(files));

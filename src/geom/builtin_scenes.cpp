@@ -49,6 +49,13 @@ Camera framing_camera(const Bounds& bounds, const Vec3& from, double fov_y) {
   return c;
 }
 
+Camera model_camera(const Bounds& bounds, const Vec3& up) {
+  const bool z_up = std::abs(up.z) > std::abs(up.y);
+  Camera c = framing_camera(bounds, z_up ? Vec3{1.2, -1.6, 1.0} : Vec3{1.2, 1.0, 1.6}, core::radians(40));
+  c.up = up;
+  return c;
+}
+
 namespace {
 
 constexpr double kBlendRise = 0.5;       // height of the raised level

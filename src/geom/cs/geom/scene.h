@@ -55,5 +55,9 @@ struct Scene {
 
 // A camera looking at `bounds` from direction `from` (world), framing it with a margin.
 [[nodiscard]] Camera framing_camera(const Bounds& bounds, const Vec3& from, double fov_y);
+// The first view of a loaded model, field or volume (every loader frames through this):
+// from the front-right-above with respect to `up` (z up: from (1.2, -1.6, 1); else from
+// (1.2, 1, 1.6)), a 40 degree field of view, `up` as the camera's up.
+[[nodiscard]] Camera model_camera(const Bounds& bounds, const Vec3& up);
 
 }  // namespace cs::geom

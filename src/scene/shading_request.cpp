@@ -1,40 +1,13 @@
-#include "shading_options.h"
+#include "cs/scene/shading_request.h"
 
 #include <stdexcept>
 
 #include <cs/core/presets.h>
 #include <cs/io/preset_json.h>
 
-namespace cs::app {
+namespace cs::scene {
 
-void ShadingOptions::add_to(CLI::App& app) {
-  std::string names;
-  for (const auto& n : core::preset_names()) names += (names.empty() ? "" : ", ") + n;
-  app.add_option("--preset", preset, "Parameter set: a built-in name (" + names +
-                                         ") or a FILE.json (see docs/cli.md)")
-      ->capture_default_str();
-  app.add_option("--mode", mode,
-                 "phong | coolwarm (plain illumination) | cycle | hatched | zebra (classic reflection "
-                 "lines; the pattern over the preset's base illumination)");
-  app.add_option("--base", base, "Illumination under the pattern: none | phong | coolwarm");
-  app.add_option("--highlights", highlights, "Phong specular highlights on top: on | off");
-  app.add_option("--spacing", spacing, "Spacing of the cycle maxima, degrees (0.01 .. 180)");
-  app.add_option("--width", width, "Width of the cycle prototype, degrees (0.01 .. 180)");
-  app.add_option("--profile", profile, "Cycle prototype: gauss | hat | box | ramp");
-  app.add_option("--hspacing", hspacing, "Spacing of the hatching maxima, degrees");
-  app.add_option("--hwidth", hwidth, "Width of the hatching prototype, degrees");
-  app.add_option("--hprofile", hprofile, "Hatching prototype: gauss | hat | box | ramp");
-  app.add_option("--strength", strength, "Weight kc of the cycle pattern (0 .. 10)");
-  app.add_option("--hstrength", hstrength, "Weight kh of the hatching (0 .. 10)");
-  app.add_option("--combine", combine, "How hatching joins the cycles: modulate | add");
-  app.add_option("--tubes", tubes, "Reflection-line (zebra) tubes: horizontal | vertical");
-  app.add_option("--arccos", arccos,
-                 "on: alpha = arccos(R.V), equidistant stripes (default); off: (1 - R.V) pi/2");
-  app.add_flag("--silhouettes", silhouettes, "Draw silhouette lines");
-  app.add_option("--save-preset", save_preset, "Also write the effective parameters as JSON");
-}
-
-bool ShadingOptions::preset_is_file() const {
+bool ShadingRequest::preset_is_file() const {
   return preset.find('/') != std::string::npos ||
          (preset.size() > 5 && preset.ends_with(".json"));
 }
@@ -59,7 +32,7 @@ void set_angle(double& target, const std::optional<double>& degrees) {
 
 }  // namespace
 
-core::ShadingParams ShadingOptions::preset_params() const {
+core::ShadingParams ShadingRequest::preset_params() const {
   if (preset_is_file()) return io::read_preset_file(preset);
   if (auto named = core::preset(preset)) return *named;
   std::string names;
@@ -67,9 +40,9 @@ core::ShadingParams ShadingOptions::preset_params() const {
   throw std::invalid_argument("--preset: unknown preset '" + preset + "' (" + names + ", or a FILE.json)");
 }
 
-core::ShadingParams ShadingOptions::resolve() const { return applied_to(preset_params()); }
+core::ShadingParams ShadingRequest::resolve() const { return applied_to(preset_params()); }
 
-core::ShadingParams ShadingOptions::applied_to(core::ShadingParams p) const {
+core::ShadingParams ShadingRequest::applied_to(core::ShadingParams p) const {
   if (!mode.empty()) {
     const auto m = core::mode_from_string(mode);
     if (!m) throw std::invalid_argument("--mode: unknown mode '" + mode + "' (phong, coolwarm, cycle, hatched, zebra)");
@@ -105,4 +78,4 @@ core::ShadingParams ShadingOptions::applied_to(core::ShadingParams p) const {
   return p;
 }
 
-}  // namespace cs::app
+}  // namespace cs::scene

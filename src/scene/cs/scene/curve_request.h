@@ -3,25 +3,25 @@
 #include <string>
 #include <vector>
 
-#include <CLI/App.hpp>
-
 #include <cs/flow/integrate.h>
 #include <cs/render/render_settings.h>
 
-namespace cs::app {
+#include "cs/scene/reporter.h"
 
-struct CurveOptions {
+namespace cs::scene {
+
+struct CurveRequest {
   double width = 2.0;
   double halo = 0, halo_gap = 0;
   std::string colour_by = "none", colour_map = "viridis", colour_range;
 
-  void add_to(CLI::App& cmd);
   void apply(render::RenderSettings& s) const;
   // One colour per point of each line (empty when not colouring), from its speed (the
   // line's own speeds where it has them, else `field`'s, which may then not be null) or its
-  // time. A note on stderr says the range the map spans.
+  // time. A note to `reporter` says the range the map spans.
   [[nodiscard]] std::vector<std::vector<core::Rgb>> colours(const std::vector<flow::FieldLine>& lines,
-                                                            const flow::VectorField* field) const;
+                                                            const flow::VectorField* field,
+                                                            Reporter& reporter) const;
 };
 
-}  // namespace cs::app
+}  // namespace cs::scene

@@ -1,4 +1,4 @@
-#include "cli_values.h"
+#include "cs/scene/values.h"
 
 #include <array>
 #include <charconv>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace cs::app {
+namespace cs::scene {
 namespace {
 
 std::vector<double> numbers(const std::string& option, const std::string& text, char sep,
@@ -66,12 +66,12 @@ std::string join(const std::vector<std::string>& names) {
   return s;
 }
 
-}  // namespace cs::app
+}  // namespace cs::scene
 
-namespace cs::app {
+namespace cs::scene {
 std::string format_number(double x) {
   char b[32];
   std::snprintf(b, sizeof b, "%g", x);
   return b;
 }
-}  // namespace cs::app
+}  // namespace cs::scene

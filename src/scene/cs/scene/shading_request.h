@@ -1,15 +1,13 @@
 #pragma once
-// The shading options shared by `render` and `plot`: a preset, then overrides.
+// The shading as the user asks for it: a preset (built in or a file), then overrides.
 #include <optional>
 #include <string>
 
-#include <CLI/App.hpp>
-
 #include <cs/core/shading_params.h>
 
-namespace cs::app {
+namespace cs::scene {
 
-struct ShadingOptions {
+struct ShadingRequest {
   std::string preset = "default";
   std::string mode, base, profile, hprofile, arccos, highlights, combine, tubes;
   // Numbers count only when given (a NaN given on the command line must reach validation).
@@ -17,7 +15,6 @@ struct ShadingOptions {
   bool silhouettes = false;
   std::string save_preset;
 
-  void add_to(CLI::App& app);
   // The preset with the overrides applied; throws std::invalid_argument or IoError.
   [[nodiscard]] core::ShadingParams resolve() const;
   // The preset alone (a built-in one or a file's); throws likewise.
@@ -28,4 +25,4 @@ struct ShadingOptions {
   [[nodiscard]] bool preset_is_file() const;
 };
 
-}  // namespace cs::app
+}  // namespace cs::scene

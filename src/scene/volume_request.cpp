@@ -1,6 +1,5 @@
-#include "volume_options.h"
+#include "cs/scene/volume_request.h"
 
-#include <cstdio>
 
 #include <cs/geom/iso_surface.h>
 #include <cs/geom/scalar_volume.h>
@@ -8,49 +7,20 @@
 #include <cs/io/transfer_function_file.h>
 #include <cs/io/volume_file.h>
 
-#include "cli_values.h"
+#include "cs/scene/values.h"
 
-namespace cs::app {
+namespace cs::scene {
 
-void VolumeOptions::add_to(CLI::App& cmd) {
-  cmd.add_option("--volume-mode", mode,
-                 "Volumes: iso (the isosurface) | dvr (direct volume rendering) | mip (maximum intensity projection)")
-      ->capture_default_str();
-  cmd.add_option("--iso", iso,
-                 "Volumes: the isosurface's value (default: the middle of a file's range; 0.5 for marschner-lobb, 0 "
-                 "for the SDFs)");
-  cmd.add_option("--volume-samples", samples, "Analytic volumes: samples an axis")->capture_default_str();
-  cmd.add_option("--tf", tf,
-                 "dvr, mip: transfer function: " + join(geom::TransferFunction::preset_names()) +
-                     ", or a JSON file (ours, or a ParaView colour map)")
-      ->capture_default_str();
-  cmd.add_option("--tf-window", tf_window, "dvr, mip: lo,hi the transfer function spans (default: the volume's range)");
-  cmd.add_option("--volume-step", step, "dvr, mip: voxels between samples along a ray")->capture_default_str();
-  cmd.add_option("--gradient-ramp", gradient_ramp,
-                 "dvr: samples are shaded from gradient lo to full at hi (per voxel, as a share of the transfer "
-                 "window; default 0.002,0.02); below lo they show the transfer colour unshaded, so noise does not sparkle");
-  cmd.add_option("--gradient", gradient,
-                 "Volumes: the shading normal's gradient: central (differences on the fly) | central-precomputed "
-                 "(stored, 12 bytes a sample) | sobel (3x3x3 Sobel, stored: smoother on noisy scans)")
-      ->capture_default_str();
-  cmd.add_option("--raw-dims", raw_dims, "MODEL is raw samples: NXxNYxNZ (then --raw-type, --raw-spacing, ...)");
-  cmd.add_option("--raw-type", raw_type, "Raw: int8 uint8 int16 uint16 int32 uint32 float32 float64")->capture_default_str();
-  cmd.add_option("--raw-spacing", raw_spacing, "Raw: voxel size x,y,z (default 1,1,1)");
-  cmd.add_option("--raw-origin", raw_origin, "Raw: the first voxel's position x,y,z (default 0,0,0)");
-  cmd.add_option("--raw-endian", raw_endian, "Raw: little | big")->capture_default_str();
-  cmd.add_option("--raw-offset", raw_offset, "Raw: header bytes to skip")->capture_default_str();
-}
-
-geom::GradientFilter VolumeOptions::gradient_filter() const {
+geom::GradientFilter VolumeRequest::gradient_filter() const {
   const auto f = geom::parse_gradient_filter(gradient);
   if (!f) throw std::invalid_argument("--gradient: expected central, central-precomputed or sobel, got '" + gradient + "'");
   return *f;
 }
 
-std::shared_ptr<geom::ScalarVolume> VolumeOptions::load(const std::string& file) const {
+std::shared_ptr<geom::ScalarVolume> VolumeRequest::load(const std::string& file, Reporter& reporter) const {
   if (raw_dims.empty())
     return std::make_shared<geom::ScalarVolume>(io::read_volume(file, [&](const std::string& n) {
-      std::fprintf(stderr, "cycleshade: note: %s: %s\n", file.c_str(), n.c_str());
+      reporter.message(Level::Note, file + ": " + n);
     }));
   io::RawLayout l;
   const auto d = parse_dims("--raw-dims", raw_dims);
@@ -66,7 +36,8 @@ std::shared_ptr<geom::ScalarVolume> VolumeOptions::load(const std::string& file)
   return std::make_shared<geom::ScalarVolume>(io::read_raw_volume(file, l));
 }
 
-void VolumeOptions::add_to_scene(geom::Scene& scene, std::shared_ptr<geom::ScalarVolume> volume) const {
+void VolumeRequest::add_to_scene(geom::Scene& scene, std::shared_ptr<geom::ScalarVolume> volume,
+                                 Reporter& reporter) const {
   if (mode != "iso" && mode != "dvr" && mode != "mip")
     throw std::invalid_argument("--volume-mode: expected iso, dvr or mip, got '" + mode + "'");
   if (samples < 2 || samples > 1024) throw std::invalid_argument("--volume-samples: 2 to 1024");
@@ -81,8 +52,8 @@ void VolumeOptions::add_to_scene(geom::Scene& scene, std::shared_ptr<geom::Scala
         throw std::invalid_argument("--iso " + format_number(value) + ": outside the volume's range " + format_number(lo) +
                                     " to " + format_number(hi) + ", so there is no surface");
     } else {
-      std::fprintf(stderr, "cycleshade: note: %s: isosurface at %s, the middle of its range %s to %s (--iso)\n", name.c_str(),
-                   format_number(value).c_str(), format_number(lo).c_str(), format_number(hi).c_str());
+      reporter.message(Level::Note, name + ": isosurface at " + format_number(value) + ", the middle of its range " +
+                                        format_number(lo) + " to " + format_number(hi) + " (--iso)");
     }
     scene.surfaces.push_back(std::make_shared<geom::IsoSurface>(std::move(volume), value));
     return;
@@ -110,4 +81,4 @@ void VolumeOptions::add_to_scene(geom::Scene& scene, std::shared_ptr<geom::Scala
   scene.volumes.push_back(std::move(v));
 }
 
-}  // namespace cs::app
+}  // namespace cs::scene

@@ -7,7 +7,7 @@
 
 #include <cs/core/math.h>
 
-namespace cs::app {
+namespace cs::scene {
 
 // "a, b, c": a list of names for a message or a help text.
 [[nodiscard]] std::string join(const std::vector<std::string>& names);
@@ -23,4 +23,4 @@ namespace cs::app {
 // "a,b" -> pair of numbers.
 [[nodiscard]] std::pair<double, double> parse_pair(const std::string& option, const std::string& text);
 
-}  // namespace cs::app
+}  // namespace cs::scene

@@ -1,4 +1,4 @@
-#include "curve_options.h"
+#include "cs/scene/curve_request.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,28 +8,19 @@
 
 #include <cs/core/colour_map.h>
 
-#include "cli_values.h"
+#include "cs/scene/values.h"
 
-namespace cs::app {
+namespace cs::scene {
 
-void CurveOptions::add_to(CLI::App& cmd) {
-  cmd.add_option("--curve-width", width, "Width of the drawn field lines, pixels")->capture_default_str();
-  cmd.add_option("--halo", halo, "Depth-aware halos this many pixels wide around field lines (0: none)")
-      ->capture_default_str();
-  cmd.add_option("--halo-gap", halo_gap, "Halos hide lines this far behind (world units; default 2% of the scene)");
-  cmd.add_option("--colour-by", colour_by, "Colour field lines by: none | speed | time")->capture_default_str();
-  cmd.add_option("--colour-map", colour_map, "Colour map: " + join(core::ColourMap::names()))->capture_default_str();
-  cmd.add_option("--colour-range", colour_range, "lo,hi the colour map spans (default: the lines' range)");
-}
-
-void CurveOptions::apply(render::RenderSettings& s) const {
+void CurveRequest::apply(render::RenderSettings& s) const {
   s.curve_width_px = width;
   s.curve_halo_px = halo;
   s.curve_halo_gap = halo_gap;
 }
 
-std::vector<std::vector<core::Rgb>> CurveOptions::colours(const std::vector<flow::FieldLine>& lines,
-                                                          const flow::VectorField* field) const {
+std::vector<std::vector<core::Rgb>> CurveRequest::colours(const std::vector<flow::FieldLine>& lines,
+                                                          const flow::VectorField* field,
+                                                          Reporter& reporter) const {
   if (colour_by == "none") return {};
   if (colour_by != "speed" && colour_by != "time")
     throw std::invalid_argument("--colour-by: expected none, speed or time, got '" + colour_by + "'");
@@ -59,8 +50,8 @@ std::vector<std::vector<core::Rgb>> CurveOptions::colours(const std::vector<flow
     if (!(hi > lo)) throw std::invalid_argument("--colour-range: expected lo,hi with lo < hi, got '" + colour_range + "'");
   }
   if (!(hi > lo)) hi = lo + 1;  // a constant: the lowest colour
-  std::fprintf(stderr, "cycleshade: note: %s %s from %s (map's start) to %s (end)\n", colour_map.c_str(), colour_by.c_str(),
-               format_number(lo).c_str(), format_number(hi).c_str());
+  reporter.message(Level::Note, colour_map + " " + colour_by + " from " + format_number(lo) + " (map's start) to " +
+                                    format_number(hi) + " (end)");
   std::vector<std::vector<core::Rgb>> out;
   for (const auto& v : values) {
     auto& c = out.emplace_back();
@@ -69,4 +60,4 @@ std::vector<std::vector<core::Rgb>> CurveOptions::colours(const std::vector<flow
   return out;
 }
 
-}  // namespace cs::app
+}  // namespace cs::scene

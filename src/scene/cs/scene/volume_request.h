@@ -1,17 +1,17 @@
 #pragma once
-// How `render` draws volumes: the mode (iso, dvr, mip) and its parameters, raw layouts, and
+// How volumes are read and drawn: the mode (iso, dvr, mip) and its parameters, raw layouts, and
 // the analytic volumes' sampling.
 #include <memory>
 #include <optional>
 #include <string>
 
-#include <CLI/App.hpp>
-
 #include <cs/geom/scene.h>
 
-namespace cs::app {
+#include "cs/scene/reporter.h"
 
-struct VolumeOptions {
+namespace cs::scene {
+
+struct VolumeRequest {
   std::string mode = "iso", tf = "grey", tf_window;
   std::optional<double> iso;
   int samples = 64;  // analytic volumes
@@ -21,15 +21,14 @@ struct VolumeOptions {
   std::string raw_dims, raw_type = "uint8", raw_spacing, raw_origin, raw_endian = "little";
   std::size_t raw_offset = 0;
 
-  void add_to(CLI::App& cmd);
   // The volume in `file` (raw with --raw-dims, else by its format).
-  [[nodiscard]] std::shared_ptr<geom::ScalarVolume> load(const std::string& file) const;
+  [[nodiscard]] std::shared_ptr<geom::ScalarVolume> load(const std::string& file, Reporter& reporter) const;
   // --gradient (std::invalid_argument naming it if unknown).
   [[nodiscard]] geom::GradientFilter gradient_filter() const;
   // The volume into `scene` with its gradients by --gradient: its isosurface as a surface,
-  // or a volume object for dvr/mip. Notes on stderr say which iso value or window was
-  // chosen when not given.
-  void add_to_scene(geom::Scene& scene, std::shared_ptr<geom::ScalarVolume> volume) const;
+  // or a volume object for dvr/mip. Notes to `reporter` say which iso value was chosen
+  // when not given.
+  void add_to_scene(geom::Scene& scene, std::shared_ptr<geom::ScalarVolume> volume, Reporter& reporter) const;
 };
 
-}  // namespace cs::app
+}  // namespace cs::scene

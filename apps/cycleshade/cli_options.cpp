@@ -1,0 +1,32 @@
+#include "cli_options.h"
+
+// All of CLI11 once in the library: the out-of-line parts (Formatter's and ConfigBase's
+// vtables) its users need, the tests that link cs::cli without a main of their own too.
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <type_traits>
+
+namespace cs::app {
+
+void add_options(CLI::App& cmd, scene::SceneRequest& request, std::initializer_list<scene::Group> groups) {
+  const scene::SceneRequest defaults;
+  for (const scene::Option& o : scene::options()) {
+    if (std::find(groups.begin(), groups.end(), o.group) == groups.end()) continue;
+    const auto shown = scene::value_text(o, defaults);
+    const bool has_default = shown && !shown->empty() && *shown != "nan";
+    std::visit(
+        [&](auto* field) {
+          using T = std::remove_pointer_t<decltype(field)>;
+          if constexpr (std::is_same_v<T, bool>) {
+            cmd.add_flag(o.flag, *field, o.help);
+          } else {
+            CLI::Option* option = cmd.add_option(o.flag, *field, o.help);
+            if (has_default) option->capture_default_str();
+          }
+        },
+        o.field(request));
+  }
+}
+
+}  // namespace cs::app

@@ -1,0 +1,108 @@
+#include "cs/scene/cad_request.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include <cs/io/io_error.h>
+#if CS_HAVE_CAD
+#include <cs/cad/cad_model.h>
+#endif
+
+namespace cs::scene {
+namespace fs = std::filesystem;
+
+const std::vector<std::string>& continuity_classes() {
+  static const std::vector<std::string> names{"G0", "G1", "G2", "boundary", "seam", "non-manifold"};
+  return names;
+}
+
+#if CS_HAVE_CAD
+namespace {
+
+cad::TessellationOptions tessellation_options(const CadRequest& o) {
+  cad::TessellationOptions t;
+  if (o.deflection) {
+    if (!(*o.deflection > 0 && *o.deflection < 1e12)) throw std::invalid_argument("--deflection: must be positive");
+    t.deflection = *o.deflection;
+  }
+  if (!(o.angular_deflection >= 0.1 && o.angular_deflection <= 90))
+    throw std::invalid_argument("--angular-deflection: must be between 0.1 and 90 degrees");
+  t.angular_deflection = core::radians(o.angular_deflection);
+  return t;
+}
+
+cad::ContinuityOptions continuity_options(const CadRequest& o) {
+  if (!(o.g1_angle > 0 && o.g1_angle < 90)) throw std::invalid_argument("--g1-angle: must be between 0 and 90 degrees");
+  if (!(o.g2_curvature > 0 && o.g2_curvature <= 1000)) throw std::invalid_argument("--g2-curvature: must be between 0 and 1000 percent");
+  if (o.samples < 1 || o.samples > 10000) throw std::invalid_argument("--samples: must be between 1 and 10000");
+  return {core::radians(o.g1_angle), o.g2_curvature / 100, o.samples};
+}
+
+void warn(Reporter& reporter, const std::string& file, const std::vector<std::string>& warnings) {
+  for (const auto& w : warnings) reporter.message(Level::Warning, file + ": " + w);
+}
+
+std::string format(const char* f, auto... args) {
+  char b[256];
+  std::snprintf(b, sizeof b, f, args...);
+  return b;
+}
+
+}  // namespace
+
+geom::Scene load_cad_scene(const std::string& file, const CadRequest& o, bool edges, Reporter& reporter) {
+  const cad::TessellationOptions t = tessellation_options(o);
+  const cad::ContinuityOptions c = continuity_options(o);
+  const cad::CadModel model = cad::CadModel::read(file);
+  warn(reporter, file, model.warnings());
+  reporter.message(Level::Status, format("tessellating %d faces of %s ...", model.face_count(), file.c_str()));
+  if (reporter.cancelled()) throw Cancelled();
+  const auto start = std::chrono::steady_clock::now();
+  cad::Tessellation tess = model.tessellate(t);
+  warn(reporter, file, tess.warnings);
+  std::size_t triangles = 0;
+  for (const auto& m : tess.meshes) triangles += m.triangle_count();
+  reporter.message(Level::Status, format("%zu triangles in %zu objects (deflection %g, %g deg) in %.2f s", triangles,
+                                         tess.meshes.size(), tess.deflection, o.angular_deflection,
+                                         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()));
+  geom::Scene scene;
+  scene.name = fs::path(file).stem().string();
+  scene.meshes = std::move(tess.meshes);
+  scene.exact_normals = std::move(tess.exact_normals);
+  if (edges) scene.lines = model.edge_lines(model.continuity(c), tess.deflection);
+  return scene;
+}
+
+ContinuityReport continuity_report(const std::string& file, const CadRequest& o, Reporter& reporter) {
+  const cad::ContinuityOptions options = continuity_options(o);
+  const cad::CadModel model = cad::CadModel::read(file);
+  warn(reporter, file, model.warnings());
+  ContinuityReport r;
+  r.file = file;
+  r.faces = model.face_count();
+  r.solids = model.solid_count();
+  r.g1_angle_deg = o.g1_angle;
+  r.g2_curvature_percent = o.g2_curvature;
+  r.samples = options.samples;
+  for (const cad::EdgeReport& e : model.continuity(options))
+    r.edges.push_back({e.edge, e.face_a, e.face_b, cad::to_string(e.continuity), e.length, core::degrees(e.max_angle),
+                       100 * e.max_curvature_jump, e.max_gap});
+  return r;
+}
+
+#else
+
+namespace {
+[[noreturn]] void no_cad(const std::string& file) {
+  throw io::IoError(file, "CAD files need Open CASCADE, which this build lacks (scripts/install-deps installs it)");
+}
+}  // namespace
+
+geom::Scene load_cad_scene(const std::string& file, const CadRequest&, bool, Reporter&) { no_cad(file); }
+ContinuityReport continuity_report(const std::string& file, const CadRequest&, Reporter&) { no_cad(file); }
+
+#endif
+
+}  // namespace cs::scene

@@ -1,0 +1,62 @@
+#pragma once
+// What to draw and how, as plain data: the scene (a model file, a built-in scene, a
+// volume, a field and its lines), the camera and light, the shading and the render
+// settings. The command line, the viewer and the Python module fill one in (their names
+// and help come from option_table.h); load_scene makes the scene, render_settings the
+// settings. Every field is as the user gave it (degrees, "x,y,z" text): validated when used.
+#include <optional>
+#include <string>
+
+#include <cs/geom/scene.h>
+#include <cs/render/line_overlay.h>
+#include <cs/render/render_settings.h>
+
+#include "cs/scene/cad_request.h"
+#include "cs/scene/curve_request.h"
+#include "cs/scene/flow_request.h"
+#include "cs/scene/reporter.h"
+#include "cs/scene/shading_request.h"
+#include "cs/scene/volume_request.h"
+
+namespace cs::scene {
+
+struct SceneRequest {
+  std::string model, scene, aov_list, size = "800x600", aa = "on";
+  double aa_spacing = 8.0;
+  double crease = 40.0;
+  std::string camera_file;  // --camera: a camera saved as JSON (the viewer's "save camera")
+  std::string eye, target, up, light, eval = "direct";
+  std::string lock_eye, lock_target, lock_up;  // lock patterns: the camera they are shaded from
+  bool lock_ortho = false;
+  std::optional<double> fov, ortho;  // only when given, so a NaN reaches validation
+  bool world_light = false, flat = false, verbose = false, exact_normals = false;
+  std::string edges = "none";
+  CadRequest cad;
+  std::string field;
+  VolumeRequest volume;
+  std::string volume_file;  // --volume: a volume added to the scene
+  bool on_surface = false;  // field lines traced on the MODEL's surface
+  std::string surface_vectors;  // ... following the MODEL's own point vectors of this name
+  CurveRequest curves;
+  FlowRequest flow;
+  int spp = 1;
+  std::string study_type = "line", study_at;
+  std::optional<double> study_orient;
+  double study_tilt = 4.0;
+  long long seed = -1;
+  ShadingRequest shading;
+};
+
+// The scene (with --volume's volume added), framed by geom::model_camera. Warnings, notes
+// and progress go to `reporter`; throws std::invalid_argument (a bad option, named),
+// io::IoError (a file, named) or Cancelled.
+[[nodiscard]] geom::Scene load_scene(const SceneRequest& request, Reporter& reporter = silent());
+// The render settings for `scene`; throws std::invalid_argument naming the option.
+[[nodiscard]] render::RenderSettings render_settings(const SceneRequest& request, const geom::Scene& scene);
+// How CAD edges are drawn over the image.
+[[nodiscard]] render::LineStyle line_style(const geom::Scene& scene);
+// The file name a render of `request` is saved under by default, without extension: the
+// model's or field's stem, or the scene's name.
+[[nodiscard]] std::string output_stem(const SceneRequest& request);
+
+}  // namespace cs::scene
