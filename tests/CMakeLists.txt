@@ -104,6 +104,14 @@ if(TARGET cs::cad)
   target_include_directories(cad_test SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 endif()
 
+# cs::scene: the loader, the format registry, and the option table (through the CLI's
+# registration of it, cs::cli).
+cs_test(scene_test unit
+  scene/formats_test.cpp
+  scene/load_scene_test.cpp
+  scene/option_table_test.cpp
+  LIBS cs::scene cs::cli)
+
 cs_test(cli_test integration
   integration/cli_aov_test.cpp
   integration/cli_errors_test.cpp

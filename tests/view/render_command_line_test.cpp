@@ -1,23 +1,36 @@
-// "Copy render command": the viewer's own arguments keep what it does not change and lose
-// what it sets (camera, shading, size), which follow with the current values, exactly.
+// "Copy render command": what the viewer was given stays, what it sets (camera, shading,
+// size) follows with the current values, exactly, once each.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdlib>
+
+#include <cs/scene/option_table.h>
 
 #include "render_command_line.h"
 
 namespace cs::view {
 namespace {
 
-TEST(RenderCommandLine, StripsWhatTheViewerSetsAndKeepsTheRest) {
-  const std::vector<std::string> args{"part.step", "--eye", "1,2,3", "--fov=30", "--silhouettes", "--edges", "continuity",
-                                      "--spacing", "12", "--light", "0,1,1"};
-  EXPECT_EQ(without_options(args, {"--eye", "--fov", "--spacing"}, {"--silhouettes"}),
-            (std::vector<std::string>{"part.step", "--edges", "continuity", "--light", "0,1,1"}));
+TEST(RenderCommandLine, QuotesForTheShell) {
   EXPECT_EQ(shell_quoted("a b"), "'a b'");
   EXPECT_EQ(shell_quoted("it's"), "'it'\\''s'");
   EXPECT_EQ(shell_quoted("/data/part-1.step"), "/data/part-1.step");
+}
+
+// The request the viewer was started with, as its command line would have made it.
+scene::SceneRequest shown(const std::vector<std::string>& args) {
+  scene::SceneRequest r;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const scene::Option* o = scene::find_option(args[i]);
+    if (!o) {
+      r.model = args[i];
+      continue;
+    }
+    if (std::holds_alternative<bool*>(o->field(r))) scene::set_from_text(*o, r, "");
+    else scene::set_from_text(*o, r, args.at(++i));
+  }
+  return r;
 }
 
 TEST(RenderCommandLine, CarriesTheViewExactly) {
@@ -32,9 +45,8 @@ TEST(RenderCommandLine, CarriesTheViewExactly) {
   v.shading.tubes = "vertical";
   v.aa = false;
   v.width = 320, v.height = 200;
-  const std::vector<std::string> out = render_arguments(
-      {"--scene", "torus", "--spacing", "30", "--size", "90x90", "--screenshot-dir", "/tmp", "--tubes", "horizontal"}, v,
-      "o.png");
+  const std::vector<std::string> out =
+      render_arguments(shown({"--scene", "torus", "--spacing", "30", "--size", "90x90", "--tubes", "horizontal"}), v, "o.png");
   const auto value = [&](const std::string& name) {
     for (std::size_t i = 0; i + 1 < out.size(); ++i)
       if (out[i] == name) return out[i + 1];
@@ -74,7 +86,7 @@ TEST(RenderCommandLine, CarriesLockedPatternsLightAndEdges) {
   v.world_light = true;
   v.edges = "continuity";
   const std::vector<std::string> out = render_arguments(
-      {"part.step", "--lock-eye", "9,9,9", "--light", "1,1,1", "--edges", "none", "--camera", "c.json"}, v, "o.png");
+      shown({"part.step", "--lock-eye", "9,9,9", "--light", "1,1,1", "--edges", "none", "--camera", "c.json"}), v, "o.png");
   const auto count = [&](const std::string& a) { return std::count(out.begin(), out.end(), a); };
   const auto value = [&](const std::string& name) {
     const auto it = std::find(out.begin(), out.end(), name);

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <atomic>
 #include <future>
 #include <thread>
 
@@ -48,12 +49,13 @@ TEST(SceneLoader, LoadsOnAWorkerAndOneAtATime) {
   // it got, and refuses a second load.
   std::promise<void> go;
   std::shared_future<void> released = go.get_future().share();
-  SceneLoader loader([released](const app::ViewOptions& o, const std::function<void(double)>& progress) {
-    progress(0.25);
+  SceneLoader loader([released](const scene::SceneRequest& o, scene::Reporter& reporter) {
+    reporter.progress("reading", 0.25);
+    reporter.message(scene::Level::Warning, "a warning from the library");
     released.wait();
-    return app::make_scene(o, progress);
+    return scene::load_scene(o, reporter);
   });
-  app::ViewOptions o;
+  scene::SceneRequest o;
   o.scene = "torus";
   ASSERT_TRUE(loader.start(o));
   for (int i = 0; i < 200 && loader.progress() < 0; ++i) std::this_thread::sleep_for(10ms);
@@ -67,6 +69,7 @@ TEST(SceneLoader, LoadsOnAWorkerAndOneAtATime) {
   EXPECT_FALSE(r.scene->surfaces.empty());
   ASSERT_TRUE(r.settings);
   EXPECT_EQ(r.options.scene, "torus");
+  EXPECT_EQ(r.warnings, std::vector<std::string>{"warning: a warning from the library"});
   EXPECT_FALSE(loader.busy());
   EXPECT_TRUE(loader.start(o));  // free again
   (void)wait(loader);
@@ -77,7 +80,7 @@ TEST(SceneLoader, ReportsAMeshFilesProgressAndErrorsNamingTheFile) {
   std::ofstream(dir / "tri.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
   std::ofstream(dir / "bad.stl") << "not an stl";
   SceneLoader loader;
-  app::ViewOptions o;
+  scene::SceneRequest o;
   o.model = (dir / "tri.obj").string();
   ASSERT_TRUE(loader.start(o));
   SceneLoader::Result r = wait(loader);
@@ -89,6 +92,29 @@ TEST(SceneLoader, ReportsAMeshFilesProgressAndErrorsNamingTheFile) {
   r = wait(loader);
   EXPECT_FALSE(r.scene);
   EXPECT_NE(r.error.find("bad.stl"), std::string::npos) << r.error;
+}
+
+TEST(SceneLoader, ALoaderDestroyedMidLoadCancelsIt) {
+  // The load reports progress until it is cancelled; the destructor must not wait for a
+  // load that would never end by itself.
+  std::atomic<bool> cancelled{false};
+  {
+    SceneLoader loader([&cancelled](const scene::SceneRequest&, scene::Reporter& reporter) -> geom::Scene {
+      const auto progress = scene::progress_of(reporter, "reading");
+      for (;;) {
+        try {
+          progress(0.5);
+        } catch (const scene::Cancelled&) {
+          cancelled = true;
+          throw;
+        }
+        std::this_thread::sleep_for(1ms);
+      }
+    });
+    ASSERT_TRUE(loader.start({}));
+    for (int i = 0; i < 200 && loader.progress() < 0; ++i) std::this_thread::sleep_for(10ms);
+  }
+  EXPECT_TRUE(cancelled);
 }
 
 TEST(FileBrowser, ListsFoldersFirstThenWhatTheViewerOpens) {
