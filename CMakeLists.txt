@@ -16,6 +16,10 @@ option(CS_WERROR "Treat warnings as errors (CI turns this on)" OFF)
 option(CS_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(CS_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
 
+if(CS_BUILD_TESTS)
+  enable_testing()  # before any folder adds tests (python/ does)
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(Warnings)
 include(Sanitizers)
@@ -61,6 +65,11 @@ endif()
 # need python3-paraview, so with ParaView installed its VTK serves both (docs/paraview.md).
 option(CS_WITH_PARAVIEW "Build the Cycle Shading plugin for ParaView (src/paraview)" ON)
 option(CS_WITH_VTK "Read unstructured grids (.vtu) through VTK" ON)
+# Debian's python3 (its numpy, pytest and ParaView modules), not another one first on PATH.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+option(CS_WITH_PYTHON "Build the Python module cycleshade (python/)" ON)
 if(CS_WITH_PARAVIEW OR CS_WITH_VTK)
   enable_language(C)  # ParaView's CMake files look for MPI's C interface
   # and name Python3::Module (python3-dev) in VTK's Python target without finding it.
@@ -115,6 +124,16 @@ endif()
 # Dear ImGui for the windows, and its font for the study report's plots.
 include(DearImGui)
 add_subdirectory(apps/cycleshade)
+if(CS_WITH_PYTHON AND CS_SANITIZE)
+  # A shared object built with the sanitizers cannot load into Debian's python3.
+  message(STATUS "CS_SANITIZE: no Python module")
+  set(CS_WITH_PYTHON OFF)
+endif()
+if(CS_WITH_PYTHON)
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  add_subdirectory(python)
+endif()
 if(CS_WITH_GLFW)
   add_subdirectory(apps/cycleshade-view)
   add_subdirectory(apps/cycleshade-study)
@@ -124,7 +143,6 @@ if(CS_BUILD_BENCH)
 endif()
 
 if(CS_BUILD_TESTS)
-  enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
   add_subdirectory(fuzz)

@@ -12,7 +12,9 @@
 #include <cs/flow/surface_flow.h>
 #include <cs/io/points_csv.h>
 #include <cs/io/field_file.h>
+#include <cs/io/file_extension.h>
 #include <cs/io/grid_data.h>
+#include <cs/io/io_error.h>
 #if CS_HAVE_UGRID
 #include <cs/ugrid/unstructured_field.h>
 #endif
@@ -66,16 +68,23 @@ flow::Direction parse_direction(const std::string& direction) {
 
 std::shared_ptr<const flow::VectorField> FlowRequest::field(const std::string& name, Reporter& reporter) const {
   if (auto f = flow::builtin_field(name)) return f;
-  const bool pattern = std::filesystem::path(name).filename().string().find('#') != std::string::npos;
-  if (!pattern && !std::filesystem::exists(name))
+  const std::filesystem::path path(name);
+  const bool pattern = path.filename().string().find('#') != std::string::npos;
+  if (!pattern && !std::filesystem::exists(path)) {
+    if (path.has_extension() || path.has_parent_path()) throw io::IoError(path, "no such file");
     throw std::invalid_argument("unknown field '" + name + "' (built in: " + join(flow::builtin_field_names()) +
                                 "; or a .vti, .vtk, .vtu, .nrrd, .nhdr or .pvd file)");
+  }
+  const Format* named = format_of_extension(io::lower_extension(path));
+  const bool field_format = named && (named->reader == Reader::Grid || named->reader == Reader::Unstructured ||
+                                      named->reader == Reader::Collection);
+  if (!pattern && !field_format)
+    throw std::invalid_argument(name + ": not a field format cycleshade reads (.vti, .vtk, .vtu, .nrrd, .nhdr, .pvd, "
+                                "or a numbered pattern like U_###.vti)");
   const Reader reader = pattern ? Reader::Grid : field_reader(name);
   if (reader == Reader::Unstructured) return unstructured(name, *this, reporter);
   if (!resample.empty()) throw std::invalid_argument("--resample is for unstructured grids (.vtu), not " + name);
-  if (reader == Reader::Grid || reader == Reader::Collection) return io::read_vector_field(name, {time_step});
-  throw std::invalid_argument(name + ": not a field format cycleshade reads (.vti, .vtk, .vtu, .nrrd, .nhdr, .pvd, "
-                              "or a numbered pattern like U_###.vti)");
+  return io::read_vector_field(name, {time_step});
 }
 
 std::vector<flow::Vec3> FlowRequest::seeds(const flow::VectorField& field) const {
@@ -90,8 +99,11 @@ std::vector<flow::Vec3> FlowRequest::seeds(const flow::VectorField& field) const
 }
 
 std::vector<flow::Vec3> FlowRequest::given_seeds() const {
-  std::vector<flow::Vec3> out;
-  if (!seeds_file.empty()) out = io::read_points_csv(seeds_file);
+  std::vector<flow::Vec3> out = seed_points;
+  if (!seeds_file.empty()) {
+    const std::vector<flow::Vec3> file = io::read_points_csv(seeds_file);
+    out.insert(out.end(), file.begin(), file.end());
+  }
   if (!rake.empty()) {  // x,y,z:x,y,z:n
     const auto a = rake.find(':'), b = rake.rfind(':');
     if (a == std::string::npos || a == b) throw std::invalid_argument("--rake: expected x,y,z:x,y,z:N, got '" + rake + "'");
@@ -147,7 +159,7 @@ flow::IntegrationOptions FlowRequest::integration(const flow::VectorField& field
 
 std::vector<flow::FieldLine> FlowRequest::trace(const flow::VectorField& field, Reporter& reporter) const {
   if (even != 0) {
-    if (!seeds_file.empty() || !rake.empty() || !plane.empty() || random >= 0 || streaklines > 0 || pathlines)
+    if (!seed_points.empty() || !seeds_file.empty() || !rake.empty() || !plane.empty() || random >= 0 || streaklines > 0 || pathlines)
       throw std::invalid_argument("--even seeds the lines itself: not with --seeds, --rake, --plane, --random, --streaklines or --pathlines");
     const double diagonal = 2 * field.domain().radius();
     if (!(even > diagonal * 1e-4 && even < diagonal))
@@ -201,7 +213,7 @@ std::vector<flow::FieldLine> FlowRequest::trace_on(const flow::SurfaceField& sur
   o.direction = parse_direction(direction);
   std::vector<flow::FieldLine> lines;
   if (even != 0) {
-    if (!seeds_file.empty() || !rake.empty() || !plane.empty() || random >= 0)
+    if (!seed_points.empty() || !seeds_file.empty() || !rake.empty() || !plane.empty() || random >= 0)
       throw std::invalid_argument("--even seeds the lines itself: not with --seeds, --rake, --plane or --random");
     if (!(even > surface.diagonal() * 1e-4 && even < surface.diagonal()))
       throw std::invalid_argument("--even: between 1e-4 of the surface's diagonal and the diagonal");

@@ -129,7 +129,7 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
   };
 
   tbb::parallel_for(tbb::blocked_range<int>(0, s.height), [&](const tbb::blocked_range<int>& rows) {
-    for (int y = rows.begin(); y < rows.end(); ++y)
+    for (int y = rows.begin(); y < rows.end(); ++y) {
       for (int x = 0; x < s.width; ++x) {
         const std::size_t pixel = frame.pixel(x, y);
         core::Rgb sum{0};
@@ -156,8 +156,10 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
         const core::Rgb c = sum / static_cast<double>(s.spp);
         for (int ch = 0; ch < 3; ++ch) frame.rgb[3 * pixel + ch] = static_cast<float>(c[ch]);
       }
-    const int done = rows_done += static_cast<int>(rows.size());
-    if (s.progress) s.progress(static_cast<double>(done) / s.height);
+      // Each row: a progress callback that throws (a cancelled render) stops it within a row.
+      const int done = ++rows_done;
+      if (s.progress) s.progress(static_cast<double>(done) / s.height);
+    }
   });
   // Volumes last, over the surfaces and curves (as GL's volume pass): each sample's ray up to
   // its surface or the nearest curve, over the pixel's colour.

@@ -118,6 +118,7 @@ struct GlRenderer::State {
   GLuint empty_vao = 0;
   const geom::Scene* kept_scene = nullptr;  // keep_uploaded's scene and, once drawn, its buffers
   std::unique_ptr<SceneBuffers> kept;
+  std::size_t uploads = 0;
   State() { glCreateVertexArrays(1, &empty_vao); }
   ~State() { glDeleteVertexArrays(1, &empty_vao); }
 
@@ -159,6 +160,8 @@ void GlRenderer::keep_uploaded(const geom::Scene* scene) {
   state_->kept_scene = scene;
 }
 
+std::size_t GlRenderer::scene_uploads() const { return state_->uploads; }
+
 GlRenderer::~GlRenderer() {
   if (context_) context_->make_current();
   state_.reset();
@@ -179,10 +182,10 @@ class GlRenderer::Prepared {
       throw std::runtime_error("image size " + std::to_string(s.width) + "x" + std::to_string(s.height) +
                                " exceeds the GL limit of " + std::to_string(max_size) + " (use --backend cpu)");
     if (state.kept_scene == &scene) {  // kept between frames (keep_uploaded)
-      if (!state.kept) state.kept = std::make_unique<SceneBuffers>(scene);
+      if (!state.kept) state.kept = std::make_unique<SceneBuffers>(scene), ++state.uploads;
       buffers_ = state.kept.get();
     } else {
-      own_ = std::make_unique<SceneBuffers>(scene);
+      own_ = std::make_unique<SceneBuffers>(scene), ++state.uploads;
       buffers_ = own_.get();
     }
     cf_ = camera_frame(s.camera);

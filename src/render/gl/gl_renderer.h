@@ -22,7 +22,8 @@ class GlRenderer : public Renderer {
   // Keeps `scene`'s geometry on the GPU from its next render() on, until called again
   // (nullptr: none): the viewer draws one model many times. The caller must not change or
   // destroy the scene meanwhile without calling this first.
-  void keep_uploaded(const geom::Scene* scene);
+  void keep_uploaded(const geom::Scene* scene) override;
+  [[nodiscard]] std::size_t scene_uploads() const override;
   [[nodiscard]] double seconds_per_frame(const geom::Scene& scene, const RenderSettings& settings, int warmup,
                                          int frames) override;
 

@@ -9,6 +9,10 @@ namespace cs::io {
 // 8-bit RGB PNG from float RGB (row 0 at the top), values clamped to [0, 1] and rounded;
 // no transfer function is applied (the values are display values).
 void write_png(const std::filesystem::path& file, int width, int height, const std::vector<float>& rgb);
+// The 8-bit values write_png stores (clamped, rounded; NaN as 0), and the PNG file's bytes
+// in memory (for a notebook's inline image).
+[[nodiscard]] std::vector<unsigned char> to_rgb8(const std::vector<float>& rgb);
+[[nodiscard]] std::vector<unsigned char> encode_png(int width, int height, const std::vector<float>& rgb);
 
 // NumPy .npy, float32 little-endian, shape (height, width, channels), row 0 at the top.
 void write_npy(const std::filesystem::path& file, int width, int height, int channels,

@@ -1,5 +1,6 @@
 #pragma once
 // The one renderer interface; backends are picked by name at run time.
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,6 +23,13 @@ class Renderer {
   [[nodiscard]] virtual std::string device() const = 0;
   // Mean wall-clock seconds for one frame (sample 0, no read-back) over `frames` frames,
   // after `warmup` untimed ones; scene set-up (uploads, BVH builds) happens once, outside.
+  // Keeps `scene`'s prepared geometry (gl: its buffers on the GPU) from its next render()
+  // on, until called again (nullptr: none), so that many frames of one scene upload it
+  // once. The caller must not change or destroy the scene meanwhile without calling this
+  // first. The cpu backend prepares each frame and ignores it.
+  virtual void keep_uploaded(const geom::Scene* scene) { (void)scene; }
+  // How often scene geometry has been uploaded so far (gl; 0 for cpu).
+  [[nodiscard]] virtual std::size_t scene_uploads() const { return 0; }
   [[nodiscard]] virtual double seconds_per_frame(const geom::Scene& scene, const RenderSettings& settings,
                                                  int warmup, int frames) = 0;
 };

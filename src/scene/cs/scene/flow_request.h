@@ -26,6 +26,7 @@ struct FlowRequest {
   bool pathlines = false;
   int streaklines = 0;  // > 0: streaklines of this many releases per seed
   double even = 0;      // > 0: evenly spaced streamlines this far apart (instead of seeds)
+  std::vector<flow::Vec3> seed_points;  // seeds given in code (the Python module), before --seeds' file
 
   // --seeds, --rake, --plane and --random together; 100 random seeds when none is given.
   [[nodiscard]] std::vector<flow::Vec3> seeds(const flow::VectorField& field) const;

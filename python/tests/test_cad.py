@@ -1,0 +1,28 @@
+"""CAD parts from Python: the continuity table as records equals `cycleshade continuity
+--json`; a part with exact normals renders as the command line renders it."""
+import json
+
+import cycleshade as cs
+from conftest import cycleshade
+
+BOTTLE = "/usr/share/opencascade/data/occ/bottle.brep"
+
+
+def test_the_continuity_table_equals_the_clis():
+    cli = json.loads(cycleshade("continuity", BOTTLE, "--json", "--g1-angle", "2"))
+    rows = cs.continuity(BOTTLE, g1_angle=2)
+    assert len(rows) == len(cli["edges"]) == 141
+    for row, e in zip(rows, cli["edges"]):
+        assert row["edge"] == e["edge"] and row["class"] == e["class"]
+        assert list(row["faces"]) == [f for f in e["faces"] if f]
+        assert row["max_angle_deg"] == e["max_angle_deg"]
+    assert {r["class"] for r in rows} <= {"G0", "G1", "G2", "boundary", "seam", "non-manifold"}
+
+
+def test_a_part_with_exact_normals_renders_as_the_cli(out):
+    cycleshade("render", BOTTLE, "--exact-normals", "--deflection", "2", "--size", "64x64", "--backend", "cpu",
+               "-o", out / "cli.png")
+    part = cs.load(BOTTLE, deflection=2)
+    frame = cs.render(part, exact_normals=True, size=(64, 64), backend="cpu")
+    frame.save(out / "py.png")
+    assert (out / "py.png").read_bytes() == (out / "cli.png").read_bytes()
