@@ -35,4 +35,8 @@ if(CS_BUILD_TESTS)
     set_tests_properties(python/${name} PROPERTIES LABELS python
       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;CS_CYCLESHADE_EXE=$<TARGET_FILE:cycleshade>;CS_TEST_OUTPUT_DIR=${CMAKE_BINARY_DIR}/test-output/python")
   endforeach()
+  # The notebook-style example, whole (docs/python.md).
+  add_test(NAME python/example COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/notebook.py
+           ${CMAKE_BINARY_DIR}/test-output/python/example)
+  set_tests_properties(python/example PROPERTIES LABELS python ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
 endif()

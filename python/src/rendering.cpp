@@ -21,7 +21,11 @@ class Renderer {
   explicit Renderer(const std::string& backend) {
     worker_ = std::make_unique<Worker>();
     // Made on the worker: a GL context belongs to the thread that made it current.
-    run_watched(*worker_, py::none(), [&](scene::Reporter&) { renderer_ = render::make_renderer(backend, &note_); });
+    run_watched(*worker_, py::none(), [&](scene::Reporter&) {
+      renderer_ = render::make_renderer(backend, &note_);
+      backend_ = renderer_->backend();
+      device_ = renderer_->device();  // asked on the context's own thread
+    });
   }
   ~Renderer() {
     // The renderer (and its context) goes on the thread it was made on.
@@ -34,8 +38,8 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  [[nodiscard]] std::string backend() const { return renderer_->backend(); }
-  [[nodiscard]] std::string device() const { return renderer_->device(); }
+  [[nodiscard]] const std::string& backend() const { return backend_; }
+  [[nodiscard]] const std::string& device() const { return device_; }
   [[nodiscard]] const std::string& note() const { return note_; }
   [[nodiscard]] std::size_t uploads() const { return renderer_->scene_uploads(); }
 
@@ -94,7 +98,7 @@ class Renderer {
   std::unique_ptr<Worker> worker_;
   std::unique_ptr<render::Renderer> renderer_;
   std::shared_ptr<const geom::Scene> kept_;  // held while uploaded
-  std::string note_;
+  std::string note_, backend_, device_;
 };
 
 }  // namespace
