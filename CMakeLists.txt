@@ -118,11 +118,13 @@ if(CS_WITH_VTK)
   add_subdirectory(src/ugrid)
 endif()
 add_subdirectory(src/scene)
+add_subdirectory(src/view)
 if(CS_WITH_PARAVIEW)
   add_subdirectory(src/paraview)
 endif()
 # Dear ImGui for the windows, and its font for the study report's plots.
 include(DearImGui)
+add_subdirectory(src/report)
 add_subdirectory(apps/cycleshade)
 if(CS_WITH_PYTHON AND CS_SANITIZE)
   # A shared object built with the sanitizers cannot load into Debian's python3.

@@ -153,9 +153,10 @@ if(TARGET cycleshade-study)
   add_dependencies(study_window_test cycleshade-study cycleshade)
 endif()
 
+# The viewer's windowless parts (cs::view).
+cs_test(view_test unit view/orbit_camera_test.cpp view/render_command_line_test.cpp view/viewer_parts_test.cpp
+        LIBS cs::view)
 if(TARGET cycleshade-view)
-  cs_test(view_test unit view/orbit_camera_test.cpp view/render_command_line_test.cpp view/viewer_parts_test.cpp
-          LIBS cs_view)
   # The real viewer under Xvfb with xdotool's input events.
   cs_test(viewer_test integration view/viewer_xvfb_test.cpp LIBS cs::io LOCK xvfb)
   target_compile_definitions(viewer_test PRIVATE CS_VIEWER_EXE="$<TARGET_FILE:cycleshade-view>")

@@ -2,40 +2,11 @@
 
 #include <imgui.h>
 
-#include <algorithm>
-#include <set>
 #include <utility>
-
-#include <cs/io/file_extension.h>
-#include <cs/io/volume_file.h>
 
 namespace cs::view {
 
 namespace fs = std::filesystem;
-
-bool is_openable(const fs::path& file) {
-  // assimp's common mesh formats, Open CASCADE's, VTK's and the volume readers'.
-  static const std::set<std::string> extensions{".stl",  ".obj",  ".ply", ".off", ".gltf", ".glb", ".3mf",
-                                                ".fbx",  ".3ds",  ".dae", ".step", ".stp", ".iges", ".igs",
-                                                ".brep", ".vtk",  ".vtp", ".vtu", ".vti",  ".json"};
-  return extensions.count(io::lower_extension(file)) > 0 || io::is_volume_file(file);
-}
-
-std::vector<DirectoryEntry> list_directory(const fs::path& dir, bool openable_only) {
-  std::vector<DirectoryEntry> out;
-  for (const fs::directory_entry& e : fs::directory_iterator(dir, fs::directory_options::skip_permission_denied)) {
-    std::error_code ec;
-    const bool directory = e.is_directory(ec);
-    const std::string name = e.path().filename().string();
-    if (name.empty() || name[0] == '.') continue;  // hidden
-    if (!directory && openable_only && !is_openable(e.path())) continue;
-    out.push_back({name, directory});
-  }
-  std::sort(out.begin(), out.end(), [](const DirectoryEntry& a, const DirectoryEntry& b) {
-    return a.directory != b.directory ? a.directory : a.name < b.name;
-  });
-  return out;
-}
 
 void FileBrowser::open(const std::string& title, const fs::path& dir, bool openable_only) {
   title_ = title;

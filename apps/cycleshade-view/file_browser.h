@@ -6,18 +6,9 @@
 #include <string>
 #include <vector>
 
+#include <cs/view/directory_listing.h>
+
 namespace cs::view {
-
-struct DirectoryEntry {
-  std::string name;
-  bool directory = false;
-};
-
-// The folders (first) and files of `dir`, sorted by name; with `openable_only`, only the
-// files whose extension the viewer reads. Throws std::filesystem::filesystem_error.
-[[nodiscard]] std::vector<DirectoryEntry> list_directory(const std::filesystem::path& dir, bool openable_only);
-// True for the extensions cycleshade-view opens (meshes, CAD parts, volumes, fields).
-[[nodiscard]] bool is_openable(const std::filesystem::path& file);
 
 class FileBrowser {
  public:

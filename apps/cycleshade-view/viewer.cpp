@@ -31,9 +31,9 @@
 
 #include "terminal_reporter.h"
 #include "file_browser.h"
-#include "orbit_camera.h"
-#include "render_command_line.h"
-#include "scene_loader.h"
+#include "cs/view/orbit_camera.h"
+#include "cs/view/render_command_line.h"
+#include "cs/view/scene_loader.h"
 
 namespace cs::view {
 namespace {

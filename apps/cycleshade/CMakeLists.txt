@@ -16,10 +16,8 @@ add_executable(cycleshade
   streamlines_command.cpp
   study_analyze_command.cpp
   continuity_command.cpp
-  box_plot.cpp
   paraview_preset_command.cpp)
-# imgui: only its font atlas, for the box plots' labels (cmake/DearImGui.cmake).
-target_link_libraries(cycleshade PRIVATE cs::cli cs::study imgui::imgui nlohmann_json::nlohmann_json)
+target_link_libraries(cycleshade PRIVATE cs::cli cs::study cs::report nlohmann_json::nlohmann_json)
 cs_set_warnings(cycleshade)
 
 # ParaView presets of every built-in preset, generated from our GLSL by the program itself

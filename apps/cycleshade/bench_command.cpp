@@ -1,19 +1,17 @@
 #include "bench_command.h"
 
-#include <sys/resource.h>
-
 #include <cstdio>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <sstream>
 
-#include <cs/core/presets.h>
-#include <cs/geom/benchmark_scenes.h>
 #include <cs/io/bench_report.h>
 #include <cs/render/renderer.h>
-
+#include <cs/scene/benchmark.h>
 #include <cs/scene/values.h>
+
+#include "terminal_reporter.h"
 
 namespace cs::app {
 namespace {
@@ -25,98 +23,26 @@ struct BenchOptions {
   int volume_samples = 256;
 };
 
-double peak_rss_mb() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_maxrss) / 1024.0;  // Linux reports KiB
-}
-
-struct Mode {
-  std::string name, eval;
-  bool aa;
-};
-
-core::ShadingParams mode_params(const std::string& name) {
-  if (name == "phong") return *core::preset("phong");
-  core::ShadingParams p = *core::preset("default");
-  if (name == "hatched") p.pattern = core::Pattern::Hatched;
-  if (name == "zebra") p.pattern = core::Pattern::Zebra;  // the same mapping function, another argument
-  return p;
-}
-
 void run_bench(const BenchOptions& o) {
-  const auto [width, height] = scene::parse_size("--size", o.size);
-  if (o.frames < 0 || o.frames > 100000) throw std::invalid_argument("--frames: must be 0 (automatic) to 100000");
-  if (o.warmup < 0 || o.warmup > 1000) throw std::invalid_argument("--warmup: must be 0 to 1000");
-  if (o.volume_samples < 2 || o.volume_samples > 1024) throw std::invalid_argument("--volume-samples: 2 to 1024");
-  if (o.big_triangles < 2 || o.big_triangles > 200'000'000)
-    throw std::invalid_argument("--big-triangles: must be between 2 and 200000000");
+  scene::BenchRequest request;
+  std::tie(request.width, request.height) = scene::parse_size("--size", o.size);
+  request.scenarios.clear();
+  std::stringstream list(o.scenarios);
+  for (std::string s; std::getline(list, s, ',');) request.scenarios.push_back(s);
+  request.frames = o.frames, request.warmup = o.warmup;
+  request.big_triangles = o.big_triangles, request.volume_samples = o.volume_samples;
   std::string note;
   auto renderer = render::make_renderer(o.backend, &note);
   if (!note.empty()) std::fprintf(stderr, "cycleshade: note: %s\n", note.c_str());
-
-  std::vector<std::string> scenarios;
-  std::stringstream list(o.scenarios);
-  for (std::string s; std::getline(list, s, ',');) {
-    if (s != "quad" && s != "car" && s != "big" && s != "iso" && s != "dvr")
-      throw std::invalid_argument("--scenario: unknown scenario '" + s + "' (quad, car, big, iso, dvr)");
-    scenarios.push_back(s);
-  }
-
-  std::vector<io::BenchRecord> records;
-  for (const std::string& scenario : scenarios) {
-    geom::Scene scene;
-    std::vector<Mode> modes;
-    if (scenario == "quad") {
-      scene = geom::quad_scene(static_cast<double>(width) / height);
-      modes = {{"phong", "direct", false}, {"cycle", "lut", false}, {"cycle", "direct", false},
-               {"hatched", "lut", false}, {"cycle", "lut", true}, {"zebra", "lut", false}};
-    } else if (scenario == "iso" || scenario == "dvr") {
-      std::fprintf(stderr, "sampling the %d^3 volume...\n", o.volume_samples);
-      scene = geom::volume_bench_scene(o.volume_samples, scenario == "dvr");
-      modes = {{"phong", "lut", false}, {"cycle", "lut", false}, {"hatched", "lut", false}};
-    } else {
-      std::fprintf(stderr, "building the %s mesh...\n", scenario.c_str());
-      scene = scenario == "car" ? geom::body_scene(geom::kPaperCarTriangles, false)
-                                : geom::body_scene(static_cast<std::size_t>(o.big_triangles), true);
-      modes = {{"phong", "lut", false}, {"cycle", "lut", false}, {"hatched", "lut", false}};
-    }
-    long long triangles = 0;
-    for (const auto& m : scene.meshes) triangles += static_cast<long long>(m.triangle_count());
-    for (const Mode& mode : modes) {
-      render::RenderSettings s;
-      s.width = width, s.height = height;
-      s.camera = scene.camera;
-      s.shading = mode_params(mode.name);
-      s.eval = mode.eval == "lut" ? core::Eval::Lut : core::Eval::Direct;
-      s.aa = mode.aa;
-      if (auto e = render::validate(s); !e.empty()) throw std::invalid_argument(e);
-      int frames = o.frames;
-      if (frames == 0) {  // automatic: about two seconds of frames, at least 3
-        const double one = renderer->seconds_per_frame(scene, s, o.warmup, 1);
-        frames = static_cast<int>(std::clamp(2.0 / std::max(one, 1e-6), 3.0, 500.0));
-      }
-      const double seconds = renderer->seconds_per_frame(scene, s, o.warmup, frames);
-      io::BenchRecord r;
-      r.scenario = scenario, r.mode = mode.name, r.eval = mode.eval, r.aa = mode.aa;
-      r.backend = renderer->backend(), r.renderer = renderer->device();
-      r.width = width, r.height = height, r.triangles = triangles, r.frames = frames;
-      r.ms_per_frame = 1000 * seconds, r.fps = 1 / seconds;
-      r.mpixel_per_s = width * static_cast<double>(height) / seconds / 1e6;
-      r.mtriangle_per_s = static_cast<double>(triangles) / seconds / 1e6;
-      r.peak_rss_mb = peak_rss_mb();
-      std::fprintf(stderr, "%-5s %-8s %-6s aa=%-3s %9.2f ms/frame\n", scenario.c_str(), mode.name.c_str(),
-                   mode.eval.c_str(), mode.aa ? "on" : "off", r.ms_per_frame);
-      records.push_back(r);
-    }
-  }
+  TerminalReporter reporter("cycleshade", true);  // the rows as they are timed
+  const std::vector<io::BenchRecord> records = scene::run_benchmark(request, *renderer, reporter);
 
   // The table, with each row's time relative to Phong in the same scenario.
   std::map<std::string, double> phong;
   for (const auto& r : records)
     if (r.mode == "phong") phong[r.scenario] = r.ms_per_frame;
-  std::printf("backend %s, renderer %s, %dx%d\n", renderer->backend().c_str(), renderer->device().c_str(), width,
-              height);
+  std::printf("backend %s, renderer %s, %dx%d\n", renderer->backend().c_str(), renderer->device().c_str(),
+              request.width, request.height);
   std::printf("%-6s %-8s %-6s %-3s %11s %10s %9s %9s %10s %8s\n", "scen.", "mode", "eval", "aa", "triangles",
               "ms/frame", "fps", "Mpix/s", "x Phong", "RSS MB");
   for (const auto& r : records)

@@ -7,10 +7,9 @@
 
 #include <cs/io/atomic_write.h>
 #include <cs/io/image_writers.h>
-#include <cs/study/study_analysis.h>
-
-#include "box_plot.h"
+#include <cs/report/box_plot.h>
 #include <cs/scene/values.h>
+#include <cs/study/study_analysis.h>
 
 namespace cs::app {
 namespace {
@@ -42,7 +41,7 @@ void run_analyze(const AnalyzeOptions& o) {
   if (w < 320 || h < 240) throw std::invalid_argument("--size: a box plot needs at least 320x240 pixels");
 
   const study::StudyAnalysis a = study::analyse_study(study::read_study_results(files));
-  const BoxPlotImage img = draw_box_plot(a, w, h);
+  const report::BoxPlotImage img = report::draw_box_plot(a, w, h);
   io::write_png(plot, img.width, img.height, img.rgb);
   // The report links the plot by its path relative to the report's directory.
   const auto relative = std::filesystem::proximate(plot, report.parent_path().empty() ? "." : report.parent_path());

@@ -12,7 +12,8 @@ add_library(cs_scene
   curve_request.cpp
   volume_request.cpp
   load_scene.cpp
-  option_table.cpp)
+  option_table.cpp
+  benchmark.cpp)
 add_library(cs::scene ALIAS cs_scene)
 target_include_directories(cs_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cs_scene PUBLIC cs::core cs::geom cs::flow cs::io cs::render)

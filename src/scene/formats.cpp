@@ -102,6 +102,8 @@ const Format* format_of_extension(const std::string& ext) {
   return nullptr;
 }
 
+const Format* format_of_file_name(const fs::path& file) { return format_of_extension(extension_of(file)); }
+
 std::string known_extensions() {
   std::string s;
   for (const Format& f : formats())
@@ -114,7 +116,7 @@ const Format& identify(const fs::path& file) {
   if (!fs::exists(file, ec)) throw io::IoError(file, "no such file");
   if (fs::is_directory(file, ec)) throw io::IoError(file, "is a directory");
   const std::string ext = extension_of(file);
-  const Format* named = format_of_extension(ext);
+  const Format* named = format_of_file_name(file);
   if (!named)
     throw io::IoError(file, (ext.empty() ? std::string("has no extension") : "'" + ext + "' is not a format cycleshade reads") +
                                 " (it reads " + known_extensions() + ")");

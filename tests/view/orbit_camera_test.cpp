@@ -8,7 +8,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "orbit_camera.h"
+#include "cs/view/orbit_camera.h"
 
 namespace cs::view {
 namespace {

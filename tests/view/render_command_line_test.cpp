@@ -7,7 +7,7 @@
 
 #include <cs/scene/option_table.h>
 
-#include "render_command_line.h"
+#include "cs/view/render_command_line.h"
 
 namespace cs::view {
 namespace {

@@ -11,9 +11,9 @@
 
 #include <glm/geometric.hpp>
 
-#include "file_browser.h"
-#include "orbit_camera.h"
-#include "scene_loader.h"
+#include <cs/view/directory_listing.h>
+#include "cs/view/orbit_camera.h"
+#include "cs/view/scene_loader.h"
 #include "support/temp_dir.h"
 
 namespace cs::view {
@@ -124,13 +124,17 @@ TEST(FileBrowser, ListsFoldersFirstThenWhatTheViewerOpens) {
   std::ofstream(dir / "a.stl") << "";
   std::ofstream(dir / "notes.txt") << "";
   std::ofstream(dir / ".hidden.stl") << "";
+  std::ofstream(dir / "c.nii.gz") << "";  // the registry's two-part extension
+  std::ofstream(dir / "d.json") << "";    // a preset or camera
   const auto openable = list_directory(dir, true);
-  ASSERT_EQ(openable.size(), 3u);
+  ASSERT_EQ(openable.size(), 5u);
   EXPECT_EQ(openable[0].name, "parts");
   EXPECT_TRUE(openable[0].directory);
   EXPECT_EQ(openable[1].name, "a.stl");
   EXPECT_EQ(openable[2].name, "b.STEP");
-  EXPECT_EQ(list_directory(dir, false).size(), 4u);  // notes.txt too, never the hidden file
+  EXPECT_EQ(openable[3].name, "c.nii.gz");
+  EXPECT_EQ(openable[4].name, "d.json");
+  EXPECT_EQ(list_directory(dir, false).size(), 6u);  // notes.txt too, never the hidden file
   EXPECT_THROW((void)list_directory(dir / "missing", true), std::filesystem::filesystem_error);
 }
 

@@ -43,6 +43,9 @@ struct Format {
 // ("not a BREP file: its content is STEP (rename it .step)").
 [[nodiscard]] const Format& identify(const std::filesystem::path& file);
 
+// The registered format of a file's name (".nii.gz" counts as one extension), or null.
+[[nodiscard]] const Format* format_of_file_name(const std::filesystem::path& file);
+
 // The extensions we read, for messages: ".obj, .stl, ...".
 [[nodiscard]] std::string known_extensions();
 

@@ -1,4 +1,4 @@
-#include "box_plot.h"
+#include "cs/report/box_plot.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include <imgui.h>
 
-namespace cs::app {
+namespace cs::report {
 namespace {
 
 struct Rgb {
@@ -138,4 +138,4 @@ BoxPlotImage draw_box_plot(const study::StudyAnalysis& a, int width, int height)
   return c.take();
 }
 
-}  // namespace cs::app
+}  // namespace cs::report

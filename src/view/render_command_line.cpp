@@ -1,4 +1,4 @@
-#include "render_command_line.h"
+#include "cs/view/render_command_line.h"
 
 #include <cstdio>
 

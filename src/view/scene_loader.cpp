@@ -1,4 +1,4 @@
-#include "scene_loader.h"
+#include "cs/view/scene_loader.h"
 
 #include <exception>
 #include <utility>

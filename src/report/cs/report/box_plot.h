@@ -5,7 +5,7 @@
 
 #include <cs/study/study_analysis.h>
 
-namespace cs::app {
+namespace cs::report {
 
 struct BoxPlotImage {
   int width = 0, height = 0;
@@ -15,4 +15,4 @@ struct BoxPlotImage {
 // width >= 320, height >= 240. The axis runs from 0 to the longest time, rounded up.
 [[nodiscard]] BoxPlotImage draw_box_plot(const study::StudyAnalysis& a, int width, int height);
 
-}  // namespace cs::app
+}  // namespace cs::report

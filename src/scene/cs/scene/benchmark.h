@@ -1,0 +1,31 @@
+#pragma once
+// `cycleshade bench`'s work: the paper's timing scenarios (spec section 5) rendered on one
+// backend in each shading mode, as records (io::BenchRecord; docs/benchmarks.md).
+#include <string>
+#include <vector>
+
+#include <cs/io/bench_report.h>
+#include <cs/render/renderer.h>
+
+#include "cs/scene/reporter.h"
+
+namespace cs::scene {
+
+struct BenchRequest {
+  std::vector<std::string> scenarios{"quad", "car"};  // of benchmark_scenarios()
+  int width = 1400, height = 1100;
+  int frames = 0;  // timed frames a row; 0: about two seconds' worth, at least 3
+  int warmup = 2;  // untimed frames first
+  long long big_triangles = 10'000'000;
+  int volume_samples = 256;  // the iso and dvr scenarios' samples an axis
+};
+
+// quad, car, big, iso, dvr.
+[[nodiscard]] const std::vector<std::string>& benchmark_scenarios();
+
+// One record a scenario and mode, in order; each row's line and what is being built go to
+// `reporter` as status lines. Throws std::invalid_argument naming a bad value.
+[[nodiscard]] std::vector<io::BenchRecord> run_benchmark(const BenchRequest& request, render::Renderer& renderer,
+                                                         Reporter& reporter);
+
+}  // namespace cs::scene
