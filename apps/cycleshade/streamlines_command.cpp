@@ -12,7 +12,8 @@
 #include <cs/flow/integrate.h>
 #include <cs/io/atomic_write.h>
 #include <cs/io/line_export.h>
-#include <cs/io/mesh_import.h>
+
+#include <cs/scene/scene_request.h>
 
 #include "cli_options.h"
 #include "terminal_reporter.h"
@@ -41,7 +42,9 @@ void run_streamlines(const StreamlineOptions& o) {
     lines = flow.trace(*field, reporter);
   } else {
     io::ensure_not_same_file(output, o.surface);
-    lines = flow.trace_on_surface(*field, io::import_meshes(o.surface, {}), reporter);
+    scene::SceneRequest surface;  // read as render reads a MODEL: any mesh or CAD file
+    surface.model = o.surface;
+    lines = flow.trace_on_surface(*field, scene::load_scene(surface, reporter).meshes, reporter);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (ext == ".csv") io::write_lines_csv(output, lines);
