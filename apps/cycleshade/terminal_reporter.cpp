@@ -11,6 +11,7 @@ TerminalReporter::TerminalReporter(std::string program, bool verbose)
 
 void TerminalReporter::message(scene::Level level, const std::string& line) {
   const std::lock_guard lock(mutex_);
+  if (line_open_) std::fputc('\n', stderr), line_open_ = false;  // not onto a "\rtracing 45%" line
   switch (level) {
     case scene::Level::Warning: std::fprintf(stderr, "%s: warning: %s\n", program_.c_str(), line.c_str()); break;
     case scene::Level::Note: std::fprintf(stderr, "%s: note: %s\n", program_.c_str(), line.c_str()); break;
@@ -24,11 +25,12 @@ void TerminalReporter::progress(const std::string& what, double fraction) {
   if (!watched_) return;
   const int percent = static_cast<int>(fraction * 100);
   const std::lock_guard lock(mutex_);
-  if (what == label_ && percent / 5 == last_percent_ / 5 && percent < 100) return;
-  if (what == label_ && last_percent_ >= 100 && percent >= 100) return;
+  // Worker threads report out of order: within one `what` the percentage only grows.
+  if (what == label_ && (percent <= last_percent_ || (percent / 5 == last_percent_ / 5 && percent < 100))) return;
   label_ = what;
   last_percent_ = percent;
   std::fprintf(stderr, "\r%s %3d%%%s", what.c_str(), percent, percent >= 100 ? "\n" : "");
+  line_open_ = percent < 100;
 }
 
 }  // namespace cs::app

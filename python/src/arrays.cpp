@@ -8,14 +8,20 @@
 
 namespace cs::py {
 
-Doubles rows(const py::handle& a, const char* name, py::ssize_t k) {
+Doubles doubles_of(const py::handle& a, const std::string& expected) {
   Doubles d;
   try {
     d = Doubles::ensure(a);
   } catch (const py::error_already_set&) {
-    throw py::value_error(std::string(name) + ": expected an array of numbers");
+    throw py::value_error(expected);
   }
-  if (!d || d.ndim() != 2 || d.shape(1) != k)
+  if (!d) throw py::value_error(expected);
+  return d;
+}
+
+Doubles rows(const py::handle& a, const char* name, py::ssize_t k) {
+  const Doubles d = doubles_of(a, std::string(name) + ": expected an array of numbers");
+  if (d.ndim() != 2 || d.shape(1) != k)
     throw py::value_error(std::string(name) + ": expected an (N, " + std::to_string(k) + ") array");
   return d;
 }

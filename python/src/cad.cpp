@@ -14,7 +14,7 @@ void bind_cad(py::module_& m) {
       "_continuity",
       [](const std::string& path, const py::dict& kwargs) {
         scene::SceneRequest r;
-        apply_keywords(r, kwargs, {}, "continuity");
+        apply_keywords(r, kwargs, {}, "continuity", {scene::Group::Continuity});
         scene::ContinuityReport report;
         Worker worker;
         run_watched(worker, py::none(), [&](scene::Reporter& reporter) { report = scene::continuity_report(path, r.cad, reporter); });

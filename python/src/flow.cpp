@@ -28,13 +28,8 @@ struct Line {
 };
 
 Field grid_field(const py::handle& array, const py::handle& spacing, const py::handle& origin, const std::string& name) {
-  Doubles a;
-  try {
-    a = Doubles::ensure(array);
-  } catch (const py::error_already_set&) {
-    throw py::value_error("grid_field: expected an (nx, ny, nz, 3) array of numbers");
-  }
-  if (!a || a.ndim() != 4 || a.shape(3) != 3) throw py::value_error("grid_field: expected an (nx, ny, nz, 3) array");
+  const Doubles a = doubles_of(array, "grid_field: expected an (nx, ny, nz, 3) array of numbers");
+  if (a.ndim() != 4 || a.shape(3) != 3) throw py::value_error("grid_field: expected an (nx, ny, nz, 3) array");
   const glm::ivec3 dims(static_cast<int>(a.shape(0)), static_cast<int>(a.shape(1)), static_cast<int>(a.shape(2)));
   if (dims.x < 2 || dims.y < 2 || dims.z < 2) throw py::value_error("grid_field: at least 2 samples an axis");
   const flow::Vec3 s = vec3_of(spacing, "spacing"), o = vec3_of(origin, "origin");
@@ -55,7 +50,7 @@ Field grid_field(const py::handle& array, const py::handle& spacing, const py::h
 
 Field named_field(const std::string& name, const py::dict& kwargs) {
   scene::SceneRequest r;
-  apply_keywords(r, kwargs, {}, "field");
+  apply_keywords(r, kwargs, {}, "field", {scene::Group::Flow});
   Field f;
   Worker worker;
   run_watched(worker, py::none(), [&](scene::Reporter& reporter) { f.field = r.flow.field(name, reporter); });
@@ -64,10 +59,10 @@ Field named_field(const std::string& name, const py::dict& kwargs) {
 
 std::vector<Line> trace(const Field& field, const py::handle& seeds, const py::dict& kwargs, const py::object& progress) {
   scene::SceneRequest r;
-  apply_keywords(r, kwargs, {}, "streamlines");
+  apply_keywords(r, kwargs, {}, "streamlines", {scene::Group::Flow, scene::Group::Study});
+  if (r.seed >= 0) r.flow.seed = r.seed;  // seed= is the table's --seed (render's too)
   if (!seeds.is_none()) {
-      const Doubles s = Doubles::ensure(seeds);
-    if (!s || s.ndim() != 2 || s.shape(1) != 3) throw py::value_error("seeds: expected a (K, 3) array");
+    const Doubles s = rows(seeds, "seeds", 3);
     const auto ss = s.unchecked<2>();
     for (py::ssize_t i = 0; i < ss.shape(0); ++i) r.flow.seed_points.emplace_back(ss(i, 0), ss(i, 1), ss(i, 2));
     if (r.flow.seed_points.empty()) throw py::value_error("seeds: no seed points");

@@ -3,16 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <type_traits>
+
+#include <cs/scene/values.h>
 
 namespace cs::py {
 namespace {
-
-std::string exact(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
 
 [[noreturn]] void bad(const std::string& key, const std::string& what) {
   throw py::value_error(key + "=: " + what);
@@ -34,7 +31,7 @@ std::string joined(const std::string& key, const py::handle& value, const char* 
       bad(key, "expected numbers");
     }
     if (whole && (v != std::floor(v) || !std::isfinite(v))) bad(key, "expected whole numbers");
-    out += (i ? sep : "") + (whole ? std::to_string(static_cast<long long>(v)) : exact(v));
+    out += (i ? sep : "") + (whole ? std::to_string(static_cast<long long>(v)) : scene::exact_number(v));
   }
   return out;
 }
@@ -77,12 +74,18 @@ void set(const scene::Option& o, scene::SceneRequest& r, const std::string& key,
           *field = value.cast<double>();
         } else {
           if (py::isinstance<py::bool_>(value) || !py::hasattr(value, "__index__")) bad(key, "expected a whole number");
-          const long long v = value.cast<long long>();
+          long long v = 0;
+          try {
+            v = value.cast<long long>();
+          } catch (const py::cast_error&) {
+            bad(key, "out of range");
+          }
           if constexpr (std::is_unsigned_v<T>) {
             if (v < 0) bad(key, "expected a whole number of 0 or more");
+          } else {
+            if (v < static_cast<long long>(std::numeric_limits<T>::min())) bad(key, "out of range");
           }
-          if (v < static_cast<long long>(std::numeric_limits<T>::min()) ||
-              static_cast<unsigned long long>(v) > static_cast<unsigned long long>(std::numeric_limits<T>::max()))
+          if (v > 0 && static_cast<unsigned long long>(v) > static_cast<unsigned long long>(std::numeric_limits<T>::max()))
             bad(key, "out of range");
           *field = static_cast<T>(v);
         }
@@ -92,16 +95,41 @@ void set(const scene::Option& o, scene::SceneRequest& r, const std::string& key,
 
 }  // namespace
 
+const std::vector<scene::Group>& all_groups() {
+  using G = scene::Group;
+  static const std::vector<G> groups{G::Scene, G::Camera, G::Render,     G::Shading, G::Cad,
+                                     G::Continuity, G::Curves, G::Flow, G::Volume, G::Study};
+  return groups;
+}
+
+const std::vector<scene::Group>& view_groups() {
+  using G = scene::Group;
+  static const std::vector<G> groups{G::Camera, G::Render, G::Shading, G::Curves};
+  return groups;
+}
+
+namespace {
+// What load() fixes in a Scene's geometry even among the Curves group: the lines' colours.
+bool shapes_geometry(const std::string& key) {
+  return key == "colour_by" || key == "colour_map" || key == "colour_range";
+}
+}  // namespace
+
 void apply_keywords(scene::SceneRequest& request, const py::dict& kwargs, const std::vector<std::string>& skip,
-                    const char* function) {
+                    const char* function, const std::vector<scene::Group>& groups, const std::string& why) {
   for (const auto& [k, value] : kwargs) {
     const std::string key = py::str(k).cast<std::string>();
     if (std::find(skip.begin(), skip.end(), key) != skip.end()) continue;
     const scene::Option* o = scene::find_option(key);
-    if (!o || o->flag == "MODEL" || key.starts_with("-")) {
+    if (!o || o->flag == "MODEL" || key.starts_with("-") || o->group == scene::Group::Output ||
+        key == "save_preset") {
       throw py::type_error(std::string(function) + "() got an unexpected keyword argument '" + key +
                            "' (the keywords are the command line's options: cycleshade render --help)");
     }
+    const bool taken = std::find(groups.begin(), groups.end(), o->group) != groups.end() &&
+                       !(why.size() && shapes_geometry(key));
+    if (!taken)
+      throw py::value_error(key + "= is not an option of " + function + "()" + (why.empty() ? "" : ": " + why));
     set(*o, request, key, value);
   }
 }

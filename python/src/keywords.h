@@ -14,10 +14,16 @@
 namespace cs::py {
 namespace py = pybind11;
 
-// Sets every keyword of `kwargs` but those named in `skip`; an unknown keyword raises
-// TypeError naming it, a value of the wrong shape ValueError naming the keyword.
+// Sets every keyword of `kwargs` but those named in `skip`. An unknown keyword raises
+// TypeError naming it; an option of a group `function` does not take raises ValueError
+// saying where it belongs (`why`, e.g. "give it to load()"); a value of the wrong shape
+// ValueError naming the keyword.
 void apply_keywords(scene::SceneRequest& request, const py::dict& kwargs, const std::vector<std::string>& skip,
-                    const char* function);
+                    const char* function, const std::vector<scene::Group>& groups, const std::string& why = "");
+
+// The groups of the functions that take them.
+[[nodiscard]] const std::vector<scene::Group>& all_groups();   // load(), builtin(): every option but --aov
+[[nodiscard]] const std::vector<scene::Group>& view_groups();  // render(Scene): camera, render, shading, curves' looks
 
 // Keywords accepted by the functions that take the table's options, for docstrings.
 [[nodiscard]] std::string keyword_list(const std::vector<scene::Group>& groups);

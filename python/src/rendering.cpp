@@ -2,6 +2,7 @@
 // render() calls; render() takes the command line's options as keywords.
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <memory>
 
 #include <cs/io/preset_json.h>
@@ -19,18 +20,26 @@ namespace {
 class Renderer {
  public:
   explicit Renderer(const std::string& backend) {
+    const std::vector<std::string> names = render::backend_names();
+    if (std::find(names.begin(), names.end(), backend) == names.end())
+      throw py::value_error("unknown backend '" + backend + "' (" + scene::join(names) + ")");
     worker_ = std::make_unique<Worker>();
     // Made on the worker: a GL context belongs to the thread that made it current.
-    run_watched(*worker_, py::none(), [&](scene::Reporter&) {
-      renderer_ = render::make_renderer(backend, &note_);
-      backend_ = renderer_->backend();
-      device_ = renderer_->device();  // asked on the context's own thread
-    });
+    try {
+      run_watched(*worker_, py::none(), [&](scene::Reporter&) {
+        renderer_ = render::make_renderer(backend, &note_);
+        backend_ = renderer_->backend();
+        device_ = renderer_->device();  // asked on the context's own thread
+      });
+    } catch (...) {  // Ctrl-C while the context was made: it goes on its own thread
+      worker_->submit([this] { renderer_.reset(); }).wait();
+      throw;
+    }
   }
   ~Renderer() {
     // The renderer (and its context) goes on the thread it was made on.
     auto done = worker_->submit([this] {
-      renderer_->keep_uploaded(nullptr);
+      if (renderer_) renderer_->keep_uploaded(nullptr);
       renderer_.reset();
     });
     done.wait();
@@ -44,12 +53,28 @@ class Renderer {
   [[nodiscard]] std::size_t uploads() const { return renderer_->scene_uploads(); }
 
   render::Frame render(const py::object& model, const py::dict& kwargs) {
-    scene::SceneRequest request;
-    apply_keywords(request, kwargs, {"aovs", "shading", "progress"}, "render");
+    const bool given_scene = !model.is_none() && py::isinstance<Scene>(model);
+    // A Scene's own options (exact_normals=, flat= as load() was given them) go on; the
+    // keywords add to them. What made its geometry is done with.
+    scene::SceneRequest request = given_scene ? model.cast<const Scene&>().request : scene::SceneRequest{};
+    if (given_scene) {
+      request.model.clear(), request.scene.clear(), request.field.clear(), request.volume_file.clear();
+      request.surface_vectors.clear();
+    }
+    if (given_scene)
+      apply_keywords(request, kwargs, {"aovs", "shading", "progress"}, "render", view_groups(),
+                     "it shapes the Scene: give it to load() (or render a file path)");
+    else
+      apply_keywords(request, kwargs, {"aovs", "shading", "progress"}, "render", all_groups());
     if (kwargs.contains("aovs")) {
       if (py::isinstance<py::str>(kwargs["aovs"])) throw py::value_error("aovs=: expected a list of names, such as ['s_c']");
-      for (const std::string& name : kwargs["aovs"].cast<std::vector<std::string>>())
-        request.aov_list += (request.aov_list.empty() ? "" : ",") + name;
+      std::vector<std::string> names;
+      try {
+        names = kwargs["aovs"].cast<std::vector<std::string>>();
+      } catch (const py::cast_error&) {
+        throw py::value_error("aovs=: expected a list of names, such as ['s_c']");
+      }
+      for (const std::string& name : names) request.aov_list += (request.aov_list.empty() ? "" : ",") + name;
     }
     std::optional<core::ShadingParams> shading;
     if (kwargs.contains("shading") && !kwargs["shading"].is_none()) {
@@ -59,12 +84,8 @@ class Renderer {
     const py::object progress = kwargs.contains("progress") ? py::object(kwargs["progress"]) : py::none();
 
     std::shared_ptr<const geom::Scene> scene;
-    if (!model.is_none() && py::isinstance<Scene>(model)) {
-      const Scene& given = model.cast<const Scene&>();
-      scene = given.scene;
-      // The scene's own options (its CAD tolerances, its crease) stay with it; the
-      // keywords set the view and the shading.
-      if (!request.model.empty() || !request.scene.empty()) throw py::value_error("give a Scene or scene=, not both");
+    if (given_scene) {
+      scene = model.cast<const Scene&>().scene;
     } else if (!model.is_none()) {
       request.model = py::str(py::hasattr(model, "__fspath__") ? model.attr("__fspath__")() : model).cast<std::string>();
     }

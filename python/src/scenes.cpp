@@ -97,7 +97,8 @@ Scene volume(const py::handle& array, const py::handle& spacing, const py::handl
   to_world = glm::scale(to_world, s);
   auto vol = std::make_shared<geom::ScalarVolume>(dims, std::move(values), to_world, name);
   scene::SceneRequest request;
-  apply_keywords(request, kwargs, {}, "volume");
+  apply_keywords(request, kwargs, {}, "volume",
+                 {scene::Group::Volume, scene::Group::Camera, scene::Group::Render, scene::Group::Shading});
   geom::Scene out;
   out.name = name;
   request.volume.add_to_scene(out, std::move(vol), scene::silent());
@@ -109,7 +110,8 @@ Scene curves(const py::list& lines) {
   s.name = "curves";
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const py::object line = py::hasattr(lines[i], "points") ? lines[i].attr("points") : py::object(lines[i]);
-    const auto p = rows(line, ("curves[" + std::to_string(i) + "]").c_str(), 3).unchecked<2>();
+    const Doubles points = rows(line, ("curves[" + std::to_string(i) + "]").c_str(), 3);
+    const auto p = points.unchecked<2>();
     if (p.shape(0) < 2) continue;  // a line that ended at its seed draws nothing
     std::vector<geom::Vec3>& c = s.curves.emplace_back();
     for (py::ssize_t k = 0; k < p.shape(0); ++k) {
@@ -146,17 +148,19 @@ Scene combined(const Scene& a, const Scene& b) {
   return framed(std::move(s), a.request, a.scene->camera.up);
 }
 
+std::size_t triangles(const Scene& s) {
+  std::size_t n = 0;
+  for (const auto& mesh : s.scene->meshes) n += mesh.triangle_count();
+  return n;
+}
+
 }  // namespace
 
 void bind_scenes(py::module_& m) {
   py::class_<Scene>(m, "Scene", "What render() draws: surfaces, meshes, CAD edges, curves and volumes.")
       .def_property_readonly("name", [](const Scene& s) { return s.scene->name; })
-      .def_property_readonly("triangles",
-                             [](const Scene& s) {
-                               std::size_t n = 0;
-                               for (const auto& mesh : s.scene->meshes) n += mesh.triangle_count();
-                               return n;
-                             })
+      .def_property_readonly("triangles", &triangles)
+      .def_property_readonly("surfaces", [](const Scene& s) { return s.scene->surfaces.size(); })
       .def_property_readonly("curves", [](const Scene& s) { return s.scene->curves.size(); })
       .def_property_readonly("bounds",
                              [](const Scene& s) {
@@ -175,17 +179,15 @@ void bind_scenes(py::module_& m) {
                              })
       .def("__add__", &combined)
       .def("__repr__", [](const Scene& s) {
-        std::size_t n = 0;
-        for (const auto& mesh : s.scene->meshes) n += mesh.triangle_count();
         return "<cycleshade.Scene '" + s.scene->name + "': " + std::to_string(s.scene->surfaces.size()) + " surfaces, " +
-               std::to_string(n) + " triangles, " + std::to_string(s.scene->curves.size()) + " curves, " +
+               std::to_string(triangles(s)) + " triangles, " + std::to_string(s.scene->curves.size()) + " curves, " +
                std::to_string(s.scene->volumes.size()) + " volumes>";
       });
   m.def(
       "_load",
       [](const std::string& path, const py::dict& kwargs, const py::object& progress) {
         scene::SceneRequest r;
-        apply_keywords(r, kwargs, {}, "load");
+        apply_keywords(r, kwargs, {}, "load", all_groups());
         r.model = path;
         return load(r, progress);
       },
@@ -194,7 +196,7 @@ void bind_scenes(py::module_& m) {
       "_builtin",
       [](const std::string& name, const py::dict& kwargs) {
         scene::SceneRequest r;
-        apply_keywords(r, kwargs, {}, "builtin");
+        apply_keywords(r, kwargs, {}, "builtin", all_groups());
         r.scene = name;
         return load(r, py::none());
       },

@@ -11,6 +11,7 @@
 #include <cs/core/presets.h>
 #include <cs/core/shading_model.h>
 #include <cs/io/preset_json.h>
+#include <cs/scene/values.h>
 
 #include "arrays.h"
 #include "bindings.h"
@@ -28,19 +29,11 @@ core::ShadingParams parse(const std::string& json) {
 
 std::string preset_json(const std::string& name) {
   if (auto p = core::preset(name)) return io::preset_to_json(*p);
-  std::string names;
-  for (const auto& n : core::preset_names()) names += (names.empty() ? "" : ", ") + n;
-  throw py::value_error("unknown preset '" + name + "' (" + names + ")");
+  throw py::value_error("unknown preset '" + name + "' (" + scene::join(core::preset_names()) + ")");
 }
 
 Doubles vectors(const py::handle& a, const char* name, py::ssize_t n) {
-  Doubles d;
-  try {
-    d = Doubles::ensure(a);
-  } catch (const py::error_already_set&) {
-    throw py::value_error(std::string(name) + ": expected an (N, 3) array of numbers");
-  }
-  if (!d) throw py::value_error(std::string(name) + ": expected an (N, 3) array of numbers");
+  const Doubles d = doubles_of(a, std::string(name) + ": expected an (N, 3) array of numbers");
   if (d.ndim() == 1 && d.shape(0) == 3) {  // one vector for every point
     Doubles all({n, py::ssize_t{3}});
     for (py::ssize_t i = 0; i < n; ++i)
@@ -63,8 +56,17 @@ core::Vec3 unit(const Rows& a, py::ssize_t i, const char* name) {
 
 py::tuple shade(const py::handle& normals, const py::handle& views, const py::handle& lights, const std::string& shading,
                 const py::handle& ups, const std::string& eval) {
-  const Doubles n = vectors(normals, "normals", -1);
-  const py::ssize_t count = n.shape(0);
+  // N points: from the first argument given as (N, 3) rows; one point where all are one vector.
+  py::ssize_t count = 1;
+  for (const py::handle& h : {normals, views, lights, ups}) {
+    if (h.is_none()) continue;
+    const Doubles d = doubles_of(h, "expected (N, 3) arrays or 3-vectors");
+    if (d.ndim() == 2) {
+      count = d.shape(0);
+      break;
+    }
+  }
+  const Doubles n = vectors(normals, "normals", count);
   const Doubles v = vectors(views, "views", count), l = vectors(lights, "lights", count);
   const Doubles u = vectors(ups.is_none() ? py::cast(std::vector<double>{0, 1, 0}) : ups, "ups", count);
   if (eval != "direct" && eval != "lut") throw py::value_error("eval: expected direct or lut, got '" + eval + "'");

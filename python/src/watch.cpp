@@ -48,6 +48,8 @@ void Watch::message(scene::Level level, const std::string& line) {
 
 void Watch::progress(const std::string& what, double fraction) {
   const std::lock_guard lock(mutex_);
+  // Worker threads finish out of order: the fraction done only grows within one `what`.
+  if (what == what_ && fraction < fraction_) return;
   what_ = what;
   fraction_ = fraction;
 }

@@ -2,6 +2,9 @@
 --json`; a part with exact normals renders as the command line renders it."""
 import json
 
+import numpy as np
+import pytest
+
 import cycleshade as cs
 from conftest import cycleshade
 
@@ -26,3 +29,18 @@ def test_a_part_with_exact_normals_renders_as_the_cli(out):
     frame = cs.render(part, exact_normals=True, size=(64, 64), backend="cpu")
     frame.save(out / "py.png")
     assert (out / "py.png").read_bytes() == (out / "cli.png").read_bytes()
+    # Said to load(), exact normals stay with the Scene.
+    loaded_so = cs.load(BOTTLE, deflection=2, exact_normals=True)
+    cs.render(loaded_so, size=(64, 64), backend="cpu").save(out / "loaded.png")
+    assert (out / "loaded.png").read_bytes() == (out / "cli.png").read_bytes()
+    coarse = cs.render(cs.load(BOTTLE, deflection=2), size=(64, 64), backend="cpu")
+    assert not np.array_equal(coarse.image, frame.image), "exact normals change the coarse part's picture"
+
+
+def test_a_scene_and_a_scene_keyword_exclude_each_other():
+    with pytest.raises(ValueError, match="scene= is not an option of render.*give it to load"):
+        cs.render(cs.builtin("sphere"), scene="torus")
+    with pytest.raises(ValueError, match="edges= .*give it to load"):
+        cs.render(cs.load(BOTTLE, deflection=2), edges="continuity")
+    with pytest.raises(ValueError, match="preset= is not an option of continuity"):
+        cs.continuity(BOTTLE, preset="kinks")

@@ -50,8 +50,12 @@ def test_pathlines_of_a_steady_field_note_that_they_are_streamlines():
 
 def test_lines_draw_as_curves():
     lines = cs.streamlines("abc", random=30, seed=3)
+    assert [len(l) for l in cs.streamlines("abc", random=30, seed=3)] == [len(l) for l in lines]
+    assert [len(l) for l in cs.streamlines("abc", random=30, seed=4)] != [len(l) for l in lines], "seed= draws the seeds"
     scene = cs.curves(lines)
     assert scene.curves == sum(len(l) > 1 for l in lines)
+    as_float32 = cs.curves([l.points.astype(np.float32) for l in lines])  # converted, not viewed
+    assert np.allclose(as_float32.bounds, scene.bounds, atol=1e-5)
     frame = cs.render(scene, size=(48, 36), backend="cpu")
     assert frame.image.std() > 5
 

@@ -107,9 +107,13 @@ def test_a_renderer_uploads_a_scene_once_for_a_turntable():
 
 def test_scenes_combine():
     vertices, triangles = torus_mesh()
-    both = cs.mesh(vertices, triangles) + cs.builtin("sphere")
-    assert both.triangles == len(triangles)
+    torus = cs.mesh(vertices + [4, 0, 0], triangles)  # beside the unit sphere, not around it
+    both = torus + cs.builtin("sphere")
+    assert both.triangles == len(triangles) and both.surfaces == 1
     lo, hi = both.bounds
-    assert lo[0] == pytest.approx(-1.4) and hi[0] == pytest.approx(1.4)
-    frame = cs.render(both, size=(32, 24), backend="cpu")
-    assert frame.image.std() > 5
+    assert lo[0] == pytest.approx(-1) and hi[0] == pytest.approx(5.4)
+    view = dict(size=(64, 32), eye=(2, -9, 0), target=(2, 0, 0), up=(0, 0, 1), backend="cpu")
+    image = cs.render(both, **view).image
+    left, right = image[:, :32].std(), image[:, 32:].std()
+    assert left > 5 and right > 5, "the sphere on the left, the torus on the right"
+    assert np.array_equal(cs.render(torus, **view).image[:, 40:], image[:, 40:])

@@ -46,12 +46,19 @@ def test_progress_is_reported_on_the_calling_thread():
     assert seen[-1][1] == 1.0
 
 
-def test_an_exception_from_the_progress_callback_cancels():
-    def stop(what, fraction):
-        raise KeyboardInterrupt("stop")
+class Stop(Exception):
+    pass
 
-    with pytest.raises(KeyboardInterrupt):
-        cs.render(scene="torus", size=(400, 300), spp=64, backend="cpu", progress=stop)
+
+def test_an_exception_from_the_progress_callback_cancels_at_once():
+    # The render would take a minute; the callback's own exception ends it at the first report.
+    def stop(what, fraction):
+        stop.at = time.monotonic()
+        raise Stop()
+
+    with pytest.raises(Stop):
+        cs.render(scene="torus", size=(1600, 1200), spp=64, backend="cpu", progress=stop)
+    assert time.monotonic() - stop.at < 1.0
 
 
 def test_ctrl_c_cancels_a_render_within_a_second():
@@ -67,11 +74,15 @@ def test_ctrl_c_cancels_a_render_within_a_second():
     assert time.monotonic() - press.at < 1.0
 
 
-def test_ctrl_c_cancels_a_trace():
+def test_ctrl_c_cancels_a_trace_within_a_second():
+    # Half a million streamlines take half a minute; SIGINT after 0.5 s, once tracing runs
+    # (setting up the lines of a few million seeds takes a second of its own, not cancelled).
     def press():
-        time.sleep(0.3)
+        time.sleep(0.5)
+        press.at = time.monotonic()
         os.kill(os.getpid(), signal.SIGINT)
 
     threading.Thread(target=press).start()
     with pytest.raises(KeyboardInterrupt):
-        cs.streamlines("abc", random=2_000_000, max_steps=100000)
+        cs.streamlines("abc", random=500_000)
+    assert time.monotonic() - press.at < 1.0

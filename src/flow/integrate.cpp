@@ -265,15 +265,20 @@ ProgressCounter::ProgressCounter(std::size_t total, std::function<void(double)> 
 void ProgressCounter::add(std::size_t n) {
   if (!report_ || total_ == 0) return;
   const std::size_t before = done_.fetch_add(n), after = before + n;
-  if (100 * after / total_ != 100 * before / total_) report_(static_cast<double>(after) / static_cast<double>(total_));
+  // Each new tenth of a percent: often enough that a report that throws (a cancelled trace)
+  // stops two million lines within a fraction of a second.
+  if (1000 * after / total_ != 1000 * before / total_)
+    report_(static_cast<double>(after) / static_cast<double>(total_));
 }
 
 std::vector<FieldLine> trace_all(const VectorField& field, const std::vector<Vec3>& seeds, const IntegrationOptions& o) {
   std::vector<FieldLine> lines(seeds.size());
   ProgressCounter progress(seeds.size(), o.progress);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, seeds.size()), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t i = r.begin(); i < r.end(); ++i) lines[i] = trace(field, seeds[i], o);
-    progress.add(r.size());
+    for (std::size_t i = r.begin(); i < r.end(); ++i) {
+      lines[i] = trace(field, seeds[i], o);
+      progress.add(1);  // per line: a range can be minutes of lines
+    }
   });
   return lines;
 }
@@ -308,8 +313,8 @@ std::vector<FieldLine> streaklines(const VectorField& field, const std::vector<V
         line.points.push_back(at);
         line.times.push_back(release);
       }
+      progress.add(1);
     }
-    progress.add(r.size());
   });
   return lines;
 }

@@ -330,8 +330,10 @@ std::vector<FieldLine> trace_all_on_surface(const SurfaceField& f, const std::ve
   std::vector<FieldLine> lines(seeds.size());
   ProgressCounter progress(seeds.size(), o.progress);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, seeds.size()), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t i = r.begin(); i != r.end(); ++i) lines[i] = trace_on_surface(f, seeds[i], o);
-    progress.add(r.size());
+    for (std::size_t i = r.begin(); i != r.end(); ++i) {
+      lines[i] = trace_on_surface(f, seeds[i], o);
+      progress.add(1);
+    }
   });
   return lines;
 }

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <map>
 #include <memory>
+#include <mutex>
 
 #include <nifti2_io.h>
 
@@ -27,10 +28,12 @@ bool is_nifti(const fs::path& file) {
   return name.ends_with(".nii") || name.ends_with(".nii.gz");
 }
 
-// Sends stderr to /dev/null while it lives (the calling thread reads; nothing else prints).
+// Sends stderr to /dev/null while it lives. File descriptor 2 is the process's: two loads
+// on two threads (the viewer's worker, Python's) take turns, so neither restores the
+// other's /dev/null as the "saved" stderr.
 class QuietStderr {
  public:
-  QuietStderr() : saved_(::dup(STDERR_FILENO)) {
+  QuietStderr() : lock_(mutex()), saved_(::dup(STDERR_FILENO)) {
     std::fflush(stderr);
     const int null = ::open("/dev/null", O_WRONLY);
     if (null >= 0) {
@@ -49,6 +52,11 @@ class QuietStderr {
   QuietStderr& operator=(const QuietStderr&) = delete;
 
  private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  std::lock_guard<std::mutex> lock_;
   int saved_;
 };
 

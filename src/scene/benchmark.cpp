@@ -9,6 +9,7 @@
 #include <cs/geom/benchmark_scenes.h>
 
 #include "cs/scene/values.h"
+#include "cs/scene/volume_request.h"
 
 namespace cs::scene {
 namespace {
@@ -45,7 +46,7 @@ std::vector<io::BenchRecord> run_benchmark(const BenchRequest& o, render::Render
     throw std::invalid_argument("--size: 1 to 16384 pixels a side");
   if (o.frames < 0 || o.frames > 100000) throw std::invalid_argument("--frames: must be 0 (automatic) to 100000");
   if (o.warmup < 0 || o.warmup > 1000) throw std::invalid_argument("--warmup: must be 0 to 1000");
-  if (o.volume_samples < 2 || o.volume_samples > 1024) throw std::invalid_argument("--volume-samples: 2 to 1024");
+  VolumeRequest::check_samples(o.volume_samples);
   if (o.big_triangles < 2 || o.big_triangles > 200'000'000)
     throw std::invalid_argument("--big-triangles: must be between 2 and 200000000");
   const auto& known = benchmark_scenarios();

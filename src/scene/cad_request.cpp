@@ -6,6 +6,8 @@
 #include <stdexcept>
 
 #include <cs/io/io_error.h>
+
+#include "cs/scene/formats.h"
 #if CS_HAVE_CAD
 #include <cs/cad/cad_model.h>
 #endif
@@ -77,6 +79,7 @@ geom::Scene load_cad_scene(const std::string& file, const CadRequest& o, bool ed
 
 ContinuityReport continuity_report(const std::string& file, const CadRequest& o, Reporter& reporter) {
   const cad::ContinuityOptions options = continuity_options(o);
+  if (identify(file).reader != Reader::Cad) throw io::IoError(file, "not a CAD file (continuity takes STEP, IGES or BREP parts)");
   const cad::CadModel model = cad::CadModel::read(file);
   warn(reporter, file, model.warnings());
   ContinuityReport r;

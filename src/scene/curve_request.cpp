@@ -51,7 +51,7 @@ std::vector<std::vector<core::Rgb>> CurveRequest::colours(const std::vector<flow
   }
   if (!(hi > lo)) hi = lo + 1;  // a constant: the lowest colour
   reporter.message(Level::Note, colour_map + " " + colour_by + " from " + format_number(lo) + " (map's start) to " +
-                                    format_number(hi) + " (end)");
+                                    format_number(hi) + " (end; --colour-range sets them)");
   std::vector<std::vector<core::Rgb>> out;
   for (const auto& v : values) {
     auto& c = out.emplace_back();

@@ -189,6 +189,7 @@ std::vector<flow::FieldLine> FlowRequest::trace(const flow::VectorField& field, 
 std::vector<flow::FieldLine> FlowRequest::trace_on_surface(const flow::VectorField& field,
                                                            const std::vector<geom::TriangleMesh>& meshes,
                                                            Reporter& reporter) const {
+  if (meshes.empty()) throw std::invalid_argument("lines on a surface need a model with triangles (a mesh or CAD file)");
   auto merged = std::make_shared<geom::TriangleMesh>();
   for (const geom::TriangleMesh& m : meshes) {
     const auto base = static_cast<std::uint32_t>(merged->positions.size());

@@ -16,31 +16,32 @@ std::vector<Format> make_registry() {
   return {
       // Meshes through assimp. PLY, binary glTF and 3MF (a zip) begin with their magic;
       // STL (binary STL has none), OBJ, OFF and the rest are told by their extension.
-      {"PLY", R::Mesh, {".ply"}, {"ply\n", "ply\r\n"}},
+      {"PLY", R::Mesh, {".ply"}, {{"ply\n"}, {"ply\r\n"}}},
       {"binary glTF", R::Mesh, {".glb"}, {"glTF"}},
       {"3MF", R::Mesh, {".3mf"}, {"PK\x03\x04"}},
       {"STL", R::Mesh, {".stl"}, {}},
       {"OBJ", R::Mesh, {".obj"}, {}},
       {"OFF", R::Mesh, {".off"}, {}},
-      {"glTF", R::Mesh, {".gltf"}, {"{"}, 0, true},
-      {"Collada", R::Mesh, {".dae"}, {"<"}, 0, true},
+      {"glTF", R::Mesh, {".gltf"}, {"{"}, true},
+      {"Collada", R::Mesh, {".dae"}, {"<"}, true},
       {"FBX", R::Mesh, {".fbx"}, {}},
       {"3DS", R::Mesh, {".3ds"}, {}},
-      {"X3D", R::Mesh, {".x3d"}, {"<"}, 0, true},
-      {"AMF", R::Mesh, {".amf"}, {"<"}, 0, true},
+      {"X3D", R::Mesh, {".x3d"}, {"<"}, true},
+      {"AMF", R::Mesh, {".amf"}, {"<"}, true},
       // CAD parts through Open CASCADE.
-      {"STEP", R::Cad, {".step", ".stp"}, {"ISO-10303-21;"}, 0, true},
+      {"STEP", R::Cad, {".step", ".stp"}, {"ISO-10303-21;"}, true},
       {"IGES", R::Cad, {".iges", ".igs"}, {}},
-      {"BREP", R::Cad, {".brep", ".brp"}, {"DBRep_DrawableShape", "CASCADE Topology", "Open CASCADE Topology"}, 0, true},
+      {"BREP", R::Cad, {".brep", ".brp"}, {{"DBRep_DrawableShape"}, {"CASCADE Topology"}, {"Open CASCADE Topology"}}, true},
       // VTK: XML files say their type after the magic (checked by their readers); legacy
       // .vtk files say their dataset, which decides their reader (load_scene.cpp).
-      {"VTK PolyData", R::VtkSurface, {".vtp"}, {"<"}, 0, true},
-      {"VTK ImageData", R::Grid, {".vti"}, {"<"}, 0, true},
-      {"VTK unstructured grid", R::Unstructured, {".vtu"}, {"<"}, 0, true},
-      {"legacy VTK", R::Grid, {".vtk"}, {"# vtk DataFile"}, 0, true},
-      {"ParaView collection", R::Collection, {".pvd"}, {"<"}, 0, true},
+      {"VTK PolyData", R::VtkSurface, {".vtp"}, {"<"}, true},
+      {"VTK ImageData", R::Grid, {".vti"}, {"<"}, true},
+      {"VTK unstructured grid", R::Unstructured, {".vtu"}, {"<"}, true},
+      {"legacy VTK", R::Grid, {".vtk"}, {"# vtk DataFile"}, true},
+      {"ParaView collection", R::Collection, {".pvd"}, {"<"}, true},
       {"NRRD", R::Grid, {".nrrd", ".nhdr"}, {"NRRD"}},
-      {"NIfTI", R::Nifti, {".nii"}, {std::string("n+1\0", 4), std::string("ni1\0", 4)}, 344},
+      // NIfTI-1 says "n+1" at byte 344, NIfTI-2 "n+2" at byte 4.
+      {"NIfTI", R::Nifti, {".nii"}, {{std::string("n+1\0", 4), 344}, {std::string("n+2\0", 4), 4}}},
       {"gzipped NIfTI", R::Nifti, {".nii.gz"}, {"\x1f\x8b"}},
   };
 }
@@ -73,20 +74,20 @@ std::string head_of(const fs::path& file, std::size_t bytes) {
 }
 
 bool begins_with(const Format& f, const std::string& head) {
-  if (f.magic.empty()) return false;
-  std::size_t at = f.magic_offset;
-  if (f.text) {
-    if (head.compare(0, 3, "\xef\xbb\xbf") == 0) at = 3;  // a UTF-8 byte order mark
-    while (at < head.size() && std::isspace(static_cast<unsigned char>(head[at]))) ++at;
-  }
-  return std::any_of(f.magic.begin(), f.magic.end(),
-                     [&](const std::string& m) { return head.size() >= at + m.size() && head.compare(at, m.size(), m) == 0; });
+  return std::any_of(f.magic.begin(), f.magic.end(), [&](const Magic& m) {
+    std::size_t at = m.offset;
+    if (f.text) {
+      if (head.compare(0, 3, "\xef\xbb\xbf") == 0) at = 3;  // a UTF-8 byte order mark
+      while (at < head.size() && std::isspace(static_cast<unsigned char>(head[at]))) ++at;
+    }
+    return head.size() >= at + m.bytes.size() && head.compare(at, m.bytes.size(), m.bytes) == 0;
+  });
 }
 
 // Magic that only one format has (not the XML '<' or the JSON '{' many share).
 // (3MF's is any zip archive's.)
 bool distinctive(const Format& f) {
-  return !f.magic.empty() && f.magic.front().size() >= 3 && f.magic.front() != "PK\x03\x04";
+  return !f.magic.empty() && f.magic.front().bytes.size() >= 3 && f.magic.front().bytes != "PK\x03\x04";
 }
 
 }  // namespace
@@ -133,8 +134,9 @@ const Format& identify(const fs::path& file) {
         !(f.magic == "\x1f\x8b" && ext == ".nii.gz"))
       throw io::IoError(file, std::string("not a ") + named->name + " file: it is " + f.name);
   if (!named->magic.empty()) {
-    std::string expected = named->magic.front().substr(0, named->magic.front().find_first_of("\r\n"));
-    bool printable = std::all_of(expected.begin(), expected.end(), [](char c) { return std::isprint(static_cast<unsigned char>(c)); });
+    const std::string& first = named->magic.front().bytes;
+    const std::string expected = first.substr(0, first.find_first_of("\r\n"));
+    const bool printable = named->magic.front().offset == 0 && std::all_of(expected.begin(), expected.end(), [](char c) { return std::isprint(static_cast<unsigned char>(c)); });
     throw io::IoError(file, "not a " + named->name + " file" +
                                 (printable ? " (it does not begin with '" + expected + "')" : std::string(" (its first bytes are not the format's)")));
   }

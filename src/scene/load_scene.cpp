@@ -88,6 +88,8 @@ geom::Scene model_scene(const SceneRequest& o, Reader reader, Reporter& reporter
     import.progress = progress_of(reporter, "reading");
     import.warning = [&](const std::string& w) { reporter.message(Level::Warning, o.model + ": " + w); };
     scene.meshes = io::import_meshes(o.model, import);
+  } else if (reader == Reader::Grid || reader == Reader::Nifti) {
+    throw io::IoError(o.model, "is a volume, not a surface: give it as --volume " + o.model + " beside --field");
   } else {
     throw io::IoError(o.model, "is a vector field, not a surface: draw its lines with --field " + o.model);
   }
@@ -151,13 +153,9 @@ geom::Scene volume_scene(const SceneRequest& o, Reporter& reporter) {
   return scene;
 }
 
-void check_volume_samples(const SceneRequest& o) {
-  if (o.volume.samples < 2 || o.volume.samples > 1024) throw std::invalid_argument("--volume-samples: 2 to 1024");
-}
-
 // An analytic volume drawn by dvr or mip.
 geom::Scene analytic_volume_scene(const SceneRequest& o, Reporter& reporter) {
-  check_volume_samples(o);
+  VolumeRequest::check_samples(o.volume.samples);
   auto v = geom::analytic_volume(o.scene, o.volume.samples);
   if (!v) throw std::invalid_argument("--volume-mode " + o.volume.mode + " needs a volume: a file or --scene " +
                                       join(geom::analytic_volume_names()));
@@ -190,7 +188,7 @@ geom::Scene builtin(const SceneRequest& o) {
   }
   if (o.study_orient) so.study.orientation = core::radians(*o.study_orient);
   so.iso = o.volume.iso;
-  check_volume_samples(o);
+  VolumeRequest::check_samples(o.volume.samples);
   so.volume_samples = o.volume.samples;
   so.gradient = o.volume.gradient_filter();
   auto scene = geom::builtin_scene(name, so);

@@ -202,13 +202,6 @@ std::vector<Option> make_table() {
 
 #undef CS_FIELD
 
-// Shortest text that reads back as the same double.
-std::string exact(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
-
 template <class T>
 T parse_number(const std::string& flag, const std::string& text) {
   T v{};
@@ -245,9 +238,9 @@ std::optional<std::string> value_text(const Option& option, const SceneRequest& 
         using T = std::remove_pointer_t<decltype(p)>;
         if constexpr (std::is_same_v<T, std::string>) return *p;
         else if constexpr (std::is_same_v<T, bool>) return *p ? std::optional<std::string>("") : std::nullopt;
-        else if constexpr (std::is_same_v<T, double>) return exact(*p);
+        else if constexpr (std::is_same_v<T, double>) return exact_number(*p);
         else if constexpr (std::is_same_v<T, std::optional<double>>)
-          return *p ? std::optional<std::string>(exact(**p)) : std::nullopt;
+          return *p ? std::optional<std::string>(exact_number(**p)) : std::nullopt;
         else return std::to_string(*p);
       },
       f);
@@ -258,7 +251,11 @@ void set_from_text(const Option& option, SceneRequest& request, const std::strin
       [&](auto* p) {
         using T = std::remove_pointer_t<decltype(p)>;
         if constexpr (std::is_same_v<T, std::string>) *p = text;
-        else if constexpr (std::is_same_v<T, bool>) *p = true;
+        else if constexpr (std::is_same_v<T, bool>) {
+          if (text != "" && text != "on" && text != "true" && text != "off" && text != "false")
+            throw std::invalid_argument(option.flag + ": a flag takes no value, or on or off, not '" + text + "'");
+          *p = text == "" || text == "on" || text == "true";
+        }
         else if constexpr (std::is_same_v<T, std::optional<double>>) *p = parse_number<double>(option.flag, text);
         else *p = parse_number<T>(option.flag, text);
       },

@@ -5,6 +5,8 @@
 #include <cs/core/presets.h>
 #include <cs/io/preset_json.h>
 
+#include "cs/scene/values.h"
+
 namespace cs::scene {
 
 bool ShadingRequest::preset_is_file() const {
@@ -35,9 +37,8 @@ void set_angle(double& target, const std::optional<double>& degrees) {
 core::ShadingParams ShadingRequest::preset_params() const {
   if (preset_is_file()) return io::read_preset_file(preset);
   if (auto named = core::preset(preset)) return *named;
-  std::string names;
-  for (const auto& n : core::preset_names()) names += (names.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("--preset: unknown preset '" + preset + "' (" + names + ", or a FILE.json)");
+  throw std::invalid_argument("--preset: unknown preset '" + preset + "' (" + join(core::preset_names()) +
+                              ", or a FILE.json)");
 }
 
 core::ShadingParams ShadingRequest::resolve() const { return applied_to(preset_params()); }

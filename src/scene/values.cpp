@@ -3,6 +3,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <vector>
 
@@ -73,5 +74,11 @@ std::string format_number(double x) {
   char b[32];
   std::snprintf(b, sizeof b, "%g", x);
   return b;
+}
+
+std::string exact_number(double x) {
+  char b[32];
+  const auto [end, ec] = std::to_chars(b, b + sizeof b, x);  // the shortest that reads back exactly
+  return ec == std::errc() ? std::string(b, end) : format_number(x);
 }
 }  // namespace cs::scene

@@ -11,6 +11,10 @@
 
 namespace cs::scene {
 
+void VolumeRequest::check_samples(int samples) {
+  if (samples < 2 || samples > 1024) throw std::invalid_argument("--volume-samples: 2 to 1024");
+}
+
 geom::GradientFilter VolumeRequest::gradient_filter() const {
   const auto f = geom::parse_gradient_filter(gradient);
   if (!f) throw std::invalid_argument("--gradient: expected central, central-precomputed or sobel, got '" + gradient + "'");
@@ -40,7 +44,7 @@ void VolumeRequest::add_to_scene(geom::Scene& scene, std::shared_ptr<geom::Scala
                                  Reporter& reporter) const {
   if (mode != "iso" && mode != "dvr" && mode != "mip")
     throw std::invalid_argument("--volume-mode: expected iso, dvr or mip, got '" + mode + "'");
-  if (samples < 2 || samples > 1024) throw std::invalid_argument("--volume-samples: 2 to 1024");
+  check_samples(samples);
   volume->set_gradient_filter(gradient_filter());
   const auto [lo, hi] = volume->range();
   const std::string& name = volume->name();

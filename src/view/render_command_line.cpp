@@ -1,21 +1,15 @@
 #include "cs/view/render_command_line.h"
 
-#include <cstdio>
-
 #include <cs/core/math.h>
 #include <cs/scene/option_table.h>
+#include <cs/scene/values.h>
 
 namespace cs::view {
 namespace {
 
-// Shortest text that reads back as the same double.
-std::string exact(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
+std::string vec3(const core::Vec3& v) {
+  return scene::exact_number(v.x) + "," + scene::exact_number(v.y) + "," + scene::exact_number(v.z);
 }
-
-std::string vec3(const core::Vec3& v) { return exact(v.x) + "," + exact(v.y) + "," + exact(v.z); }
 
 }  // namespace
 

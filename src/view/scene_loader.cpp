@@ -16,7 +16,11 @@ class SceneLoader::Watcher : public scene::Reporter {
     const std::lock_guard lock(mutex_);
     lines_.push_back((level == scene::Level::Warning ? "warning: " : "note: ") + line);
   }
-  void progress(const std::string&, double fraction) override { progress_ = fraction; }
+  void progress(const std::string&, double fraction) override {
+    // Worker threads finish out of order: keep the largest fraction.
+    for (double seen = progress_; fraction > seen && !progress_.compare_exchange_weak(seen, fraction);) {
+    }
+  }
   [[nodiscard]] bool cancelled() const override { return cancel_; }
 
  private:
@@ -48,6 +52,8 @@ bool SceneLoader::start(scene::SceneRequest options) {
       geom::Scene scene = load_(o, watcher);
       r.settings = scene::render_settings(o, scene);
       r.scene = std::move(scene);
+    } catch (const std::invalid_argument& e) {
+      r.error = e.what();  // an option, named in the message
     } catch (const std::exception& e) {
       r.error = e.what();
       if (!o.model.empty() && r.error.find(o.model) == std::string::npos) r.error = o.model + ": " + r.error;

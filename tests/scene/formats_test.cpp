@@ -41,6 +41,13 @@ TEST(Formats, ReadsByContentWhereTheFormatHasMagic) {
   EXPECT_EQ(identify(write(dir / "a.vtp", "\xef\xbb\xbf  <?xml version=\"1.0\"?>")).name, "VTK PolyData");
   EXPECT_EQ(identify(write(dir / "a.obj", "v 0 0 0\n")).name, "OBJ");  // no magic: the extension decides
   EXPECT_EQ(identify(write(dir / "a.nii.gz", "\x1f\x8b\x08")).name, "gzipped NIfTI");
+  // NIfTI-1's magic at byte 344, NIfTI-2's at byte 4.
+  std::string nifti1(352, '\0'), nifti2(540, '\0');
+  nifti1.replace(344, 4, std::string("n+1\0", 4));
+  nifti2.replace(4, 4, std::string("n+2\0", 4));
+  EXPECT_EQ(identify(write(dir / "one.nii", nifti1)).name, "NIfTI");
+  EXPECT_EQ(identify(write(dir / "two.nii", nifti2)).name, "NIfTI");
+  EXPECT_NE(refusal(write(dir / "none.nii", std::string(400, 'x'))).find("not a NIfTI file"), std::string::npos);
   EXPECT_EQ(identify("/usr/share/opencascade/data/occ/bottle.brep").name, "BREP");
 }
 

@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <fstream>
 #include <mutex>
+
+#include <glm/geometric.hpp>
 
 #include <cs/io/io_error.h>
 #include <cs/scene/scene_request.h>
@@ -86,8 +89,7 @@ TEST(LoadScene, ACancelledLoadStopsWithCancelled) {
   EXPECT_THROW((void)load_scene(small, at_once), Cancelled);
 }
 
-TEST(LoadScene, ModelsFieldsAndVolumesAreFramedAlike) {
-  // One framing for everything loaded: the same bounds and up give the same camera.
+TEST(LoadScene, ModelsAndFieldsAreFramedFromTheFrontRightAbove) {
   const fs::path dir = test::temp_dir();
   std::ofstream(dir / "tri.obj") << "v 0 0 0\nv 1 0 0\nv 0 0 1\nf 1 2 3\n";
   SceneRequest r;
@@ -102,6 +104,18 @@ TEST(LoadScene, ModelsFieldsAndVolumesAreFramedAlike) {
   EXPECT_GT(scene.camera.eye.x, scene.camera.target.x);
   EXPECT_LT(scene.camera.eye.y, scene.camera.target.y);
   EXPECT_GT(scene.camera.eye.z, scene.camera.target.z);
+  // A field alone: its domain framed likewise, z up (abc's domain is the cube [0, 2 pi]^3).
+  SceneRequest field;
+  field.field = "abc";
+  field.flow.random = 5;
+  const geom::Camera c = load_scene(field).camera;
+  const core::Vec3 centre(M_PI, M_PI, M_PI);
+  EXPECT_NEAR(glm::length(c.target - centre), 0, 1e-9);
+  EXPECT_EQ(c.up, core::Vec3(0, 0, 1));
+  const core::Vec3 from = glm::normalize(c.eye - c.target);
+  EXPECT_NEAR(glm::length(from - glm::normalize(core::Vec3(1.2, -1.6, 1.0))), 0, 1e-12);
+  // The domain's bounding sphere fills 90% of the 40-degree view.
+  EXPECT_NEAR(glm::length(c.eye - c.target), 0.9 * std::sqrt(3.0) * M_PI / std::tan(core::radians(20)), 1e-9);
 }
 
 TEST(LoadScene, ErrorsNameTheFileOrTheOption) {

@@ -103,6 +103,32 @@ TEST(OptionTable, AllOptionsAtOnceRoundTrip) {
   expect_same(parsed(to_arguments(r)), r, "all options");
 }
 
+TEST(OptionTable, FlagsSetTheFieldsTheyName) {
+  // Written by hand, not through the table: a flag bound to the wrong field fails here.
+  const SceneRequest r = parsed({"part.step", "--hwidth", "3", "--aa", "off", "--eye", "1,2,3", "--seed", "5",
+                                 "--deflection", "0.5", "--g1-angle", "2", "--rake", "0,0,0:1,0,0:4", "--volume-mode",
+                                 "dvr", "--curve-width", "4", "--spacing", "7", "--fov", "30", "--exact-normals",
+                                 "--study-tilt", "6", "--samples", "9", "--time-step", "0.5", "--raw-offset", "12"});
+  EXPECT_EQ(r.model, "part.step");
+  EXPECT_EQ(r.shading.hwidth, 3.0);
+  EXPECT_EQ(r.aa, "off");
+  EXPECT_EQ(r.eye, "1,2,3");
+  EXPECT_EQ(r.seed, 5);
+  EXPECT_EQ(r.cad.deflection, 0.5);
+  EXPECT_EQ(r.cad.g1_angle, 2.0);
+  EXPECT_EQ(r.flow.rake, "0,0,0:1,0,0:4");
+  EXPECT_EQ(r.volume.mode, "dvr");
+  EXPECT_EQ(r.curves.width, 4.0);
+  EXPECT_EQ(r.shading.spacing, 7.0);
+  EXPECT_EQ(r.fov, 30.0);
+  EXPECT_TRUE(r.exact_normals);
+  EXPECT_EQ(r.study_tilt, 6.0);
+  EXPECT_EQ(r.cad.samples, 9);
+  EXPECT_EQ(r.flow.time_step, 0.5);
+  EXPECT_EQ(r.volume.raw_offset, 12u);
+  EXPECT_EQ(r.shading.width, std::nullopt) << "--hwidth is not --width";
+}
+
 TEST(OptionTable, GroupsSelectWhatIsWritten) {
   SceneRequest r;
   r.shading.spacing = 12;
@@ -121,6 +147,11 @@ TEST(OptionTable, TextForANumberIsRefusedByName) {
   }
   set_from_text(*find_option("spp"), r, "4");
   EXPECT_EQ(r.spp, 4);
+  set_from_text(*find_option("--silhouettes"), r, "off");
+  EXPECT_FALSE(r.shading.silhouettes);
+  set_from_text(*find_option("--silhouettes"), r, "");
+  EXPECT_TRUE(r.shading.silhouettes);
+  EXPECT_THROW(set_from_text(*find_option("--silhouettes"), r, "maybe"), std::invalid_argument);
 }
 
 }  // namespace

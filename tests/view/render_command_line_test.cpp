@@ -62,7 +62,6 @@ TEST(RenderCommandLine, CarriesTheViewExactly) {
   EXPECT_EQ(value("--tubes"), "vertical");  // the viewer's, once
   EXPECT_EQ(value("--backend"), "gl");
   EXPECT_EQ(value("-o"), "o.png");
-  EXPECT_EQ(value("--screenshot-dir"), "(none)");
   // Numbers read back to the same doubles.
   const std::string eye = value("--eye");
   EXPECT_EQ(std::strtod(eye.c_str(), nullptr), 0.1);
@@ -72,7 +71,7 @@ TEST(RenderCommandLine, CarriesTheViewExactly) {
   for (const std::string& a : out) spacings += a == "--spacing";
   EXPECT_EQ(spacings, 1);
   EXPECT_NE(std::find(out.begin(), out.end(), "--silhouettes"), out.end());
-  EXPECT_EQ(value("--light"), "0.5,0.69999999999999996,1");  // the default, said
+  EXPECT_EQ(value("--light"), "0.5,0.7,1");  // the default, said, as short as reads back exactly
   EXPECT_EQ(value("--lock-eye"), "(none)");
   EXPECT_EQ(std::find(out.begin(), out.end(), "--world-light"), out.end());
 }

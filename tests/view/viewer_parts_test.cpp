@@ -91,7 +91,13 @@ TEST(SceneLoader, ReportsAMeshFilesProgressAndErrorsNamingTheFile) {
   ASSERT_TRUE(loader.start(o));
   r = wait(loader);
   EXPECT_FALSE(r.scene);
-  EXPECT_NE(r.error.find("bad.stl"), std::string::npos) << r.error;
+  // The reader's own words after the file's name (the loader adds the name where a message lacks it).
+  EXPECT_EQ(r.error.rfind(o.model + ": cannot import:", 0), 0u) << r.error;
+  o.model.clear();
+  o.shading.spacing = -3;  // an option's error stays the option's, without a file in front
+  ASSERT_TRUE(loader.start(o));
+  r = wait(loader);
+  EXPECT_EQ(r.error.find("cycle spacing"), 0u) << r.error;
 }
 
 TEST(SceneLoader, ALoaderDestroyedMidLoadCancelsIt) {

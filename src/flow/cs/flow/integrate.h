@@ -59,7 +59,7 @@ struct FieldLine {
   [[nodiscard]] double length() const;
 };
 
-// Counts finished work from worker threads and reports each new percent.
+// Counts finished work from worker threads and reports each new tenth of a percent.
 class ProgressCounter {
  public:
   ProgressCounter(std::size_t total, std::function<void(double)> report);

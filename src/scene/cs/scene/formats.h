@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace cs::scene {
@@ -21,14 +22,21 @@ enum class Reader {
   Collection,    // ParaView .pvd time series (a field)
 };
 
+// Bytes a file of a format begins with, at an offset (NIfTI-1's sit at 344).
+struct Magic {
+  Magic(const char* b) : bytes(b) {}  // NOLINT(google-explicit-constructor): the table lists them as text
+  Magic(std::string b, std::size_t at) : bytes(std::move(b)), offset(at) {}
+  std::string bytes;
+  std::size_t offset = 0;
+};
+
 struct Format {
   std::string name;  // as messages say it: "STEP", "binary glTF"
   Reader reader;
   std::vector<std::string> extensions;  // lower case, with the dot
-  // Each a prefix the file may begin with (after leading white space for text formats);
-  // empty: the format has none and its extension decides.
-  std::vector<std::string> magic;
-  std::size_t magic_offset = 0;
+  // Each what the file may begin with (after leading white space for text formats); empty:
+  // the format has none and its extension decides.
+  std::vector<Magic> magic;
   bool text = false;  // leading white space before the magic is allowed
 };
 

@@ -43,8 +43,8 @@ struct Option {
 // they read back as the same double); nullopt where it is unset (an empty optional, a
 // false flag).
 [[nodiscard]] std::optional<std::string> value_text(const Option& option, const SceneRequest& request);
-// Sets the option in `request` from command-line text; throws std::invalid_argument
-// naming the flag when the text is not of the field's type.
+// Sets the option in `request` from command-line text (a flag from "", on or true, off or
+// false); throws std::invalid_argument naming the flag when the text is not of its type.
 void set_from_text(const Option& option, SceneRequest& request, const std::string& text);
 
 // The arguments that make `request` from defaults: MODEL first, then every option whose

@@ -13,6 +13,9 @@ namespace cs::scene {
 [[nodiscard]] std::string join(const std::vector<std::string>& names);
 // A number as a person writes it: 0.5, 2, 1e-06.
 [[nodiscard]] std::string format_number(double x);
+// A number as the command line writes it for a program to read: the shortest text that
+// reads back as the same double (0.1, -0.66666666666666663).
+[[nodiscard]] std::string exact_number(double x);
 
 // "x,y,z" -> vector.
 [[nodiscard]] core::Vec3 parse_vec3(const std::string& option, const std::string& text);

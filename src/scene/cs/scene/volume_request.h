@@ -23,6 +23,8 @@ struct VolumeRequest {
 
   // The volume in `file` (raw with --raw-dims, else by its format).
   [[nodiscard]] std::shared_ptr<geom::ScalarVolume> load(const std::string& file, Reporter& reporter) const;
+  // Samples an axis of the analytic volumes (and bench's): std::invalid_argument unless 2 to 1024.
+  static void check_samples(int samples);
   // --gradient (std::invalid_argument naming it if unknown).
   [[nodiscard]] geom::GradientFilter gradient_filter() const;
   // The volume into `scene` with its gradients by --gradient: its isosurface as a surface,
