@@ -9,11 +9,11 @@
 
 namespace cs::app {
 
-void add_options(CLI::App& cmd, scene::SceneRequest& request, std::initializer_list<scene::Group> groups) {
-  const scene::SceneRequest defaults;
-  for (const scene::Option& o : scene::options()) {
-    if (std::find(groups.begin(), groups.end(), o.group) == groups.end()) continue;
-    const auto shown = scene::value_text(o, defaults);
+namespace {
+
+void add_option(CLI::App& cmd, scene::SceneRequest& request, const scene::Option& o) {
+  static const scene::SceneRequest defaults;
+  const auto shown = scene::value_text(o, defaults);
     const bool has_default = shown && !shown->empty() && *shown != "nan";
     std::visit(
         [&](auto* field) {
@@ -26,7 +26,17 @@ void add_options(CLI::App& cmd, scene::SceneRequest& request, std::initializer_l
           }
         },
         o.field(request));
-  }
+}
+
+}  // namespace
+
+void add_options(CLI::App& cmd, scene::SceneRequest& request, std::initializer_list<scene::Group> groups) {
+  for (const scene::Option& o : scene::options())
+    if (std::find(groups.begin(), groups.end(), o.group) != groups.end()) add_option(cmd, request, o);
+}
+
+void add_options(CLI::App& cmd, scene::SceneRequest& request, const std::vector<std::string>& flags) {
+  for (const std::string& flag : flags) add_option(cmd, request, *scene::find_option(flag));
 }
 
 }  // namespace cs::app

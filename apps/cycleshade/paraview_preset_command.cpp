@@ -8,6 +8,7 @@
 #include <cs/io/atomic_write.h>
 #include <cs/render/paraview_shaders.h>
 
+#include <cs/scene/scene_request.h>
 #include <cs/scene/values.h>
 
 #include "cli_options.h"
@@ -16,10 +17,9 @@ namespace cs::app {
 namespace {
 
 struct ParaViewPresetOptions {
-  std::string output = "cycleshade-paraview.json", light = "0.5,0.7,1", aa = "on";
-  double aa_spacing = 8.0;
+  std::string output = "cycleshade-paraview.json";
   bool lines = false;
-  scene::SceneRequest request;  // its shading
+  scene::SceneRequest request;  // its shading, light and anti-aliasing
   const scene::ShadingRequest& shading() const { return request.shading; }
 };
 
@@ -27,9 +27,10 @@ void run_paraview_preset(const ParaViewPresetOptions& o) {
   if (o.shading().preset_is_file()) io::ensure_not_same_file(o.output, o.shading().preset);
   render::ParaViewShading s;
   s.params = o.shading().resolve();
-  s.light = scene::parse_vec3("--light", o.light);
-  if (o.aa != "on" && o.aa != "off") throw std::invalid_argument("--aa: expected on or off, got '" + o.aa + "'");
-  s.aa_spacing_px = o.aa == "on" ? o.aa_spacing : 0.0;
+  // The light and anti-aliasing as `render` takes them (camera space, as the preset keeps it).
+  const render::RenderSettings settings = scene::render_settings(o.request, geom::Scene{});
+  s.light = settings.light.direction;
+  s.aa_spacing_px = settings.aa ? settings.aa_min_spacing_px : 0.0;
   nlohmann::json j = nlohmann::json::array();
   for (const render::ShaderReplacement& r :
        o.lines ? render::paraview_line_replacements(s) : render::paraview_surface_replacements(s))
@@ -47,11 +48,7 @@ void add_paraview_preset_command(CLI::App& parent) {
       std::string("Write a preset as shader replacements for ParaView ") + render::kParaViewVersion +
           " (the representation's Shader Replacements property; docs/paraview.md)");
   cmd->add_option("-o,--output", o->output, "Output JSON")->capture_default_str();
-  cmd->add_option("--light", o->light, "Towards the light, camera space (x right, y up, z to the viewer)")
-      ->capture_default_str();
-  cmd->add_option("--aa", o->aa, "Pattern anti-aliasing: on | off")->capture_default_str();
-  cmd->add_option("--aa-spacing", o->aa_spacing, "With --aa on: maxima at least this many pixels apart")
-      ->capture_default_str();
+  add_options(*cmd, o->request, std::vector<std::string>{"--light", "--aa", "--aa-spacing"});
   cmd->add_flag("--lines", o->lines,
                 "For lines (streamlines) whose point normals are their unit tangents: Eq. 7 and 8 "
                 "(docs/paraview.md)");

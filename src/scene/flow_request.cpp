@@ -157,17 +157,21 @@ flow::IntegrationOptions FlowRequest::integration(const flow::VectorField& field
   return i;
 }
 
+flow::EvenSpacing FlowRequest::even_spacing(double diagonal, const char* of) const {
+  if (!seed_points.empty() || !seeds_file.empty() || !rake.empty() || !plane.empty() || random >= 0)
+    throw std::invalid_argument("--even seeds the lines itself: not with --seeds, --rake, --plane or --random");
+  if (!(even > diagonal * 1e-4 && even < diagonal))
+    throw std::invalid_argument(std::string("--even: between 1e-4 of the ") + of + "'s diagonal and the diagonal");
+  flow::EvenSpacing e;
+  e.separation = even;
+  e.seed = static_cast<std::uint64_t>(seed);
+  return e;
+}
+
 std::vector<flow::FieldLine> FlowRequest::trace(const flow::VectorField& field, Reporter& reporter) const {
   if (even != 0) {
-    if (!seed_points.empty() || !seeds_file.empty() || !rake.empty() || !plane.empty() || random >= 0 || streaklines > 0 || pathlines)
-      throw std::invalid_argument("--even seeds the lines itself: not with --seeds, --rake, --plane, --random, --streaklines or --pathlines");
-    const double diagonal = 2 * field.domain().radius();
-    if (!(even > diagonal * 1e-4 && even < diagonal))
-      throw std::invalid_argument("--even: between 1e-4 of the domain's diagonal and the diagonal");
-    flow::EvenSpacing e;
-    e.separation = even;
-    e.seed = static_cast<std::uint64_t>(seed);
-    return flow::evenly_spaced_lines(field, integration(field, reporter), e);
+    if (streaklines > 0 || pathlines) throw std::invalid_argument("--even draws streamlines: not with --streaklines or --pathlines");
+    return flow::evenly_spaced_lines(field, integration(field, reporter), even_spacing(2 * field.domain().radius(), "domain"));
   }
   const std::vector<flow::Vec3> s = seeds(field);
   if (streaklines > 0) {
@@ -214,14 +218,7 @@ std::vector<flow::FieldLine> FlowRequest::trace_on(const flow::SurfaceField& sur
   o.direction = parse_direction(direction);
   std::vector<flow::FieldLine> lines;
   if (even != 0) {
-    if (!seed_points.empty() || !seeds_file.empty() || !rake.empty() || !plane.empty() || random >= 0)
-      throw std::invalid_argument("--even seeds the lines itself: not with --seeds, --rake, --plane or --random");
-    if (!(even > surface.diagonal() * 1e-4 && even < surface.diagonal()))
-      throw std::invalid_argument("--even: between 1e-4 of the surface's diagonal and the diagonal");
-    flow::EvenSpacing e;
-    e.separation = even;
-    e.seed = static_cast<std::uint64_t>(seed);
-    lines = flow::evenly_spaced_on_surface(surface, o, e);
+    lines = flow::evenly_spaced_on_surface(surface, o, even_spacing(surface.diagonal(), "surface"));
     if (lines.empty())
       reporter.message(Level::Warning,
                        name + ": no line could start: the field is zero on the surface wherever seeds were tried");

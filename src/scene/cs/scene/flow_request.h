@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include <cs/flow/even_seeding.h>
 #include <cs/flow/integrate.h>
 #include <cs/flow/surface_flow.h>
 #include <cs/flow/vector_field.h>
@@ -44,6 +45,9 @@ struct FlowRequest {
   [[nodiscard]] std::vector<flow::FieldLine> trace_on_surface(const flow::VectorField& field,
                                                               const std::vector<geom::TriangleMesh>& meshes,
                                                               Reporter& reporter) const;
+  // --even's spacing, checked against the other seeding and `diagonal` (of the "domain" or
+  // "surface", for the message).
+  [[nodiscard]] flow::EvenSpacing even_spacing(double diagonal, const char* of) const;
   // The same on a surface field of its own (per-vertex vectors); `name` for messages.
   [[nodiscard]] std::vector<flow::FieldLine> trace_on(const flow::SurfaceField& surface, const std::string& name,
                                                      Reporter& reporter) const;
