@@ -101,7 +101,8 @@ Scene volume(const py::handle& array, const py::handle& spacing, const py::handl
                  {scene::Group::Volume, scene::Group::Camera, scene::Group::Render, scene::Group::Shading});
   geom::Scene out;
   out.name = name;
-  request.volume.add_to_scene(out, std::move(vol), scene::silent());
+  Worker worker;  // its notes ("isosurface at 0.5, the middle of its range") as warnings
+  run_watched(worker, py::none(), [&](scene::Reporter& r) { request.volume.add_to_scene(out, std::move(vol), r); });
   return framed(std::move(out), request, {0, 0, 1});
 }
 

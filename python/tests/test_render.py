@@ -117,3 +117,14 @@ def test_scenes_combine():
     left, right = image[:, :32].std(), image[:, 32:].std()
     assert left > 5 and right > 5, "the sphere on the left, the torus on the right"
     assert np.array_equal(cs.render(torus, **view).image[:, 40:], image[:, 40:])
+
+
+def test_a_numpy_volume_says_where_its_isosurface_is():
+    x = np.linspace(-1, 1, 17)
+    X, Y, Z = np.meshgrid(x, x, x, indexing="ij")
+    with pytest.warns(UserWarning, match="isosurface at 1.5, the middle of its range 0 to 3"):
+        ball = cs.volume(X ** 2 + Y ** 2 + Z ** 2, spacing=(0.125, 0.125, 0.125), origin=(-1, -1, -1))
+    assert ball.surfaces == 1
+    lo, hi = ball.bounds
+    assert lo == pytest.approx((-1, -1, -1)) and hi == pytest.approx((1, 1, 1))
+    assert cs.render(ball, size=(32, 32), backend="cpu").image.std() > 5
