@@ -105,11 +105,12 @@ if(TARGET cs::cad)
 endif()
 
 # cs::scene: the loader, the format registry, and the option table (through the CLI's
-# registration of it, cs::cli).
+# registration of it, cs::cli); the programs' TerminalReporter.
 cs_test(scene_test unit
   scene/formats_test.cpp
   scene/load_scene_test.cpp
   scene/option_table_test.cpp
+  scene/terminal_reporter_test.cpp
   LIBS cs::scene cs::cli)
 
 cs_test(cli_test integration

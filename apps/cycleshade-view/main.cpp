@@ -10,7 +10,7 @@
 int main(int argc, char** argv) {
   CLI::App app("cycleshade-view: turn a model and watch the cycle-shading stripes (H in the window for help)");
   cs::view::ViewerOptions o;
-  cs::app::add_options(app, o.view, cs::app::kViewGroups);
+  cs::app::add_options(app, o.view, cs::scene::input_groups());
   app.add_option("--screenshot-dir", o.screenshot_dir, "Where S writes screenshots (and C names its output)")
       ->capture_default_str();
   try {

@@ -30,7 +30,7 @@ void add_option(CLI::App& cmd, scene::SceneRequest& request, const scene::Option
 
 }  // namespace
 
-void add_options(CLI::App& cmd, scene::SceneRequest& request, std::initializer_list<scene::Group> groups) {
+void add_options(CLI::App& cmd, scene::SceneRequest& request, const std::vector<scene::Group>& groups) {
   for (const scene::Option& o : scene::options())
     if (std::find(groups.begin(), groups.end(), o.group) != groups.end()) add_option(cmd, request, o);
 }

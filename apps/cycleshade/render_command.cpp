@@ -93,9 +93,7 @@ void run_render(const RenderOptions& r) {
 void add_render_command(CLI::App& parent) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* cmd = parent.add_subcommand("render", "Render a model or a built-in scene to PNG (and AOVs)");
-  add_options(*cmd, o->view, {scene::Group::Scene, scene::Group::Camera, scene::Group::Render, scene::Group::Output,
-                              scene::Group::Shading, scene::Group::Cad, scene::Group::Continuity, scene::Group::Curves,
-                              scene::Group::Flow, scene::Group::Volume, scene::Group::Study});
+  add_options(*cmd, o->view, scene::all_groups());
   cmd->add_option("-o,--output", o->output, "Output PNG (default SCENE.png); written atomically");
   cmd->add_option("--backend", o->backend,
                   "Renderer: " + scene::join(render::backend_names()) +

@@ -25,12 +25,18 @@ void TerminalReporter::progress(const std::string& what, double fraction) {
   if (!watched_) return;
   const int percent = static_cast<int>(fraction * 100);
   const std::lock_guard lock(mutex_);
-  // Worker threads report out of order: within one `what` the percentage only grows.
-  if (what == label_ && (percent <= last_percent_ || (percent / 5 == last_percent_ / 5 && percent < 100))) return;
+  if (what == label_) {
+    // Worker threads report out of order: late reports of a finished bar are dropped, and a
+    // bar of the same name starts again only from its beginning.
+    if (finished_ && percent >= 5) return;
+    if (!finished_ && (percent <= last_percent_ || (percent / 5 == last_percent_ / 5 && percent < 100))) return;
+    if (finished_) last_percent_ = -1;
+  }
   label_ = what;
   last_percent_ = percent;
-  std::fprintf(stderr, "\r%s %3d%%%s", what.c_str(), percent, percent >= 100 ? "\n" : "");
-  line_open_ = percent < 100;
+  finished_ = percent >= 100;
+  std::fprintf(stderr, "\r%s %3d%%%s", what.c_str(), percent, finished_ ? "\n" : "");
+  line_open_ = !finished_;
 }
 
 }  // namespace cs::app

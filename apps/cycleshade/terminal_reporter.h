@@ -25,6 +25,7 @@ class TerminalReporter : public scene::Reporter {
   std::mutex mutex_;
   std::string label_;
   int last_percent_ = -1;
+  bool finished_ = false;   // label_'s bar reached 100%
   bool line_open_ = false;  // a progress line without its newline yet
 };
 

@@ -95,13 +95,6 @@ void set(const scene::Option& o, scene::SceneRequest& r, const std::string& key,
 
 }  // namespace
 
-const std::vector<scene::Group>& all_groups() {
-  using G = scene::Group;
-  static const std::vector<G> groups{G::Scene, G::Camera, G::Render,     G::Shading, G::Cad,
-                                     G::Continuity, G::Curves, G::Flow, G::Volume, G::Study};
-  return groups;
-}
-
 const std::vector<scene::Group>& view_groups() {
   using G = scene::Group;
   static const std::vector<G> groups{G::Camera, G::Render, G::Shading, G::Curves};

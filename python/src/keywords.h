@@ -21,9 +21,9 @@ namespace py = pybind11;
 void apply_keywords(scene::SceneRequest& request, const py::dict& kwargs, const std::vector<std::string>& skip,
                     const char* function, const std::vector<scene::Group>& groups, const std::string& why = "");
 
-// The groups of the functions that take them.
-[[nodiscard]] const std::vector<scene::Group>& all_groups();   // load(), builtin(): every option but --aov
-[[nodiscard]] const std::vector<scene::Group>& view_groups();  // render(Scene): camera, render, shading, curves' looks
+// What render(Scene) takes (load(), builtin() and render(path) take scene::input_groups()):
+// the camera, render, shading and the curves' looks.
+[[nodiscard]] const std::vector<scene::Group>& view_groups();
 
 // Keywords accepted by the functions that take the table's options, for docstrings.
 [[nodiscard]] std::string keyword_list(const std::vector<scene::Group>& groups);

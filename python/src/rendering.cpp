@@ -65,7 +65,7 @@ class Renderer {
       apply_keywords(request, kwargs, {"aovs", "shading", "progress"}, "render", view_groups(),
                      "it shapes the Scene: give it to load() (or render a file path)");
     else
-      apply_keywords(request, kwargs, {"aovs", "shading", "progress"}, "render", all_groups());
+      apply_keywords(request, kwargs, {"aovs", "shading", "progress"}, "render", scene::input_groups());
     if (kwargs.contains("aovs")) {
       if (py::isinstance<py::str>(kwargs["aovs"])) throw py::value_error("aovs=: expected a list of names, such as ['s_c']");
       std::vector<std::string> names;

@@ -188,7 +188,7 @@ void bind_scenes(py::module_& m) {
       "_load",
       [](const std::string& path, const py::dict& kwargs, const py::object& progress) {
         scene::SceneRequest r;
-        apply_keywords(r, kwargs, {}, "load", all_groups());
+        apply_keywords(r, kwargs, {}, "load", scene::input_groups());
         r.model = path;
         return load(r, progress);
       },
@@ -197,7 +197,7 @@ void bind_scenes(py::module_& m) {
       "_builtin",
       [](const std::string& name, const py::dict& kwargs) {
         scene::SceneRequest r;
-        apply_keywords(r, kwargs, {}, "builtin", all_groups());
+        apply_keywords(r, kwargs, {}, "builtin", scene::input_groups());
         r.scene = name;
         return load(r, py::none());
       },

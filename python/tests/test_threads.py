@@ -61,28 +61,31 @@ def test_an_exception_from_the_progress_callback_cancels_at_once():
     assert time.monotonic() - stop.at < 1.0
 
 
-def test_ctrl_c_cancels_a_render_within_a_second():
-    # SIGINT to this process while a render of a minute or more runs.
+def ctrl_c_after(seconds):
+    """Sends SIGINT to this process after `seconds`; returns a function that says when."""
+    pressed = {}
+
     def press():
-        time.sleep(0.5)
-        press.at = time.monotonic()
+        time.sleep(seconds)
+        pressed["at"] = time.monotonic()
         os.kill(os.getpid(), signal.SIGINT)
 
     threading.Thread(target=press).start()
+    return lambda: pressed["at"]
+
+
+def test_ctrl_c_cancels_a_render_within_a_second():
+    # A render of a minute or more.
+    pressed_at = ctrl_c_after(0.5)
     with pytest.raises(KeyboardInterrupt):
         cs.render(scene="torus", size=(1600, 1200), spp=64, backend="cpu")
-    assert time.monotonic() - press.at < 1.0
+    assert time.monotonic() - pressed_at() < 1.0
 
 
 def test_ctrl_c_cancels_a_trace_within_a_second():
     # Half a million streamlines take half a minute; SIGINT after 0.5 s, once tracing runs
     # (setting up the lines of a few million seeds takes a second of its own, not cancelled).
-    def press():
-        time.sleep(0.5)
-        press.at = time.monotonic()
-        os.kill(os.getpid(), signal.SIGINT)
-
-    threading.Thread(target=press).start()
+    pressed_at = ctrl_c_after(0.5)
     with pytest.raises(KeyboardInterrupt):
         cs.streamlines("abc", random=500_000)
-    assert time.monotonic() - press.at < 1.0
+    assert time.monotonic() - pressed_at() < 1.0

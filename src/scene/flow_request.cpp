@@ -45,9 +45,9 @@ std::shared_ptr<const flow::VectorField> unstructured(const std::string& name, c
 // Tracing reports its progress for 1000 seeds or more (fewer finish too soon to need it),
 // and is cancelled through the same callback whatever the count.
 std::function<void(double)> tracing_progress(Reporter& reporter, std::size_t seeds) {
-  return [&reporter, seeds](double fraction) {
+  if (seeds >= 1000) return progress_of(reporter, "tracing");
+  return [&reporter](double) {
     if (reporter.cancelled()) throw Cancelled();
-    if (seeds >= 1000) reporter.progress("tracing", fraction);
   };
 }
 

@@ -213,6 +213,22 @@ T parse_number(const std::string& flag, const std::string& text) {
 
 }  // namespace
 
+const std::vector<Group>& all_groups() {
+  using G = Group;
+  static const std::vector<G> groups{G::Scene,      G::Camera, G::Render, G::Output, G::Shading, G::Cad,
+                                     G::Continuity, G::Curves, G::Flow,   G::Volume, G::Study};
+  return groups;
+}
+
+const std::vector<Group>& input_groups() {
+  static const std::vector<Group> groups = [] {
+    std::vector<Group> g = all_groups();
+    std::erase(g, Group::Output);
+    return g;
+  }();
+  return groups;
+}
+
 const std::vector<Option>& options() {
   static const std::vector<Option> table = make_table();
   return table;

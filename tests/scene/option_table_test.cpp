@@ -15,10 +15,6 @@
 namespace cs::scene {
 namespace {
 
-const std::initializer_list<Group> kAll = {Group::Scene, Group::Camera,     Group::Render, Group::Output,
-                                           Group::Shading, Group::Cad,      Group::Continuity, Group::Curves,
-                                           Group::Flow,  Group::Volume,     Group::Study};
-
 // A value unlike the default for option number `i`, of the field's type (numbers that need
 // all 17 digits, so that a rounded write would not read back the same).
 void set_unusual(const Option& o, SceneRequest& r, int i) {
@@ -41,7 +37,7 @@ void set_unusual(const Option& o, SceneRequest& r, int i) {
 SceneRequest parsed(const std::vector<std::string>& args) {
   CLI::App app;
   SceneRequest r;
-  app::add_options(app, r, kAll);
+  app::add_options(app, r, all_groups());
   std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them last first
   app.parse(reversed);
   return r;

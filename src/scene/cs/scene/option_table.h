@@ -17,6 +17,10 @@ namespace cs::scene {
 // `streamlines` takes Flow, `continuity` Continuity, `plot` and `paraview-preset` Shading.
 enum class Group { Scene, Camera, Render, Output, Shading, Cad, Continuity, Curves, Flow, Volume, Study };
 
+// Every group (what `render` takes), and every group but Output (the viewer, Python's load()).
+[[nodiscard]] const std::vector<Group>& all_groups();
+[[nodiscard]] const std::vector<Group>& input_groups();
+
 // How a text value is written: a plain word or path, on|off (a bool in Python), or numbers
 // ("x,y,z", "a,b", "WxH", "NXxNYxNZ": sequences in Python).
 enum class Form { Text, OnOff, Vec3, Pair, Size, Dims };
