@@ -36,6 +36,8 @@ cs_test(core_test unit
   core/shading_model_test.cpp
   core/presets_test.cpp
   core/colour_map_test.cpp
+  core/curvature_test.cpp
+  core/analysis_test.cpp
   LIBS cs::core)
 
 cs_test(geom_test unit
@@ -45,6 +47,7 @@ cs_test(geom_test unit
   geom/triangle_mesh_test.cpp
   geom/smooth_normals_test.cpp
   geom/volume_test.cpp
+  geom/curvature_test.cpp
   LIBS cs::geom)
 
 cs_test(flow_test unit

@@ -9,6 +9,8 @@ add_library(cs_core
   illumination.cpp
   shading_params.cpp
   colour_map.cpp
+  curvature.cpp
+  analysis.cpp
   presets.cpp
   shading_model.cpp)
 add_library(cs::core ALIAS cs_core)

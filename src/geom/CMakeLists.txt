@@ -13,9 +13,13 @@ add_library(cs_geom
   scalar_volume.cpp
   iso_surface.cpp
   brick_mask.cpp
-  transfer_function.cpp)
+  transfer_function.cpp
+  mesh_curvature.cpp)
 add_library(cs::geom ALIAS cs_geom)
 target_include_directories(cs_geom PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cs_geom PUBLIC cs::core)
+# CGAL (header-only here) fits the jets of mesh_curvature.cpp, with Eigen's SVD.
+find_package(CGAL REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+target_link_libraries(cs_geom PUBLIC cs::core PRIVATE CGAL::CGAL Eigen3::Eigen TBB::tbb)
 set_target_properties(cs_geom PROPERTIES POSITION_INDEPENDENT_CODE ON)  # the ParaView plugin links it
 cs_set_warnings(cs_geom)

@@ -75,8 +75,9 @@ HeightSample blend_height(double x, double y) {
   const Profile1D g1 = blend_profile_g1(x), g2 = blend_profile_g2(x);
   // s = 0: G1 half, s = 1: G2 half; a smooth (C2) merge across the seam.
   const Profile1D s = smoothstep5((y + kBlendSeam) / (2 * kBlendSeam));
-  const double ds_dy = s.dz / (2 * kBlendSeam);
-  return {(1 - s.z) * g1.z + s.z * g2.z, (1 - s.z) * g1.dz + s.z * g2.dz, ds_dy * (g2.z - g1.z)};
+  const double ds_dy = s.dz / (2 * kBlendSeam), d2s_dy2 = s.d2z / (4 * kBlendSeam * kBlendSeam);
+  return {(1 - s.z) * g1.z + s.z * g2.z,   (1 - s.z) * g1.dz + s.z * g2.dz, ds_dy * (g2.z - g1.z),
+          (1 - s.z) * g1.d2z + s.z * g2.d2z, ds_dy * (g2.dz - g1.dz),          d2s_dy2 * (g2.z - g1.z)};
 }
 
 }  // namespace
@@ -113,8 +114,15 @@ HeightSample decaying_sinusoid(double x, double y) {
   const double sx = std::sin(omega * x), sy = std::sin(omega * y);
   const double cx = std::cos(omega * x), cy = std::cos(omega * y);
   const double h = a * sx * sy * e;
-  return {h, a * e * (omega * cx * sy) - h * x / (sigma * sigma),
-          a * e * (omega * sx * cy) - h * y / (sigma * sigma)};
+  // e's derivatives over e: e_x = -x / sigma^2, e_xx = x^2 / sigma^4 - 1 / sigma^2, e_xy = x y / sigma^4.
+  const double s2 = sigma * sigma, ex = -x / s2, ey = -y / s2;
+  const double exx = x * x / (s2 * s2) - 1 / s2, eyy = y * y / (s2 * s2) - 1 / s2, exy = x * y / (s2 * s2);
+  return {h,
+          a * e * (omega * cx * sy) - h * x / s2,
+          a * e * (omega * sx * cy) - h * y / s2,
+          a * e * (-omega * omega * sx * sy + 2 * omega * cx * sy * ex + sx * sy * exx),
+          a * e * (omega * omega * cx * cy + omega * cx * sy * ey + omega * sx * cy * ex + sx * sy * exy),
+          a * e * (-omega * omega * sx * sy + 2 * omega * sx * cy * ey + sx * sy * eyy)};
 }
 
 std::vector<std::string> builtin_scene_names() {

@@ -65,4 +65,12 @@ std::optional<SurfaceHit> HeightField::intersect(const Ray& ray, double t_min, d
   return std::nullopt;
 }
 
+std::optional<core::Curvature> HeightField::curvature(const Vec3& p) const {
+  const HeightSample h = f_(p.x, p.y);
+  // The Monge patch (x, y, f(x, y)), normal up as intersect() reports it.
+  const Vec3 n = glm::normalize(Vec3{-h.dz_dx, -h.dz_dy, 1});
+  return core::curvature_from_derivatives({1, 0, h.dz_dx}, {0, 1, h.dz_dy}, {0, 0, h.d2z_dxx}, {0, 0, h.d2z_dxy},
+                                          {0, 0, h.d2z_dyy}, n);
+}
+
 }  // namespace cs::geom

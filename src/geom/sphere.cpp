@@ -29,6 +29,16 @@ std::optional<SurfaceHit> Sphere::intersect(const Ray& ray, double t_min, double
   return SurfaceHit{*t, glm::normalize(ray.at(*t) - centre_)};
 }
 
+std::optional<core::Curvature> Sphere::curvature(const Vec3& p) const {
+  const Vec3 n = glm::normalize(p - centre_);
+  core::Curvature c;
+  c.k1 = c.k2 = 1.0 / radius_;
+  const Vec3 axis = std::abs(n.z) < 0.9 ? Vec3{0, 0, 1} : Vec3{1, 0, 0};
+  c.d1 = glm::normalize(glm::cross(axis, n));
+  c.d2 = glm::cross(n, c.d1);
+  return c;
+}
+
 Bounds Sphere::bounds() const { return {centre_ - Vec3{radius_}, centre_ + Vec3{radius_}}; }
 
 }  // namespace cs::geom

@@ -21,6 +21,20 @@ Vec3 Torus::normal(const Vec3& p) const {
   return glm::normalize(p - core);
 }
 
+std::optional<core::Curvature> Torus::curvature(const Vec3& p) const {
+  const double rho = std::hypot(p.x, p.y);
+  if (!(rho > 0)) return std::nullopt;
+  const Vec3 n = normal(p);
+  const Vec3 along_ring{-p.y / rho, p.x / rho, 0};
+  const double cos_v = (n.x * p.x + n.y * p.y) / rho;  // the normal's outward radial part
+  core::Curvature c;
+  c.k1 = 1.0 / minor_;
+  c.k2 = cos_v / (major_ + minor_ * cos_v);
+  c.d1 = glm::cross(n, along_ring);  // around the tube
+  c.d2 = glm::cross(n, c.d1);
+  return c;
+}
+
 Bounds Torus::bounds() const {
   const double outer = major_ + minor_;
   return {Vec3{-outer, -outer, -minor_}, Vec3{outer, outer, minor_}};

@@ -74,6 +74,26 @@ TriangleMesh tessellate_sphere(const Vec3& centre, double radius, int stacks, in
   return m;
 }
 
+TriangleMesh tessellate_torus(double major, double minor, int rings, int sides) {
+  TriangleMesh m;
+  for (int i = 0; i < rings; ++i) {
+    const double u = 2.0 * core::kPi * i / rings;
+    for (int j = 0; j < sides; ++j) {
+      const double v = 2.0 * core::kPi * j / sides;
+      const Vec3 n{std::cos(v) * std::cos(u), std::cos(v) * std::sin(u), std::sin(v)};
+      m.positions.emplace_back(Vec3{major * std::cos(u), major * std::sin(u), 0} + minor * n);
+      m.normals.emplace_back(n);
+    }
+  }
+  const auto vertex = [&](int i, int j) { return static_cast<std::uint32_t>((i % rings) * sides + j % sides); };
+  for (int i = 0; i < rings; ++i)
+    for (int j = 0; j < sides; ++j) {
+      const auto a = vertex(i, j), b = vertex(i + 1, j), c = vertex(i + 1, j + 1), d = vertex(i, j + 1);
+      m.indices.insert(m.indices.end(), {a, b, c, a, c, d});
+    }
+  return m;
+}
+
 void weld_vertices(TriangleMesh& mesh) {
   const std::size_t n = mesh.positions.size();
   const bool with_normals = mesh.normals.size() == n;

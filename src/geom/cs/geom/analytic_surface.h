@@ -6,6 +6,8 @@
 
 #include <glm/vec4.hpp>
 
+#include <cs/core/curvature.h>
+
 #include "cs/geom/ray.h"
 
 namespace cs::geom {
@@ -25,6 +27,13 @@ class AnalyticSurface {
   [[nodiscard]] virtual std::optional<SurfaceHit> intersect(const Ray& ray, double t_min,
                                                             double t_max) const = 0;
   [[nodiscard]] virtual Bounds bounds() const = 0;
+  // The principal curvatures at surface point `p` (a hit's), in closed form, signed
+  // against the outward normal that intersect() reports; nullopt where the surface has no
+  // second derivatives there or does not know them.
+  [[nodiscard]] virtual std::optional<core::Curvature> curvature(const Vec3& p) const {
+    (void)p;
+    return std::nullopt;
+  }
   // nullopt for surfaces no shader knows (e.g. a height field of an arbitrary function).
   [[nodiscard]] virtual std::optional<ShaderForm> shader_form() const { return std::nullopt; }
 };

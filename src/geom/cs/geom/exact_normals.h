@@ -5,6 +5,8 @@
 // renderers never see the CAD kernel.
 #include <optional>
 
+#include <cs/core/curvature.h>
+
 #include "cs/geom/ray.h"
 
 namespace cs::geom {
@@ -21,6 +23,15 @@ class ExactNormals {
   // has no surface behind it.
   [[nodiscard]] virtual std::optional<Vec3> normal(unsigned mesh, unsigned triangle, double u, double v,
                                                    const Ray* ray) const = 0;
+  // The principal curvatures and directions of that surface at the same point (with `ray`:
+  // where the ray meets it), from its first and second fundamental forms, signed against
+  // the normal that normal() returns; nullopt where normal() has none or the surface has
+  // no second derivatives there.
+  [[nodiscard]] virtual std::optional<core::Curvature> curvature(unsigned mesh, unsigned triangle, double u, double v,
+                                                                 const Ray* ray) const {
+    (void)mesh, (void)triangle, (void)u, (void)v, (void)ray;
+    return std::nullopt;
+  }
 };
 
 }  // namespace cs::geom

@@ -1,13 +1,17 @@
 #pragma once
 #include <functional>
+#include <limits>
 
 #include "cs/geom/analytic_surface.h"
 
 namespace cs::geom {
 
-// Height and its gradient at (x, y).
+// Height and its gradient at (x, y), and its second derivatives where the function knows
+// them (NaN: unknown, the surface then has no curvature).
 struct HeightSample {
   double z = 0, dz_dx = 0, dz_dy = 0;
+  double d2z_dxx = kUnknown, d2z_dxy = kUnknown, d2z_dyy = kUnknown;
+  static constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
 };
 using HeightFunction = std::function<HeightSample(double x, double y)>;
 
@@ -22,6 +26,8 @@ class HeightField : public AnalyticSurface {
   [[nodiscard]] std::optional<SurfaceHit> intersect(const Ray& ray, double t_min,
                                                     double t_max) const override;
   [[nodiscard]] Bounds bounds() const override { return bounds_; }
+  // From f's second derivatives (nullopt where it gives none).
+  [[nodiscard]] std::optional<core::Curvature> curvature(const Vec3& p) const override;
   [[nodiscard]] HeightSample sample(double x, double y) const { return f_(x, y); }
   // Marks f as one a shader knows: `form` holds its kind and params[1]; the box and slope
   // bound (params[2], params[3]) are filled in here.

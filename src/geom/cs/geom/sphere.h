@@ -10,6 +10,8 @@ class Sphere : public AnalyticSurface {
   [[nodiscard]] std::optional<SurfaceHit> intersect(const Ray& ray, double t_min,
                                                     double t_max) const override;
   [[nodiscard]] Bounds bounds() const override;
+  // 1/radius both ways (every point an umbilic: the directions are an arbitrary tangent pair).
+  [[nodiscard]] std::optional<core::Curvature> curvature(const Vec3& p) const override;
   [[nodiscard]] std::optional<ShaderForm> shader_form() const override {
     ShaderForm f;
     f.params[0] = glm::dvec4(centre_, radius_);

@@ -12,6 +12,9 @@ class Torus : public AnalyticSurface {
   [[nodiscard]] std::optional<SurfaceHit> intersect(const Ray& ray, double t_min,
                                                     double t_max) const override;
   [[nodiscard]] Bounds bounds() const override;
+  // k1 = 1/r around the tube, k2 = cos(v) / (R + r cos(v)) along the ring (v the angle from
+  // the outer equator): negative on the inner half, zero on the top and bottom circles.
+  [[nodiscard]] std::optional<core::Curvature> curvature(const Vec3& p) const override;
   [[nodiscard]] double distance(const Vec3& p) const;
   [[nodiscard]] Vec3 normal(const Vec3& p) const;
   [[nodiscard]] std::optional<ShaderForm> shader_form() const override {

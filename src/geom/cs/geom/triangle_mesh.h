@@ -7,6 +7,8 @@
 
 #include <glm/vec3.hpp>
 
+#include <cs/core/curvature.h>
+
 #include "cs/geom/ray.h"
 
 namespace cs::geom {
@@ -16,6 +18,9 @@ struct TriangleMesh {
   std::vector<glm::vec3> normals;   // per vertex, unit; empty: flat shading only
   std::vector<std::uint32_t> indices;  // three per triangle, counter-clockwise seen from outside
   std::optional<glm::vec3> colour;     // the file's colour (linear RGB), tints the base colour
+  // Per vertex: the curvature tensor (geom/mesh_curvature.h), or empty where nobody asked
+  // for curvature yet (renderers estimate it then).
+  std::vector<core::CurvatureTensor> curvature;
 
   [[nodiscard]] std::size_t triangle_count() const { return indices.size() / 3; }
   [[nodiscard]] Bounds bounds() const;
@@ -36,5 +41,9 @@ void compute_vertex_normals(TriangleMesh& mesh);
 // A UV sphere with `stacks` x `slices` quads and exact per-vertex normals.
 [[nodiscard]] TriangleMesh tessellate_sphere(const Vec3& centre, double radius, int stacks,
                                              int slices);
+
+// A closed torus about the z axis (major radius R, minor r): `rings` x `sides` quads on the
+// parameter grid, welded (no seam), with exact per-vertex normals.
+[[nodiscard]] TriangleMesh tessellate_torus(double major, double minor, int rings, int sides);
 
 }  // namespace cs::geom
