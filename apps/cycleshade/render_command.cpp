@@ -69,6 +69,8 @@ void run_render(const RenderOptions& r) {
     std::fprintf(stderr, "%s (%s): %dx%d, %d spp, %.3f s\n", renderer->backend().c_str(),
                  renderer->device().c_str(), frame.width, frame.height, settings.spp, seconds);
 
+  if (frame.analysis_range)
+    reporter.message(scene::Level::Note, scene::range_note(settings.analysis, *frame.analysis_range));
   io::write_png(output, frame.width, frame.height, frame.rgb);
   std::cout << output.string() << "\n";
   if (!r.aov_out.empty()) {

@@ -97,7 +97,7 @@ void set(const scene::Option& o, scene::SceneRequest& r, const std::string& key,
 
 const std::vector<scene::Group>& view_groups() {
   using G = scene::Group;
-  static const std::vector<G> groups{G::Camera, G::Render, G::Shading, G::Curves};
+  static const std::vector<G> groups{G::Camera, G::Render, G::Shading, G::Analysis, G::Curves};
   return groups;
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <BRep_Tool.hxx>
+#include <GeomLProp_SLProps.hxx>
 #include <Standard_Failure.hxx>
 #include <gp_Pnt.hxx>
 #include <gp_Vec.hxx>
@@ -26,7 +27,7 @@ std::optional<geom::Vec3> FaceSurface::normal(double u, double v) const {
   return geom::Vec3{n.X() * s, n.Y() * s, n.Z() * s};
 }
 
-std::optional<geom::Vec3> FaceSurface::normal_along(const geom::Ray& ray, double u, double v) const {
+std::optional<std::pair<double, double>> FaceSurface::locate(const geom::Ray& ray, double u, double v) const {
   const gp_Vec d(ray.direction.x, ray.direction.y, ray.direction.z);
   const gp_Pnt o(ray.origin.x, ray.origin.y, ray.origin.z);
   gp_Pnt p;
@@ -56,7 +57,34 @@ std::optional<geom::Vec3> FaceSurface::normal_along(const geom::Ray& ray, double
   } catch (const Standard_Failure&) {
     return std::nullopt;
   }
-  return normal(u, v);
+  return std::pair{u, v};
+}
+
+std::optional<core::Curvature> FaceSurface::curvature(double u, double v) const {
+  const std::optional<geom::Vec3> n = normal(u, v);
+  if (!n) return std::nullopt;
+  try {
+    GeomLProp_SLProps props(surface, u, v, 2, 1e-12);
+    if (!props.IsNormalDefined() || !props.IsCurvatureDefined()) return std::nullopt;
+    // Open CASCADE's curvatures are positive where the surface bends towards its normal
+    // (D1U x D1V); ours where it bends away from the face's outward normal `n`.
+    const gp_Dir& own = props.Normal();
+    const double sign = own.X() * n->x + own.Y() * n->y + own.Z() * n->z > 0 ? -1.0 : 1.0;
+    gp_Dir max_dir, min_dir;
+    props.CurvatureDirections(max_dir, min_dir);
+    core::Curvature c;
+    const double k_max = sign * props.MaxCurvature(), k_min = sign * props.MinCurvature();
+    const geom::Vec3 d_max{max_dir.X(), max_dir.Y(), max_dir.Z()}, d_min{min_dir.X(), min_dir.Y(), min_dir.Z()};
+    const bool in_order = k_max >= k_min;
+    c.k1 = in_order ? k_max : k_min;
+    c.k2 = in_order ? k_min : k_max;
+    c.d1 = in_order ? d_max : d_min;
+    c.d2 = in_order ? d_min : d_max;
+    if (!std::isfinite(c.k1) || !std::isfinite(c.k2)) return std::nullopt;
+    return c;
+  } catch (const Standard_Failure&) {
+    return std::nullopt;
+  }
 }
 
 std::optional<FaceSurface> face_surface(const TopoDS_Face& face) {

@@ -1,10 +1,12 @@
 #pragma once
 // Exact normals of Open CASCADE faces at parameter points. Private to src/cad.
 #include <optional>
+#include <utility>
 
 #include <Geom_Surface.hxx>
 #include <TopoDS_Face.hxx>
 
+#include <cs/core/curvature.h>
 #include <cs/geom/ray.h>
 
 namespace cs::cad {
@@ -17,9 +19,13 @@ struct FaceSurface {
   // The unit normal at (u, v), pointing out of the face's material side; nullopt where the
   // surface has none (a pole, an apex) or its evaluation fails.
   [[nodiscard]] std::optional<geom::Vec3> normal(double u, double v) const;
-  // The normal where `ray` meets the surface, by Newton's method from (u, v); nullopt if
-  // it does not converge near there.
-  [[nodiscard]] std::optional<geom::Vec3> normal_along(const geom::Ray& ray, double u, double v) const;
+  // Where `ray` meets the surface, by Newton's method from (u, v); nullopt if it does not
+  // converge near there.
+  [[nodiscard]] std::optional<std::pair<double, double>> locate(const geom::Ray& ray, double u, double v) const;
+  // The principal curvatures at (u, v) from Open CASCADE's local properties (the first and
+  // second fundamental forms), signed against normal(u, v); nullopt where that has no
+  // normal or the curvature is undefined (a pole, an apex, a surface only C1 there).
+  [[nodiscard]] std::optional<core::Curvature> curvature(double u, double v) const;
 };
 
 // nullopt if the face has no surface.

@@ -39,15 +39,37 @@ class CadExactNormals final : public geom::ExactNormals {
 
   std::optional<geom::Vec3> normal(unsigned mesh, unsigned triangle, double u, double v,
                                    const geom::Ray* ray) const override {
+    const auto at = surface_point(mesh, triangle, u, v);
+    if (!at) return std::nullopt;
+    const FaceSurface& face = faces_[at->face];
+    if (ray)
+      if (auto hit = face.locate(*ray, at->u, at->v)) return face.normal(hit->first, hit->second);
+    return face.normal(at->u, at->v);
+  }
+
+  std::optional<core::Curvature> curvature(unsigned mesh, unsigned triangle, double u, double v,
+                                           const geom::Ray* ray) const override {
+    const auto at = surface_point(mesh, triangle, u, v);
+    if (!at) return std::nullopt;
+    const FaceSurface& face = faces_[at->face];
+    if (ray)
+      if (auto hit = face.locate(*ray, at->u, at->v)) return face.curvature(hit->first, hit->second);
+    return face.curvature(at->u, at->v);
+  }
+
+ private:
+  struct SurfacePoint {
+    std::uint32_t face;
+    double u, v;
+  };
+  // The face and its (u, v) at barycentric (1 - u - v, u, v) on the triangle.
+  [[nodiscard]] std::optional<SurfacePoint> surface_point(unsigned mesh, unsigned triangle, double u, double v) const {
     if (mesh >= meshes_.size()) return std::nullopt;
     const MeshParameters& m = meshes_[mesh];
     if (triangle >= m.triangle_face.size() || m.triangle_face[triangle] == kNoFace) return std::nullopt;
     const std::uint32_t* t = &m.indices[3 * std::size_t{triangle}];
     const glm::dvec2 p = (1.0 - u - v) * m.uv[t[0]] + u * m.uv[t[1]] + v * m.uv[t[2]];
-    const FaceSurface& face = faces_[m.triangle_face[triangle]];
-    if (ray)
-      if (auto n = face.normal_along(*ray, p.x, p.y)) return n;
-    return face.normal(p.x, p.y);
+    return SurfacePoint{m.triangle_face[triangle], p.x, p.y};
   }
 };
 

@@ -37,6 +37,7 @@ std::string validate(const AnalysisParams& p) {
 }
 
 std::pair<double, double> automatic_range(std::vector<double> values, const AnalysisParams& p) {
+  if (p.quantity == CurvatureQuantity::ShapeIndex) return {-1, 1};  // an absolute scale
   std::erase_if(values, [](double v) { return !std::isfinite(v); });
   if (values.empty()) return {-1, 1};
   double lo = percentile(values, p.percentile_lo), hi = percentile(values, p.percentile_hi);

@@ -28,7 +28,8 @@ add_library(cs_render
   cpu/curve_pass.cpp
   cpu/volume_pass.cpp
   cpu/embree_meshes.cpp
-  cpu/pattern_levels.cpp)
+  cpu/pattern_levels.cpp
+  cpu/surface_analysis.cpp)
 add_library(cs::render ALIAS cs_render)
 target_include_directories(cs_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cs_render PUBLIC cs::core cs::geom cs::render_glsl PRIVATE embree TBB::tbb)

@@ -5,7 +5,7 @@
 
 namespace cs::render {
 namespace {
-constexpr std::array<std::pair<Aov, const char*>, 10> kNames{{{Aov::SC, "s_c"},
+constexpr std::array<std::pair<Aov, const char*>, 21> kNames{{{Aov::SC, "s_c"},
                                                               {Aov::SH, "s_h"},
                                                               {Aov::Fade, "fade"},
                                                               {Aov::Alpha, "alpha"},
@@ -14,8 +14,21 @@ constexpr std::array<std::pair<Aov, const char*>, 10> kNames{{{Aov::SC, "s_c"},
                                                               {Aov::NY, "ny"},
                                                               {Aov::NZ, "nz"},
                                                               {Aov::Depth, "depth"},
-                                                              {Aov::Mask, "mask"}}};
+                                                              {Aov::Mask, "mask"},
+                                                              {Aov::K1, "k1"},
+                                                              {Aov::K2, "k2"},
+                                                              {Aov::Mean, "mean"},
+                                                              {Aov::Gauss, "gauss"},
+                                                              {Aov::Radius, "radius"},
+                                                              {Aov::ShapeIndex, "shape_index"},
+                                                              {Aov::Curvedness, "curvedness"},
+                                                              {Aov::Draft, "draft"},
+                                                              {Aov::Dir1X, "dir1_x"},
+                                                              {Aov::Dir1Y, "dir1_y"},
+                                                              {Aov::Dir1Z, "dir1_z"}}};
 }  // namespace
+
+bool is_analysis(Aov a) { return static_cast<int>(a) >= static_cast<int>(Aov::K1); }
 
 std::string to_string(Aov a) {
   for (const auto& [aov, name] : kNames)

@@ -7,6 +7,7 @@ add_library(cs_scene
   reporter.cpp
   formats.cpp
   shading_request.cpp
+  analysis_request.cpp
   cad_request.cpp
   flow_request.cpp
   curve_request.cpp

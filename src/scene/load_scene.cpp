@@ -273,6 +273,7 @@ render::RenderSettings render_settings(const SceneRequest& o, const geom::Scene&
   else if (o.eval == "lut") s.eval = core::Eval::Lut;
   else throw std::invalid_argument("--eval: expected lut or direct, got '" + o.eval + "'");
   s.shading = o.shading.resolve();
+  s.analysis = o.analysis.params(o.shading.mode);
   if (!o.aov_list.empty()) s.aovs = parse_aovs(o.aov_list);
   if (auto e = render::validate(s); !e.empty()) throw std::invalid_argument(e);
   return s;

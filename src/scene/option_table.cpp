@@ -177,7 +177,7 @@ std::vector<Option> make_table() {
        CS_FIELD(shading.preset)},
       {"--mode", G::Shading,
        "phong | coolwarm (plain illumination) | cycle | hatched | zebra (classic reflection lines; the pattern over "
-       "the preset's base illumination)",
+       "the preset's base illumination) | curvature | draft (maps of the surface: --curvature, --pull)",
        CS_FIELD(shading.mode)},
       {"--base", G::Shading, "Illumination under the pattern: none | phong | coolwarm", CS_FIELD(shading.base)},
       {"--highlights", G::Shading, "Phong specular highlights on top: on | off", CS_FIELD(shading.highlights), F::OnOff},
@@ -195,6 +195,22 @@ std::vector<Option> make_table() {
        CS_FIELD(shading.arccos), F::OnOff},
       {"--silhouettes", G::Shading, "Draw silhouette lines", CS_FIELD(shading.silhouettes)},
       {"--save-preset", G::Shading, "Also write the effective parameters as JSON", CS_FIELD(shading.save_preset)},
+      {"--curvature", G::Analysis,
+       "With --mode curvature: " + join(core::curvature_quantity_names()) +
+           " (curvatures in 1/model units, positive where the surface bends away from its outside; radius in "
+           "model units)",
+       CS_FIELD(analysis.curvature)},
+      {"--pull", G::Analysis, "Draft: the pull direction x,y,z (default the view's up)", CS_FIELD(analysis.pull),
+       F::Vec3},
+      {"--draft-angle", G::Analysis,
+       "Draft: the draft a face needs, degrees; faces at or above it are positive, at or below minus it negative",
+       CS_FIELD(analysis.draft_angle)},
+      {"--range", G::Analysis, "Curvature map: the values at the two ends of the colours LO,HI (default automatic)",
+       CS_FIELD(analysis.range), F::Pair},
+      {"--percentiles", G::Analysis,
+       "Curvature map: the automatic range's percentiles of the image's values LO,HI (symmetric about 0 for "
+       "signed quantities)",
+       CS_FIELD(analysis.percentiles), F::Pair},
       {"--aov", G::Output, "Float channels to write, comma-separated: " + join(render::aov_names()),
        CS_FIELD(aov_list)},
   };
@@ -215,8 +231,8 @@ T parse_number(const std::string& flag, const std::string& text) {
 
 const std::vector<Group>& all_groups() {
   using G = Group;
-  static const std::vector<G> groups{G::Scene,      G::Camera, G::Render, G::Output, G::Shading, G::Cad,
-                                     G::Continuity, G::Curves, G::Flow,   G::Volume, G::Study};
+  static const std::vector<G> groups{G::Scene, G::Camera,     G::Render, G::Output, G::Shading, G::Analysis,
+                                     G::Cad,   G::Continuity, G::Curves, G::Flow,   G::Volume,  G::Study};
   return groups;
 }
 

@@ -1,5 +1,7 @@
 #include "cs/scene/shading_request.h"
 
+#include "cs/scene/analysis_request.h"
+
 #include <stdexcept>
 
 #include <cs/core/presets.h>
@@ -44,9 +46,12 @@ core::ShadingParams ShadingRequest::preset_params() const {
 core::ShadingParams ShadingRequest::resolve() const { return applied_to(preset_params()); }
 
 core::ShadingParams ShadingRequest::applied_to(core::ShadingParams p) const {
-  if (!mode.empty()) {
+  // The analysis modes draw a map instead of the shading (render_settings): the preset stays.
+  if (!mode.empty() && !is_analysis_mode(mode)) {
     const auto m = core::mode_from_string(mode);
-    if (!m) throw std::invalid_argument("--mode: unknown mode '" + mode + "' (phong, coolwarm, cycle, hatched, zebra)");
+    if (!m)
+      throw std::invalid_argument("--mode: unknown mode '" + mode +
+                                  "' (phong, coolwarm, cycle, hatched, zebra, curvature, draft)");
     core::apply_mode(p, *m);
   }
   if (!base.empty()) {

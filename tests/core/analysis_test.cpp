@@ -46,6 +46,8 @@ TEST(Analysis, SignedRangesAreSymmetricAndConstantOnesWidened) {
   std::tie(lo, hi) = automatic_range(std::vector<double>(50, 0.0), p);  // a plane
   EXPECT_LT(lo, 0.0);
   EXPECT_GT(hi, 0.0);
+  p.quantity = CurvatureQuantity::ShapeIndex;  // an absolute scale
+  EXPECT_EQ(automatic_range({0.1, 0.2, 0.3}, p), (std::pair{-1.0, 1.0}));
   p.quantity = CurvatureQuantity::Radius;
   std::tie(lo, hi) = automatic_range(std::vector<double>(50, 4.0), p);  // a sphere's radius
   EXPECT_DOUBLE_EQ(lo, 2.0);

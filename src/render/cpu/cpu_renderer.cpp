@@ -13,6 +13,7 @@
 #include "curve_pass.h"
 #include "embree_meshes.h"
 #include "pattern_levels.h"
+#include "surface_analysis.h"
 #include "volume_pass.h"
 
 namespace cs::render {
@@ -27,21 +28,17 @@ std::pair<double, double> sample_offset(int s) {
 
 namespace {
 
-struct Hit {
-  double t = INFINITY;
-  geom::Vec3 normal{0};
-  int mesh = -1;  // which mesh, if a mesh was hit
-  unsigned triangle = 0;
-};
-
 // `exact`: where set, mesh hits take the exact surface normal (where it has one).
 Hit nearest_hit(const geom::Scene& scene, const EmbreeMeshes& meshes, const geom::Ray& ray,
                 const geom::ExactNormals* exact) {
   Hit best;
   for (const auto& s : scene.surfaces)
-    if (auto h = s->intersect(ray, 0.0, best.t)) best = {h->t, h->normal};
+    if (auto h = s->intersect(ray, 0.0, best.t)) {
+      best = Hit{};
+      best.t = h->t, best.normal = h->normal, best.surface = s.get();
+    }
   if (auto h = meshes.intersect(ray, 0.0, best.t)) {
-    best = {h->hit.t, h->hit.normal, static_cast<int>(h->mesh), h->triangle};
+    best = {h->hit.t, h->hit.normal, static_cast<int>(h->mesh), h->triangle, h->u, h->v, nullptr};
     if (exact)
       if (auto n = exact->normal(h->mesh, h->triangle, h->u, h->v, &ray)) best.normal = *n;
   }
@@ -50,10 +47,18 @@ Hit nearest_hit(const geom::Scene& scene, const EmbreeMeshes& meshes, const geom
 
 geom::Vec3 facing(const geom::Vec3& n, const geom::Vec3& to_viewer) { return glm::dot(n, to_viewer) < 0 ? -n : n; }
 
+// The surface analyses at a hit, for its channels.
+struct AnalysisValues {
+  std::optional<core::Curvature> curvature;
+  double draft = NAN;  // radians
+};
+
 void write_aovs(Frame& f, std::size_t pixel, const core::ShadingTerms& t, const geom::Vec3& n,
-                double depth) {
+                double depth, const AnalysisValues& a) {
   if (f.aovs.empty()) return;
   float* out = f.aov_data.data() + pixel * f.aovs.size();
+  const auto curvature = [&](core::CurvatureQuantity q) { return a.curvature ? core::value(*a.curvature, q) : NAN; };
+  using Q = core::CurvatureQuantity;
   for (std::size_t c = 0; c < f.aovs.size(); ++c) {
     double v = 0;
     switch (f.aovs[c]) {
@@ -67,6 +72,17 @@ void write_aovs(Frame& f, std::size_t pixel, const core::ShadingTerms& t, const 
       case Aov::NZ: v = n.z; break;
       case Aov::Depth: v = depth; break;
       case Aov::Mask: v = 1; break;
+      case Aov::K1: v = curvature(Q::K1); break;
+      case Aov::K2: v = curvature(Q::K2); break;
+      case Aov::Mean: v = curvature(Q::Mean); break;
+      case Aov::Gauss: v = curvature(Q::Gauss); break;
+      case Aov::Radius: v = curvature(Q::Radius); break;
+      case Aov::ShapeIndex: v = curvature(Q::ShapeIndex); break;
+      case Aov::Curvedness: v = curvature(Q::Curvedness); break;
+      case Aov::Draft: v = core::degrees(a.draft); break;
+      case Aov::Dir1X: v = a.curvature ? a.curvature->d1.x : NAN; break;
+      case Aov::Dir1Y: v = a.curvature ? a.curvature->d1.y : NAN; break;
+      case Aov::Dir1Z: v = a.curvature ? a.curvature->d1.z : NAN; break;
     }
     out[c] = static_cast<float>(v);
   }
@@ -76,12 +92,44 @@ void write_aovs(Frame& f, std::size_t pixel, const core::ShadingTerms& t, const 
 
 namespace {
 
+// A curvature or draft map's colours from the samples' values: its range as given, or the
+// percentiles of the pixels' centre samples.
+void colour_map(Frame& frame, const RenderSettings& s, const std::vector<float>& value, const std::vector<float>& shade) {
+  const auto spp = static_cast<std::size_t>(s.spp);
+  std::pair<double, double> range{0, 1};
+  if (s.analysis.kind == core::AnalysisKind::Curvature) {
+    if (s.analysis.range) {
+      range = *s.analysis.range;
+    } else {
+      std::vector<double> centre;
+      for (std::size_t i = 0; i < value.size(); i += spp)
+        if (!std::isnan(shade[i])) centre.push_back(value[i]);
+      range = core::automatic_range(std::move(centre), s.analysis);
+    }
+    frame.analysis_range = range;
+  }
+  tbb::parallel_for(tbb::blocked_range<int>(0, s.height), [&](const tbb::blocked_range<int>& rows) {
+    for (int y = rows.begin(); y < rows.end(); ++y)
+      for (int x = 0; x < s.width; ++x) {
+        const std::size_t pixel = frame.pixel(x, y);
+        core::Rgb sum{0};
+        for (std::size_t k = 0; k < spp; ++k) {
+          const std::size_t i = pixel * spp + k;
+          sum += std::isnan(shade[i]) ? s.background : core::analysis_colour(value[i], range, s.analysis) * double{shade[i]};
+        }
+        const core::Rgb c = sum / static_cast<double>(spp);
+        for (int ch = 0; ch < 3; ++ch) frame.rgb[3 * pixel + ch] = static_cast<float>(c[ch]);
+      }
+  });
+}
+
 // One frame with the scene's BVH and the shading model already built.
 // The shading models: the frame's, and one per mesh of its own colour (nullptr: the frame's).
 struct Models {
   core::ShadingModel frame;
   std::vector<std::unique_ptr<core::ShadingModel>> own;
-  Models(const geom::Scene& scene, const RenderSettings& s) : frame(pattern_shading(s), s.eval) {
+  SurfaceAnalysis analysis;  // curvature and draft, with the meshes' tensors where needed
+  Models(const geom::Scene& scene, const RenderSettings& s) : frame(pattern_shading(s), s.eval), analysis(scene, s) {
     for (const geom::TriangleMesh& m : scene.meshes)
       own.push_back(m.colour ? std::make_unique<core::ShadingModel>(core::tinted(pattern_shading(s), core::Rgb{*m.colour}), s.eval)
                              : nullptr);
@@ -104,6 +152,11 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
   const PatternFrame pf = pattern_frame(s);
   std::atomic<int> rows_done{0};
   const geom::ExactNormals* exact = s.exact_normals ? scene.exact_normals.get() : nullptr;
+  const SurfaceAnalysis& analysis = models.analysis;
+  // A curvature or draft map: each sample's value and light, coloured once the range is known.
+  const bool map = s.analysis.kind != core::AnalysisKind::None;
+  std::vector<float> map_value(map ? pixels * static_cast<std::size_t>(s.spp) : 0, NAN);
+  std::vector<float> map_shade(map_value.size(), NAN);  // NaN: the background
 
   // The pattern arguments through pixel (x, y)'s centre on the surface `like` was found on:
   // for a mesh, its triangle's plane (as a GPU's helper pixel); else whatever the ray hits.
@@ -146,12 +199,25 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
             continue;
           }
           const core::Vec3 n = facing(hit.normal, -ray.direction);  // shade the side facing the viewer
+          AnalysisValues values;
+          if (analysis.active() && (map || k == 0)) {
+            const geom::Vec3 outward = analysis.outward_normal(hit, ray);
+            if (analysis.needs_curvature()) values.curvature = analysis.curvature(hit, ray);
+            values.draft = analysis.draft(outward);
+            if (map) {
+              const std::size_t sample = pixel * static_cast<std::size_t>(s.spp) + k;
+              map_value[sample] = static_cast<float>(analysis.map_value(values.curvature, outward));
+              map_shade[sample] = static_cast<float>(core::analysis_shade(glm::dot(n, pf.light)));
+              if (k == 0) write_aovs(frame, pixel, {}, n, hit.t * glm::dot(ray.direction, -cf.back), values);
+              continue;
+            }
+          }
           const core::SurfacePoint point{n, pf.light, pf.view(ray.origin + hit.t * ray.direction, ray.direction), pf.up};
           if (k == 0 && s.aa) levels = levels_at(x, y, hit, model.arguments(point));
           core::ShadingTerms t = models.of(hit.mesh).shade(point, levels, !s.aovs.empty());
           if (glm::dot(n, -ray.direction) < pf.silhouette_threshold) t.colour = s.shading.silhouette.colour;
           sum += t.colour;
-          if (k == 0) write_aovs(frame, pixel, t, n, hit.t * glm::dot(ray.direction, -cf.back));
+          if (k == 0) write_aovs(frame, pixel, t, n, hit.t * glm::dot(ray.direction, -cf.back), values);
         }
         const core::Rgb c = sum / static_cast<double>(s.spp);
         for (int ch = 0; ch < 3; ++ch) frame.rgb[3 * pixel + ch] = static_cast<float>(c[ch]);
@@ -161,6 +227,7 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
       if (s.progress) s.progress(static_cast<double>(done) / s.height);
     }
   });
+  if (map) colour_map(frame, s, map_value, map_shade);
   // Volumes last, over the surfaces and curves (as GL's volume pass): each sample's ray up to
   // its surface or the nearest curve, over the pixel's colour.
   std::vector<float> curve_depth(scene.volumes.empty() ? 0 : pixels, INFINITY);

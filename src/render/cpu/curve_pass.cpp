@@ -180,6 +180,7 @@ void draw_curves(Frame& frame, const std::vector<float>& surface_depth, const ge
           case Aov::NZ: v = f.tangent.z; break;
           case Aov::Depth: v = f.depth; break;
           case Aov::Mask: v = 1; break;
+          default: v = NAN; break;  // the surface analyses: a curve has no surface curvature
         }
         out[c] = static_cast<float>(v);
       }

@@ -410,6 +410,10 @@ void check_supported(const RenderSettings& s) {
   if (auto e = validate(s); !e.empty()) throw std::runtime_error(e);
   if (s.exact_normals)
     throw std::runtime_error("exact normals are evaluated by the cpu backend only (use --backend cpu)");
+  const bool analysis_aov = std::any_of(s.aovs.begin(), s.aovs.end(), is_analysis);
+  if (s.analysis.kind != core::AnalysisKind::None || analysis_aov)
+    throw std::runtime_error("curvature and draft (--mode curvature|draft, --aov " + to_string(Aov::K1) +
+                             " ...) are drawn by the cpu backend only so far (use --backend cpu)");
 }
 
 }  // namespace
@@ -437,6 +441,7 @@ Frame GlRenderer::render(const geom::Scene& scene, const RenderSettings& s) {
       case Aov::NY: return {2, 2};
       case Aov::NZ: return {2, 3};
       case Aov::Depth: return {3, 0};
+      default: break;  // the analysis channels: refused by check_supported
     }
     return {0, 3};
   };

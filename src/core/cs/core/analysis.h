@@ -29,7 +29,8 @@ struct AnalysisParams {
 
 // The automatic colour range of `values` (non-finite ones ignored): the two percentiles
 // (linear between order statistics, as numpy's default), made symmetric about 0 for signed
-// quantities (a flat region stays neutral), widened where they coincide.
+// quantities (a flat region stays neutral), widened where they coincide. The shape index
+// keeps its whole scale, [-1, 1].
 [[nodiscard]] std::pair<double, double> automatic_range(std::vector<double> values, const AnalysisParams& p);
 
 // The colour of an analysed point: for curvature the value through Moreland's cool-warm

@@ -1,6 +1,8 @@
 #pragma once
 // A rendered image: RGB plus the requested AOV channels, row 0 at the top.
 #include <cstddef>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "cs/render/aov.h"
@@ -12,6 +14,8 @@ struct Frame {
   std::vector<float> rgb;  // width * height * 3, linear values in [0, 1]
   std::vector<Aov> aovs;   // channel order as requested
   std::vector<float> aov_data;  // width * height * aovs.size(), channels interleaved
+  // A curvature map's colour range (the ends of its colour bar), as given or chosen.
+  std::optional<std::pair<double, double>> analysis_range;
 
   Frame() = default;
   Frame(int w, int h, std::vector<Aov> channels);

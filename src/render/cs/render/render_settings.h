@@ -8,6 +8,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <cs/core/analysis.h>
 #include <cs/core/shading_model.h>
 #include <cs/geom/camera.h>
 #include <cs/geom/scene.h>
@@ -52,6 +53,10 @@ struct RenderSettings {
   // worth towards the viewer in depth, so the surface they lie on does not hide them.
   double curve_depth_bias_px = 0;
   core::Rgb background{0.16, 0.17, 0.2};  // dark, so that bright surfaces stand out
+  // A curvature or draft map instead of the shading (kind None: the shading). Curvature
+  // comes from the analytic surfaces' closed forms, CAD faces' B-rep (where the scene has
+  // exact normals) and the meshes' per-vertex tensors (estimated when a mesh has none).
+  core::AnalysisParams analysis;
   std::vector<Aov> aovs;
   // Called with the fraction done (0..1) from worker threads, at most once per row; may be empty.
   std::function<void(double)> progress;

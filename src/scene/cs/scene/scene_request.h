@@ -11,6 +11,7 @@
 #include <cs/render/line_overlay.h>
 #include <cs/render/render_settings.h>
 
+#include "cs/scene/analysis_request.h"
 #include "cs/scene/cad_request.h"
 #include "cs/scene/curve_request.h"
 #include "cs/scene/flow_request.h"
@@ -45,6 +46,7 @@ struct SceneRequest {
   double study_tilt = 4.0;
   long long seed = -1;
   ShadingRequest shading;
+  AnalysisRequest analysis;  // with --mode curvature or draft
 };
 
 // The scene (with --volume's volume added), framed by geom::model_camera. Warnings, notes
