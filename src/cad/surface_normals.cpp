@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include <BRep_Tool.hxx>
-#include <GeomLProp_SLProps.hxx>
 #include <Standard_Failure.hxx>
 #include <gp_Pnt.hxx>
 #include <gp_Vec.hxx>
@@ -54,6 +53,15 @@ std::optional<std::pair<double, double>> FaceSurface::locate(const geom::Ray& ra
       if (std::sqrt(step_u * step_u + step_v * step_v) * scale < 1e-9 * (1.0 + std::abs(t))) break;
       if (iteration == 7) return std::nullopt;
     }
+    // Past the end of a parameter range that is not periodic (beyond a sphere's pole) the
+    // same point has the opposite parametric normal: no hit there.
+    double u0 = 0, u1 = 0, v0 = 0, v1 = 0;
+    surface->Bounds(u0, u1, v0, v1);
+    const double slack = 1e-9;
+    if (!surface->IsUPeriodic() && (u < u0 - slack * (1 + std::abs(u0)) || u > u1 + slack * (1 + std::abs(u1))))
+      return std::nullopt;
+    if (!surface->IsVPeriodic() && (v < v0 - slack * (1 + std::abs(v0)) || v > v1 + slack * (1 + std::abs(v1))))
+      return std::nullopt;
   } catch (const Standard_Failure&) {
     return std::nullopt;
   }
@@ -61,30 +69,20 @@ std::optional<std::pair<double, double>> FaceSurface::locate(const geom::Ray& ra
 }
 
 std::optional<core::Curvature> FaceSurface::curvature(double u, double v) const {
-  const std::optional<geom::Vec3> n = normal(u, v);
+  const std::optional<geom::Vec3> n = normal(u, v);  // the face's outward normal
   if (!n) return std::nullopt;
+  gp_Pnt p;
+  gp_Vec du, dv, duu, dvv, duv;
   try {
-    GeomLProp_SLProps props(surface, u, v, 2, 1e-12);
-    if (!props.IsNormalDefined() || !props.IsCurvatureDefined()) return std::nullopt;
-    // Open CASCADE's curvatures are positive where the surface bends towards its normal
-    // (D1U x D1V); ours where it bends away from the face's outward normal `n`.
-    const gp_Dir& own = props.Normal();
-    const double sign = own.X() * n->x + own.Y() * n->y + own.Z() * n->z > 0 ? -1.0 : 1.0;
-    gp_Dir max_dir, min_dir;
-    props.CurvatureDirections(max_dir, min_dir);
-    core::Curvature c;
-    const double k_max = sign * props.MaxCurvature(), k_min = sign * props.MinCurvature();
-    const geom::Vec3 d_max{max_dir.X(), max_dir.Y(), max_dir.Z()}, d_min{min_dir.X(), min_dir.Y(), min_dir.Z()};
-    const bool in_order = k_max >= k_min;
-    c.k1 = in_order ? k_max : k_min;
-    c.k2 = in_order ? k_min : k_max;
-    c.d1 = in_order ? d_max : d_min;
-    c.d2 = in_order ? d_min : d_max;
-    if (!std::isfinite(c.k1) || !std::isfinite(c.k2)) return std::nullopt;
-    return c;
+    surface->D2(u, v, p, du, dv, duu, dvv, duv);
   } catch (const Standard_Failure&) {
-    return std::nullopt;
+    return std::nullopt;  // not C2 there
   }
+  const auto vec = [](const gp_Vec& w) { return geom::Vec3{w.X(), w.Y(), w.Z()}; };
+  // The fundamental forms against the face's own outward normal, so that the sign follows
+  // the face's orientation (Open CASCADE's local properties take D1U x D1V, whichever way
+  // the face faces, and flip near poles).
+  return core::curvature_from_derivatives(vec(du), vec(dv), vec(duu), vec(duv), vec(dvv), *n);
 }
 
 std::optional<FaceSurface> face_surface(const TopoDS_Face& face) {

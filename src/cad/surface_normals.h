@@ -22,9 +22,9 @@ struct FaceSurface {
   // Where `ray` meets the surface, by Newton's method from (u, v); nullopt if it does not
   // converge near there.
   [[nodiscard]] std::optional<std::pair<double, double>> locate(const geom::Ray& ray, double u, double v) const;
-  // The principal curvatures at (u, v) from Open CASCADE's local properties (the first and
-  // second fundamental forms), signed against normal(u, v); nullopt where that has no
-  // normal or the curvature is undefined (a pole, an apex, a surface only C1 there).
+  // The principal curvatures at (u, v) from the surface's first and second derivatives (its
+  // fundamental forms, core/curvature.h), signed against normal(u, v); nullopt where that
+  // has no normal (a pole, an apex) or the surface has no second derivatives there.
   [[nodiscard]] std::optional<core::Curvature> curvature(double u, double v) const;
 };
 

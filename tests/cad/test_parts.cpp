@@ -8,6 +8,8 @@
 #include <BRepBuilderAPI_MakeVertex.hxx>
 #include <BRepBuilderAPI_MakeWire.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepPrimAPI_MakeCone.hxx>
+#include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
 #include <BRepPrimAPI_MakeSphere.hxx>
 #include <BRepPrimAPI_MakeTorus.hxx>
@@ -71,6 +73,14 @@ fs::path write_sphere(const fs::path& dir, double r) {
 
 fs::path write_torus(const fs::path& dir, double R, double r) {
   return write_brep(BRepPrimAPI_MakeTorus(R, r).Shape(), dir / "torus.brep");
+}
+
+fs::path write_cone(const fs::path& dir, double r_bottom, double r_top, double height) {
+  return write_brep(BRepPrimAPI_MakeCone(r_bottom, r_top, height).Shape(), dir / "cone.brep");
+}
+
+fs::path write_cylinder(const fs::path& dir, double r, double height) {
+  return write_brep(BRepPrimAPI_MakeCylinder(r, height).Shape(), dir / "cylinder.brep");
 }
 
 fs::path write_coloured_box_step(const fs::path& dir) {

@@ -16,6 +16,10 @@ std::filesystem::path write_profile_shell(const std::filesystem::path& dir);
 std::filesystem::path write_sphere(const std::filesystem::path& dir, double r);
 // A solid torus (radii R, r around z at the origin) as BREP.
 std::filesystem::path write_torus(const std::filesystem::path& dir, double R, double r);
+// A solid truncated cone about z from z = 0 (radius r_bottom) to z = height (r_top), as BREP.
+std::filesystem::path write_cone(const std::filesystem::path& dir, double r_bottom, double r_top, double height);
+// A solid cylinder about z from z = 0 to z = height, as BREP.
+std::filesystem::path write_cylinder(const std::filesystem::path& dir, double r, double height);
 // A box 1 x 2 x 3 as STEP, the whole solid coloured (0.8, 0.2, 0.1) and one face (0.1, 0.3, 0.9).
 std::filesystem::path write_coloured_box_step(const std::filesystem::path& dir);
 // A STEP file that holds only a cartesian point: no solids, no faces.
