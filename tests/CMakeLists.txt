@@ -84,6 +84,7 @@ cs_test(render_test unit
   render/antialiasing_test.cpp
   render/curve_pass_test.cpp
   render/volume_render_test.cpp
+  render/surface_analysis_test.cpp
   LIBS cs::render)
 
 if(CS_WITH_GL)
