@@ -26,9 +26,16 @@
 namespace cs::render::gl {
 namespace {
 
-constexpr int kAttachments = 4;  // colour+mask, terms, normal, depth (see outputs.glsl)
+// colour+mask, terms, normal, depth, and the analyses' (allocated only for them; see outputs.glsl)
+constexpr int kAttachments = 5;
+constexpr int kAnalysisAttachment = 4;
 const std::vector<std::string> kFragmentCommon{"shading_params.glsl", "frame_params.glsl", "mapping.glsl",
-                                                "shading.glsl", "outputs.glsl"};
+                                                "shading.glsl", "outputs.glsl", "curvature.glsl"};
+
+// Whether the analyses' channels are drawn: a curvature or draft map, or their AOVs.
+bool wants_analysis(const RenderSettings& s) {
+  return s.analysis.kind != core::AnalysisKind::None || std::any_of(s.aovs.begin(), s.aovs.end(), is_analysis);
+}
 
 std::string defines() { return "#define ROWS_PER_LEVEL " + std::to_string(core::kTableRowsPerLevel) + "\n"; }
 
@@ -114,7 +121,7 @@ struct GlRenderer::State {
   struct Programs {
     std::unique_ptr<GlProgram> raycast, mesh, curve, volume;
   };
-  std::map<std::pair<int, bool>, Programs> variants;
+  std::map<std::tuple<int, bool, bool>, Programs> variants;
   GLuint empty_vao = 0;
   const geom::Scene* kept_scene = nullptr;  // keep_uploaded's scene and, once drawn, its buffers
   std::unique_ptr<SceneBuffers> kept;
@@ -122,11 +129,14 @@ struct GlRenderer::State {
   State() { glCreateVertexArrays(1, &empty_vao); }
   ~State() { glDeleteVertexArrays(1, &empty_vao); }
 
-  Programs& programs(core::Pattern pattern, bool aovs) {
-    Programs& p = variants[{static_cast<int>(pattern), aovs}];
+  // `analysis`: the analyses' channels too (they need the AOVs' attachments).
+  Programs& programs(core::Pattern pattern, bool aovs, bool analysis = false) {
+    aovs = aovs || analysis;
+    Programs& p = variants[{static_cast<int>(pattern), aovs, analysis}];
     if (!p.raycast) {
       const std::string d = defines() + "#define CS_PATTERN " + std::to_string(static_cast<int>(pattern)) +
-                            "\n#define CS_AOVS " + (aovs ? "1" : "0") + "\n";
+                            "\n#define CS_AOVS " + (aovs ? "1" : "0") + "\n#define CS_ANALYSIS " +
+                            (analysis ? "1" : "0") + "\n";
       auto raycast = kFragmentCommon, mesh = kFragmentCommon;
       raycast.insert(raycast.end(), {"surfaces.glsl", "volume_sampling.glsl", "iso_volume.glsl", "raycast.frag"});
       mesh.push_back("mesh.frag");
@@ -175,7 +185,10 @@ std::string GlRenderer::device() const { return context_->renderer(); }
 class GlRenderer::Prepared {
  public:
   Prepared(State& state, const geom::Scene& scene, const RenderSettings& s)
-      : programs_(state.programs(s.shading.pattern, !s.aovs.empty())), empty_vao_(state.empty_vao), s_(s) {
+      : programs_(state.programs(s.shading.pattern, !s.aovs.empty(), wants_analysis(s))),
+        empty_vao_(state.empty_vao),
+        s_(s),
+        analysis_(wants_analysis(s)) {
     GLint max_size = 0;
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
     if (s.width > max_size || s.height > max_size)
@@ -188,6 +201,7 @@ class GlRenderer::Prepared {
       own_ = std::make_unique<SceneBuffers>(scene), ++state.uploads;
       buffers_ = own_.get();
     }
+    if (analysis_) buffers_->add_curvature(scene);
     cf_ = camera_frame(s.camera);
     pattern_ = pattern_frame(s);
     std::tie(near_, far_) = depth_range(buffers_->bounds, s.camera, cf_);
@@ -202,10 +216,11 @@ class GlRenderer::Prepared {
     textures_[1] = lut ? make_lut(s.shading.cycle.g, max_size) : make_texture(1, 1, none.data(), false);
     textures_[2] = lut ? make_lut(s.shading.hatch.g, max_size) : make_texture(1, 1, none.data(), false);
 
-    glCreateTextures(GL_TEXTURE_2D, kAttachments, targets_);
+    attachments_ = analysis_ ? kAttachments : kAnalysisAttachment;
+    glCreateTextures(GL_TEXTURE_2D, attachments_, targets_);
     glCreateFramebuffers(1, &fbo_);
     GLenum draw_buffers[kAttachments];
-    for (int i = 0; i < kAttachments; ++i) {
+    for (int i = 0; i < attachments_; ++i) {
       glTextureStorage2D(targets_[i], 1, GL_RGBA32F, s.width, s.height);
       glNamedFramebufferTexture(fbo_, GL_COLOR_ATTACHMENT0 + i, targets_[i], 0);
       draw_buffers[i] = GL_COLOR_ATTACHMENT0 + i;
@@ -222,7 +237,7 @@ class GlRenderer::Prepared {
       glNamedFramebufferTexture(depth_fbo_, GL_DEPTH_ATTACHMENT, depth_copy_, 0);
     }
     // Without AOVs only the colour is written (the shader variant writes nothing else).
-    glNamedFramebufferDrawBuffers(fbo_, s.aovs.empty() ? 1 : kAttachments, draw_buffers);
+    glNamedFramebufferDrawBuffers(fbo_, s.aovs.empty() && !analysis_ ? 1 : attachments_, draw_buffers);
     if (glGetError() == GL_OUT_OF_MEMORY || glCheckNamedFramebufferStatus(fbo_, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw std::runtime_error("cannot allocate a " + std::to_string(s.width) + "x" + std::to_string(s.height) +
                                " frame on the GPU");
@@ -243,7 +258,7 @@ class GlRenderer::Prepared {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glDeleteFramebuffers(1, &fbo_);
     glDeleteRenderbuffers(1, &depth_);
-    glDeleteTextures(kAttachments, targets_);
+    glDeleteTextures(attachments_, targets_);
     glDeleteTextures(3, textures_);
     glDeleteFramebuffers(1, &depth_fbo_);
     glDeleteTextures(1, &depth_copy_);
@@ -268,13 +283,14 @@ class GlRenderer::Prepared {
                                  static_cast<float>(s_.background.b), 0.0f};
     const float zero[4] = {0, 0, 0, 0};
     glClearNamedFramebufferfv(fbo_, GL_COLOR, 0, background);
-    for (int i = 1; i < kAttachments; ++i) glClearNamedFramebufferfv(fbo_, GL_COLOR, i, zero);
+    for (int i = 1; i < attachments_; ++i) glClearNamedFramebufferfv(fbo_, GL_COLOR, i, zero);
     glClearNamedFramebufferfi(fbo_, GL_DEPTH_STENCIL, 0, 1.0f, 0);
 
     const glm::mat4 vp = view_projection(s_.camera, cf_, s_.width, s_.height, ox, oy, near_, far_);
     if (!buffers_->forms.empty()) {
       bind_samplers(*programs_.raycast);
       glUniformMatrix4fv(programs_.raycast->uniform("view_projection"), 1, GL_FALSE, &vp[0][0]);
+      set_pull(*programs_.raycast);
       glBindVertexArray(empty_vao_);
       bind_volume_samplers(*programs_.raycast);
       for (std::size_t fi = 0; fi < buffers_->forms.size(); ++fi) {
@@ -291,8 +307,10 @@ class GlRenderer::Prepared {
     if (!buffers_->meshes.empty()) {
       bind_samplers(*programs_.mesh);
       glUniformMatrix4fv(programs_.mesh->uniform("view_projection"), 1, GL_FALSE, &vp[0][0]);
+      set_pull(*programs_.mesh);
       for (std::size_t mi = 0; mi < buffers_->meshes.size(); ++mi) {
         const MeshBuffers& b = buffers_->meshes[mi];
+        glUniform1i(programs_.mesh->uniform("has_tensors"), b.tensors ? 1 : 0);
         glUniform1i(programs_.mesh->uniform("flat_normals"), s_.flat_normals || !b.has_normals ? 1 : 0);
         glBindBufferBase(GL_UNIFORM_BUFFER, 0, mesh_shading_[mi] ? mesh_shading_[mi] : ubo_[0]);
         glBindVertexArray(b.vao);
@@ -380,6 +398,8 @@ class GlRenderer::Prepared {
     glEnable(GL_DEPTH_TEST);
   }
 
+  [[nodiscard]] bool analysis() const { return analysis_; }
+
   // Attachment `i` as RGBA floats, rows bottom-up as GL gives them.
   const std::vector<float>& read(int attachment) {
     pixels_.resize(static_cast<std::size_t>(s_.width) * s_.height * 4);
@@ -389,15 +409,23 @@ class GlRenderer::Prepared {
   }
 
  private:
+  // The draft's pull direction (curvature.glsl): as given, or the view's up.
+  void set_pull(const GlProgram& p) const {
+    const glm::vec3 pull(glm::normalize(s_.analysis.pull ? *s_.analysis.pull : s_.camera.up));
+    glUniform3f(p.uniform("pull"), pull.x, pull.y, pull.z);
+  }
+
   State::Programs& programs_;
   GLuint empty_vao_;
   const RenderSettings& s_;
+  bool analysis_ = false;
+  int attachments_ = kAnalysisAttachment;
   geom::CameraFrame cf_;
   PatternFrame pattern_;
   double near_ = 0, far_ = 1;
   GLuint ubo_[2]{}, textures_[3]{}, targets_[kAttachments]{}, depth_ = 0, fbo_ = 0;
   std::unique_ptr<SceneBuffers> own_;  // the scene's buffers, unless kept between frames
-  const SceneBuffers* buffers_ = nullptr;
+  SceneBuffers* buffers_ = nullptr;
   std::vector<GLuint> mesh_shading_;  // per mesh: its own (tinted) parameter block, or 0
   GLuint depth_copy_ = 0, depth_fbo_ = 0;
   double halo_gap_ = 0;
@@ -410,12 +438,50 @@ void check_supported(const RenderSettings& s) {
   if (auto e = validate(s); !e.empty()) throw std::runtime_error(e);
   if (s.exact_normals)
     throw std::runtime_error("exact normals are evaluated by the cpu backend only (use --backend cpu)");
-  const bool analysis_aov = std::any_of(s.aovs.begin(), s.aovs.end(), is_analysis);
-  if (s.analysis.kind != core::AnalysisKind::None || analysis_aov)
-    throw std::runtime_error("curvature and draft (--mode curvature|draft, --aov " + to_string(Aov::K1) +
-                             " ...) are drawn by the cpu backend only so far (use --backend cpu)");
 }
 
+}  // namespace
+
+namespace {
+// The analysis channels of the frame from the analyses' attachment (k1, k2, sin(draft), light:
+// negative where no curvature, 0 where no analysed surface), the mask and k1's direction
+// (the depth attachment's yzw): NaN on a hit without a value, as the cpu backend writes.
+void write_analysis_aovs(Frame& frame, const std::vector<float>& analysis, const std::vector<float>& colour,
+                         std::vector<float> depth) {
+  const std::size_t channels = frame.aovs.size();
+  for (int y = 0; y < frame.height; ++y)
+    for (int x = 0; x < frame.width; ++x) {
+      const std::size_t gl = (static_cast<std::size_t>(frame.height - 1 - y) * frame.width + x) * 4;
+      if (colour[gl + 3] == 0) continue;  // background: 0, as every channel
+      const float* a = &analysis[gl];
+      const bool analysed = a[3] != 0, curved = a[3] > 0;
+      core::Curvature c;
+      c.k1 = a[0], c.k2 = a[1];
+      c.d1 = {depth[gl + 1], depth[gl + 2], depth[gl + 3]};
+      float* out = frame.aov_data.data() + frame.pixel(x, y) * channels;
+      for (std::size_t ch = 0; ch < channels; ++ch) {
+        const Aov aov = frame.aovs[ch];
+        if (!is_analysis(aov)) continue;
+        double v = NAN;
+        using Q = core::CurvatureQuantity;
+        switch (aov) {
+          case Aov::Draft: v = analysed ? core::degrees(std::asin(static_cast<double>(a[2]))) : NAN; break;
+          case Aov::K1: v = curved ? core::value(c, Q::K1) : NAN; break;
+          case Aov::K2: v = curved ? core::value(c, Q::K2) : NAN; break;
+          case Aov::Mean: v = curved ? core::value(c, Q::Mean) : NAN; break;
+          case Aov::Gauss: v = curved ? core::value(c, Q::Gauss) : NAN; break;
+          case Aov::Radius: v = curved ? core::value(c, Q::Radius) : NAN; break;
+          case Aov::ShapeIndex: v = curved ? core::value(c, Q::ShapeIndex) : NAN; break;
+          case Aov::Curvedness: v = curved ? core::value(c, Q::Curvedness) : NAN; break;
+          case Aov::Dir1X: v = curved ? c.d1.x : NAN; break;
+          case Aov::Dir1Y: v = curved ? c.d1.y : NAN; break;
+          case Aov::Dir1Z: v = curved ? c.d1.z : NAN; break;
+          default: break;
+        }
+        out[ch] = static_cast<float>(v);
+      }
+    }
+}
 }  // namespace
 
 Frame GlRenderer::render(const geom::Scene& scene, const RenderSettings& s) {
@@ -445,25 +511,74 @@ Frame GlRenderer::render(const geom::Scene& scene, const RenderSettings& s) {
     }
     return {0, 3};
   };
+  // A curvature or draft map: each sample's value and light (analysis.w: 0 where no
+  // analysed surface was drawn), coloured by core once the range is known, as on the cpu.
+  const bool map = s.analysis.kind != core::AnalysisKind::None;
+  const std::size_t pixels = static_cast<std::size_t>(s.width) * s.height;
+  std::vector<float> map_value(map ? pixels * static_cast<std::size_t>(s.spp) : 0), map_shade(map_value.size(), 0.0f);
+  const auto analysed_value = [&](const float* a) {
+    if (s.analysis.kind == core::AnalysisKind::Draft) return std::asin(static_cast<double>(a[2]));
+    if (!(a[3] > 0)) return static_cast<double>(NAN);
+    core::Curvature c;
+    c.k1 = a[0], c.k2 = a[1];
+    return core::value(c, s.analysis.quantity);
+  };
   for (int k = 0; k < s.spp; ++k) {
     prepared.draw(k);
-    const std::vector<float>& colour = prepared.read(0);
+    const std::vector<float> colour = prepared.read(0);  // a copy: read() reuses its buffer
+    std::vector<float> analysis;
+    if (prepared.analysis()) analysis = prepared.read(kAnalysisAttachment);
     for (int y = 0; y < s.height; ++y)
-      for (int x = 0; x < s.width; ++x)
-        for (int c = 0; c < 3; ++c) sum[frame.pixel(x, y) * 3 + c] += texel(colour, x, y, c);
-    for (int attachment = 0; k == 0 && attachment < kAttachments; ++attachment) {
-      bool needed = false;
-      for (Aov a : s.aovs) needed = needed || where(a).first == attachment;
-      if (!needed) continue;
-      const std::vector<float>& pixels = prepared.read(attachment);
-      for (std::size_t c = 0; c < s.aovs.size(); ++c) {
-        const auto [att, comp] = where(s.aovs[c]);
-        if (att != attachment) continue;
-        for (int y = 0; y < s.height; ++y)
-          for (int x = 0; x < s.width; ++x) frame.aov_data[frame.pixel(x, y) * s.aovs.size() + c] = texel(pixels, x, y, comp);
+      for (int x = 0; x < s.width; ++x) {
+        const std::size_t p = frame.pixel(x, y);
+        if (map) {
+          const float* a = &analysis[(static_cast<std::size_t>(s.height - 1 - y) * s.width + x) * 4];
+          const std::size_t sample = p * static_cast<std::size_t>(s.spp) + k;
+          map_shade[sample] = std::abs(a[3]);
+          if (a[3] != 0) {
+            map_value[sample] = static_cast<float>(analysed_value(a));
+            continue;
+          }
+        }
+        for (int c = 0; c < 3; ++c) sum[p * 3 + c] += texel(colour, x, y, c);
       }
+    if (k == 0 && !s.aovs.empty()) {
+      for (int attachment = 0; attachment < kAnalysisAttachment; ++attachment) {
+        bool needed = false;
+        for (Aov a : s.aovs) needed = needed || (!is_analysis(a) && where(a).first == attachment);
+        if (!needed) continue;
+        const std::vector<float>& pixels_read = prepared.read(attachment);
+        for (std::size_t c = 0; c < s.aovs.size(); ++c) {
+          if (is_analysis(s.aovs[c])) continue;
+          const auto [att, comp] = where(s.aovs[c]);
+          if (att != attachment) continue;
+          for (int y = 0; y < s.height; ++y)
+            for (int x = 0; x < s.width; ++x)
+              frame.aov_data[frame.pixel(x, y) * s.aovs.size() + c] = texel(pixels_read, x, y, comp);
+        }
+      }
+      if (prepared.analysis()) write_analysis_aovs(frame, analysis, colour, prepared.read(3));
     }
     if (s.progress) s.progress(static_cast<double>(k + 1) / s.spp);
+  }
+  if (map) {
+    std::pair<double, double> range{0, 1};
+    if (s.analysis.kind == core::AnalysisKind::Curvature) {
+      if (s.analysis.range) {
+        range = *s.analysis.range;
+      } else {
+        std::vector<double> centre;
+        for (std::size_t p = 0; p < pixels; ++p)
+          if (map_shade[p * static_cast<std::size_t>(s.spp)] != 0) centre.push_back(map_value[p * static_cast<std::size_t>(s.spp)]);
+        range = core::automatic_range(std::move(centre), s.analysis);
+      }
+      frame.analysis_range = range;
+    }
+    for (std::size_t i = 0; i < map_value.size(); ++i) {
+      if (map_shade[i] == 0) continue;
+      const core::Rgb c = core::analysis_colour(map_value[i], range, s.analysis) * double{map_shade[i]};
+      for (int ch = 0; ch < 3; ++ch) sum[(i / static_cast<std::size_t>(s.spp)) * 3 + ch] += c[ch];
+    }
   }
   for (std::size_t i = 0; i < sum.size(); ++i) frame.rgb[i] = static_cast<float>(sum[i] / s.spp);
   if (const GLenum e = glGetError(); e != GL_NO_ERROR)

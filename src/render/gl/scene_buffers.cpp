@@ -11,6 +11,7 @@
 
 #include <cs/geom/brick_mask.h>
 #include <cs/geom/iso_surface.h>
+#include <cs/geom/mesh_curvature.h>
 #include <cs/geom/polyline_tangents.h>
 
 #include "gl_program.h"
@@ -194,9 +195,9 @@ GLuint upload_transfer(const geom::TransferFunction& tf) {
 }
 
 void release(MeshBuffers& b) {
-  const GLuint buffers[] = {b.positions, b.normals,  b.indices,  b.extra[0],
-                            b.extra[1],  b.extra[2], b.extra[3], b.extra[4]};
-  glDeleteBuffers(8, buffers);
+  const GLuint buffers[] = {b.positions, b.normals,  b.indices,  b.extra[0], b.extra[1],
+                            b.extra[2],  b.extra[3], b.extra[4], b.tensors};
+  glDeleteBuffers(9, buffers);
   glDeleteVertexArrays(1, &b.vao);
 }
 
@@ -229,6 +230,27 @@ SceneBuffers::SceneBuffers(const geom::Scene& scene) : bounds(scene.bounds()) {
 }
 
 SceneBuffers::~SceneBuffers() { release_all(); }
+
+void SceneBuffers::add_curvature(const geom::Scene& scene) {
+  for (std::size_t i = 0; i < meshes.size() && i < scene.meshes.size(); ++i) {
+    MeshBuffers& b = meshes[i];
+    if (b.tensors) continue;
+    const geom::TriangleMesh& m = scene.meshes[i];
+    const std::vector<core::CurvatureTensor> estimated =
+        m.curvature.size() == m.positions.size() ? std::vector<core::CurvatureTensor>{} : geom::estimate_vertex_curvature(m);
+    const std::vector<core::CurvatureTensor>& t = estimated.empty() ? m.curvature : estimated;
+    static_assert(sizeof(core::CurvatureTensor) == 6 * sizeof(float));  // xx yy zz | xy xz yz
+    glCreateBuffers(1, &b.tensors);
+    glNamedBufferStorage(b.tensors, static_cast<GLsizeiptr>(t.size() * sizeof(core::CurvatureTensor)), t.data(), 0);
+    for (GLuint location : {2u, 3u}) {  // as mesh.vert
+      glVertexArrayVertexBuffer(b.vao, location, b.tensors, (location - 2) * 3 * sizeof(float), sizeof(core::CurvatureTensor));
+      glEnableVertexArrayAttrib(b.vao, location);
+      glVertexArrayAttribFormat(b.vao, location, 3, GL_FLOAT, GL_FALSE, 0);
+      glVertexArrayAttribBinding(b.vao, location, location);
+    }
+    if (glGetError() == GL_OUT_OF_MEMORY) throw std::runtime_error("the curvature tensors do not fit into GPU memory");
+  }
+}
 
 void SceneBuffers::release_all() {
   for (MeshBuffers& b : meshes) release(b);

@@ -20,6 +20,7 @@ struct MeshBuffers {
   GLuint extra[5]{};  // curves: tangents, sides, the other end's tangents, colours at both ends
   GLsizei count = 0;
   bool has_normals = false;
+  GLuint tensors = 0;  // meshes: the vertices' curvature tensors (locations 2 and 3), once asked for
 };
 
 // A volume's samples on the GPU (volume_sampling.glsl): as integer codes where they are
@@ -52,6 +53,10 @@ class SceneBuffers {
   MeshBuffers curves;  // vao 0: no curves
   std::vector<Volume> volumes;
   geom::Bounds bounds;  // the scene's, for the depth range (a big mesh's take a pass over it)
+
+  // Uploads the meshes' curvature tensors (once): theirs, or estimated where they have
+  // none (geom/mesh_curvature.h), for the curvature channels and maps.
+  void add_curvature(const geom::Scene& scene);
 
  private:
   void release_all();

@@ -65,4 +65,7 @@ void main() {
   out_normal = vec4(s.n_dot_l, tangent);
   out_depth = vec4(depth, 0.0, 0.0, 0.0);
 #endif
+#if CS_ANALYSIS
+  out_analysis = vec4(0.0);  // not an analysed surface: its colour stays
+#endif
 }

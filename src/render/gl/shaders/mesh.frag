@@ -1,6 +1,8 @@
 in vec3 world_position;
 in vec3 world_normal;
+in vec3 curvature_diagonal, curvature_off_diagonal;
 uniform int flat_normals;
+uniform int has_tensors;  // the mesh carries curvature tensors (a NaN component: none at a vertex)
 void main() {
   // The ray from the eye (or the orthographic image plane) through this fragment.
   vec3 d = F.projection.x > 0.5 ? -F.back.xyz : normalize(world_position - F.eye.xyz);
@@ -8,4 +10,11 @@ void main() {
   vec3 n = flat_normals == 1 ? cross(dFdx(world_position), dFdy(world_position)) : world_normal;
   n = normalize(n);
   write_hit(n, d, world_position, t, aa_levels(n, d, world_position, true));
+#if CS_ANALYSIS
+  vec2 k = vec2(0.0);
+  vec3 d1 = vec3(0.0);
+  bool known = has_tensors == 1 && !any(isnan(curvature_diagonal)) && !any(isnan(curvature_off_diagonal));
+  if (known) curvature_from_tensor(curvature_diagonal, curvature_off_diagonal, n, k, d1);
+  write_analysis(n, d, known, k, d1);
+#endif
 }

@@ -2,7 +2,10 @@
 layout(location = 0) out vec4 out_colour;  // rgb, mask
 layout(location = 1) out vec4 out_terms;   // s_c, s_h, fade, alpha
 layout(location = 2) out vec4 out_normal;  // ndotl, nx, ny, nz
-layout(location = 3) out vec4 out_depth;   // depth along the view direction
+layout(location = 3) out vec4 out_depth;   // depth along the view direction; yzw: k1's direction
+#if CS_ANALYSIS
+layout(location = 4) out vec4 out_analysis;  // k1, k2, sin(draft), light (curvature.glsl)
+#endif
 
 // The normal turned to face the viewer.
 vec3 facing(vec3 n, vec3 dir) { return dot(n, dir) > 0.0 ? -n : n; }

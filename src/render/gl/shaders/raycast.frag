@@ -9,6 +9,12 @@ void main() {
   vec2 levels = aa_levels(n, d, o + t * d, hit);
   if (!hit) discard;
   write_hit(n, d, o + t * d, t, levels);
+#if CS_ANALYSIS
+  vec2 k;
+  vec3 d1;
+  bool known = surface_curvature(o + t * d, n, k, d1);
+  write_analysis(n, d, known, k, d1);
+#endif
   // The depth the rasteriser would give this point, so meshes and analytic surfaces
   // occlude each other while meshes keep early depth testing.
   vec4 clip = view_projection * vec4(o + t * d, 1.0);

@@ -53,7 +53,8 @@ vec3 decaying_sinusoid(vec2 q) {  // params[1] = (a, omega, sigma)
 vec3 smoothstep5(float t) {  // value, first and second derivative
   if (t <= 0.0) return vec3(0.0);
   if (t >= 1.0) return vec3(1.0, 0.0, 0.0);
-  return vec3(t * t * t * (t * (6.0 * t - 15.0) + 10.0), 30.0 * t * t * (t - 1.0) * (t - 1.0), 0.0);
+  return vec3(t * t * t * (t * (6.0 * t - 15.0) + 10.0), 30.0 * t * t * (t - 1.0) * (t - 1.0),
+              60.0 * t * (2.0 * t - 1.0) * (t - 1.0));
 }
 vec2 blend_g1(float x, float rise, float hw) {  // z, dz
   float w = 2.0 * hw, theta = 2.0 * atan(rise / w), rho = 0.5 * w / sin(theta);
@@ -115,6 +116,62 @@ vec3 study_normal(vec3 p) {
   if (!inside) return p;
   float ct = cos(surface_params[5].x), st = sin(surface_params[5].x);
   return normalize(ct * p + st * cross(e1, p) + (1.0 - ct) * dot(e1, p) * e1);
+}
+
+// Second derivatives (zxx, zxy, zyy) of the height fields, as builtin_scenes.cpp's.
+vec3 decaying_sinusoid_hessian(vec2 q) {
+  float a = surface_params[1].x, w = surface_params[1].y, s = surface_params[1].z;
+  float s2 = s * s, e = exp(-dot(q, q) / (2.0 * s2));
+  float sx = sin(w * q.x), sy = sin(w * q.y), cx = cos(w * q.x), cy = cos(w * q.y);
+  float ex = -q.x / s2, ey = -q.y / s2;
+  float exx = q.x * q.x / (s2 * s2) - 1.0 / s2, eyy = q.y * q.y / (s2 * s2) - 1.0 / s2, exy = q.x * q.y / (s2 * s2);
+  return a * e * vec3(-w * w * sx * sy + 2.0 * w * cx * sy * ex + sx * sy * exx,
+                      w * w * cx * cy + w * cx * sy * ey + w * sx * cy * ex + sx * sy * exy,
+                      -w * w * sx * sy + 2.0 * w * sx * cy * ey + sx * sy * eyy);
+}
+float blend_g1_second(float x, float rise, float hw) {
+  float w = 2.0 * hw, theta = 2.0 * atan(rise / w), rho = 0.5 * w / sin(theta);
+  if (x <= -hw || x >= hw) return 0.0;
+  float u = x <= 0.0 ? x + hw : x - hw, root = sqrt(rho * rho - u * u);
+  return (x <= 0.0 ? 1.0 : -1.0) * rho * rho / (root * root * root);
+}
+vec3 blend_hessian(vec2 q) {
+  float rise = surface_params[1].x, hw = surface_params[1].y, seam = surface_params[1].z;
+  vec2 g1 = blend_g1(q.x, rise, hw);
+  float g1xx = blend_g1_second(q.x, rise, hw);
+  vec3 s2 = smoothstep5((q.x + hw) / (2.0 * hw));
+  vec3 g2 = vec3(rise * s2.x, rise * s2.y / (2.0 * hw), rise * s2.z / (4.0 * hw * hw));
+  vec3 s = smoothstep5((q.y + seam) / (2.0 * seam));
+  return vec3(mix(g1xx, g2.z, s.x), s.y / (2.0 * seam) * (g2.y - g1.y), s.z / (4.0 * seam * seam) * (g2.x - g1.x));
+}
+
+// The principal curvatures at point p of the scene's surface with outward normal n (twin
+// of geom's AnalyticSurface::curvature); false where it has none (the study sphere's
+// imperfection is a normal field, not a shape; isosurfaces: not yet).
+bool surface_curvature(vec3 p, vec3 n, out vec2 k, out vec3 d1) {
+  k = vec2(0.0);
+  d1 = vec3(0.0);
+  if (surface_kind == 0) {
+    k = vec2(1.0 / surface_params[0].w);
+    d1 = normalize(cross(abs(n.z) < 0.9 ? vec3(0, 0, 1) : vec3(1, 0, 0), n));
+    return true;
+  }
+  if (surface_kind == 1) {
+    float R = surface_params[0].x, r = surface_params[0].y, rho = length(p.xy);
+    if (!(rho > 0.0)) return false;
+    vec3 along_ring = vec3(-p.y, p.x, 0.0) / rho;
+    float cos_v = dot(n.xy, p.xy) / rho;
+    k = vec2(1.0 / r, cos_v / (R + r * cos_v));
+    d1 = cross(n, along_ring);
+    return true;
+  }
+  if (surface_kind == 2 || surface_kind == 3) {
+    vec3 s = height(p.xy);
+    vec3 h = surface_kind == 2 ? decaying_sinusoid_hessian(p.xy) : blend_hessian(p.xy);
+    return curvature_from_derivatives(vec3(1, 0, s.y), vec3(0, 1, s.z), vec3(0, 0, h.x), vec3(0, 0, h.y),
+                                      vec3(0, 0, h.z), n, k, d1);
+  }
+  return false;
 }
 
 // The nearest hit of the scene's surface: t and the analytic normal.

@@ -1,0 +1,124 @@
+// Curvature and draft on the GL backend against the cpu backend: the channels of analytic
+// surfaces (closed forms in GLSL) and of meshes (interpolated tensors), and the maps'
+// colours and ranges. Needs an EGL context (CI: Mesa's llvmpipe).
+#include <cs/core/analysis.h>
+#include <cs/geom/builtin_scenes.h>
+#include <cs/geom/torus.h>
+#include <cs/render/renderer.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace cs::render {
+namespace {
+
+RenderSettings view(const geom::Vec3& eye) {
+  RenderSettings s;
+  s.width = 160;
+  s.height = 120;
+  s.camera.eye = eye;
+  s.camera.target = {0, 0, 0};
+  s.camera.up = {0, 0, 1};
+  s.aovs = {Aov::Mask, Aov::K1, Aov::K2, Aov::Draft, Aov::Dir1X, Aov::Dir1Y, Aov::Dir1Z};
+  return s;
+}
+
+struct Case {
+  std::string name;
+  geom::Scene scene;
+  geom::Vec3 eye;
+};
+
+std::vector<Case> cases() {
+  std::vector<Case> c;
+  c.push_back({"torus", *geom::builtin_scene("torus"), {0.4, -2.6, 1.9}});
+  c.push_back({"sphere", *geom::builtin_scene("sphere"), {0.3, -2.5, 1.5}});
+  c.push_back({"heightfield", *geom::builtin_scene("heightfield"), {0.5, -3.5, 3.0}});
+  geom::Scene mesh;
+  mesh.meshes.push_back(geom::tessellate_torus(1.0, 0.4, 120, 48));
+  c.push_back({"torus-mesh", std::move(mesh), {0.4, -2.6, 1.9}});
+  return c;
+}
+
+// Pixels whose 3x3 neighbourhood is on the surface in both frames: a silhouette pixel may
+// be hit by one backend and missed by the other.
+bool interior(const Frame& a, const Frame& b, int x, int y) {
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx)
+      if (a.aov(x + dx, y + dy, 0) == 0 || b.aov(x + dx, y + dy, 0) == 0) return false;
+  return true;
+}
+
+TEST(GlSurfaceAnalysis, ChannelsMatchTheCpuBackend) {
+  auto gl = make_renderer("gl");
+  auto cpu = make_renderer("cpu");
+  for (const Case& c : cases()) {
+    const RenderSettings s = view(c.eye);
+    const Frame a = cpu->render(c.scene, s), b = gl->render(c.scene, s);
+    int n = 0;
+    double worst_k = 0, worst_draft = 0, worst_dir = 0;
+    for (int y = 1; y + 1 < s.height; ++y)
+      for (int x = 1; x + 1 < s.width; ++x) {
+        if (!interior(a, b, x, y)) continue;
+        ++n;
+        const double scale = std::max(std::abs(a.aov(x, y, 1)), std::abs(a.aov(x, y, 2)));
+        for (std::size_t ch : {1u, 2u}) worst_k = std::max(worst_k, std::abs(a.aov(x, y, ch) - b.aov(x, y, ch)) / scale);
+        // Draft as its sine: asin is ill-conditioned near 90 degrees for a float normal.
+        worst_draft = std::max(worst_draft, std::abs(std::sin(core::radians(a.aov(x, y, 3))) -
+                                                     std::sin(core::radians(b.aov(x, y, 3)))));
+        // k1's direction up to sign (undefined at the sphere's umbilics: both take the same
+        // rule, cross(axis, n), so it is compared there too).
+        double dot = 0;
+        for (std::size_t ch : {4u, 5u, 6u}) dot += a.aov(x, y, ch) * b.aov(x, y, ch);
+        if (c.name != "heightfield") worst_dir = std::max(worst_dir, 1 - std::abs(dot));
+      }
+    EXPECT_GT(n, 3000) << c.name;
+    // float32 on the GPU against double on the cpu: hit points agree to ~1e-6 of the
+    // scene, the curvatures to a few 1e-5 of their size (the height field's second
+    // derivatives amplify its float rounding most).
+    // The draft's sine is N.pull: the GL torus is sphere traced in float to 1e-6 (1 + t),
+    // and at grazing incidence the hit moves along the ray by that over the cosine, the
+    // normal with it (measured: 1.3e-4 on the torus, 1.3e-5 on the mesh, whose normal is
+    // interpolated in float).
+    EXPECT_LT(worst_k, 2e-4) << c.name;
+    EXPECT_LT(worst_draft, 3e-4) << c.name << " k " << worst_k << " dir " << worst_dir;
+    EXPECT_LT(worst_dir, 1e-4) << c.name;
+  }
+}
+
+TEST(GlSurfaceAnalysis, MapsAndTheirRangesMatchTheCpuBackend) {
+  auto gl = make_renderer("gl");
+  auto cpu = make_renderer("cpu");
+  for (const Case& c : cases()) {
+    for (auto kind : {core::AnalysisKind::Curvature, core::AnalysisKind::Draft}) {
+      RenderSettings s = view(c.eye);
+      s.aovs = {Aov::Mask};
+      s.analysis.kind = kind;
+      s.analysis.quantity = core::CurvatureQuantity::Mean;
+      const Frame a = cpu->render(c.scene, s), b = gl->render(c.scene, s);
+      ASSERT_EQ(a.analysis_range.has_value(), kind == core::AnalysisKind::Curvature);
+      ASSERT_EQ(b.analysis_range.has_value(), kind == core::AnalysisKind::Curvature);
+      if (a.analysis_range) {
+        const double width = a.analysis_range->second - a.analysis_range->first;
+        EXPECT_NEAR(a.analysis_range->first, b.analysis_range->first, 1e-3 * width) << c.name;
+        EXPECT_NEAR(a.analysis_range->second, b.analysis_range->second, 1e-3 * width) << c.name;
+      }
+      double worst = 0;
+      int wx = 0, wy = 0;
+      for (int y = 1; y + 1 < s.height; ++y)
+        for (int x = 1; x + 1 < s.width; ++x) {
+          if (!interior(a, b, x, y)) continue;
+          for (int ch = 0; ch < 3; ++ch)
+            if (const double d = std::abs(a.rgb[3 * a.pixel(x, y) + ch] - b.rgb[3 * b.pixel(x, y) + ch]); d > worst)
+              worst = d, wx = x, wy = y;
+        }
+      // The same value through the same colour map: apart from float rounding of the value
+      // (a few 1e-5 of the range, under 1/255 of a colour) and of the light (N.L in float).
+      EXPECT_LT(worst, 2.0 / 255) << c.name << " " << core::to_string(kind) << " at " << wx << "," << wy;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace cs::render
