@@ -17,7 +17,7 @@ pybind11_add_module(_cycleshade NO_EXTRAS
   src/shading.cpp
   src/flow.cpp
   src/cad.cpp)
-target_link_libraries(_cycleshade PRIVATE cs::scene cs::render cs::io)
+target_link_libraries(_cycleshade PRIVATE cs::scene cs::render cs::io cs::report)
 set(package_dir ${CMAKE_BINARY_DIR}/python/cycleshade)
 set_target_properties(_cycleshade PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 cs_set_warnings(_cycleshade)

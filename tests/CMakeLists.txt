@@ -77,6 +77,8 @@ cs_test(study_test unit
   study/study_analysis_test.cpp
   LIBS cs::study)
 
+cs_test(report_test unit report/analysis_legend_test.cpp LIBS cs::report)
+
 cs_test(render_test unit
   render/cpu_renderer_test.cpp
   render/locked_patterns_test.cpp

@@ -21,6 +21,8 @@
 #include "cli_options.h"
 #include "terminal_reporter.h"
 
+#include <cs/report/analysis_legend.h>
+
 namespace cs::app {
 namespace fs = std::filesystem;
 namespace {
@@ -63,7 +65,7 @@ void run_render(const RenderOptions& r) {
   auto renderer = render::make_renderer(r.backend, &note);
   if (!note.empty()) std::fprintf(stderr, "cycleshade: note: %s\n", note.c_str());
   const auto start = std::chrono::steady_clock::now();
-  const render::Frame frame = render::render_with_lines(*renderer, scene, settings, scene::line_style(scene));
+  render::Frame frame = render::render_with_lines(*renderer, scene, settings, scene::line_style(scene));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (o.verbose)
     std::fprintf(stderr, "%s (%s): %dx%d, %d spp, %.3f s\n", renderer->backend().c_str(),
@@ -71,6 +73,11 @@ void run_render(const RenderOptions& r) {
 
   if (frame.analysis_range)
     reporter.message(scene::Level::Note, scene::range_note(settings.analysis, *frame.analysis_range));
+  if (o.analysis.legend &&
+      !report::draw_analysis_legend(frame.width, frame.height, frame.rgb, settings.analysis, frame.analysis_range))
+    reporter.message(scene::Level::Warning, "--legend: no legend drawn (the image is under " +
+                                                std::to_string(report::kLegendMinWidth) + "x" +
+                                                std::to_string(report::kLegendMinHeight) + ")");
   io::write_png(output, frame.width, frame.height, frame.rgb);
   std::cout << output.string() << "\n";
   if (!r.aov_out.empty()) {

@@ -47,6 +47,13 @@ void bind_frame(py::module_& m) {
             return out;
           },
           "(H, W, 3) float32: linear display values in [0, 1]")
+      .def_property_readonly(
+          "analysis_range",
+          [](const render::Frame& f) -> py::object {
+            if (!f.analysis_range) return py::none();
+            return py::make_tuple(f.analysis_range->first, f.analysis_range->second);
+          },
+          "(lo, hi): a curvature map's colour range (as given by range= or chosen), else None")
       .def("aov", &channel, py::arg("name"), "(H, W) float32: one AOV channel by name (s_c, alpha, depth, ...)")
       .def_property_readonly(
           "aovs",

@@ -8,6 +8,7 @@
 #include <cs/io/preset_json.h>
 #include <cs/render/line_overlay.h>
 #include <cs/render/renderer.h>
+#include <cs/report/analysis_legend.h>
 #include <cs/scene/values.h>
 
 #include "bindings.h"
@@ -101,6 +102,9 @@ class Renderer {
         kept_ = drawn;
       }
       frame = render::render_with_lines(*renderer_, *drawn, settings, scene::line_style(*drawn));
+      if (request.analysis.legend &&
+          !report::draw_analysis_legend(frame.width, frame.height, frame.rgb, settings.analysis, frame.analysis_range))
+        reporter.message(scene::Level::Warning, "legend=: no legend drawn (the image is too small)");
     });
     return frame;
   }

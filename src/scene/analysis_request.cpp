@@ -23,6 +23,8 @@ core::AnalysisParams AnalysisRequest::params(const std::string& mode) const {
   if (!range.empty()) p.range = parse_pair("--range", range);
   std::tie(p.percentile_lo, p.percentile_hi) = parse_pair("--percentiles", percentiles);
   if (auto e = core::validate(p); !e.empty()) throw std::invalid_argument(e);
+  if (legend && p.kind == core::AnalysisKind::None)
+    throw std::invalid_argument("--legend: draws the key of --mode curvature or --mode draft");
   return p;
 }
 

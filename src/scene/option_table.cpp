@@ -211,6 +211,10 @@ std::vector<Option> make_table() {
        "Curvature map: the automatic range's percentiles of the image's values LO,HI (symmetric about 0 for "
        "signed quantities)",
        CS_FIELD(analysis.percentiles), F::Pair},
+      {"--legend", G::Analysis,
+       "Draw the map's key into the image: a colour bar with its values and units (curvature) or the draft "
+       "classes",
+       CS_FIELD(analysis.legend)},
       {"--aov", G::Output, "Float channels to write, comma-separated: " + join(render::aov_names()),
        CS_FIELD(aov_list)},
   };

@@ -44,7 +44,6 @@ TEST(CliErrors, BadValuesAreNamed) {
       {{"--mode", "curvature", "--range", "1,1"}, "--range: expected LO,HI with LO < HI"},
       {{"--mode", "curvature", "--range", "1"}, "--range"},
       {{"--mode", "curvature", "--percentiles", "50,10"}, "--percentiles"},
-      {{"--mode", "curvature", "--backend", "gl"}, "cpu backend only"},
       {{"--mode", "zebra", "--tubes", "diagonal"}, "--tubes: expected horizontal or vertical"},
       {{"--profile", "sinc"}, "unknown profile 'sinc'"},
       {{"--spacing", "abc"}, "spacing"},

@@ -14,6 +14,7 @@ struct AnalysisRequest {
   double draft_angle = 3.0;        // degrees
   std::string range;               // "lo,hi"; empty: automatic
   std::string percentiles = "2,98";
+  bool legend = false;  // the map's key drawn into the image
 
   // The analysis that --mode `mode` asks for (none unless it is curvature or draft); throws
   // std::invalid_argument naming the option.
