@@ -23,6 +23,7 @@
 #include <cs/io/image_writers.h>
 #include <cs/io/preset_json.h>
 #include <cs/render/line_overlay.h>
+#include <cs/report/analysis_legend.h>
 #include "gl/frame_texture.h"
 #include "gl/gl_renderer.h"
 #include "gl/glfw_context.h"
@@ -31,6 +32,7 @@
 
 #include "terminal_reporter.h"
 #include "file_browser.h"
+#include "cs/view/analysis_readout.h"
 #include "cs/view/orbit_camera.h"
 #include "cs/view/render_command_line.h"
 #include "cs/view/scene_loader.h"
@@ -75,6 +77,8 @@ struct Viewer {
   // release within one slow frame would be lost to a per-frame look at the keys.
   std::vector<std::pair<int, int>> keys;
   std::string pending_open;  // a file dropped on the window
+  render::Frame probe;  // a curvature or draft map's channels of the last frame (the readout)
+  char pull_text[64] = "";  // the draft's pull direction as typed (empty: the view's up)
 
   explicit Viewer(const ViewerOptions& o) : options(o), view(o.view), shading(o.view.shading) {
     app::TerminalReporter reporter("cycleshade-view", false);
@@ -154,9 +158,13 @@ render::Frame render_frame(render::Renderer& r, Viewer& v, int width, int height
   s.camera = v.camera.camera();
   s.pattern_camera = v.lock;
   s.shading = v.params();
-  s.aovs.clear();
+  s.analysis = v.view.analysis.params(v.shading.mode);
+  const bool map = s.analysis.kind != core::AnalysisKind::None;
+  s.aovs = map ? readout_channels() : std::vector<render::Aov>{};
   if (auto e = render::validate(s); !e.empty()) throw std::invalid_argument(e);
-  return render::render_with_lines(r, v.scene, s, v.lines);
+  render::Frame f = render::render_with_lines(r, v.scene, s, v.lines);
+  if (map) (void)report::draw_analysis_legend(f.width, f.height, f.rgb, s.analysis, f.analysis_range);
+  return f;
 }
 
 // The frame a camera-relative light turns with: the locked camera's while the patterns are
@@ -401,6 +409,52 @@ bool light_disc(Viewer& v) {
   return changed;
 }
 
+// A curvature or draft map's controls, and the values under the cursor.
+bool analysis_panel(Viewer& v) {
+  if (!scene::is_analysis_mode(v.shading.mode)) return false;
+  scene::AnalysisRequest& a = v.view.analysis;
+  bool changed = false;
+  if (v.shading.mode == "curvature") {
+    changed |= combo("quantity", a.curvature, core::curvature_quantity_names(), "mean");
+    bool fixed = !a.range.empty();
+    if (ImGui::Checkbox("fixed range", &fixed)) {
+      const auto shown = v.probe.analysis_range.value_or(std::pair{-1.0, 1.0});
+      a.range = fixed ? scene::format_number(shown.first) + "," + scene::format_number(shown.second) : "";
+      changed = true;
+    }
+    if (fixed) {
+      auto [lo, hi] = scene::parse_pair("--range", a.range);
+      float r[2] = {static_cast<float>(lo), static_cast<float>(hi)};
+      if (ImGui::InputFloat2("range", r, "%.4g") && r[0] < r[1]) {
+        a.range = scene::format_number(r[0]) + "," + scene::format_number(r[1]);
+        changed = true;
+      }
+    } else if (v.probe.analysis_range) {
+      ImGui::TextDisabled("range %.4g .. %.4g (percentiles %s)", v.probe.analysis_range->first,
+                          v.probe.analysis_range->second, a.percentiles.c_str());
+    }
+    if (v.scene.exact_normals)
+      ImGui::TextDisabled("CAD part: the B-rep's curvature at the vertices,\n"
+                          "interpolated; render --backend cpu: at every pixel");
+  } else {
+    float angle = static_cast<float>(a.draft_angle);
+    if (ImGui::SliderFloat("draft angle", &angle, 0.1f, 45.0f, "%.1f deg")) a.draft_angle = angle, changed = true;
+    if (ImGui::InputText("pull x,y,z", v.pull_text, sizeof v.pull_text, ImGuiInputTextFlags_EnterReturnsTrue)) {
+      a.pull = v.pull_text;
+      changed = true;
+    }
+    if (a.pull.empty()) ImGui::TextDisabled("pull: the view's up");
+  }
+  const ImGuiIO& io = ImGui::GetIO();
+  if (!io.WantCaptureMouse && v.probe.width > 0) {
+    const ImVec2 size = io.DisplaySize;
+    const int x = static_cast<int>(io.MousePos.x / size.x * static_cast<float>(v.probe.width));
+    const int y = static_cast<int>(io.MousePos.y / size.y * static_cast<float>(v.probe.height));
+    if (auto text = readout(v.probe, x, y)) ImGui::TextUnformatted(text->c_str());
+  }
+  return changed;
+}
+
 // Lambert weight, strengths, base and colours of the preset (then taken as edited), the light.
 bool appearance_panel(Viewer& v) {
   bool changed = false, edited = false;
@@ -479,7 +533,9 @@ void panels(GLFWwindow* window, render::Renderer& r, Viewer& v, int width, int h
     v.preset_edited = false;
     changed = true;
   }
-  changed |= combo("mode", v.shading.mode, {"phong", "coolwarm", "cycle", "hatched", "zebra"}, "(preset's)");
+  changed |= combo("mode", v.shading.mode, {"phong", "coolwarm", "cycle", "hatched", "zebra", "curvature", "draft"},
+                   "(preset's)");
+  changed |= analysis_panel(v);
   changed |= angle_slider("width", v.shading.width, p.cycle.g.profile.width, 0.1f, 90.0f);
   changed |= combo("profile", v.shading.profile, {"gauss", "hat", "box", "ramp"}, "(preset's)");
   if (p.pattern == core::Pattern::Zebra) {
@@ -610,7 +666,10 @@ void run_viewer(const ViewerOptions& o) {
       const int scale = v.moving ? 2 : 1;
       try {
         const auto start = std::chrono::steady_clock::now();
-        v.texture.upload(render_frame(renderer, v, std::max(width / scale, 1), std::max(height / scale, 1)));
+        render::Frame f = render_frame(renderer, v, std::max(width / scale, 1), std::max(height / scale, 1));
+        v.texture.upload(f);
+        f.rgb.clear();  // the readout keeps the channels only
+        v.probe = std::move(f);
         v.frame_ms = 1000 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       } catch (const std::exception& e) {
         v.error = e.what();

@@ -71,6 +71,9 @@ void run_render(const RenderOptions& r) {
     std::fprintf(stderr, "%s (%s): %dx%d, %d spp, %.3f s\n", renderer->backend().c_str(),
                  renderer->device().c_str(), frame.width, frame.height, settings.spp, seconds);
 
+  if (renderer->backend() == "gl" && scene.exact_normals && settings.analysis.kind == core::AnalysisKind::Curvature)
+    reporter.message(scene::Level::Note, "the gl backend interpolates a CAD part's curvature between the B-rep's "
+                                         "values at the vertices; --backend cpu evaluates it at every pixel");
   if (frame.analysis_range)
     reporter.message(scene::Level::Note, scene::range_note(settings.analysis, *frame.analysis_range));
   if (o.analysis.legend &&

@@ -128,3 +128,24 @@ def test_a_numpy_volume_says_where_its_isosurface_is():
     lo, hi = ball.bounds
     assert lo == pytest.approx((-1, -1, -1)) and hi == pytest.approx((1, 1, 1))
     assert cs.render(ball, size=(32, 32), backend="cpu").image.std() > 5
+
+
+@pytest.mark.parametrize("backend", ["cpu", "gl"])
+def test_curvature_and_draft_maps_with_their_legend(out, backend):
+    if backend == "gl":
+        gl_or_skip()
+    cli = ["--scene", "torus", "--size", "240x180", "--mode", "curvature", "--curvature", "k2", "--legend"]
+    frame = same_as_cli(out, cli, backend, scene="torus", size=(240, 180), mode="curvature", curvature="k2",
+                        legend=True)
+    lo, hi = frame.analysis_range
+    assert lo == -hi and hi > 0, "signed: symmetric about 0"
+    # The range is the percentiles of what the image shows (k2 on the torus: cos(v) / (1 + 0.4 cos(v))).
+    k2 = cs.render(scene="torus", size=(240, 180), backend=backend, aovs=["k2", "mask"])
+    values = k2.aov("k2")[k2.aov("mask") > 0]
+    assert hi == pytest.approx(max(abs(np.percentile(values, 2)), abs(np.percentile(values, 98))), rel=1e-3)
+    draft = cs.render(scene="torus", size=(240, 180), backend=backend, mode="draft", pull=(0, 0, 1),
+                      aovs=["draft"])
+    assert draft.analysis_range is None
+    assert np.nanmax(draft.aov("draft")) <= 90 and np.nanmin(draft.aov("draft")) >= -90
+    with pytest.raises(ValueError, match="--curvature: unknown quantity"):
+        cs.render(scene="torus", size=(32, 24), mode="curvature", curvature="total")

@@ -136,4 +136,22 @@ std::vector<core::CurvatureTensor> estimate_vertex_curvature(const TriangleMesh&
   return out;
 }
 
+std::vector<core::CurvatureTensor> exact_vertex_curvature(const TriangleMesh& mesh, unsigned mesh_index,
+                                                          const ExactNormals& exact) {
+  constexpr float nan = std::numeric_limits<float>::quiet_NaN();
+  std::vector<core::CurvatureTensor> out(mesh.positions.size(), core::CurvatureTensor{nan, nan, nan, nan, nan, nan});
+  std::vector<char> done(mesh.positions.size(), 0);
+  // Each vertex at its first triangle's corner: barycentric (0, 0), (1, 0) or (0, 1).
+  constexpr double corner_uv[3][2] = {{0, 0}, {1, 0}, {0, 1}};
+  for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t v = mesh.indices[t + k];
+      if (done[v]) continue;
+      done[v] = 1;
+      if (auto c = exact.curvature(mesh_index, static_cast<unsigned>(t / 3), corner_uv[k][0], corner_uv[k][1], nullptr))
+        out[v] = core::tensor_of(*c);
+    }
+  return out;
+}
+
 }  // namespace cs::geom

@@ -236,8 +236,11 @@ void SceneBuffers::add_curvature(const geom::Scene& scene) {
     MeshBuffers& b = meshes[i];
     if (b.tensors) continue;
     const geom::TriangleMesh& m = scene.meshes[i];
-    const std::vector<core::CurvatureTensor> estimated =
-        m.curvature.size() == m.positions.size() ? std::vector<core::CurvatureTensor>{} : geom::estimate_vertex_curvature(m);
+    // Theirs; else exact at the vertices where a B-rep is behind them; else estimated.
+    std::vector<core::CurvatureTensor> estimated;
+    if (m.curvature.size() != m.positions.size())
+      estimated = scene.exact_normals ? geom::exact_vertex_curvature(m, static_cast<unsigned>(i), *scene.exact_normals)
+                                      : geom::estimate_vertex_curvature(m);
     const std::vector<core::CurvatureTensor>& t = estimated.empty() ? m.curvature : estimated;
     static_assert(sizeof(core::CurvatureTensor) == 6 * sizeof(float));  // xx yy zz | xy xz yz
     glCreateBuffers(1, &b.tensors);

@@ -54,8 +54,9 @@ class SceneBuffers {
   std::vector<Volume> volumes;
   geom::Bounds bounds;  // the scene's, for the depth range (a big mesh's take a pass over it)
 
-  // Uploads the meshes' curvature tensors (once): theirs, or estimated where they have
-  // none (geom/mesh_curvature.h), for the curvature channels and maps.
+  // Uploads the meshes' curvature tensors (once), for the curvature channels and maps:
+  // theirs, else the exact surfaces' at the vertices (CAD parts), else estimated
+  // (geom/mesh_curvature.h).
   void add_curvature(const geom::Scene& scene);
 
  private:

@@ -7,6 +7,7 @@
 
 #include <cs/core/curvature.h>
 
+#include "cs/geom/exact_normals.h"
 #include "cs/geom/triangle_mesh.h"
 
 namespace cs::geom {
@@ -21,5 +22,12 @@ inline constexpr int kMinimumFitPoints = 16;
 // `progress` (may be empty) gets the fraction done, and may throw to stop the estimate.
 [[nodiscard]] std::vector<core::CurvatureTensor> estimate_vertex_curvature(
     const TriangleMesh& mesh, const std::function<void(double)>& progress = {});
+
+// One tensor per vertex from the exact surfaces behind mesh `mesh_index` (a CAD part's
+// B-rep, exact_normals.h) at the vertex itself: exact at the vertices, for renderers that
+// interpolate between them (the gl backend). NaN entries where the surface has none there
+// (a pole, a triangle with no surface behind it).
+[[nodiscard]] std::vector<core::CurvatureTensor> exact_vertex_curvature(const TriangleMesh& mesh, unsigned mesh_index,
+                                                                        const ExactNormals& exact);
 
 }  // namespace cs::geom
