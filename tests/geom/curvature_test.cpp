@@ -16,6 +16,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "support/torus_behind_mesh.h"
+
 namespace cs::geom {
 namespace {
 
@@ -184,6 +186,28 @@ TEST(MeshCurvature, TooFewNeighboursGiveNoEstimateAndProgressCanStopIt) {
                }),
                std::runtime_error);
   EXPECT_LT(last, 1.0);
+}
+
+TEST(MeshCurvature, ExactVertexCurvatureIsTheSurfacesAtEachVertex) {
+  const TriangleMesh mesh = tessellate_torus(1.0, 0.4, 40, 16);
+  const test::TorusBehindTheMesh exact(mesh);
+  const auto tensors = exact_vertex_curvature(mesh, 0, exact);
+  ASSERT_EQ(tensors.size(), mesh.positions.size());
+  const Torus torus(1.0, 0.4);
+  int nan = 0;
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+    const auto c = core::curvature_from_tensor(tensors[v], Vec3(mesh.normals[v]));
+    if (!c) {
+      ++nan;
+      continue;
+    }
+    const auto want = torus.curvature(Vec3(mesh.positions[v]));
+    EXPECT_NEAR(c->k1, want->k1, 1e-5);
+    EXPECT_NEAR(c->k2, want->k2, 1e-5);
+  }
+  // Triangle 0's corners are first met there (vertices 0, 16 and 17): no surface, no value.
+  EXPECT_EQ(nan, 3);
+  for (const auto& t : exact_vertex_curvature(mesh, 1, exact)) EXPECT_TRUE(std::isnan(t.xx)) << "another mesh: none";
 }
 
 }  // namespace

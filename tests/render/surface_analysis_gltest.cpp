@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "support/torus_behind_mesh.h"
+
 namespace cs::render {
 namespace {
 
@@ -118,6 +120,34 @@ TEST(GlSurfaceAnalysis, MapsAndTheirRangesMatchTheCpuBackend) {
       EXPECT_LT(worst, 2.0 / 255) << c.name << " " << core::to_string(kind) << " at " << wx << "," << wy;
     }
   }
+}
+
+TEST(GlSurfaceAnalysis, ExactSurfacesAreTakenAtTheVerticesAndInterpolated) {
+  // A CAD part on gl: the B-rep's curvature at the vertices, interpolated; the cpu takes it
+  // at every pixel. Between them: the tensor's interpolation error across a triangle.
+  auto gl = make_renderer("gl");
+  auto cpu = make_renderer("cpu");
+  geom::Scene scene;
+  scene.meshes.push_back(geom::tessellate_torus(1.0, 0.4, 120, 48));
+  scene.exact_normals = std::make_shared<test::TorusBehindTheMesh>(scene.meshes[0]);
+  const RenderSettings s = view({0.4, -2.6, 1.9});
+  const Frame a = cpu->render(scene, s), b = gl->render(scene, s);
+  std::vector<double> err;
+  for (int y = 1; y + 1 < s.height; ++y)
+    for (int x = 1; x + 1 < s.width; ++x) {
+      if (!interior(a, b, x, y) || std::isnan(a.aov(x, y, 1)) || std::isnan(b.aov(x, y, 1))) continue;
+      err.push_back(std::max(std::abs(a.aov(x, y, 1) - b.aov(x, y, 1)), std::abs(a.aov(x, y, 2) - b.aov(x, y, 2))) *
+                    0.4);  // relative to 1/r
+    }
+  ASSERT_GT(err.size(), 3000u);
+  std::sort(err.begin(), err.end());
+  const double median = err[err.size() / 2], worst = err.back();
+  // The vertices' tensors lie in their own tangent planes, tilted against the pixel's by up
+  // to half the 7.5 degrees between neighbouring normals here: projected onto the pixel's
+  // plane they lose up to sin^2(3.75 deg) = 0.4% of their size, a second-order error of
+  // the interpolation (measured: median 0.35%, worst 0.5%; jet fits at this size ~2%).
+  EXPECT_LT(median, 5e-3) << "worst " << worst;
+  EXPECT_LT(worst, 1e-2) << "median " << median;
 }
 
 }  // namespace

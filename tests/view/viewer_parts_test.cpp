@@ -11,6 +11,9 @@
 
 #include <glm/geometric.hpp>
 
+#include <cs/render/renderer.h>
+#include <cs/geom/torus.h>
+#include <cs/view/analysis_readout.h>
 #include <cs/view/directory_listing.h>
 #include "cs/view/orbit_camera.h"
 #include "cs/view/scene_loader.h"
@@ -142,6 +145,32 @@ TEST(FileBrowser, ListsFoldersFirstThenWhatTheViewerOpens) {
   EXPECT_EQ(openable[4].name, "d.json");
   EXPECT_EQ(list_directory(dir, false).size(), 6u);  // notes.txt too, never the hidden file
   EXPECT_THROW((void)list_directory(dir / "missing", true), std::filesystem::filesystem_error);
+}
+
+TEST(AnalysisReadout, NamesTheValuesUnderTheCursor) {
+  // A torus map's channels: on its outer equator k1 = 1/r = 2.5, k2 = 1/(R + r) = 1/1.4.
+  geom::Scene scene;
+  scene.surfaces.push_back(std::make_shared<geom::Torus>(1.0, 0.4));
+  render::RenderSettings s;
+  s.width = 64, s.height = 48;
+  s.camera.eye = {0, -6, 0}, s.camera.target = {0, 0, 0}, s.camera.up = {0, 0, 1};
+  s.analysis.kind = core::AnalysisKind::Curvature;
+  s.aovs = readout_channels();
+  const render::Frame f = render::make_renderer("cpu")->render(scene, s);
+  // The pixel centre on the outer equator facing the eye is on the ring's front, near x = 0.
+  const auto text = readout(f, 32, 24);
+  ASSERT_TRUE(text);
+  EXPECT_NE(text->find("k1 2.5 "), std::string::npos) << *text;
+  EXPECT_NE(text->find("k2 0.71"), std::string::npos) << *text;  // 5 degrees below the equator
+  EXPECT_NE(text->find("H 1.61"), std::string::npos) << *text;
+  EXPECT_NE(text->find("radius 0.4 "), std::string::npos) << *text;
+  EXPECT_NE(text->find("draft "), std::string::npos) << *text;
+  EXPECT_FALSE(readout(f, 0, 0)) << "off the surface";
+  EXPECT_FALSE(readout(f, -1, 3));
+  EXPECT_FALSE(readout(f, 64, 3));
+  render::Frame bare = f;
+  bare.aovs.pop_back();  // without the draft channel
+  EXPECT_FALSE(readout(bare, 32, 24));
 }
 
 }  // namespace
