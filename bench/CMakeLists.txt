@@ -4,6 +4,11 @@ add_executable(core_benchmark core_benchmark.cpp)
 target_link_libraries(core_benchmark PRIVATE cs::core benchmark::benchmark_main)
 cs_set_warnings(core_benchmark)
 
+# The mesh curvature estimator's time and error on tori (docs/benchmarks.md).
+add_executable(mesh_curvature_benchmark mesh_curvature_benchmark.cpp)
+target_link_libraries(mesh_curvature_benchmark PRIVATE cs::geom benchmark::benchmark_main)
+cs_set_warnings(mesh_curvature_benchmark)
+
 add_executable(mesh_load_benchmark mesh_load_benchmark.cpp)
 target_link_libraries(mesh_load_benchmark PRIVATE cs::io assimp::assimp benchmark::benchmark_main)
 cs_set_warnings(mesh_load_benchmark)

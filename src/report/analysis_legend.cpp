@@ -71,7 +71,7 @@ bool draw_analysis_legend(int width, int height, std::vector<float>& rgb, const 
   // The bar: the colour map from the range's top (hi) down to its bottom (lo), labelled at
   // both ends and, for signed quantities, at 0 where it lies inside.
   const auto [lo, hi] = *range;
-  const int bar_h = std::clamp(height / 2, 80, 260);
+  const int bar_h = std::clamp(height / 3, 60, 240);
   const auto [name, units] = title(p);
   const std::string top = number(hi), bottom = number(lo);
   const int label_w = std::max(c.text_width(top), c.text_width(bottom));

@@ -51,7 +51,7 @@ TEST(AnalysisLegend, BarRunsThroughTheMapsColoursFromHiToLo) {
   while (bar_bottom + 1 < image.height && glm::distance(image.at(bar_x, bar_bottom + 1), image.at(bar_x, bar_bottom)) < 0.05)
     ++bar_bottom;
   const int rows = bar_bottom - bar_top + 1;
-  EXPECT_GT(rows, 100);
+  EXPECT_EQ(rows, 100);  // a third of the height
   for (int j = 0; j < rows; ++j) {
     const double value = 3.0 - 5.0 * (j + 0.5) / rows;
     EXPECT_LT(glm::distance(image.at(bar_x, bar_top + j), core::analysis_colour(value, range, p)), 1e-5) << j;

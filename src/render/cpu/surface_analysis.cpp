@@ -26,7 +26,11 @@ SurfaceAnalysis::SurfaceAnalysis(const geom::Scene& scene, const RenderSettings&
   estimated_.resize(scene.meshes.size());
   for (std::size_t m = 0; m < scene.meshes.size(); ++m)
     if (scene.meshes[m].curvature.size() != scene.meshes[m].positions.size())
-      estimated_[m] = geom::estimate_vertex_curvature(scene.meshes[m]);
+      // No fraction of the render is done yet, but a cancelled render (a progress callback
+      // that throws) stops the estimate too: it takes seconds on big meshes.
+      estimated_[m] = geom::estimate_vertex_curvature(scene.meshes[m], [&](double) {
+        if (s.progress) s.progress(0.0);
+      });
 }
 
 std::optional<core::Curvature> SurfaceAnalysis::curvature(const Hit& hit, const geom::Ray& ray) const {
