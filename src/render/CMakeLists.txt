@@ -19,6 +19,7 @@ cs_set_warnings(cs_render_glsl)
 # (OpenGL 4.5 through libepoxy; EGL headless). Only gl/ includes GL or EGL headers.
 add_library(cs_render
   aov.cpp
+  analysis_map.cpp
   frame.cpp
   line_overlay.cpp
   mapping_plot.cpp

@@ -10,6 +10,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "../analysis_map.h"
 #include "curve_pass.h"
 #include "embree_meshes.h"
 #include "pattern_levels.h"
@@ -92,37 +93,6 @@ void write_aovs(Frame& f, std::size_t pixel, const core::ShadingTerms& t, const 
 
 namespace {
 
-// A curvature or draft map's colours from the samples' values: its range as given, or the
-// percentiles of the pixels' centre samples.
-void colour_map(Frame& frame, const RenderSettings& s, const std::vector<float>& value, const std::vector<float>& shade) {
-  const auto spp = static_cast<std::size_t>(s.spp);
-  std::pair<double, double> range{0, 1};
-  if (s.analysis.kind == core::AnalysisKind::Curvature) {
-    if (s.analysis.range) {
-      range = *s.analysis.range;
-    } else {
-      std::vector<double> centre;
-      for (std::size_t i = 0; i < value.size(); i += spp)
-        if (!std::isnan(shade[i])) centre.push_back(value[i]);
-      range = core::automatic_range(std::move(centre), s.analysis);
-    }
-    frame.analysis_range = range;
-  }
-  tbb::parallel_for(tbb::blocked_range<int>(0, s.height), [&](const tbb::blocked_range<int>& rows) {
-    for (int y = rows.begin(); y < rows.end(); ++y)
-      for (int x = 0; x < s.width; ++x) {
-        const std::size_t pixel = frame.pixel(x, y);
-        core::Rgb sum{0};
-        for (std::size_t k = 0; k < spp; ++k) {
-          const std::size_t i = pixel * spp + k;
-          sum += std::isnan(shade[i]) ? s.background : core::analysis_colour(value[i], range, s.analysis) * double{shade[i]};
-        }
-        const core::Rgb c = sum / static_cast<double>(spp);
-        for (int ch = 0; ch < 3; ++ch) frame.rgb[3 * pixel + ch] = static_cast<float>(c[ch]);
-      }
-  });
-}
-
 // One frame with the scene's BVH and the shading model already built.
 // The shading models: the frame's, and one per mesh of its own colour (nullptr: the frame's).
 struct Models {
@@ -156,7 +126,7 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
   // A curvature or draft map: each sample's value and light, coloured once the range is known.
   const bool map = s.analysis.kind != core::AnalysisKind::None;
   std::vector<float> map_value(map ? pixels * static_cast<std::size_t>(s.spp) : 0, NAN);
-  std::vector<float> map_shade(map_value.size(), NAN);  // NaN: the background
+  std::vector<float> map_shade(map_value.size(), 0.0f);  // 0: no analysed surface (the background)
 
   // The pattern arguments through pixel (x, y)'s centre on the surface `like` was found on:
   // for a mesh, its triangle's plane (as a GPU's helper pixel); else whatever the ray hits.
@@ -227,7 +197,7 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
       if (s.progress) s.progress(static_cast<double>(done) / s.height);
     }
   });
-  if (map) colour_map(frame, s, map_value, map_shade);
+  if (map) add_map_colours(frame, s, map_value, map_shade);
   // Volumes last, over the surfaces and curves (as GL's volume pass): each sample's ray up to
   // its surface or the nearest curve, over the pixel's colour.
   std::vector<float> curve_depth(scene.volumes.empty() ? 0 : pixels, INFINITY);

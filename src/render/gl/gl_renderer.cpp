@@ -17,6 +17,7 @@
 #include <cs/geom/iso_surface.h>
 #include <cs/geom/polyline_tangents.h>
 
+#include "../analysis_map.h"
 #include "../cpu/cpu_renderer.h"
 #include "gl_context.h"
 #include "gl_program.h"
@@ -561,26 +562,8 @@ Frame GlRenderer::render(const geom::Scene& scene, const RenderSettings& s) {
     }
     if (s.progress) s.progress(static_cast<double>(k + 1) / s.spp);
   }
-  if (map) {
-    std::pair<double, double> range{0, 1};
-    if (s.analysis.kind == core::AnalysisKind::Curvature) {
-      if (s.analysis.range) {
-        range = *s.analysis.range;
-      } else {
-        std::vector<double> centre;
-        for (std::size_t p = 0; p < pixels; ++p)
-          if (map_shade[p * static_cast<std::size_t>(s.spp)] != 0) centre.push_back(map_value[p * static_cast<std::size_t>(s.spp)]);
-        range = core::automatic_range(std::move(centre), s.analysis);
-      }
-      frame.analysis_range = range;
-    }
-    for (std::size_t i = 0; i < map_value.size(); ++i) {
-      if (map_shade[i] == 0) continue;
-      const core::Rgb c = core::analysis_colour(map_value[i], range, s.analysis) * double{map_shade[i]};
-      for (int ch = 0; ch < 3; ++ch) sum[(i / static_cast<std::size_t>(s.spp)) * 3 + ch] += c[ch];
-    }
-  }
   for (std::size_t i = 0; i < sum.size(); ++i) frame.rgb[i] = static_cast<float>(sum[i] / s.spp);
+  if (map) add_map_colours(frame, s, map_value, map_shade);
   if (const GLenum e = glGetError(); e != GL_NO_ERROR)
     throw std::runtime_error("OpenGL error " + std::to_string(e) + " while rendering");
   return frame;
