@@ -39,22 +39,14 @@ class CadExactNormals final : public geom::ExactNormals {
 
   std::optional<geom::Vec3> normal(unsigned mesh, unsigned triangle, double u, double v,
                                    const geom::Ray* ray) const override {
-    const auto at = surface_point(mesh, triangle, u, v);
-    if (!at) return std::nullopt;
-    const FaceSurface& face = faces_[at->face];
-    if (ray)
-      if (auto hit = face.locate(*ray, at->u, at->v)) return face.normal(hit->first, hit->second);
-    return face.normal(at->u, at->v);
+    return on_surface(mesh, triangle, u, v, ray,
+                      [](const FaceSurface& f, double fu, double fv) { return f.normal(fu, fv); });
   }
 
   std::optional<core::Curvature> curvature(unsigned mesh, unsigned triangle, double u, double v,
                                            const geom::Ray* ray) const override {
-    const auto at = surface_point(mesh, triangle, u, v);
-    if (!at) return std::nullopt;
-    const FaceSurface& face = faces_[at->face];
-    if (ray)
-      if (auto hit = face.locate(*ray, at->u, at->v)) return face.curvature(hit->first, hit->second);
-    return face.curvature(at->u, at->v);
+    return on_surface(mesh, triangle, u, v, ray,
+                      [](const FaceSurface& f, double fu, double fv) { return f.curvature(fu, fv); });
   }
 
  private:
@@ -62,6 +54,19 @@ class CadExactNormals final : public geom::ExactNormals {
     std::uint32_t face;
     double u, v;
   };
+  // `evaluate(face, u, v)` where `ray` meets the face (found from the triangle's point), or
+  // at the triangle's point itself without a ray or where Newton does not converge.
+  template <class Evaluate>
+  auto on_surface(unsigned mesh, unsigned triangle, double u, double v, const geom::Ray* ray,
+                  const Evaluate& evaluate) const -> decltype(evaluate(faces_[0], 0.0, 0.0)) {
+    const auto at = surface_point(mesh, triangle, u, v);
+    if (!at) return std::nullopt;
+    const FaceSurface& face = faces_[at->face];
+    if (ray)
+      if (auto hit = face.locate(*ray, at->u, at->v)) return evaluate(face, hit->first, hit->second);
+    return evaluate(face, at->u, at->v);
+  }
+
   // The face and its (u, v) at barycentric (1 - u - v, u, v) on the triangle.
   [[nodiscard]] std::optional<SurfacePoint> surface_point(unsigned mesh, unsigned triangle, double u, double v) const {
     if (mesh >= meshes_.size()) return std::nullopt;
