@@ -127,8 +127,9 @@ cs_test(cli_test integration
   integration/cli_run.cpp
   LIBS cs::io cs::core)
 if(TARGET cs::cad)
-  cs_test(cli_cad_test integration integration/cli_cad_test.cpp integration/cli_run.cpp
-          LIBS cs::io nlohmann_json::nlohmann_json)
+  cs_test(cli_cad_test integration integration/cli_cad_test.cpp integration/cli_run.cpp cad/test_parts.cpp
+          LIBS cs::io cs::cad nlohmann_json::nlohmann_json)
+  target_include_directories(cli_cad_test SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
   add_dependencies(cli_cad_test cycleshade)
 endif()
 add_dependencies(cli_test cycleshade)

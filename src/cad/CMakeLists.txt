@@ -4,7 +4,8 @@ add_library(cs_cad
   cad_reader.cpp
   surface_normals.cpp
   tessellation.cpp
-  continuity.cpp)
+  continuity.cpp
+  face_shapes.cpp)
 add_library(cs::cad ALIAS cs_cad)
 target_include_directories(cs_cad PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(cs_cad SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})

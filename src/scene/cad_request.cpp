@@ -77,7 +77,8 @@ geom::Scene load_cad_scene(const std::string& file, const CadRequest& o, bool ed
   return scene;
 }
 
-ContinuityReport continuity_report(const std::string& file, const CadRequest& o, Reporter& reporter) {
+ContinuityReport continuity_report(const std::string& file, const CadRequest& o, Reporter& reporter,
+                                   const AnalysisRequest& analysis) {
   const cad::ContinuityOptions options = continuity_options(o);
   if (identify(file).reader != Reader::Cad) throw io::IoError(file, "not a CAD file (continuity takes STEP, IGES or BREP parts)");
   const cad::CadModel model = cad::CadModel::read(file);
@@ -92,6 +93,19 @@ ContinuityReport continuity_report(const std::string& file, const CadRequest& o,
   for (const cad::EdgeReport& e : model.continuity(options))
     r.edges.push_back({e.edge, e.face_a, e.face_b, cad::to_string(e.continuity), e.length, core::degrees(e.max_angle),
                        100 * e.max_curvature_jump, e.max_gap});
+  if (o.faces) {
+    const core::AnalysisParams a = analysis.params("draft");
+    cad::FaceShapeOptions f;
+    f.pull = a.pull ? glm::normalize(*a.pull) : core::Vec3{0, 0, 1};
+    f.draft_angle = a.draft_angle;
+    r.pull = f.pull;
+    r.draft_angle_deg = analysis.draft_angle;
+    reporter.message(Level::Status, format("measuring %d faces of %s ...", model.face_count(), file.c_str()));
+    for (const cad::FaceShape& s : model.face_shapes(f))
+      r.faces_shape.push_back({s.face, s.surface, s.area, s.k1_max, s.k2_min, s.min_radius, core::degrees(s.draft_min),
+                               core::degrees(s.draft_max), s.draft_share[0], s.draft_share[1], s.draft_share[2],
+                               s.draft_share[3]});
+  }
   return r;
 }
 
@@ -104,7 +118,9 @@ namespace {
 }  // namespace
 
 geom::Scene load_cad_scene(const std::string& file, const CadRequest&, bool, Reporter&) { no_cad(file); }
-ContinuityReport continuity_report(const std::string& file, const CadRequest&, Reporter&) { no_cad(file); }
+ContinuityReport continuity_report(const std::string& file, const CadRequest&, Reporter&, const AnalysisRequest&) {
+  no_cad(file);
+}
 
 #endif
 

@@ -11,6 +11,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cs/core/math.h>
+
+#include "cad/test_parts.h"
 #include "integration/cli_run.h"
 #include "support/temp_dir.h"
 
@@ -120,6 +123,55 @@ TEST(CliCad, ContinuityOfTheBottleAsJson) {
   const CliResult table = run_cycleshade({"continuity", (kOcctData / "occ/bottle.brep").string()});
   ASSERT_EQ(table.exit_code, 0);
   for (const char* c : {"G0", "G1", "G2", "boundary", "seam"}) EXPECT_NE(table.out.find(c), std::string::npos) << c;
+}
+
+TEST(CliCad, FacesOfAConeWithTheirCurvatureAndDraft) {
+  // A truncated cone narrowing upwards (r 2 -> 1 over 2): its side faces up by atan(1/2)
+  // = 26.57 deg and bends around the axis only (k1 = cos(26.57 deg) / radius, from
+  // 1 / (2 / cos) at the bottom to 1 / (1 / cos) at the top, k2 = 0); the caps are planes
+  // at +90 and -90 degrees.
+  const fs::path dir = temp_dir();
+  const fs::path part = write_cone(dir, 2, 1, 2);
+  const CliResult r = run_cycleshade({"continuity", part.string(), "--json", "--faces", "--draft-angle", "30"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["face_shapes"].size(), 3u);
+  EXPECT_EQ(j["draft"]["angle_deg"].get<double>(), 30.0);
+  const double half = std::atan(0.5);
+  int planes = 0;
+  for (const auto& f : j["face_shapes"]) {
+    const double share_sum = f["draft_share"]["positive"].get<double>() + f["draft_share"]["negative"].get<double>() +
+                             f["draft_share"]["in-between"].get<double>() + f["draft_share"]["vertical"].get<double>();
+    EXPECT_NEAR(share_sum, 1.0, 1e-9);
+    if (f["surface"] == "cone") {
+      EXPECT_NEAR(f["draft_min_deg"].get<double>(), 26.565, 1e-3);
+      EXPECT_NEAR(f["draft_max_deg"].get<double>(), 26.565, 1e-3);
+      EXPECT_EQ(f["draft_share"]["in-between"].get<double>(), 1.0);  // 26.6 < the 30 asked for
+      EXPECT_NEAR(f["k1_max"].get<double>(), std::cos(half) / 1.0, 1e-6);  // at the top rim
+      EXPECT_NEAR(f["k2_min"].get<double>(), 0.0, 1e-9);
+      EXPECT_NEAR(f["min_radius"].get<double>(), 1.0 / std::cos(half), 1e-6);
+      // The lateral area of the frustum, pi (r1 + r2) s, less the chords' shortfall: segments
+      // of at most 12 degrees (the angular deflection) keep sin(12 deg) / 12 deg = 99.3% of it.
+      const double lateral = core::kPi * 3 * std::sqrt(5.0);
+      EXPECT_LE(f["area"].get<double>(), lateral);
+      EXPECT_GE(f["area"].get<double>(), 0.9927 * lateral);
+    } else {
+      ASSERT_EQ(f["surface"], "plane");
+      ++planes;
+      EXPECT_EQ(f["k1_max"].get<double>(), 0.0);
+      EXPECT_TRUE(f["min_radius"].is_null()) << "infinite: JSON has none";
+      const double d = f["draft_min_deg"].get<double>();
+      EXPECT_NEAR(std::abs(d), 90.0, 1e-6);
+      EXPECT_EQ(f["draft_share"][d > 0 ? "positive" : "negative"].get<double>(), 1.0);
+    }
+  }
+  EXPECT_EQ(planes, 2);
+  // Without --faces the JSON has none; the table lists them with --faces.
+  const CliResult plain = run_cycleshade({"continuity", part.string(), "--json"});
+  EXPECT_FALSE(nlohmann::json::parse(plain.out).contains("face_shapes"));
+  const CliResult table = run_cycleshade({"continuity", part.string(), "--faces", "--pull", "0,0,-1"});
+  ASSERT_EQ(table.exit_code, 0) << table.err;
+  EXPECT_NE(table.out.find("-26.6..-26.6"), std::string::npos) << table.out;
 }
 
 // Pixels of the yellow that G1 edges are drawn in.

@@ -2,6 +2,7 @@
 // CAD parts (STEP, IGES, BREP) through Open CASCADE: reading, tessellation with exact
 // normals, and the continuity of the edges between faces. Open CASCADE stays inside
 // src/cad; this header shows none of it.
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -63,6 +64,25 @@ struct EdgeReport {
   double max_gap = 0;              // model units, largest distance between the two faces' points
 };
 
+// A face's shape from its B-rep, over its triangles (centres and corners): what a CAD user
+// checks beside the stripes. Curvatures signed as core/curvature.h's (positive where the
+// face bends away from its outside).
+struct FaceShape {
+  int face = 0;          // 1-based, as EdgeReport's
+  std::string surface;   // plane, cylinder, cone, sphere, torus, bezier, bspline, revolution, extrusion, offset, other
+  double area = 0;       // of its triangles, model units^2
+  double k1_max = NAN, k2_min = NAN;  // the largest k1 and the smallest k2 found (NaN: none defined)
+  double min_radius = INFINITY;       // 1 / the largest |k| found
+  double draft_min = NAN, draft_max = NAN;  // radians, against the pull
+  // Shares of its area (by triangle centres) per core::DraftClass: positive, negative, in between, vertical.
+  double draft_share[4] = {0, 0, 0, 0};
+};
+
+struct FaceShapeOptions {
+  core::Vec3 pull{0, 0, 1};             // unit
+  double draft_angle = core::radians(3);
+};
+
 class CadModel {
  public:
   // Reads a STEP, IGES or BREP file (by extension). Throws io::IoError naming the file and
@@ -80,6 +100,9 @@ class CadModel {
 
   // Triangulates every face (in parallel) with the exact surface normal at every vertex.
   [[nodiscard]] Tessellation tessellate(const TessellationOptions& options = {}) const;
+  // Every face's shape (tessellating the part at the default deflection first if it has
+  // no triangulation yet).
+  [[nodiscard]] std::vector<FaceShape> face_shapes(const FaceShapeOptions& options) const;
   // Every non-degenerate edge, classified.
   [[nodiscard]] std::vector<EdgeReport> continuity(const ContinuityOptions& options = {}) const;
   // The edges as polylines within `deflection`, coloured by continuity_colour.

@@ -7,6 +7,7 @@
 
 #include <cs/geom/scene.h>
 
+#include "cs/scene/analysis_request.h"
 #include "cs/scene/reporter.h"
 
 namespace cs::scene {
@@ -17,6 +18,7 @@ struct CadRequest {
   double g1_angle = 1;               // degrees
   double g2_curvature = 5;           // percent
   int samples = 16;
+  bool faces = false;  // continuity: also each face's shape (FaceRow)
 };
 
 // The part's faces as meshes with exact normals; with `edges`, its edges as lines
@@ -36,19 +38,36 @@ struct EdgeRow {
   double max_gap = 0;  // model units
 };
 
+// One face of a part, as `cycleshade continuity --faces` lists it: its surface type, and
+// from its B-rep over its triangles the extreme curvatures and the draft classes' shares
+// of its area against the pull.
+struct FaceRow {
+  int face = 0;  // 1-based, as EdgeRow's
+  std::string surface;
+  double area = 0;
+  double k1_max = 0, k2_min = 0, min_radius = 0;  // NaN / inf where the face has no curvature
+  double draft_min_deg = 0, draft_max_deg = 0;
+  double positive = 0, negative = 0, in_between = 0, vertical = 0;  // shares of the area
+};
+
 struct ContinuityReport {
   std::string file;
   int faces = 0, solids = 0;
   double g1_angle_deg = 0, g2_curvature_percent = 0;
   int samples = 0;
   std::vector<EdgeRow> edges;
+  std::vector<FaceRow> faces_shape;  // with CadRequest::faces
+  core::Vec3 pull{0, 0, 1};  // the faces' draft against it
+  double draft_angle_deg = 3;
 };
 
 // The classes in the order reports list them.
 [[nodiscard]] const std::vector<std::string>& continuity_classes();
 
-// Every edge of the part classified by `request`'s tolerances. Throws as load_cad_scene.
+// Every edge of the part classified by `request`'s tolerances, and with request.faces each
+// face's shape, its draft against analysis.pull (default z) and analysis.draft_angle.
+// Throws as load_cad_scene.
 [[nodiscard]] ContinuityReport continuity_report(const std::string& file, const CadRequest& request,
-                                                 Reporter& reporter);
+                                                 Reporter& reporter, const AnalysisRequest& analysis = {});
 
 }  // namespace cs::scene
