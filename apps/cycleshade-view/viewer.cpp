@@ -533,12 +533,13 @@ void panels(GLFWwindow* window, render::Renderer& r, Viewer& v, int width, int h
     v.preset_edited = false;
     changed = true;
   }
-  changed |= combo("mode", v.shading.mode, {"phong", "coolwarm", "cycle", "hatched", "zebra", "curvature", "draft"},
+  changed |= combo("mode", v.shading.mode,
+                   {"phong", "coolwarm", "cycle", "hatched", "zebra", "isophotes", "highlight-lines", "curvature", "draft"},
                    "(preset's)");
   changed |= analysis_panel(v);
   changed |= angle_slider("width", v.shading.width, p.cycle.g.profile.width, 0.1f, 90.0f);
   changed |= combo("profile", v.shading.profile, {"gauss", "hat", "box", "ramp"}, "(preset's)");
-  if (p.pattern == core::Pattern::Zebra) {
+  if (p.pattern == core::Pattern::Zebra || p.pattern == core::Pattern::HighlightLines) {
     bool vertical = p.zebra.vertical;
     if (ImGui::Checkbox("vertical tubes", &vertical)) v.shading.tubes = vertical ? "vertical" : "horizontal", changed = true;
   }

@@ -9,7 +9,10 @@ namespace cs::core {
 
 std::optional<double> reflection_line_cosine(const Vec3& normal, const Vec3& to_viewer, const Vec3& up,
                                              bool vertical) {
-  const Vec3 r = 2.0 * glm::dot(normal, to_viewer) * normal - to_viewer;
+  return tube_angle_cosine(2.0 * glm::dot(normal, to_viewer) * normal - to_viewer, to_viewer, up, vertical);
+}
+
+std::optional<double> tube_angle_cosine(const Vec3& r, const Vec3& to_viewer, const Vec3& up, bool vertical) {
   const Vec3 across = glm::cross(up, to_viewer);  // the image's right at this point
   const double across_length = glm::length(across);
   if (!(across_length > 1e-12)) return std::nullopt;
@@ -23,12 +26,26 @@ std::optional<double> reflection_line_cosine(const Vec3& normal, const Vec3& to_
   return std::clamp(glm::dot(r, from) / rest, -1.0, 1.0);
 }
 
-std::optional<double> curve_reflection_line_cosine(const Vec3& tangent, const Vec3& to_viewer, const Vec3& up,
-                                                   bool vertical) {
+namespace {
+// The normal of a curve that faces the viewer most: in the plane of V and T.
+std::optional<Vec3> curve_normal(const Vec3& tangent, const Vec3& to_viewer) {
   const Vec3 n = to_viewer - glm::dot(to_viewer, tangent) * tangent;
   const double length = glm::length(n);
   if (!(length > 1e-12)) return std::nullopt;
-  return reflection_line_cosine(n / length, to_viewer, up, vertical);
+  return n / length;
+}
+}  // namespace
+
+std::optional<double> curve_reflection_line_cosine(const Vec3& tangent, const Vec3& to_viewer, const Vec3& up,
+                                                   bool vertical) {
+  const auto n = curve_normal(tangent, to_viewer);
+  return n ? reflection_line_cosine(*n, to_viewer, up, vertical) : std::nullopt;
+}
+
+std::optional<double> curve_normal_tube_cosine(const Vec3& tangent, const Vec3& to_viewer, const Vec3& up,
+                                               bool vertical) {
+  const auto n = curve_normal(tangent, to_viewer);
+  return n ? tube_angle_cosine(*n, to_viewer, up, vertical) : std::nullopt;
 }
 
 }  // namespace cs::core

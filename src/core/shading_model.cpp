@@ -53,10 +53,17 @@ PatternArguments ShadingModel::arguments(const SurfacePoint& p) const {
   PatternArguments a;
   const Vec3 r = mirror_reflection(p.normal, p.to_light);
   a.r_dot_v = std::clamp(glm::dot(r, p.to_viewer), -1.0, 1.0);
-  if (params_.pattern == Pattern::Zebra) {
-    // Reflection lines replace alpha; they have no hatching (0 where the angle is undefined).
-    const auto z = reflection_line_cosine(p.normal, p.to_viewer, p.up, params_.zebra.vertical);
+  if (params_.pattern == Pattern::Zebra || params_.pattern == Pattern::HighlightLines) {
+    // Reflection (or highlight) lines replace alpha; they have no hatching (0 where the
+    // angle is undefined).
+    const auto z = params_.pattern == Pattern::Zebra
+                       ? reflection_line_cosine(p.normal, p.to_viewer, p.up, params_.zebra.vertical)
+                       : tube_angle_cosine(p.normal, p.to_viewer, p.up, params_.zebra.vertical);
     a.cycle = pattern_argument(z.value_or(1.0), params_.cycle.arccos);
+    return a;
+  }
+  if (params_.pattern == Pattern::Isophotes) {  // lines of constant N.L
+    a.cycle = pattern_argument(std::clamp(glm::dot(p.normal, p.to_light), -1.0, 1.0), params_.cycle.arccos);
     return a;
   }
   a.cycle = pattern_argument(a.r_dot_v, params_.cycle.arccos);
@@ -70,9 +77,18 @@ PatternArguments ShadingModel::arguments(const SurfacePoint& p) const {
 PatternArguments ShadingModel::curve_arguments(const CurvePoint& p) const {
   PatternArguments a;
   a.r_dot_v = std::clamp(curve_reflection_cosine(p.tangent, p.to_light, p.to_viewer), -1.0, 1.0);
-  if (params_.pattern == Pattern::Zebra) {
-    const auto z = curve_reflection_line_cosine(p.tangent, p.to_viewer, p.up, params_.zebra.vertical);
+  if (params_.pattern == Pattern::Zebra || params_.pattern == Pattern::HighlightLines) {
+    // A curve as a thin tube: the normal in the plane of V and T (its reflection lines', and
+    // its highlight lines' own).
+    const auto z = params_.pattern == Pattern::Zebra
+                       ? curve_reflection_line_cosine(p.tangent, p.to_viewer, p.up, params_.zebra.vertical)
+                       : curve_normal_tube_cosine(p.tangent, p.to_viewer, p.up, params_.zebra.vertical);
     a.cycle = pattern_argument(z.value_or(1.0), params_.cycle.arccos);
+    return a;
+  }
+  if (params_.pattern == Pattern::Isophotes) {  // the illuminated line's diffuse term sqrt(1 - (L.T)^2)
+    const double lt = std::clamp(glm::dot(p.to_light, p.tangent), -1.0, 1.0);
+    a.cycle = pattern_argument(std::sqrt(1.0 - lt * lt), params_.cycle.arccos);
     return a;
   }
   a.cycle = pattern_argument(a.r_dot_v, params_.cycle.arccos);

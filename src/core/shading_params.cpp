@@ -13,6 +13,8 @@ std::string to_string(Pattern p) {
     case Pattern::Cycle: return "cycle";
     case Pattern::Hatched: return "hatched";
     case Pattern::Zebra: return "zebra";
+    case Pattern::Isophotes: return "isophotes";
+    case Pattern::HighlightLines: return "highlight-lines";
   }
   return "?";
 }
@@ -35,6 +37,8 @@ std::optional<Pattern> pattern_from_string(const std::string& s) {
   if (s == "cycle") return Pattern::Cycle;
   if (s == "hatched") return Pattern::Hatched;
   if (s == "zebra") return Pattern::Zebra;
+  if (s == "isophotes") return Pattern::Isophotes;
+  if (s == "highlight-lines") return Pattern::HighlightLines;
   return std::nullopt;
 }
 
@@ -51,6 +55,8 @@ std::optional<Mode> mode_from_string(const std::string& s) {
   if (s == "cycle") return Mode::Cycle;
   if (s == "hatched") return Mode::Hatched;
   if (s == "zebra") return Mode::Zebra;
+  if (s == "isophotes") return Mode::Isophotes;
+  if (s == "highlight-lines") return Mode::HighlightLines;
   return std::nullopt;
 }
 
@@ -65,6 +71,8 @@ void apply_mode(ShadingParams& p, Mode m) {
     case Mode::Cycle: p.pattern = Pattern::Cycle; break;
     case Mode::Hatched: p.pattern = Pattern::Hatched; break;
     case Mode::Zebra: p.pattern = Pattern::Zebra; break;
+    case Mode::Isophotes: p.pattern = Pattern::Isophotes; break;
+    case Mode::HighlightLines: p.pattern = Pattern::HighlightLines; break;
   }
 }
 

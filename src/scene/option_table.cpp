@@ -176,8 +176,9 @@ std::vector<Option> make_table() {
       {"--preset", G::Shading, "Parameter set: a built-in name (" + presets + ") or a FILE.json (see docs/cli.md)",
        CS_FIELD(shading.preset)},
       {"--mode", G::Shading,
-       "phong | coolwarm (plain illumination) | cycle | hatched | zebra (classic reflection lines; the pattern over "
-       "the preset's base illumination) | curvature | draft (maps of the surface: --curvature, --pull)",
+       "phong | coolwarm (plain illumination) | cycle | hatched | zebra (classic reflection lines) | isophotes "
+       "(constant N.L) | highlight-lines (linear lights far away; the patterns over the preset's base illumination) "
+       "| curvature | draft (maps of the surface: --curvature, --pull)",
        CS_FIELD(shading.mode)},
       {"--base", G::Shading, "Illumination under the pattern: none | phong | coolwarm", CS_FIELD(shading.base)},
       {"--highlights", G::Shading, "Phong specular highlights on top: on | off", CS_FIELD(shading.highlights), F::OnOff},
@@ -190,7 +191,7 @@ std::vector<Option> make_table() {
       {"--strength", G::Shading, "Weight kc of the cycle pattern (0 .. 10)", CS_FIELD(shading.strength)},
       {"--hstrength", G::Shading, "Weight kh of the hatching (0 .. 10)", CS_FIELD(shading.hstrength)},
       {"--combine", G::Shading, "How hatching joins the cycles: modulate | add", CS_FIELD(shading.combine)},
-      {"--tubes", G::Shading, "Reflection-line (zebra) tubes: horizontal | vertical", CS_FIELD(shading.tubes)},
+      {"--tubes", G::Shading, "Zebra and highlight-line tubes: horizontal | vertical", CS_FIELD(shading.tubes)},
       {"--arccos", G::Shading, "on: alpha = arccos(R.V), equidistant stripes (default); off: (1 - R.V) pi/2",
        CS_FIELD(shading.arccos), F::OnOff},
       {"--silhouettes", G::Shading, "Draw silhouette lines", CS_FIELD(shading.silhouettes)},

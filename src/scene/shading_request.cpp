@@ -51,7 +51,7 @@ core::ShadingParams ShadingRequest::applied_to(core::ShadingParams p) const {
     const auto m = core::mode_from_string(mode);
     if (!m)
       throw std::invalid_argument("--mode: unknown mode '" + mode +
-                                  "' (phong, coolwarm, cycle, hatched, zebra, curvature, draft)");
+                                  "' (phong, coolwarm, cycle, hatched, zebra, isophotes, highlight-lines, curvature, draft)");
     core::apply_mode(p, *m);
   }
   if (!base.empty()) {

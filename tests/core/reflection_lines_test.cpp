@@ -129,5 +129,55 @@ TEST(ZebraPattern, DiffersFromCycleShadingAndHasNoHatching) {
   EXPECT_EQ(z.r_dot_v, c.r_dot_v);  // alpha (an AOV) stays the light's
 }
 
+TEST(HighlightLines, AreTheNormalsAngleAboutTheTubeAxisWhateverTheViewerSees) {
+  // Independent evaluation: atan2 of the normal itself (not its reflection) in the plane
+  // perpendicular to the tube axis, from up; the light plays no part, and the view only
+  // through the frame (right = U x V).
+  std::mt19937 rng(11);
+  const ShadingModel model([] {
+    ShadingParams p = *preset("default");
+    p.pattern = Pattern::HighlightLines;
+    return p;
+  }(), Eval::Direct);
+  for (int k = 0; k < 500; ++k) {
+    const Vec3 v = random_unit(rng);
+    Vec3 u = random_unit(rng);
+    u = glm::normalize(u - glm::dot(u, v) * v);
+    Vec3 n = random_unit(rng);
+    if (glm::dot(n, v) < 0) n = -n;
+    const Vec3 right = glm::cross(u, v), across = glm::cross(right, u);
+    const double angle = std::atan2(std::abs(glm::dot(n, across)), glm::dot(n, u));
+    const auto c = tube_angle_cosine(n, v, u, false);
+    ASSERT_TRUE(c.has_value());
+    EXPECT_NEAR(*c, std::cos(angle), 1e-9);
+    // The cycle argument is that angle (arccos on), for any light.
+    const PatternArguments a = model.arguments({n, random_unit(rng), v, u});
+    const PatternArguments b = model.arguments({n, random_unit(rng), v, u});
+    EXPECT_NEAR(a.cycle, angle, 1e-9);
+    EXPECT_EQ(a.cycle, b.cycle);
+    EXPECT_FALSE(a.hatch_defined);
+  }
+}
+
+TEST(Isophotes, AreTheArccosOfNdotLWhateverTheViewer) {
+  std::mt19937 rng(12);
+  const ShadingModel model([] {
+    ShadingParams p = *preset("default");
+    p.pattern = Pattern::Isophotes;
+    return p;
+  }(), Eval::Direct);
+  for (int k = 0; k < 500; ++k) {
+    const Vec3 n = random_unit(rng), l = random_unit(rng);
+    const Vec3 v1 = random_unit(rng), v2 = random_unit(rng);
+    const PatternArguments a = model.arguments({n, l, v1, {0, 0, 1}});
+    EXPECT_NEAR(a.cycle, std::acos(glm::dot(n, l)), 1e-9);
+    EXPECT_EQ(a.cycle, model.arguments({n, l, v2, {0, 1, 0}}).cycle);
+  }
+  // A curve's isophotes: the illuminated line's diffuse term sqrt(1 - (L.T)^2).
+  const Vec3 t = glm::normalize(Vec3{1, 2, 0.5}), l = glm::normalize(Vec3{0.3, -0.2, 1});
+  const double lt = glm::dot(l, t);
+  EXPECT_NEAR(model.curve_arguments({t, l, {0, 0, 1}, {0, 1, 0}}).cycle, std::acos(std::sqrt(1 - lt * lt)), 1e-9);
+}
+
 }  // namespace
 }  // namespace cs::core

@@ -164,7 +164,9 @@ TEST(ShadingModes, EachModeSetsItsPatternAndPlainIlluminationItsBase) {
                         {"coolwarm", Pattern::None, Base::CoolWarm, true},
                         {"cycle", Pattern::Cycle, start.base, start.highlights},
                         {"hatched", Pattern::Hatched, start.base, start.highlights},
-                        {"zebra", Pattern::Zebra, start.base, start.highlights}};
+                        {"zebra", Pattern::Zebra, start.base, start.highlights},
+                        {"isophotes", Pattern::Isophotes, start.base, start.highlights},
+                        {"highlight-lines", Pattern::HighlightLines, start.base, start.highlights}};
   for (const Case& c : cases) {
     ShadingParams p = start;
     const auto m = mode_from_string(c.name);

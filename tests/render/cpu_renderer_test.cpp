@@ -3,6 +3,7 @@
 #include <cs/render/renderer.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 
@@ -54,6 +55,36 @@ TEST(CpuRenderer, OrthographicSphereAovsMatchTheClosedForm) {
       EXPECT_NEAR(f.aov(x, y, 0), test::ref_mapping(s.shading.cycle.g, alpha), 1e-4);
     }
   EXPECT_GT(inside, 4000);  // the disc covers pi/4 (1/1.25)^2 = 50% of the pixels
+}
+
+TEST(CpuRenderer, IsophotesAreEquidistantInTheAngleOfNdotL) {
+  // The sphere lit from the side: the isophotes' maxima lie where arccos(N.L) is a multiple
+  // of the spacing, whatever the view. Each peak pixel (s_c a local maximum along its row
+  // and column) is checked against its own pixel's step in that angle.
+  RenderSettings s = ortho_sphere_settings(160);
+  s.light.direction = {1, 0.5, 0.6};
+  core::apply_mode(s.shading, core::Mode::Isophotes);
+  const double spacing = s.shading.cycle.g.spacing;
+  const Frame f = make_renderer("cpu")->render(*geom::builtin_scene("sphere"), s);
+  const auto angle = [&](int x, int y) { return std::acos(std::clamp(static_cast<double>(f.aov(x, y, 7)), -1.0, 1.0)); };
+  int peaks = 0;
+  for (int y = 2; y + 2 < f.height; ++y)
+    for (int x = 2; x + 2 < f.width; ++x) {
+      bool inside = true;
+      for (int d = -2; d <= 2; ++d) inside = inside && f.aov(x + d, y, 5) > 0 && f.aov(x, y + d, 5) > 0;
+      const float c = f.aov(x, y, 0);
+      if (!inside || c < 0.9f) continue;
+      // A maximum across the stripe: of the neighbours along the angle's gradient.
+      const double gx = angle(x + 1, y) - angle(x - 1, y), gy = angle(x, y + 1) - angle(x, y - 1);
+      const int sx = std::abs(gx) >= std::abs(gy) ? 1 : 0, sy = 1 - sx;
+      if (c < f.aov(x + sx, y + sy, 0) || c < f.aov(x - sx, y - sy, 0)) continue;
+      const double a = angle(x, y), step = 0.5 * std::max(std::abs(gx), std::abs(gy));
+      if (a < 2 * step || step <= 0) continue;  // at the light's own point the stripes close up
+      const double k = std::round(a / spacing);
+      EXPECT_LE(std::abs(a - k * spacing), step) << x << "," << y << ": " << core::degrees(a) << " deg";
+      ++peaks;
+    }
+  EXPECT_GT(peaks, 100);
 }
 
 TEST(CpuRenderer, TessellatedSphereMatchesAnalyticSphereInside) {

@@ -128,6 +128,16 @@ TEST_F(GlParity, AnalyticScenesInEveryPreset) {
     }
 }
 
+TEST_F(GlParity, IsophotesAndHighlightLinesAgreeWithTheCpu) {
+  for (const std::string scene_name : {"torus", "sphere", "heightfield"})
+    for (const core::Mode mode : {core::Mode::Isophotes, core::Mode::HighlightLines}) {
+      const geom::Scene scene = *geom::builtin_scene(scene_name);
+      RenderSettings s = settings(scene, "default");
+      core::apply_mode(s.shading, mode);
+      check(scene_name + "-" + core::to_string(s.shading.pattern), scene, s);
+    }
+}
+
 TEST_F(GlParity, LookupTablesAndOrthographicCamera) {
   const geom::Scene scene = *geom::builtin_scene("torus");
   RenderSettings s = settings(scene, "fig8b");

@@ -17,9 +17,21 @@ namespace cs::core {
 [[nodiscard]] std::optional<double> reflection_line_cosine(const Vec3& normal, const Vec3& to_viewer,
                                                            const Vec3& up, bool vertical);
 
+// The cosine of a unit vector's angle about the tube axis, measured as above: R_v's for
+// reflection lines, the normal's own for highlight lines (Beier and Chen 1994: where a
+// surface's normal line meets one of a set of parallel linear lights; with the lights far
+// away that depends only on the normal's angle about their direction). nullopt where the
+// vector runs along the axis.
+[[nodiscard]] std::optional<double> tube_angle_cosine(const Vec3& direction, const Vec3& to_viewer, const Vec3& up,
+                                                      bool vertical);
+
 // A curve's reflection lines: those of the normal in the plane of V and T (the normal that
 // faces the viewer most), as for a thin tube along the curve. nullopt where V runs along T.
 [[nodiscard]] std::optional<double> curve_reflection_line_cosine(const Vec3& tangent, const Vec3& to_viewer,
                                                                  const Vec3& up, bool vertical);
+
+// A curve's highlight lines: tube_angle_cosine of the normal in the plane of V and T.
+[[nodiscard]] std::optional<double> curve_normal_tube_cosine(const Vec3& tangent, const Vec3& to_viewer,
+                                                             const Vec3& up, bool vertical);
 
 }  // namespace cs::core

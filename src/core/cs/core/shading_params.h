@@ -15,6 +15,10 @@ enum class Pattern {
   Cycle,    // cycle shading, Eq. 2-3
   Hatched,  // cycle shading plus hatching, Eq. 4-5
   Zebra,    // classic reflection lines: g_c over the angle of a tube tunnel (reflection_lines.h)
+  Isophotes,  // lines of constant N.L: g_c over arccos(N.L), the diffuse term's cycle shading
+  HighlightLines,  // Beier and Chen's highlight lines of linear lights far away: g_c over the
+                   // normal's angle about the tubes' axis (reflection_lines.h), view-independent
+                   // but for the frame the tubes are fixed in
 };
 
 // Ordinary illumination underneath the pattern.
@@ -41,6 +45,7 @@ struct HatchParams {
 
 // Reflection lines (Pattern::Zebra): g_c is evaluated over the angle of the reflected view
 // ray about the tube axis instead of alpha; spacing, width, profile and colours as for cycles.
+// Highlight lines (Pattern::HighlightLines) take the same tubes and the normal's angle.
 struct ZebraParams {
   bool vertical = false;  // tubes along the image's up (vertical stripes); off: along its right
 };
@@ -75,8 +80,9 @@ struct ShadingParams {
 // The programs' --mode and the ParaView plugin's Mode, applied to a preset: a pattern over
 // the preset's base illumination, or plain illumination (Phong or cool/warm, no pattern,
 // with highlights).
-enum class Mode { Phong, CoolWarm, Cycle, Hatched, Zebra };
-[[nodiscard]] std::optional<Mode> mode_from_string(const std::string& s);  // "phong" .. "zebra"
+enum class Mode { Phong, CoolWarm, Cycle, Hatched, Zebra, Isophotes, HighlightLines };
+// "phong" .. "zebra", "isophotes", "highlight-lines"
+[[nodiscard]] std::optional<Mode> mode_from_string(const std::string& s);
 void apply_mode(ShadingParams& p, Mode m);
 
 // The parameters for an object of its own colour (a CAD file's colours): the surface

@@ -39,8 +39,10 @@
           <Entry value="3" text="Zebra"/>
           <Entry value="4" text="Phong"/>
           <Entry value="5" text="Cool/warm"/>
+          <Entry value="6" text="Isophotes"/>
+          <Entry value="7" text="Highlight lines"/>
         </EnumerationDomain>
-        <Documentation>The pattern (as cycleshade's --mode): Phong and cool/warm are plain illumination.</Documentation>
+        <Documentation>The pattern (as cycleshade's --mode): Phong and cool/warm are plain illumination; isophotes are lines of constant N.L, highlight lines those of linear lights far away (docs/model.md).</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="CycleSpacing" label="Cycle Spacing" command="SetCycleSpacing"
                             number_of_elements="1" default_values="0">

@@ -25,10 +25,11 @@ namespace {
 // The representation's properties on a preset, as `cycleshade render`'s options are.
 cs::core::ShadingParams apply(cs::core::ShadingParams p, int mode, int profile, double spacing, double width,
                               double hatch_spacing, double hatch_width) {
-  // The XML's order: 1 cycle, 2 hatched, 3 zebra, 4 Phong, 5 cool/warm.
-  constexpr cs::core::Mode modes[] = {cs::core::Mode::Cycle, cs::core::Mode::Hatched, cs::core::Mode::Zebra,
-                                      cs::core::Mode::Phong, cs::core::Mode::CoolWarm};
-  if (mode < 0 || mode > 5) throw std::invalid_argument("mode: 0 to 5, got " + std::to_string(mode));
+  // The XML's order: 1 cycle, 2 hatched, 3 zebra, 4 Phong, 5 cool/warm, 6 isophotes, 7 highlight lines.
+  constexpr cs::core::Mode modes[] = {cs::core::Mode::Cycle,     cs::core::Mode::Hatched, cs::core::Mode::Zebra,
+                                      cs::core::Mode::Phong,     cs::core::Mode::CoolWarm, cs::core::Mode::Isophotes,
+                                      cs::core::Mode::HighlightLines};
+  if (mode < 0 || mode > 7) throw std::invalid_argument("mode: 0 to 7, got " + std::to_string(mode));
   if (mode > 0) cs::core::apply_mode(p, modes[mode - 1]);
   if (profile < 0 || profile > 4) throw std::invalid_argument("profile: 0 to 4, got " + std::to_string(profile));
   if (profile > 0) p.cycle.g.profile.kind = static_cast<cs::core::ProfileKind>(profile - 1);

@@ -26,7 +26,7 @@ class CYCLESHADINGREPRESENTATIONS_EXPORT vtkCycleShadingRepresentation : public 
 
   // A built-in preset of cycleshade (core::preset_names()): "default", "hatched", ...
   void SetCycleShadingPreset(const char* name);
-  // 0: the preset's, 1 cycle, 2 hatched, 3 zebra, 4 phong, 5 coolwarm (as --mode).
+  // 0: the preset's, 1 cycle, 2 hatched, 3 zebra, 4 phong, 5 coolwarm, 6 isophotes, 7 highlight lines (as --mode).
   void SetCycleShadingMode(int mode);
   // Degrees; 0: the preset's.
   void SetCycleSpacing(double degrees);

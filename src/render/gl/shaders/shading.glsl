@@ -1,6 +1,6 @@
 // GLSL twin of core/shading_model.cpp, hatching.cpp and illumination.cpp.
 // Variants (set by gl_renderer.cpp): CS_PATTERN is the pattern (0 none, 1 cycle,
-// 2 hatched, 3 zebra); with CS_AOVS 0 the terms nobody reads are not evaluated.
+// 2 hatched, 3 zebra, 4 isophotes, 5 highlight lines: core::Pattern); with CS_AOVS 0 the terms nobody reads are not evaluated.
 #define CS_NEEDS_CYCLE (CS_PATTERN != 0 || CS_AOVS)
 #define CS_NEEDS_HATCH (CS_PATTERN == 2 || CS_AOVS)
 struct Terms {
@@ -13,10 +13,9 @@ float pattern_argument(float cosine, bool use_arccos) {
   return use_arccos ? acos(d) : (1.0 - d) * PI / 2.0;
 }
 
-// Reflection lines (core::reflection_line_cosine): the cosine of the reflected view ray's
-// angle about the tube axis; 1 where it is undefined, as core's.
-float reflection_line_cosine(vec3 n, vec3 v, vec3 u) {
-  vec3 r = 2.0 * dot(n, v) * n - v;
+// The cosine of a unit vector's angle about the tube axis (core::tube_angle_cosine); 1
+// where it is undefined, as core's.
+float tube_angle_cosine(vec3 r, vec3 v, vec3 u) {
   vec3 across = cross(u, v);
   float across_length = length(across);
   if (!(across_length > 1e-12)) return 1.0;
@@ -29,6 +28,9 @@ float reflection_line_cosine(vec3 n, vec3 v, vec3 u) {
   return clamp(dot(r, from) / rest, -1.0, 1.0);
 }
 
+// Reflection lines (core::reflection_line_cosine): the reflected view ray's tube angle.
+float reflection_line_cosine(vec3 n, vec3 v, vec3 u) { return tube_angle_cosine(2.0 * dot(n, v) * n - v, v, u); }
+
 // The arguments of g_c and g_h (core::ShadingModel::arguments); w: 1 where the hatch is defined.
 vec4 pattern_arguments(vec3 n, vec3 l, vec3 v, vec3 u) {
   vec3 r = 2.0 * dot(n, l) * n - l;
@@ -36,6 +38,10 @@ vec4 pattern_arguments(vec3 n, vec3 l, vec3 v, vec3 u) {
   bool use_arccos = P.flags.x == 1;
 #if CS_PATTERN == 3
   return vec4(rv, pattern_argument(reflection_line_cosine(n, v, u), use_arccos), 0.0, 0.0);
+#elif CS_PATTERN == 4
+  return vec4(rv, pattern_argument(dot(n, l), use_arccos), 0.0, 0.0);  // isophotes
+#elif CS_PATTERN == 5
+  return vec4(rv, pattern_argument(tube_angle_cosine(n, v, u), use_arccos), 0.0, 0.0);  // highlight lines
 #endif
   float hatch = 0.0, defined = 0.0;
 #if CS_NEEDS_HATCH
@@ -54,11 +60,17 @@ vec4 curve_pattern_arguments(vec3 t, vec3 l, vec3 v, vec3 u) {
   float lt = clamp(dot(l, t), -1.0, 1.0), vt = clamp(dot(v, t), -1.0, 1.0);
   float rv = clamp(sqrt(max(0.0, 1.0 - lt * lt)) * sqrt(max(0.0, 1.0 - vt * vt)) - lt * vt, -1.0, 1.0);
   bool use_arccos = P.flags.x == 1;
-#if CS_PATTERN == 3
-  // The normal in the plane of V and T (core::curve_reflection_line_cosine).
+#if CS_PATTERN == 3 || CS_PATTERN == 5
+  // The normal in the plane of V and T (core::curve_reflection_line_cosine, curve_normal_tube_cosine).
   vec3 nv = v - dot(v, t) * t;
+#if CS_PATTERN == 3
   float z = length(nv) > 1e-12 ? reflection_line_cosine(nv / length(nv), v, u) : 1.0;
+#else
+  float z = length(nv) > 1e-12 ? tube_angle_cosine(nv / length(nv), v, u) : 1.0;
+#endif
   return vec4(rv, pattern_argument(z, use_arccos), 0.0, 0.0);
+#elif CS_PATTERN == 4
+  return vec4(rv, pattern_argument(sqrt(1.0 - lt * lt), use_arccos), 0.0, 0.0);  // isophotes
 #endif
   float hatch = 0.0, defined = 0.0;
 #if CS_NEEDS_HATCH
