@@ -144,8 +144,11 @@ def test_curvature_and_draft_maps_with_their_legend(out, backend):
     values = k2.aov("k2")[k2.aov("mask") > 0]
     assert hi == pytest.approx(max(abs(np.percentile(values, 2)), abs(np.percentile(values, 98))), rel=1e-3)
     draft = cs.render(scene="torus", size=(240, 180), backend=backend, mode="draft", pull=(0, 0, 1),
-                      aovs=["draft"])
+                      aovs=["draft", "nz", "mask"])
     assert draft.analysis_range is None
-    assert np.nanmax(draft.aov("draft")) <= 90 and np.nanmin(draft.aov("draft")) >= -90
+    # The torus is seen from outside: the normal channel (towards the viewer) is the outward
+    # normal, and the draft's sine its z against the pull (0, 0, 1).
+    on = draft.aov("mask") > 0
+    assert np.allclose(np.sin(np.radians(draft.aov("draft")[on])), draft.aov("nz")[on], atol=1e-4)
     with pytest.raises(ValueError, match="--curvature: unknown quantity"):
         cs.render(scene="torus", size=(32, 24), mode="curvature", curvature="total")

@@ -24,7 +24,7 @@ double percentile(std::vector<double>& v, double q) {
 }  // namespace
 
 std::string validate(const AnalysisParams& p) {
-  if (p.kind == AnalysisKind::None) return {};
+  // Every field, whatever the kind: the draft channel takes the pull without a map.
   if (p.pull && !(glm::length(*p.pull) > 0 && std::isfinite(glm::length(*p.pull))))
     return "--pull: the pull direction must be a finite, non-zero vector";
   if (!(p.draft_angle > 0 && p.draft_angle < kPi / 2))

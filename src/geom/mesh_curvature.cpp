@@ -120,12 +120,13 @@ std::vector<core::CurvatureTensor> estimate_vertex_curvature(const TriangleMesh&
         // CGAL's preconditions (a degenerate neighbourhood): no estimate at this vertex.
       }
     }
-    const std::size_t finished = done += range.size();
+    done += range.size();
     if (progress) {
       std::lock_guard lock(report);
       if (stopped) return;
       try {
-        progress(static_cast<double>(finished) / static_cast<double>(n));
+        // Read under the lock: reports never run backwards.
+        progress(static_cast<double>(done.load()) / static_cast<double>(n));
       } catch (...) {
         stopped = std::current_exception();
         stopping = true;
@@ -141,15 +142,21 @@ std::vector<core::CurvatureTensor> exact_vertex_curvature(const TriangleMesh& me
   constexpr float nan = std::numeric_limits<float>::quiet_NaN();
   std::vector<core::CurvatureTensor> out(mesh.positions.size(), core::CurvatureTensor{nan, nan, nan, nan, nan, nan});
   std::vector<char> done(mesh.positions.size(), 0);
-  // Each vertex at its first triangle's corner: barycentric (0, 0), (1, 0) or (0, 1).
+  // Each vertex at its first triangle's corner: barycentric (0, 0), (1, 0) or (0, 1). Where
+  // the surface has none there (a pole, an apex), a point 1% of the way into the triangle
+  // stands in, so that the triangles around it are not left without a value.
   constexpr double corner_uv[3][2] = {{0, 0}, {1, 0}, {0, 1}};
+  constexpr double inside_uv[3][2] = {{0.01, 0.01}, {0.98, 0.01}, {0.01, 0.98}};
   for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t v = mesh.indices[t + k];
       if (done[v]) continue;
+      const auto triangle = static_cast<unsigned>(t / 3);
+      auto c = exact.curvature(mesh_index, triangle, corner_uv[k][0], corner_uv[k][1], nullptr);
+      if (!c) c = exact.curvature(mesh_index, triangle, inside_uv[k][0], inside_uv[k][1], nullptr);
+      if (!c) continue;  // another triangle of this vertex may have one
+      out[v] = core::tensor_of(*c);
       done[v] = 1;
-      if (auto c = exact.curvature(mesh_index, static_cast<unsigned>(t / 3), corner_uv[k][0], corner_uv[k][1], nullptr))
-        out[v] = core::tensor_of(*c);
     }
   return out;
 }

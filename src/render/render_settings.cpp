@@ -42,6 +42,7 @@ std::string validate(const RenderSettings& s) {
   if (auto e = geom::validate(s.camera); !e.empty()) return e;
   if (s.pattern_camera)
     if (auto e = geom::validate(*s.pattern_camera); !e.empty()) return "pattern camera: " + e;
+  if (auto e = core::validate(s.analysis); !e.empty()) return e;
   return core::validate(s.shading);
 }
 

@@ -22,9 +22,16 @@ core::AnalysisParams AnalysisRequest::params(const std::string& mode) const {
   p.draft_angle = core::radians(draft_angle);
   if (!range.empty()) p.range = parse_pair("--range", range);
   std::tie(p.percentile_lo, p.percentile_hi) = parse_pair("--percentiles", percentiles);
-  if (auto e = core::validate(p); !e.empty()) throw std::invalid_argument(e);
+  if (auto e = core::validate(p); !e.empty()) {
+    // The value as given, after core's reason.
+    const std::string given = e.starts_with("--pull")          ? pull
+                              : e.starts_with("--draft-angle") ? format_number(draft_angle)
+                              : e.starts_with("--range")       ? range
+                                                               : percentiles;
+    throw std::invalid_argument(e + ", got " + given);
+  }
   if (legend && p.kind == core::AnalysisKind::None)
-    throw std::invalid_argument("--legend: draws the key of --mode curvature or --mode draft");
+    throw std::invalid_argument("--legend: needs --mode curvature or --mode draft");
   return p;
 }
 

@@ -1,4 +1,4 @@
-// Curvature and draft of CAD parts from the B-rep (Open CASCADE's local properties at the
+// Curvature and draft of CAD parts from the B-rep (the faces' second derivatives at the
 // Newton hit of each pixel's ray): equal to the closed forms of the same shapes, and the
 // same at a deflection of 1% and of 0.01% of the part's diagonal.
 #include <cs/cad/cad_model.h>
@@ -6,7 +6,10 @@
 #include <cs/render/renderer.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 
 #include <glm/geometric.hpp>
 
@@ -148,6 +151,67 @@ TEST(ExactCurvature, DraftOfConesAndCylindersAgainstThePull) {
       }
     EXPECT_GT(side_pixels, 2000) << c.file;
   }
+}
+
+TEST(ExactCurvature, ABsplinePartIsTheSameAtAnyDeflection) {
+  // occt-misc's crank arm has B-spline fillets beside planes, cylinders and cones. Rendered
+  // at 1% and at 0.01% of its diagonal, every pixel that both renders see on the same
+  // face shows the same curvature: the B-rep's at that ray's hit, whatever the mesh.
+  const std::filesystem::path file = "/usr/share/opencascade/data/occ/CrankArm.brep";
+  if (!std::filesystem::exists(file)) {
+    if (std::getenv("CI")) FAIL() << file << " missing: run scripts/install-deps";
+    GTEST_SKIP() << file << " missing (apt-get install occt-misc)";
+  }
+  const CadModel m = CadModel::read(file);
+  auto cpu = render::make_renderer("cpu");
+  render::RenderSettings s = view({0, 0, 0}, {Aov::Mask, Aov::K1, Aov::K2});
+  s.width = 320, s.height = 240;
+  const geom::Scene coarse = cad_scene(m, 1e-2), fine = cad_scene(m, 1e-4);
+  s.camera = geom::model_camera(fine.bounds(), {0, 0, 1});
+  const render::Frame a = cpu->render(coarse, s), b = cpu->render(fine, s);
+  const double diagonal = 2 * fine.bounds().radius();
+  // Edges between faces (where curvature jumps, a pixel may go to either face) and the
+  // silhouettes (a coarse mesh's outline differs) are left out: the pixels next to a
+  // jump of over 1% in either render, or to a pixel off the part.
+  const auto near_a_jump = [&](const render::Frame& f, int x, int y) {
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (f.aov(x + dx, y + dy, 0) == 0) return true;
+        for (std::size_t c : {1u, 2u}) {
+          const double here = f.aov(x, y, c), there = f.aov(x + dx, y + dy, c);
+          if (std::isnan(here) != std::isnan(there)) return true;
+          const double scale = std::max({std::abs(here), std::abs(there), 1 / diagonal});
+          if (std::abs(here - there) > 0.01 * scale) return true;
+        }
+      }
+    return false;
+  };
+  int compared = 0, left_out = 0, seen = 0, off = 0;
+  double worst = 0;
+  for (int y = 1; y + 1 < s.height; ++y)
+    for (int x = 1; x + 1 < s.width; ++x) {
+      if (a.aov(x, y, 0) == 0 && b.aov(x, y, 0) == 0) continue;
+      ++seen;
+      if (near_a_jump(a, x, y) || near_a_jump(b, x, y)) {
+        ++left_out;
+        continue;
+      }
+      ++compared;
+      for (std::size_t c : {1u, 2u}) {
+        const double va = a.aov(x, y, c), vb = b.aov(x, y, c);
+        const double scale = std::max({std::abs(va), std::abs(vb), 1 / diagonal});
+        if (!(std::abs(va - vb) <= kRelative * scale)) ++off;
+        worst = std::max(worst, std::abs(va - vb) / scale);
+      }
+    }
+  EXPECT_GT(compared, 8000);
+  EXPECT_LT(left_out, seen * 2 / 5) << "edges and silhouettes are a minority";
+  // A ray that passes within a deflection of an edge between faces of nearly the same
+  // curvature (under the 1% that marks a jump) may meet either face in the two meshes:
+  // a few pixels along such edges (measured: 1 of 2914 at 200x150, 0.08% off), never
+  // more than that 1%.
+  EXPECT_LE(off, compared / 500) << off << " channels of " << compared << " pixels differ";
+  EXPECT_LT(worst, 0.01);
 }
 
 }  // namespace

@@ -122,6 +122,23 @@ TEST(Curvature, TensorRoundTripsAndProjectsOntoTheTangentPlane) {
   const auto mid = curvature_from_tensor(blend(tensor_of(c), tensor_of(flat), tensor_of(flat), 0.5, 0.5, 0), n);
   EXPECT_NEAR(mid->k1, 1.0, 1e-6);
   EXPECT_NEAR(mid->k2, -0.25, 1e-6);
+  // Projected onto a tilted plane (an interpolated normal 10 degrees off): the tensor's
+  // restriction there, e1^T T e1 and so on, computed here from the tensor itself.
+  const Vec3 tilted = glm::normalize(n + std::tan(radians(10)) * c.d1);
+  const auto on_tilted = curvature_from_tensor(tensor_of(c), tilted);
+  const CurvatureTensor t = tensor_of(c);
+  const double m[3][3] = {{t.xx, t.xy, t.xz}, {t.xy, t.yy, t.yz}, {t.xz, t.yz, t.zz}};
+  const auto form = [&](const Vec3& a, const Vec3& b) {
+    double sum = 0;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) sum += a[i] * m[i][j] * b[j];
+    return sum;
+  };
+  // The tilt turns d1 out of the plane: its projection is shortened by cos(10 deg).
+  const Vec3 e1 = glm::normalize(c.d1 - glm::dot(c.d1, tilted) * tilted), e2 = glm::cross(tilted, e1);
+  EXPECT_NEAR(on_tilted->k1 + on_tilted->k2, form(e1, e1) + form(e2, e2), 1e-6);  // the trace
+  EXPECT_NEAR(on_tilted->k1 * on_tilted->k2, form(e1, e1) * form(e2, e2) - form(e1, e2) * form(e1, e2), 1e-6);
+  EXPECT_NEAR(form(e1, e1), 2.0 * std::pow(std::cos(radians(10)), 2), 1e-6);
   CurvatureTensor bad = tensor_of(c);
   bad.xy = NAN;
   EXPECT_FALSE(curvature_from_tensor(bad, n));

@@ -23,6 +23,11 @@ namespace {
 
 // With our sign (positive where the surface bends away from the outward normal) the normal
 // turns towards the direction of travel: dN/ds along d_i is k_i d_i.
+// `tol`: central differences with h = 1e-5 of normals of order 1 leave a truncation error
+// of ~1e-10 (times the normal's third derivative) and a rounding error of ~1e-11 (1e-16 /
+// 1e-5); the callers' tolerances (1e-6 sphere, 1e-5 torus, 1e-4 height fields, whose
+// normals come from first derivatives that are sums of products) are far above those and
+// far below a wrong curvature.
 void expect_weingarten(const std::function<Vec3(const Vec3&)>& normal_at, const Vec3& p, const core::Curvature& c,
                        double tol) {
   const double h = 1e-5;
@@ -67,12 +72,15 @@ Vec3 height_normal(const HeightFunction& f, const Vec3& q) {
   return glm::normalize(Vec3{-s.dz_dx, -s.dz_dy, 1});
 }
 
-void expect_height_field_curvature(const HeightFunction& f, double x0, double x1, int seed) {
+// At random points of [x0, x1] x [y0, y1]. The finite differences' tolerances: steps of
+// 1e-6 on functions of order 1 leave a truncation error of ~1e-12 and a rounding error of
+// ~1e-10 (1e-16 / 1e-6): 1e-5 is far above both and far below any wrong second derivative.
+void expect_height_field_curvature(const HeightFunction& f, double x0, double x1, double y0, double y1, int seed) {
   std::mt19937 rng(static_cast<unsigned>(seed));
-  std::uniform_real_distribution<double> u(x0, x1);
-  const HeightField field(f, x0, x1, x0, x1, -2, 2, 10);
+  std::uniform_real_distribution<double> ux(x0, x1), uy(y0, y1);
+  const HeightField field(f, x0, x1, y0, y1, -2, 2, 10);
   for (int k = 0; k < 200; ++k) {
-    const double x = u(rng), y = u(rng);
+    const double x = ux(rng), y = uy(rng);
     const HeightSample s = f(x, y);
     // Second derivatives against central differences of the first.
     const double h = 1e-6;
@@ -90,16 +98,20 @@ void expect_height_field_curvature(const HeightFunction& f, double x0, double x1
 }
 
 TEST(AnalyticCurvature, HeightFieldsMatchTheirWeingartenMap) {
-  expect_height_field_curvature(decaying_sinusoid, -2, 2, 1);
-  // The blend scene away from its G1 arcs' joints (x = -0.5, 0, 0.5), where curvature jumps.
+  expect_height_field_curvature(decaying_sinusoid, -2, 2, -2, 2, 1);
+  // The blend scene across its step (x in [-0.5, 0.5]) away from the G1 arcs' joints
+  // (x = -0.5, 0, 0.5), where curvature jumps: the pure G1 half (y < -0.5), the seam
+  // where the halves merge, the pure G2 half (y > 0.5).
   const auto blend = builtin_scene("blend");
   ASSERT_TRUE(blend);
   const auto* field = dynamic_cast<const HeightField*>(blend->surfaces.at(0).get());
   ASSERT_TRUE(field);
   const HeightFunction f = [field](double x, double y) { return field->sample(x, y); };
-  expect_height_field_curvature(f, 0.05, 0.45, 2);
-  expect_height_field_curvature(f, -0.45, -0.05, 3);
-  expect_height_field_curvature(f, 0.55, 1.9, 4);
+  int seed = 2;
+  for (const auto& [y0, y1] : {std::pair{-1.9, -0.55}, std::pair{-0.45, 0.45}, std::pair{0.55, 1.9}}) {
+    expect_height_field_curvature(f, 0.05, 0.45, y0, y1, seed++);
+    expect_height_field_curvature(f, -0.45, -0.05, y0, y1, seed++);
+  }
 }
 
 TEST(AnalyticCurvature, TheBlendsG1HalfJumpsAndItsG2HalfDoesNot) {
@@ -165,6 +177,7 @@ TEST(MeshCurvature, SignFollowsTheVertexNormals) {
   const std::size_t v = welded.positions.size() / 2;  // on the equator, away from the poles
   const auto c = core::curvature_from_tensor(t[v], Vec3(welded.normals[v]));
   ASSERT_TRUE(c);
+  // 0.01: a fit on a 40 x 80 sphere mesh is within ~1% (the torus' at a similar size).
   EXPECT_NEAR(c->k1, 0.5, 0.01);
   EXPECT_NEAR(c->k2, 0.5, 0.01);
   TriangleMesh inside = welded;
@@ -180,12 +193,18 @@ TEST(MeshCurvature, TooFewNeighboursGiveNoEstimateAndProgressCanStopIt) {
   for (const auto& t : estimate_vertex_curvature(one)) EXPECT_TRUE(std::isnan(t.xx));
   const TriangleMesh torus = tessellate_torus(1, 0.4, 200, 80);
   double last = 0;
+  int reports = 0;
   EXPECT_THROW((void)estimate_vertex_curvature(torus, [&](double f) {
+                 EXPECT_GE(f, last) << "never backwards";
                  last = f;
+                 ++reports;
                  if (f > 0.2) throw std::runtime_error("stop");
                }),
                std::runtime_error);
-  EXPECT_LT(last, 1.0);
+  // 16,000 vertices in chunks of 4,096: the first report is past 0.2 and throws; no chunk
+  // reports after that.
+  EXPECT_EQ(reports, 1);
+  EXPECT_LT(last, 0.6);
 }
 
 TEST(MeshCurvature, ExactVertexCurvatureIsTheSurfacesAtEachVertex) {
@@ -202,11 +221,12 @@ TEST(MeshCurvature, ExactVertexCurvatureIsTheSurfacesAtEachVertex) {
       continue;
     }
     const auto want = torus.curvature(Vec3(mesh.positions[v]));
-    EXPECT_NEAR(c->k1, want->k1, 1e-5);
+    EXPECT_NEAR(c->k1, want->k1, 1e-5);  // the tensor is single precision: ~1e-7 of 2.5
     EXPECT_NEAR(c->k2, want->k2, 1e-5);
   }
-  // Triangle 0's corners are first met there (vertices 0, 16 and 17): no surface, no value.
-  EXPECT_EQ(nan, 3);
+  // Triangle 0 has no surface behind it: its corners take their values from their other
+  // triangles, so no vertex is left without one.
+  EXPECT_EQ(nan, 0);
   for (const auto& t : exact_vertex_curvature(mesh, 1, exact)) EXPECT_TRUE(std::isnan(t.xx)) << "another mesh: none";
 }
 

@@ -150,11 +150,12 @@ TEST(CliCad, FacesOfAConeWithTheirCurvatureAndDraft) {
       EXPECT_NEAR(f["k1_max"].get<double>(), std::cos(half) / 1.0, 1e-6);  // at the top rim
       EXPECT_NEAR(f["k2_min"].get<double>(), 0.0, 1e-9);
       EXPECT_NEAR(f["min_radius"].get<double>(), 1.0 / std::cos(half), 1e-6);
-      // The lateral area of the frustum, pi (r1 + r2) s, less the chords' shortfall: segments
-      // of at most 12 degrees (the angular deflection) keep sin(12 deg) / 12 deg = 99.3% of it.
+      // The lateral area of the frustum, pi (r1 + r2) s, less the chords' shortfall: chords
+      // over at most 12 degrees (the angular deflection) keep sin(6 deg) / 6 deg = 99.82% of
+      // their arcs.
       const double lateral = core::kPi * 3 * std::sqrt(5.0);
       EXPECT_LE(f["area"].get<double>(), lateral);
-      EXPECT_GE(f["area"].get<double>(), 0.9927 * lateral);
+      EXPECT_GE(f["area"].get<double>(), std::sin(core::radians(6)) / core::radians(6) * lateral);
     } else {
       ASSERT_EQ(f["surface"], "plane");
       ++planes;

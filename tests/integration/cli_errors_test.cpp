@@ -37,7 +37,7 @@ TEST(CliErrors, BadValuesAreNamed) {
       {{"--frobnicate"}, "frobnicate"},
       {{"--scene", "teapot"}, "unknown scene 'teapot'"},
       {{"--preset", "fig9z"}, "unknown preset 'fig9z'"},
-      {{"--mode", "isophotes"}, "unknown mode 'isophotes'"},
+      {{"--mode", "contour"}, "unknown mode 'contour'"},
       {{"--mode", "curvature", "--curvature", "total"}, "--curvature: unknown quantity 'total'"},
       {{"--mode", "draft", "--pull", "0,0,0"}, "--pull"},
       {{"--mode", "draft", "--draft-angle", "90"}, "--draft-angle: must be above 0 and below 90"},

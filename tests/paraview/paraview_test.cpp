@@ -263,7 +263,7 @@ TEST_P(ParaViewPlugin, ABadValueIsReportedAndTheLastGoodShadingStays) {
       {"preset", "plugin:nonsense", "Cycle Shading: unknown preset 'nonsense'"},
       {"light", "plugin:default,CycleLightDirection=0.0:0.0:0.0",
        "Cycle Shading: the light direction must be a non-zero vector"},
-      {"mode", "plugin:default,CycleShadingMode=9", "Cycle Shading: mode: 0 to 5, got 9"}};
+      {"mode", "plugin:default,CycleShadingMode=9", "Cycle Shading: mode: 0 to 7, got 9"}};
   for (const Case& c : cases) {
     const fs::path out = dir / ("bad-" + c.name + ".png");
     paraview_sphere(c.spec, out);

@@ -106,11 +106,20 @@ TEST(SurfaceAnalysis, CurvatureMapColoursItsValuesOverItsRange) {
     for (int x = 0; x < s.width; ++x)
       if (automatic.aov(x, y, 0) != 0) values.push_back(automatic.aov(x, y, 1));
   ASSERT_TRUE(automatic.analysis_range);
-  const auto expected = core::automatic_range(values, s.analysis);
-  EXPECT_NEAR(automatic.analysis_range->first, expected.first, 1e-6);
-  EXPECT_NEAR(automatic.analysis_range->second, expected.second, 1e-6);
+  // numpy's percentile (linear between order statistics), written out here, made
+  // symmetric about 0 (mean curvature is signed).
+  std::sort(values.begin(), values.end());
+  const auto percentile = [&](double q) {
+    const double rank = q / 100 * static_cast<double>(values.size() - 1);
+    const auto i = static_cast<std::size_t>(rank);
+    return values[i] + (rank - static_cast<double>(i)) * (values[std::min(i + 1, values.size() - 1)] - values[i]);
+  };
+  const double extent = std::max(std::abs(percentile(2)), std::abs(percentile(98)));
+  EXPECT_NEAR(automatic.analysis_range->first, -extent, 1e-6);
+  EXPECT_NEAR(automatic.analysis_range->second, extent, 1e-6);
 
   s.analysis.range = std::pair{-1.0, 2.0};
+  s.aovs = {Aov::Mask, Aov::Mean, Aov::NdotL};
   const Frame f = make_renderer("cpu")->render(analytic_torus(), s);
   EXPECT_EQ(f.analysis_range, s.analysis.range);
   const core::ColourMap cw = *core::ColourMap::named("cool-warm");
@@ -123,12 +132,11 @@ TEST(SurfaceAnalysis, CurvatureMapColoursItsValuesOverItsRange) {
         EXPECT_LT(glm::distance(got, s.background), 1e-6);
         continue;
       }
-      // The map's colour under a grey light: the same colour up to a factor in [0.55, 1].
-      const core::Rgb want = cw.at((f.aov(x, y, 1) + 1.0) / 3.0);
-      const double shade = glm::length(got) / glm::length(want);
-      EXPECT_NEAR(glm::distance(got / shade, want), 0.0, 1e-5);
-      EXPECT_GE(shade, 0.55 - 1e-6);
-      EXPECT_LE(shade, 1.0 + 1e-6);
+      // The map's colour of the pixel's value under the grey light 0.55 + 0.45 max(0, N.L),
+      // all written out here (float rounding: 1e-5).
+      const double shade = 0.55 + 0.45 * std::max(0.0, static_cast<double>(f.aov(x, y, 2)));
+      const core::Rgb want = shade * cw.at((f.aov(x, y, 1) + 1.0) / 3.0);
+      EXPECT_NEAR(glm::distance(got, want), 0.0, 1e-5);
       ++n;
     }
   EXPECT_GT(n, 6000);

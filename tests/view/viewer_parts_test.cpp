@@ -164,7 +164,7 @@ TEST(AnalysisReadout, NamesTheValuesUnderTheCursor) {
   EXPECT_NE(text->find("k2 0.71"), std::string::npos) << *text;  // 5 degrees below the equator
   EXPECT_NE(text->find("H 1.61"), std::string::npos) << *text;
   EXPECT_NE(text->find("radius 0.4 "), std::string::npos) << *text;
-  EXPECT_NE(text->find("draft "), std::string::npos) << *text;
+  EXPECT_NE(text->find("draft -5 deg"), std::string::npos) << *text;  // the pixel centre's normal, 5 deg down
   EXPECT_FALSE(readout(f, 0, 0)) << "off the surface";
   EXPECT_FALSE(readout(f, -1, 3));
   EXPECT_FALSE(readout(f, 64, 3));

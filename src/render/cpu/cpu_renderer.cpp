@@ -169,21 +169,23 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
             continue;
           }
           const core::Vec3 n = facing(hit.normal, -ray.direction);  // shade the side facing the viewer
+          const core::SurfacePoint point{n, pf.light, pf.view(ray.origin + hit.t * ray.direction, ray.direction), pf.up};
+          if (k == 0 && s.aa && (!map || !s.aovs.empty())) levels = levels_at(x, y, hit, model.arguments(point));
           AnalysisValues values;
           if (analysis.active() && (map || k == 0)) {
             const geom::Vec3 outward = analysis.outward_normal(hit, ray);
             if (analysis.needs_curvature()) values.curvature = analysis.curvature(hit, ray);
             values.draft = analysis.draft(outward);
-            if (map) {
+            if (map) {  // the map's value and light; the shading only for its channels (as gl)
               const std::size_t sample = pixel * static_cast<std::size_t>(s.spp) + k;
               map_value[sample] = static_cast<float>(analysis.map_value(values.curvature, outward));
               map_shade[sample] = static_cast<float>(core::analysis_shade(glm::dot(n, pf.light)));
-              if (k == 0) write_aovs(frame, pixel, {}, n, hit.t * glm::dot(ray.direction, -cf.back), values);
+              if (k == 0 && !s.aovs.empty())
+                write_aovs(frame, pixel, models.of(hit.mesh).shade(point, levels, true), n,
+                           hit.t * glm::dot(ray.direction, -cf.back), values);
               continue;
             }
           }
-          const core::SurfacePoint point{n, pf.light, pf.view(ray.origin + hit.t * ray.direction, ray.direction), pf.up};
-          if (k == 0 && s.aa) levels = levels_at(x, y, hit, model.arguments(point));
           core::ShadingTerms t = models.of(hit.mesh).shade(point, levels, !s.aovs.empty());
           if (glm::dot(n, -ray.direction) < pf.silhouette_threshold) t.colour = s.shading.silhouette.colour;
           sum += t.colour;

@@ -270,6 +270,12 @@ class GlRenderer::Prepared {
 
   // Draws sample k (sample_offset(k) within each pixel) into the attachments.
   void draw(int k) {
+    draw_surfaces(k);
+    draw_overlays(k);
+  }
+
+  // The surfaces of sample k (analytic, then meshes), on cleared attachments.
+  void draw_surfaces(int k) {
     const auto [ox, oy] = sample_offset(k);
     const GpuFrameParams fp = pack_frame(s_.camera, cf_, pattern_, s_.width, s_.height, ox, oy, near_, far_,
                                          s_.aa ? s_.aa_min_spacing_px : 0.0);
@@ -318,6 +324,12 @@ class GlRenderer::Prepared {
         glDrawElements(GL_TRIANGLES, b.count, GL_UNSIGNED_INT, nullptr);
       }
     }
+  }
+
+  // What is drawn over the surfaces of sample k: the curves, then the volumes.
+  void draw_overlays(int k) {
+    const auto [ox, oy] = sample_offset(k);
+    const glm::mat4 vp = view_projection(s_.camera, cf_, s_.width, s_.height, ox, oy, near_, far_);
     if (buffers_->curves.vao) {
       // Ribbons after the surfaces, depth-tested; their soft edges blend into the colour
       // only (the AOV attachments take the fragment as it is).
@@ -400,6 +412,12 @@ class GlRenderer::Prepared {
   }
 
   [[nodiscard]] bool analysis() const { return analysis_; }
+
+  // Replaces the colour attachment (RGBA floats, rows bottom-up): a map's colours go in
+  // before the curves and volumes are drawn over them.
+  void write_colour(const std::vector<float>& rgba) {
+    glTextureSubImage2D(targets_[0], 0, 0, 0, s_.width, s_.height, GL_RGBA, GL_FLOAT, rgba.data());
+  }
 
   // Attachment `i` as RGBA floats, rows bottom-up as GL gives them.
   const std::vector<float>& read(int attachment) {
@@ -508,41 +526,55 @@ Frame GlRenderer::render(const geom::Scene& scene, const RenderSettings& s) {
       case Aov::NY: return {2, 2};
       case Aov::NZ: return {2, 3};
       case Aov::Depth: return {3, 0};
-      default: break;  // the analysis channels: refused by check_supported
+      default: break;  // the analysis channels: from their own attachment (write_analysis_aovs)
     }
     return {0, 3};
   };
-  // A curvature or draft map: each sample's value and light (analysis.w: 0 where no
-  // analysed surface was drawn), coloured by core once the range is known, as on the cpu.
+  // A curvature or draft map: each texel's value and light (analysis.w: 0 where no analysed
+  // surface was drawn) coloured by core, as on the cpu, into the colour attachment before
+  // the curves and volumes are drawn over it. The range comes from the centre sample.
   const bool map = s.analysis.kind != core::AnalysisKind::None;
   const std::size_t pixels = static_cast<std::size_t>(s.width) * s.height;
-  std::vector<float> map_value(map ? pixels * static_cast<std::size_t>(s.spp) : 0), map_shade(map_value.size(), 0.0f);
-  const auto analysed_value = [&](const float* a) {
-    if (s.analysis.kind == core::AnalysisKind::Draft) return std::asin(static_cast<double>(a[2]));
-    if (!(a[3] > 0)) return static_cast<double>(NAN);
-    core::Curvature c;
-    c.k1 = a[0], c.k2 = a[1];
-    return core::value(c, s.analysis.quantity);
-  };
-  for (int k = 0; k < s.spp; ++k) {
-    prepared.draw(k);
-    const std::vector<float> colour = prepared.read(0);  // a copy: read() reuses its buffer
-    std::vector<float> analysis;
-    if (prepared.analysis()) analysis = prepared.read(kAnalysisAttachment);
-    for (int y = 0; y < s.height; ++y)
-      for (int x = 0; x < s.width; ++x) {
-        const std::size_t p = frame.pixel(x, y);
-        if (map) {
-          const float* a = &analysis[(static_cast<std::size_t>(s.height - 1 - y) * s.width + x) * 4];
-          const std::size_t sample = p * static_cast<std::size_t>(s.spp) + k;
-          map_shade[sample] = std::abs(a[3]);
-          if (a[3] != 0) {
-            map_value[sample] = static_cast<float>(analysed_value(a));
-            continue;
-          }
-        }
-        for (int c = 0; c < 3; ++c) sum[p * 3 + c] += texel(colour, x, y, c);
+  const auto map_samples = [&](const std::vector<float>& analysis, std::vector<float>& value,
+                               std::vector<float>& light) {
+    value.assign(pixels, NAN), light.assign(pixels, 0.0f);
+    for (std::size_t i = 0; i < pixels; ++i) {
+      const float* a = &analysis[4 * i];
+      light[i] = std::abs(a[3]);
+      if (s.analysis.kind == core::AnalysisKind::Draft) {
+        value[i] = static_cast<float>(std::asin(static_cast<double>(a[2])));
+      } else if (a[3] > 0) {
+        core::Curvature c;
+        c.k1 = a[0], c.k2 = a[1];
+        value[i] = static_cast<float>(core::value(c, s.analysis.quantity));
       }
+    }
+  };
+  std::vector<float> value, light;
+  std::pair<double, double> range{0, 1};
+  if (map) {
+    prepared.draw_surfaces(0);
+    map_samples(prepared.read(kAnalysisAttachment), value, light);
+    range = map_range(s, value, light, 1);
+    if (s.analysis.kind == core::AnalysisKind::Curvature) frame.analysis_range = range;
+  }
+  for (int k = 0; k < s.spp; ++k) {
+    prepared.draw_surfaces(k);
+    if (map) {
+      std::vector<float> colour = prepared.read(0);  // a copy: read() reuses its buffer
+      map_samples(prepared.read(kAnalysisAttachment), value, light);
+      for (std::size_t i = 0; i < pixels; ++i) {
+        if (light[i] == 0) continue;
+        const core::Rgb c = map_colour(value[i], light[i], range, s);
+        for (int ch = 0; ch < 3; ++ch) colour[4 * i + ch] = static_cast<float>(c[ch]);
+      }
+      prepared.write_colour(colour);
+    }
+    prepared.draw_overlays(k);
+    const std::vector<float> colour = prepared.read(0);
+    for (int y = 0; y < s.height; ++y)
+      for (int x = 0; x < s.width; ++x)
+        for (int c = 0; c < 3; ++c) sum[frame.pixel(x, y) * 3 + c] += texel(colour, x, y, c);
     if (k == 0 && !s.aovs.empty()) {
       for (int attachment = 0; attachment < kAnalysisAttachment; ++attachment) {
         bool needed = false;
@@ -558,12 +590,14 @@ Frame GlRenderer::render(const geom::Scene& scene, const RenderSettings& s) {
               frame.aov_data[frame.pixel(x, y) * s.aovs.size() + c] = texel(pixels_read, x, y, comp);
         }
       }
-      if (prepared.analysis()) write_analysis_aovs(frame, analysis, colour, prepared.read(3));
+      if (prepared.analysis()) {
+        const std::vector<float> analysis = prepared.read(kAnalysisAttachment);
+        write_analysis_aovs(frame, analysis, colour, prepared.read(3));
+      }
     }
     if (s.progress) s.progress(static_cast<double>(k + 1) / s.spp);
   }
   for (std::size_t i = 0; i < sum.size(); ++i) frame.rgb[i] = static_cast<float>(sum[i] / s.spp);
-  if (map) add_map_colours(frame, s, map_value, map_shade);
   if (const GLenum e = glGetError(); e != GL_NO_ERROR)
     throw std::runtime_error("OpenGL error " + std::to_string(e) + " while rendering");
   return frame;

@@ -25,8 +25,9 @@ inline constexpr int kMinimumFitPoints = 16;
 
 // One tensor per vertex from the exact surfaces behind mesh `mesh_index` (a CAD part's
 // B-rep, exact_normals.h) at the vertex itself: exact at the vertices, for renderers that
-// interpolate between them (the gl backend). NaN entries where the surface has none there
-// (a pole, a triangle with no surface behind it).
+// interpolate between them (the gl backend). Where the surface has none at a vertex (a
+// pole, an apex) its value 1% of the way into a triangle stands in; NaN entries where no
+// triangle of the vertex has a surface behind it.
 [[nodiscard]] std::vector<core::CurvatureTensor> exact_vertex_curvature(const TriangleMesh& mesh, unsigned mesh_index,
                                                                         const ExactNormals& exact);
 

@@ -35,7 +35,8 @@ void curvature_from_tensor(vec3 diag, vec3 off, vec3 n, out vec2 k, out vec3 d1)
   vec3 e1 = any_tangent(n), e2 = cross(n, e1);
   float a = dot(e1, t * e1), b = dot(e1, t * e2), d = dot(e2, t * e2);
   float mean = 0.5 * (a + d), root = length(vec2(0.5 * (a - d), b));
-  float theta = 0.5 * atan(2.0 * b, a - d);
+  // atan(0, 0) is undefined in GLSL (an umbilic, a plane): 0 there, as C++'s atan2 gives.
+  float theta = abs(b) + abs(a - d) > 0.0 ? 0.5 * atan(2.0 * b, a - d) : 0.0;
   k = vec2(mean + root, mean - root);
   d1 = cos(theta) * e1 + sin(theta) * e2;
 }

@@ -14,7 +14,10 @@ void main() {
   vec2 k = vec2(0.0);
   vec3 d1 = vec3(0.0);
   bool known = has_tensors == 1 && !any(isnan(curvature_diagonal)) && !any(isnan(curvature_off_diagonal));
-  if (known) curvature_from_tensor(curvature_diagonal, curvature_off_diagonal, n, k, d1);
-  write_analysis(n, d, known, k, d1);
+  // The outward normal: the winding's (counter-clockwise from outside, GL's front faces).
+  // A flat normal from the derivatives faces the viewer; an interpolated one is outward.
+  vec3 outward = flat_normals == 1 ? (gl_FrontFacing ? facing(n, d) : -facing(n, d)) : n;
+  if (known) curvature_from_tensor(curvature_diagonal, curvature_off_diagonal, outward, k, d1);
+  write_analysis(outward, d, known, k, d1);
 #endif
 }
