@@ -22,7 +22,7 @@ cs_set_warnings(cycleshade)
 
 # ParaView presets of every built-in preset, generated from our GLSL by the program itself
 # (build/paraview/NAME.json; docs/paraview.md). Never copied by hand.
-set(paraview_presets default phong fig8a fig8b fig8c fig8d assessment kinks visualization hatched zebra)
+set(paraview_presets default phong fig8a fig8b fig8c fig8d assessment kinks visualization hatched zebra inspect)
 set(paraview_files)
 foreach(preset ${paraview_presets})
   set(file ${CMAKE_BINARY_DIR}/paraview/cycleshade-${preset}.json)

@@ -17,7 +17,7 @@ from ._cycleshade import (Field, FileError, Frame, Line, Scene, backend_names, b
                           builtin_names, preset_names)
 
 __all__ = ["render", "Renderer", "Frame", "Scene", "load", "builtin", "mesh", "volume", "curves",
-           "preset", "Shading", "shade", "field", "grid_field", "streamlines", "pathlines",
+           "preset", "Shading", "shade", "field", "grid_field", "streamlines", "pathlines", "face_shapes",
            "streaklines", "continuity", "Field", "Line", "FileError", "preset_names", "builtin_names",
            "builtin_field_names", "backend_names"]
 
@@ -204,3 +204,11 @@ def continuity(path, **options):
     non-manifold) as records, with g1_angle=, g2_curvature=, samples= as for
     `cycleshade continuity`."""
     return _cycleshade._continuity(str(path), options)
+
+
+def face_shapes(path, **options):
+    """Every face of a CAD part as a record (`cycleshade continuity --faces`): its surface
+    type, area, largest k1, smallest k2 and smallest radius from the B-rep (1/model units,
+    inf and NaN where undefined), its draft range in degrees and the shares of its area per
+    draft class against pull= (default (0, 0, 1)) and draft_angle= (degrees, default 3)."""
+    return _cycleshade._face_shapes(str(path), options)

@@ -33,6 +33,35 @@ void bind_cad(py::module_& m) {
         return rows;
       },
       py::arg("path"), py::arg("kwargs"));
+  m.def(
+      "_face_shapes",
+      [](const std::string& path, const py::dict& kwargs) {
+        scene::SceneRequest r;
+        apply_keywords(r, kwargs, {}, "face_shapes", {scene::Group::Continuity, scene::Group::Analysis});
+        r.cad.faces = true;
+        scene::ContinuityReport report;
+        Worker worker;
+        run_watched(worker, py::none(), [&](scene::Reporter& reporter) {
+          report = scene::continuity_report(path, r.cad, reporter, r.analysis);
+        });
+        py::list rows;
+        for (const scene::FaceRow& f : report.faces_shape) {
+          py::dict d;
+          d["face"] = f.face;
+          d["surface"] = f.surface;
+          d["area"] = f.area;
+          d["k1_max"] = f.k1_max;
+          d["k2_min"] = f.k2_min;
+          d["min_radius"] = f.min_radius;
+          d["draft_min_deg"] = f.draft_min_deg;
+          d["draft_max_deg"] = f.draft_max_deg;
+          d["draft_share"] = py::dict(py::arg("positive") = f.positive, py::arg("negative") = f.negative,
+                                      py::arg("in-between") = f.in_between, py::arg("vertical") = f.vertical);
+          rows.append(d);
+        }
+        return rows;
+      },
+      py::arg("path"), py::arg("kwargs"));
 }
 
 }  // namespace cs::py

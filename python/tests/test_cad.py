@@ -44,3 +44,22 @@ def test_a_scene_and_a_scene_keyword_exclude_each_other():
         cs.render(cs.load(BOTTLE, deflection=2), edges="continuity")
     with pytest.raises(ValueError, match="preset= is not an option of continuity"):
         cs.continuity(BOTTLE, preset="kinks")
+
+
+def test_face_shapes_equal_the_clis():
+    crank = "/usr/share/opencascade/data/occ/CrankArm.brep"
+    cli = json.loads(cycleshade("continuity", crank, "--json", "--faces", "--pull", "0,1,0", "--draft-angle", "2"))
+    rows = cs.face_shapes(crank, pull=(0, 1, 0), draft_angle=2)
+    assert len(rows) == len(cli["face_shapes"]) > 10
+    for row, want in zip(rows, cli["face_shapes"]):
+        assert row["face"] == want["face"] and row["surface"] == want["surface"]
+        assert row["area"] == pytest.approx(want["area"], rel=1e-12)
+        assert row["draft_share"] == pytest.approx(want["draft_share"], abs=1e-12)
+        for key in ("k1_max", "k2_min", "min_radius", "draft_min_deg", "draft_max_deg"):
+            if want[key] is None:  # JSON's null: infinite or undefined
+                assert not np.isfinite(row[key])
+            else:
+                assert row[key] == pytest.approx(want[key], rel=1e-12, abs=1e-15)
+    with pytest.raises(ValueError, match="--pull"):
+        cs.face_shapes(crank, pull=(0, 0, 0))
+

@@ -87,6 +87,21 @@ ShadingParams make(const std::string& name) {
     p.cycle.lambert_weight = 0.0;
     p.cycle.g.profile = {ProfileKind::Box, radians(2.5)};  // half of the spacing: equal stripes
     p.cycle.g.spacing = radians(10);
+  } else if (name == "inspect") {
+    // Needs no tuning: two families of peaked stripes (hat profiles), bright on black and
+    // everywhere alike (no Lambert fade), 2 degrees apart so that the anti-aliasing
+    // hierarchy shows each pixel the densest level it resolves. Each pixel's grey follows
+    // its angles linearly, so a small tilt of the normal changes it wherever it lies
+    // (bench/inspect_detection.py: docs/analysis.md).
+    p.pattern = Pattern::Hatched;
+    p.base = Base::None;
+    p.cycle.strength = 1.0;
+    p.cycle.lambert_weight = 0.0;
+    p.cycle.g.profile = {ProfileKind::Hat, radians(1.0)};
+    p.cycle.g.spacing = radians(2);
+    p.hatch.g.profile = {ProfileKind::Hat, radians(1.0)};
+    p.hatch.g.spacing = radians(2);
+    p.hatch.strength = 1.0;
   } else if (name != "default") {
     throw std::invalid_argument(name);
   }
@@ -97,7 +112,7 @@ ShadingParams make(const std::string& name) {
 
 std::vector<std::string> preset_names() {
   return {"default", "phong", "fig8a", "fig8b", "fig8c", "fig8d",
-          "assessment", "kinks", "visualization", "hatched", "zebra"};
+          "assessment", "kinks", "visualization", "hatched", "zebra", "inspect"};
 }
 
 std::optional<ShadingParams> preset(const std::string& name) {

@@ -115,7 +115,7 @@ TEST(ExactCurvature, BrepSphereIsUmbilicEverywhereButItsPoles) {
   EXPECT_LT(missing, 5) << "only at the pole";
 }
 
-TEST(ExactCurvature, DraftOfConesAndCylindersAgainstThePull) {
+TEST(ExactCurvature, DraftAndCurvatureOfConesAndACylinder) {
   auto cpu = render::make_renderer("cpu");
   // A cone narrowing upwards: its side faces up by atan((2 - 1) / 2); widening: down by as much.
   const double side = core::degrees(std::atan(0.5));
@@ -132,7 +132,7 @@ TEST(ExactCurvature, DraftOfConesAndCylindersAgainstThePull) {
                         {test::write_cylinder(dir, 1.5, 2), 0.0, core::DraftClass::Vertical}};
   for (const Case& c : cases) {
     const CadModel m = CadModel::read(c.file);
-    render::RenderSettings s = view({0, -8, 1}, {Aov::Mask, Aov::Draft, Aov::NZ});
+    render::RenderSettings s = view({0, -8, 1}, {Aov::Mask, Aov::Draft, Aov::NZ, Aov::K1, Aov::K2});
     s.camera.target = {0, 0, 1};
     s.analysis.kind = core::AnalysisKind::Draft;
     s.analysis.pull = core::Vec3{0, 0, 2};  // any length
@@ -143,6 +143,11 @@ TEST(ExactCurvature, DraftOfConesAndCylindersAgainstThePull) {
         if (f.aov(x, y, 0) == 0 || std::abs(f.aov(x, y, 2)) > 0.99f) continue;  // the caps
         ++side_pixels;
         EXPECT_NEAR(f.aov(x, y, 1), c.expected, 1e-4) << c.file;
+        // The side bends around the axis only: k2 = 0, and on the cylinder k1 = 1/r.
+        EXPECT_NEAR(f.aov(x, y, 4), 0.0, 1e-6) << c.file;
+        if (c.cls == core::DraftClass::Vertical) {
+          EXPECT_NEAR(f.aov(x, y, 3), 1 / 1.5, 1e-6) << c.file;
+        }
         // The map's colour is the class colour times a grey light.
         const std::size_t p = f.pixel(x, y);
         const core::Rgb expected = core::draft_colour(c.cls);

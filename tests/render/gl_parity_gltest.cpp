@@ -122,7 +122,7 @@ Renderer* GlParity::gl_ = nullptr;
 
 TEST_F(GlParity, AnalyticScenesInEveryPreset) {
   for (const std::string& scene_name : geom::builtin_scene_names())
-    for (const char* preset : {"default", "hatched", "fig8d", "assessment", "kinks", "zebra"}) {
+    for (const char* preset : {"default", "hatched", "fig8d", "assessment", "kinks", "zebra", "inspect"}) {
       const geom::Scene scene = *geom::builtin_scene(scene_name);
       check(scene_name + "-" + preset, scene, settings(scene, preset));
     }

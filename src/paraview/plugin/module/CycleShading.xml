@@ -27,6 +27,7 @@
           <String value="visualization"/>
           <String value="hatched"/>
           <String value="zebra"/>
+          <String value="inspect"/>
         </StringListDomain>
         <Documentation>cycleshade's parameter set (docs/cli.md); the properties below change it.</Documentation>
       </StringVectorProperty>
