@@ -17,17 +17,26 @@ Vec3 random_unit(std::mt19937& rng) {
   return glm::normalize(Vec3{d(rng), d(rng), d(rng)});
 }
 
+// A random view V, an image up U normal to it, and a normal N facing the viewer.
+struct View {
+  Vec3 v, u, n;
+};
+View random_view(std::mt19937& rng) {
+  const Vec3 v = random_unit(rng);
+  Vec3 u = random_unit(rng);
+  u = glm::normalize(u - glm::dot(u, v) * v);
+  Vec3 n = random_unit(rng);
+  if (glm::dot(n, v) < 0) n = -n;
+  return {v, u, n};
+}
+
 TEST(ReflectionLines, AreTheAngleOfTheReflectedViewRayAboutTheTubeAxis) {
   // Independent evaluation: glm::reflect gives the reflected view ray, atan2 its angle in
   // the plane perpendicular to the tube axis (the image's right), measured from up.
   std::mt19937 rng(7);
   int checked = 0;
   for (int k = 0; k < 2000; ++k) {
-    const Vec3 v = random_unit(rng);
-    Vec3 u = random_unit(rng);
-    u = glm::normalize(u - glm::dot(u, v) * v);
-    Vec3 n = random_unit(rng);
-    if (glm::dot(n, v) < 0) n = -n;
+    const auto [v, u, n] = random_view(rng);
     const Vec3 r = glm::reflect(-v, n), right = glm::cross(u, v), across = glm::cross(right, u);
     const double angle = std::atan2(glm::dot(r, across), glm::dot(r, u));
     const auto c = reflection_line_cosine(n, v, u, false);
@@ -57,11 +66,7 @@ TEST(ReflectionLines, AMirrorTurnedAboutTheTubesMovesTheStripesTwiceAsFar) {
 TEST(ReflectionLines, VerticalTubesAreHorizontalOnesWithUpAndRightSwapped) {
   std::mt19937 rng(8);
   for (int k = 0; k < 500; ++k) {
-    const Vec3 v = random_unit(rng);
-    Vec3 u = random_unit(rng);
-    u = glm::normalize(u - glm::dot(u, v) * v);
-    Vec3 n = random_unit(rng);
-    if (glm::dot(n, v) < 0) n = -n;
+    const auto [v, u, n] = random_view(rng);
     const Vec3 right = glm::cross(u, v);
     EXPECT_NEAR(*reflection_line_cosine(n, v, u, true), *reflection_line_cosine(n, v, right, false), 1e-9);
   }
@@ -129,22 +134,21 @@ TEST(ZebraPattern, DiffersFromCycleShadingAndHasNoHatching) {
   EXPECT_EQ(z.r_dot_v, c.r_dot_v);  // alpha (an AOV) stays the light's
 }
 
+// The default preset with another pattern.
+ShadingModel model_of(Pattern pattern) {
+  ShadingParams p = *preset("default");
+  p.pattern = pattern;
+  return ShadingModel(p, Eval::Direct);
+}
+
 TEST(HighlightLines, AreTheNormalsAngleAboutTheTubeAxisWhateverTheViewerSees) {
   // Independent evaluation: atan2 of the normal itself (not its reflection) in the plane
   // perpendicular to the tube axis, from up; the light plays no part, and the view only
   // through the frame (right = U x V).
   std::mt19937 rng(11);
-  const ShadingModel model([] {
-    ShadingParams p = *preset("default");
-    p.pattern = Pattern::HighlightLines;
-    return p;
-  }(), Eval::Direct);
+  const ShadingModel model = model_of(Pattern::HighlightLines);
   for (int k = 0; k < 500; ++k) {
-    const Vec3 v = random_unit(rng);
-    Vec3 u = random_unit(rng);
-    u = glm::normalize(u - glm::dot(u, v) * v);
-    Vec3 n = random_unit(rng);
-    if (glm::dot(n, v) < 0) n = -n;
+    const auto [v, u, n] = random_view(rng);
     const Vec3 right = glm::cross(u, v), across = glm::cross(right, u);
     const double angle = std::atan2(std::abs(glm::dot(n, across)), glm::dot(n, u));
     const auto c = tube_angle_cosine(n, v, u, false);
@@ -161,11 +165,7 @@ TEST(HighlightLines, AreTheNormalsAngleAboutTheTubeAxisWhateverTheViewerSees) {
 
 TEST(Isophotes, AreTheArccosOfNdotLWhateverTheViewer) {
   std::mt19937 rng(12);
-  const ShadingModel model([] {
-    ShadingParams p = *preset("default");
-    p.pattern = Pattern::Isophotes;
-    return p;
-  }(), Eval::Direct);
+  const ShadingModel model = model_of(Pattern::Isophotes);
   for (int k = 0; k < 500; ++k) {
     const Vec3 n = random_unit(rng), l = random_unit(rng);
     const Vec3 v1 = random_unit(rng), v2 = random_unit(rng);
