@@ -76,7 +76,7 @@ void ours(benchmark::State& state, bool dvr, const char* preset, const char* nam
   static const auto gl = cs::render::make_renderer("gl");
   const cs::geom::Scene& scene = dvr ? c.dvr : c.iso;
   const cs::render::RenderSettings s = settings(scene, preset);
-  for (auto _ : state) state.SetIterationTime(gl->seconds_per_frame(scene, s, 1, 1));
+  for (auto _ : state) state.SetIterationTime(gl->frame_seconds(scene, s, 1, 1).front());
   state.SetLabel(gl->device());
   if (const char* dir = std::getenv("CS_BENCH_IMAGES"))
     cs::io::write_png(std::string(dir) + "/ours-" + name + ".png", kSize, kSize,

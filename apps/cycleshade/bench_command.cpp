@@ -43,12 +43,15 @@ void run_bench(const BenchOptions& o) {
     if (r.mode == "phong") phong[r.scenario] = r.ms_per_frame;
   std::printf("backend %s, renderer %s, %dx%d\n", renderer->backend().c_str(), renderer->device().c_str(),
               request.width, request.height);
-  std::printf("%-6s %-8s %-6s %-3s %11s %10s %9s %9s %10s %8s\n", "scen.", "mode", "eval", "aa", "triangles",
-              "ms/frame", "fps", "Mpix/s", "x Phong", "RSS MB");
+  if (!records.empty())
+    std::printf("commit %s, %s build, %s, %d threads\n", records[0].commit.c_str(), records[0].build_type.c_str(),
+                records[0].cpu.c_str(), records[0].threads);
+  std::printf("%-6s %-8s %-6s %-3s %11s %10s %10s %9s %9s %10s %8s\n", "scen.", "mode", "eval", "aa", "triangles",
+              "ms/frame", "median ms", "fps", "Mpix/s", "x Phong", "RSS MB");
   for (const auto& r : records)
-    std::printf("%-6s %-8s %-6s %-3s %11lld %10.2f %9.1f %9.1f %10.2f %8.0f\n", r.scenario.c_str(), r.mode.c_str(),
-                r.eval.c_str(), r.aa ? "on" : "off", r.triangles, r.ms_per_frame, r.fps, r.mpixel_per_s,
-                phong.count(r.scenario) ? r.ms_per_frame / phong[r.scenario] : 0.0, r.peak_rss_mb);
+    std::printf("%-6s %-8s %-6s %-3s %11lld %10.2f %10.2f %9.1f %9.1f %10.2f %8.0f\n", r.scenario.c_str(),
+                r.mode.c_str(), r.eval.c_str(), r.aa ? "on" : "off", r.triangles, r.ms_per_frame, r.ms_median, r.fps,
+                r.mpixel_per_s, phong.count(r.scenario) ? r.ms_per_frame / phong[r.scenario] : 0.0, r.peak_rss_mb);
   if (!o.json.empty()) {
     io::write_bench_json(o.json, records);
     std::printf("%s\n", o.json.c_str());
@@ -72,7 +75,9 @@ void add_bench_command(CLI::App& parent) {
   cmd->add_option("--frames", o->frames, "Timed frames per row (0: about 2 seconds' worth)")->capture_default_str();
   cmd->add_option("--warmup", o->warmup, "Untimed frames before timing")->capture_default_str();
   cmd->add_option("--big-triangles", o->big_triangles, "Triangles of the big scenario")->capture_default_str();
-  cmd->add_option("--json", o->json, "Also write the records as JSON");
+  cmd->add_option("--json", o->json,
+                  "Also write the records as JSON (with each row's fastest, median and slowest frame, and the "
+                  "commit, date, CPU, threads, build type, library versions and command line)");
   cmd->callback([o] { run_bench(*o); });
 }
 

@@ -10,25 +10,53 @@
 namespace cs::io {
 namespace {
 
-void expect_same(const core::ShadingParams& a, const core::ShadingParams& b) {
-  EXPECT_EQ(a.pattern, b.pattern);
-  EXPECT_EQ(a.base, b.base);
-  EXPECT_EQ(a.highlights, b.highlights);
-  for (auto [x, y] : {std::pair{&a.cycle.g, &b.cycle.g}, std::pair{&a.hatch.g, &b.hatch.g}}) {
-    EXPECT_EQ(x->profile.kind, y->profile.kind);
-    EXPECT_NEAR(x->profile.width, y->profile.width, 1e-12);
-    EXPECT_NEAR(x->spacing, y->spacing, 1e-12);
-    EXPECT_EQ(x->imax, y->imax);
-    EXPECT_EQ(x->weights, y->weights);
-    EXPECT_EQ(x->colours, y->colours);
-    EXPECT_EQ(x->gap, y->gap);
+// The JSON stores angles in degrees, so an angle comes back as radians(degrees(x)), which
+// may differ from x in its last bit; every other field must come back exactly.
+core::ShadingParams as_stored(core::ShadingParams p) {
+  for (core::MappingFunction* g : {&p.cycle.g, &p.hatch.g}) {
+    g->profile.width = core::radians(core::degrees(g->profile.width));
+    g->spacing = core::radians(core::degrees(g->spacing));
   }
-  EXPECT_EQ(a.cycle.arccos, b.cycle.arccos);
-  EXPECT_EQ(a.cycle.strength, b.cycle.strength);
-  EXPECT_EQ(a.hatch.combine, b.hatch.combine);
-  EXPECT_EQ(a.phong.ns, b.phong.ns);
-  EXPECT_EQ(a.cool_warm.warm, b.cool_warm.warm);
-  EXPECT_EQ(a.silhouette.enabled, b.silhouette.enabled);
+  return p;
+}
+
+void expect_same(const core::ShadingParams& read, const core::ShadingParams& written) {
+  EXPECT_TRUE(read == as_stored(written)) << preset_to_json(read) << "\n  written:\n" << preset_to_json(written);
+}
+
+// Every field away from its default, so that a field the JSON drops cannot come back equal.
+core::ShadingParams every_field_set() {
+  core::ShadingParams p;
+  p.pattern = core::Pattern::Hatched;
+  p.base = core::Base::CoolWarm;
+  p.highlights = true;
+  p.phong = {0.21, 0.52, 0.43, 17, core::Rgb{0.9, 0.8, 0.7}};
+  p.cool_warm = {core::Rgb{0.1, 0.2, 0.3}, core::Rgb{0.4, 0.5, 0.6}, core::Rgb{0.7, 0.75, 0.8}, 0.31, 0.62};
+  p.cycle.g.profile = {core::ProfileKind::Ramp, core::radians(1.7)};
+  p.cycle.g.spacing = core::radians(7.3);
+  p.cycle.g.imax = 11;
+  p.cycle.g.weights = {1.0, 0.5, 0.25};
+  p.cycle.g.colours = {core::Rgb{0.2, 0.6, 0.3}, core::Rgb{0.1, 0.3, 0.9}};
+  p.cycle.g.gap = core::Rgb{0.15, 0.15, 0.15};
+  p.cycle.arccos = false;
+  p.cycle.strength = 0.37;
+  p.cycle.lambert_weight = 0.41;
+  p.hatch.g.profile = {core::ProfileKind::Box, core::radians(2.9)};
+  p.hatch.g.spacing = core::radians(13.1);
+  p.hatch.g.weights = {0.8};
+  p.hatch.g.colours = {core::Rgb{0.5, 0.4, 0.3}};
+  p.hatch.g.gap = core::Rgb{0.05, 0.06, 0.07};
+  p.hatch.strength = 0.47;
+  p.hatch.combine = core::HatchCombine::Add;
+  p.zebra.vertical = true;
+  p.silhouette = {true, 0.27, core::Rgb{0.3, 0.1, 0.2}};
+  return p;
+}
+
+TEST(PresetJson, EveryFieldRoundTrips) {
+  const core::ShadingParams p = every_field_set();
+  ASSERT_FALSE(p == core::ShadingParams{});
+  expect_same(preset_from_json(preset_to_json(p)), p);
 }
 
 TEST(PresetJson, EveryPresetRoundTrips) {

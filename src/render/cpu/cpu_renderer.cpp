@@ -234,8 +234,8 @@ Frame CpuRenderer::render(const geom::Scene& scene, const RenderSettings& s) {
   return render_frame(scene, s, meshes, Models(scene, s));
 }
 
-double CpuRenderer::seconds_per_frame(const geom::Scene& scene, const RenderSettings& settings, int warmup,
-                                      int frames) {
+std::vector<double> CpuRenderer::frame_seconds(const geom::Scene& scene, const RenderSettings& settings, int warmup,
+                                               int frames) {
   if (auto e = validate(settings); !e.empty()) throw std::runtime_error(e);
   RenderSettings s = settings;
   s.spp = 1;
@@ -243,9 +243,13 @@ double CpuRenderer::seconds_per_frame(const geom::Scene& scene, const RenderSett
   const EmbreeMeshes meshes(scene.meshes, s.flat_normals);
   const Models models(scene, s);
   for (int k = 0; k < warmup; ++k) (void)render_frame(scene, s, meshes, models);
-  const auto start = std::chrono::steady_clock::now();
-  for (int k = 0; k < frames; ++k) (void)render_frame(scene, s, meshes, models);
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / std::max(frames, 1);
+  std::vector<double> seconds;
+  for (int k = 0; k < frames; ++k) {
+    const auto start = std::chrono::steady_clock::now();
+    (void)render_frame(scene, s, meshes, models);
+    seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  return seconds;
 }
 
 }  // namespace cs::render

@@ -10,7 +10,7 @@ class CpuRenderer : public Renderer {
   [[nodiscard]] Frame render(const geom::Scene& scene, const RenderSettings& settings) override;
   [[nodiscard]] std::string backend() const override { return "cpu"; }
   [[nodiscard]] std::string device() const override { return "embree"; }
-  [[nodiscard]] double seconds_per_frame(const geom::Scene& scene, const RenderSettings& settings, int warmup,
+  [[nodiscard]] std::vector<double> frame_seconds(const geom::Scene& scene, const RenderSettings& settings, int warmup,
                                          int frames) override;
 };
 

@@ -603,19 +603,23 @@ Frame GlRenderer::render(const geom::Scene& scene, const RenderSettings& s) {
   return frame;
 }
 
-double GlRenderer::seconds_per_frame(const geom::Scene& scene, const RenderSettings& s, int warmup, int frames) {
+std::vector<double> GlRenderer::frame_seconds(const geom::Scene& scene, const RenderSettings& s, int warmup,
+                                              int frames) {
   check_supported(s);
   context_->make_current();
   Prepared prepared(*state_, scene, s);
   for (int k = 0; k < warmup; ++k) prepared.draw(0);
   glFinish();
-  const auto start = std::chrono::steady_clock::now();
-  for (int k = 0; k < frames; ++k) prepared.draw(0);
-  glFinish();  // the GPU's work, not just its submission
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::vector<double> seconds;
+  for (int k = 0; k < frames; ++k) {
+    const auto start = std::chrono::steady_clock::now();
+    prepared.draw(0);
+    glFinish();  // the GPU's work, not just its submission
+    seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
   if (const GLenum e = glGetError(); e != GL_NO_ERROR)
     throw std::runtime_error("OpenGL error " + std::to_string(e) + " while rendering");
-  return seconds / std::max(frames, 1);
+  return seconds;
 }
 
 }  // namespace cs::render::gl

@@ -24,7 +24,7 @@ class GlRenderer : public Renderer {
   // destroy the scene meanwhile without calling this first.
   void keep_uploaded(const geom::Scene* scene) override;
   [[nodiscard]] std::size_t scene_uploads() const override;
-  [[nodiscard]] double seconds_per_frame(const geom::Scene& scene, const RenderSettings& settings, int warmup,
+  [[nodiscard]] std::vector<double> frame_seconds(const geom::Scene& scene, const RenderSettings& settings, int warmup,
                                          int frames) override;
 
  private:

@@ -11,6 +11,8 @@ struct PhongParams {
   double ks = 0.35;  // specular (highlights)
   double ns = 40;    // specular exponent
   Rgb colour{1.0};   // surface colour (ambient and diffuse)
+
+  bool operator==(const PhongParams&) const = default;
 };
 
 // Cool/warm shading (Gooch et al. 1998): k_cool = cool + a * object, k_warm = warm + b * object,
@@ -21,6 +23,8 @@ struct CoolWarmParams {
   Rgb object{0.55, 0.55, 0.55};
   double a = 0.25;
   double b = 0.5;
+
+  bool operator==(const CoolWarmParams&) const = default;
 };
 
 // ka C + kd max(0, N.L) C.

@@ -20,6 +20,8 @@ struct MappingFunction {
   [[nodiscard]] int last_index() const;
   [[nodiscard]] double weight(int i) const;
   [[nodiscard]] Rgb colour(int i) const;
+
+  bool operator==(const MappingFunction&) const = default;
 };
 
 // Both values of the mapping function at one argument.

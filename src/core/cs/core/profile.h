@@ -22,6 +22,8 @@ struct Profile {
   [[nodiscard]] double operator()(double x) const;
   // Half-width of the interval outside which p is zero (Gauss: below 1e-12).
   [[nodiscard]] double support() const;
+
+  bool operator==(const Profile&) const = default;
 };
 
 [[nodiscard]] std::string_view to_string(ProfileKind kind);

@@ -35,12 +35,16 @@ struct CycleParams {
   bool arccos = true;          // alpha = arccos(R.V) (Eq. 2); off: alpha = (1 - R.V) pi / 2 (Fig. 4)
   double strength = 0.6;       // kc: weight of the pattern added to the base
   double lambert_weight = 0.75;  // wt of w(d) = wt d + (1 - wt)
+
+  bool operator==(const CycleParams&) const = default;
 };
 
 struct HatchParams {
   MappingFunction g;  // g_h, over the angle of Eq. 4/5 (same arccos setting as the cycle term)
   double strength = 0.6;  // kh
   HatchCombine combine = HatchCombine::Modulate;
+
+  bool operator==(const HatchParams&) const = default;
 };
 
 // Reflection lines (Pattern::Zebra): g_c is evaluated over the angle of the reflected view
@@ -48,6 +52,8 @@ struct HatchParams {
 // Highlight lines (Pattern::HighlightLines) take the same tubes and the normal's angle.
 struct ZebraParams {
   bool vertical = false;  // tubes along the image's up (vertical stripes); off: along its right
+
+  bool operator==(const ZebraParams&) const = default;
 };
 
 // Silhouette lines: where the (viewer-facing) normal is nearly perpendicular to V.
@@ -55,6 +61,8 @@ struct SilhouetteParams {
   bool enabled = false;
   double threshold = 0.2;  // line where N.V < threshold
   Rgb colour{0.0};
+
+  bool operator==(const SilhouetteParams&) const = default;
 };
 
 struct ShadingParams {
@@ -67,6 +75,9 @@ struct ShadingParams {
   HatchParams hatch;
   ZebraParams zebra;
   SilhouetteParams silhouette;
+
+  // Every field, so that a round trip (JSON, the ParaView plugin) can be checked whole.
+  bool operator==(const ShadingParams&) const = default;
 };
 
 // Names for the enums (CLI, JSON); nullopt for an unknown name.

@@ -21,8 +21,6 @@ class Renderer {
   // The backend's name ("cpu") and what actually renders ("embree", a GL_RENDERER string).
   [[nodiscard]] virtual std::string backend() const = 0;
   [[nodiscard]] virtual std::string device() const = 0;
-  // Mean wall-clock seconds for one frame (sample 0, no read-back) over `frames` frames,
-  // after `warmup` untimed ones; scene set-up (uploads, BVH builds) happens once, outside.
   // Keeps `scene`'s prepared geometry (gl: its buffers on the GPU) from its next render()
   // on, until called again (nullptr: none), so that many frames of one scene upload it
   // once. The caller must not change or destroy the scene meanwhile without calling this
@@ -30,8 +28,12 @@ class Renderer {
   virtual void keep_uploaded(const geom::Scene* scene) { (void)scene; }
   // How often scene geometry has been uploaded so far (gl; 0 for cpu).
   [[nodiscard]] virtual std::size_t scene_uploads() const { return 0; }
-  [[nodiscard]] virtual double seconds_per_frame(const geom::Scene& scene, const RenderSettings& settings,
-                                                 int warmup, int frames) = 0;
+  // Wall-clock seconds of each of `frames` frames (sample 0, no read-back) after `warmup`
+  // untimed ones; scene set-up (uploads, BVH builds) happens once, outside. Each frame is
+  // timed to its completion (gl: a finish after every
+  // frame, so that no frame gains from work the driver would skip or overlap).
+  [[nodiscard]] virtual std::vector<double> frame_seconds(const geom::Scene& scene, const RenderSettings& settings,
+                                                          int warmup, int frames) = 0;
 };
 
 // "cpu", "gl" (OpenGL 4.5, headless through EGL) or "auto" (gl where a context can be made,

@@ -7,6 +7,23 @@ uniform sampler2D hatch_lut;
 
 const float PI = 3.14159265358979;
 
+// arccos to float precision (Abramowitz and Stegun 4.4.46: |error| <= 2e-8 before rounding).
+// GLSL leaves acos's precision to the driver, and llvmpipe's is off by up to 2e-4 rad, which
+// moves a 1-degree stripe's value by 1e-3 against core's.
+float accurate_acos(float x) {
+  float a = min(abs(x), 1.0);
+  float p = -0.0012624911;
+  p = p * a + 0.0066700901;
+  p = p * a - 0.0170881256;
+  p = p * a + 0.0308918810;
+  p = p * a - 0.0501743046;
+  p = p * a + 0.0889789874;
+  p = p * a - 0.2145988016;
+  p = p * a + 1.5707963050;
+  float r = sqrt(1.0 - a) * p;
+  return x < 0.0 ? PI - r : r;
+}
+
 float prototype(int kind, float width, float x) {
   if (kind == 0) return max(0.0, 1.0 - abs(x) / width);
   if (kind == 1) return abs(x) < width ? 1.0 : 0.0;

@@ -10,7 +10,7 @@ struct Terms {
 
 float pattern_argument(float cosine, bool use_arccos) {
   float d = clamp(cosine, -1.0, 1.0);
-  return use_arccos ? acos(d) : (1.0 - d) * PI / 2.0;
+  return use_arccos ? accurate_acos(d) : (1.0 - d) * PI / 2.0;
 }
 
 // The cosine of a unit vector's angle about the tube axis (core::tube_angle_cosine); 1
@@ -89,7 +89,13 @@ Terms shade_terms(vec4 a, float diffuse_cosine, vec2 levels, vec3 tint) {
   Terms t;
   t.n_dot_l = diffuse_cosine;
   float rv = a.x;
-  t.alpha = P.flags.x == 1 ? a.y : acos(rv);  // with arccos on, the cycle argument is alpha
+  // alpha is arccos(R.V) in every mode (core's); with arccos on, Phong's, cycle's and the
+  // hatched pattern's cycle argument is that already.
+#if CS_PATTERN <= 2
+  t.alpha = P.flags.x == 1 ? a.y : accurate_acos(rv);
+#else
+  t.alpha = accurate_acos(rv);
+#endif
 #if CS_NEEDS_CYCLE
   vec4 c = cycle_value(a.y, levels.x);
 #else

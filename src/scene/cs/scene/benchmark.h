@@ -18,6 +18,9 @@ struct BenchRequest {
   int warmup = 2;  // untimed frames first
   long long big_triangles = 10'000'000;
   int volume_samples = 256;  // the iso and dvr scenarios' samples an axis
+  // Recorded as given (io::BenchRecord::command_line); empty: this process's own
+  // (/proc/self/cmdline, shell-quoted), "unknown" where that cannot be read.
+  std::string command_line;
 };
 
 // quad, car, big, iso, dvr.
@@ -25,6 +28,10 @@ struct BenchRequest {
 
 // One record a scenario and mode, in order; each row's line and what is being built go to
 // `reporter` as status lines. Throws std::invalid_argument naming a bad value.
+// Each frame is timed to its completion (Renderer::frame_seconds, on the scene kept uploaded
+// for the scenario), so that records carry the fastest, median and slowest frame beside the
+// mean; every record carries where and how it ran (commit, date, CPU, threads, build type,
+// library versions, command line; see io::BenchRecord).
 [[nodiscard]] std::vector<io::BenchRecord> run_benchmark(const BenchRequest& request, render::Renderer& renderer,
                                                          Reporter& reporter);
 

@@ -1,0 +1,121 @@
+"""scripts/bench-report: docs/benchmarks.md's generated tables agree with the records in
+docs/bench/, old records read, and `cycleshade bench --json` writes what the script reads.
+Needs nothing of the module; only the last test runs the cycleshade program."""
+import json
+import os
+import pathlib
+import subprocess
+import sys
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+SCRIPT = ROOT / "scripts" / "bench-report"
+
+
+def bench_report(*args):
+    return subprocess.run([sys.executable, str(SCRIPT), *map(str, args)], capture_output=True, text=True,
+                          timeout=60)
+
+
+def bench_row(scenario, mode, ms, **more):
+    """A row as the first records have them (no provenance, no per-frame statistics)."""
+    row = {"scenario": scenario, "mode": mode, "eval": "lut", "aa": False, "backend": "cpu", "renderer": "embree",
+           "width": 1400, "height": 1100, "triangles": 2, "frames": 5, "ms_per_frame": ms, "fps": 1000 / ms,
+           "mpixel_per_s": 1.54 * 1000 / ms, "mtriangle_per_s": 0.0, "peak_rss_mb": 30.0}
+    row.update(more)
+    return row
+
+
+def test_docs_match_records():
+    doc = (ROOT / "docs" / "benchmarks.md").read_text()
+    for record in ("docs/bench/llvmpipe-2core.json", "docs/bench/cpu-embree-2core.json"):
+        assert f"<!-- bench-report: {record} -->" in doc, record
+    r = bench_report("--check", ROOT / "docs" / "benchmarks.md")
+    assert r.returncode == 0, r.stderr
+
+
+def test_every_stored_record_reads():
+    r = bench_report()
+    assert r.returncode == 0, r.stderr
+    for record in (ROOT / "docs" / "bench").glob("*.json"):
+        assert f"From `docs/bench/{record.name}`" in r.stdout
+
+
+def test_an_old_record_says_what_it_does_not_carry(tmp_path):
+    record = tmp_path / "old.json"
+    record.write_text(json.dumps([bench_row("quad", "phong", 20.0), bench_row("quad", "cycle", 25.0)]))
+    r = bench_report(record)
+    assert r.returncode == 0, r.stderr
+    for field in ("machine", "commit", "date"):
+        assert f"{field} not recorded" in r.stdout
+    assert "renderer embree on the cpu backend" in r.stdout
+    assert "median ms" not in r.stdout  # no column of nothing but "not recorded"
+    assert "| quad | cycle | lut | off | 2 | 25.00 | 40.0 | 1.25 |" in r.stdout  # x Phong from the file's rows
+
+
+def test_a_new_record_shows_where_it_ran_and_its_frame_times(tmp_path):
+    where = {"commit": "abc1234", "date": "2026-12-17T11:02:54Z", "cpu": "Some CPU", "threads": 2,
+             "build_type": "Release", "embree_version": "3.13.5", "tbb_version": "2021.8",
+             "command_line": "cycleshade bench --backend cpu"}
+    record = tmp_path / "new.json"
+    record.write_text(json.dumps([bench_row("car", "phong", 10.0, ms_min=9.0, ms_median=9.5, ms_max=12.0, **where),
+                                  bench_row("car", "hatched", 15.0, ms_min=14.0, ms_median=14.5, ms_max=18.0,
+                                            **where)]))
+    r = bench_report(record)
+    assert r.returncode == 0, r.stderr
+    for text in ("machine Some CPU, 2 threads", "commit abc1234", "date 2026-12-17T11:02:54Z", "build Release",
+                 "Embree 3.13.5, TBB 2021.8", "`cycleshade bench --backend cpu`", "| median ms | min ms | max ms |",
+                 "| car | hatched | lut | off | 2 | 15.00 | 14.50 | 14.00 | 18.00 | 66.7 | 1.50 |"):
+        assert text in r.stdout, text
+
+
+def test_check_finds_a_drifted_table_and_update_mends_it(tmp_path):
+    record = tmp_path / "run.json"
+    record.write_text(json.dumps([bench_row("quad", "phong", 20.0)]))
+    doc = tmp_path / "doc.md"
+    doc.write_text(f"# Title\n\n<!-- bench-report: {record} -->\n| a hand-made table |\n"
+                   "<!-- /bench-report -->\n\nEnd.\n")
+    assert bench_report("--check", doc).returncode == 1
+    assert bench_report("--update", doc).returncode == 0
+    text = doc.read_text()
+    assert text.startswith("# Title\n\n") and text.endswith("\n\nEnd.\n") and "hand-made" not in text
+    assert "| quad | phong | lut | off | 2 | 20.00 | 50.0 | 1.00 |" in text
+    assert bench_report("--check", doc).returncode == 0
+    record.write_text(json.dumps([bench_row("quad", "phong", 21.0)]))  # the record changes: the doc is stale
+    r = bench_report("--check", doc)
+    assert r.returncode == 1 and "21.00" in r.stderr
+
+
+def test_bad_blocks_and_records_are_errors(tmp_path):
+    doc = tmp_path / "doc.md"
+    doc.write_text("<!-- bench-report: docs/bench/llvmpipe-2core.json -->\nno end\n")
+    r = bench_report("--check", doc)
+    assert r.returncode == 2 and "no <!-- /bench-report -->" in r.stderr
+    doc.write_text(f"<!-- bench-report: {tmp_path / 'missing.json'} -->\n<!-- /bench-report -->\n")
+    r = bench_report("--check", doc)
+    assert r.returncode == 2 and "missing.json" in r.stderr
+    odd = tmp_path / "odd.json"
+    odd.write_text('{"something": "else"}')
+    r = bench_report(odd)
+    assert r.returncode == 2 and "not a record this script knows" in r.stderr
+
+
+def test_cycleshade_bench_records_what_the_script_reads(tmp_path):
+    exe = pathlib.Path(os.environ.get("CS_CYCLESHADE_EXE", ROOT / "build" / "apps" / "cycleshade" / "cycleshade"))
+    if not exe.exists():
+        pytest.skip(f"no cycleshade program at {exe}")
+    record = tmp_path / "bench.json"
+    r = subprocess.run([str(exe), "bench", "--backend", "cpu", "--scenario", "quad", "--size", "32x24", "--frames",
+                        "3", "--warmup", "1", "--json", str(record)], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    rows = json.loads(record.read_text())
+    for row in rows:
+        assert row["ms_min"] <= row["ms_median"] <= row["ms_max"]
+        assert row["ms_min"] <= row["ms_per_frame"] * (1 + 1e-9) and row["ms_per_frame"] <= row["ms_max"] * (1 + 1e-9)
+        assert row["commit"] and row["cpu"] and row["build_type"] and row["embree_version"] and row["tbb_version"]
+        assert row["threads"] >= 1 and row["date"].endswith("Z")
+        assert "bench" in row["command_line"] and "32x24" in row["command_line"]
+    r = bench_report(record)
+    assert r.returncode == 0, r.stderr
+    assert "not recorded" not in r.stdout and "| median ms | min ms | max ms |" in r.stdout
