@@ -3,7 +3,7 @@
 # `PYTHONPATH=build/python python3` imports it (scripts/python does that).
 find_package(pybind11 CONFIG QUIET)
 if(NOT pybind11_FOUND)
-  message(STATUS "pybind11 not found: no Python module (scripts/install-deps installs pybind11-dev)")
+  cs_optional_missing("pybind11 not found: no Python module (scripts/install-deps installs pybind11-dev)")
   return()
 endif()
 pybind11_add_module(_cycleshade NO_EXTRAS

@@ -18,6 +18,7 @@
 
 #include "cad/test_parts.h"
 #include "support/temp_dir.h"
+#include "support/require.h"
 
 namespace cs::cad {
 namespace {
@@ -164,8 +165,7 @@ TEST(ExactCurvature, ABsplinePartIsTheSameAtAnyDeflection) {
   // face shows the same curvature: the B-rep's at that ray's hit, whatever the mesh.
   const std::filesystem::path file = "/usr/share/opencascade/data/occ/CrankArm.brep";
   if (!std::filesystem::exists(file)) {
-    if (std::getenv("CI")) FAIL() << file << " missing: run scripts/install-deps";
-    GTEST_SKIP() << file << " missing (apt-get install occt-misc)";
+    CS_SKIP_OR_FAIL_IN_CI(file << " missing (apt-get install occt-misc)");
   }
   const CadModel m = CadModel::read(file);
   auto cpu = render::make_renderer("cpu");

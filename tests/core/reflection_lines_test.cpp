@@ -34,7 +34,6 @@ TEST(ReflectionLines, AreTheAngleOfTheReflectedViewRayAboutTheTubeAxis) {
   // Independent evaluation: glm::reflect gives the reflected view ray, atan2 its angle in
   // the plane perpendicular to the tube axis (the image's right), measured from up.
   std::mt19937 rng(7);
-  int checked = 0;
   for (int k = 0; k < 2000; ++k) {
     const auto [v, u, n] = random_view(rng);
     const Vec3 r = glm::reflect(-v, n), right = glm::cross(u, v), across = glm::cross(right, u);
@@ -42,9 +41,7 @@ TEST(ReflectionLines, AreTheAngleOfTheReflectedViewRayAboutTheTubeAxis) {
     const auto c = reflection_line_cosine(n, v, u, false);
     ASSERT_TRUE(c.has_value());
     EXPECT_NEAR(*c, std::cos(angle), 1e-9);
-    ++checked;
   }
-  EXPECT_EQ(checked, 2000);
 }
 
 TEST(ReflectionLines, AMirrorTurnedAboutTheTubesMovesTheStripesTwiceAsFar) {

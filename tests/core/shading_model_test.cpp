@@ -59,6 +59,64 @@ TEST(ShadingModel, CycleTermIsLambertModulatedGcOfArccosRdotV) {
   }
 }
 
+// The colour of docs/model.md at a surface point, from test::ref_colour with the arguments
+// written out here: alpha = arccos(R.V) (or (1 - R.V) pi / 2), Eq. 5 by cross products.
+Rgb documented_colour(const ShadingParams& p, const SurfacePoint& s) {
+  using namespace cs::test;
+  const V3 n{s.normal.x, s.normal.y, s.normal.z}, l{s.to_light.x, s.to_light.y, s.to_light.z},
+      v{s.to_viewer.x, s.to_viewer.y, s.to_viewer.z}, u{s.up.x, s.up.y, s.up.z};
+  const double nl = ref_dot(n, l);
+  const V3 r = ref_sub(ref_scale(2 * nl, n), l);
+  const double rv = std::clamp(ref_dot(r, v), -1.0, 1.0);
+  const V3 vr = ref_cross(v, r);
+  const double hatch_cos = ref_dot(ref_unit(vr), ref_unit(ref_cross(v, u)));
+  const auto argument = [&](double c) {
+    return p.cycle.arccos ? std::acos(std::clamp(c, -1.0, 1.0)) : (1 - c) * kPi / 2;
+  };
+  const double hatch = ref_dot(vr, vr) > 0 ? argument(hatch_cos) : NAN;
+  const C3 c = ref_colour(p, nl, rv, ref_dot(n, v), argument(rv), hatch);
+  return {c.r, c.g, c.b};
+}
+
+// Every preset with a cycle or hatched pattern or none, and variants of them that reach
+// the other branches (add instead of modulate, cool/warm base, highlights, silhouettes).
+std::vector<std::pair<std::string, ShadingParams>> colour_cases() {
+  std::vector<std::pair<std::string, ShadingParams>> cases;
+  for (const std::string& name : preset_names()) {
+    ShadingParams p = *preset(name);
+    if (p.pattern != Pattern::None && p.pattern != Pattern::Cycle && p.pattern != Pattern::Hatched) continue;
+    cases.emplace_back(name, p);
+    p.pattern = Pattern::Hatched;
+    p.hatch.combine = p.hatch.combine == HatchCombine::Add ? HatchCombine::Modulate : HatchCombine::Add;
+    p.base = p.base == Base::CoolWarm ? Base::Phong : Base::CoolWarm;
+    p.highlights = !p.highlights;
+    p.silhouette.enabled = true;
+    p.silhouette.colour = Rgb{0.2, 0.3, 0.4};
+    p.cycle.arccos = !p.cycle.arccos;
+    cases.emplace_back(name + " varied", p);
+  }
+  return cases;
+}
+
+TEST(ShadingModel, EveryColourIsTheFormulaOfTheDocs) {
+  const auto cases = colour_cases();
+  ASSERT_GE(cases.size(), 16u);
+  for (const auto& [name, p] : cases) {
+    const ShadingModel m(p, Eval::Direct);
+    std::mt19937 rng(31);
+    for (int k = 0; k < 400; ++k) {
+      SurfacePoint s = random_point(rng);
+      s.up = glm::normalize(Vec3{0.3, 1, 0});  // an image up that is not a coordinate axis
+      s.up = glm::normalize(s.up - glm::dot(s.up, s.to_viewer) * s.to_viewer);
+      const Rgb got = m.shade(s).colour, want = documented_colour(p, s);
+      // Both in double: only rounding differs (the colours are sums of a few dozen terms).
+      EXPECT_NEAR(got.r, want.r, 1e-9) << name << " at point " << k;
+      EXPECT_NEAR(got.g, want.g, 1e-9) << name << " at point " << k;
+      EXPECT_NEAR(got.b, want.b, 1e-9) << name << " at point " << k;
+    }
+  }
+}
+
 TEST(ShadingModel, ArccosOffUsesTheCosineLinearly) {
   ShadingParams p = *preset("default");
   p.cycle.arccos = false;
@@ -105,10 +163,14 @@ TEST(ShadingModel, HatchingFadesOutAtPerfectReflection) {
   const SurfacePoint s{Vec3{0, 0, 1}, Vec3{0, 0, 1}, Vec3{0, 0, 1}, Vec3{0, 1, 0}};
   EXPECT_EQ(mh.shade(s).fade, 0.0);
   EXPECT_EQ(mh.shade(s).colour, mc.shade(s).colour);
-  // Away from it, hatching modulates the colour.
+  // Away from it, the fade is the formula's, and the hatching modulates the colour as the
+  // docs write it (and by more than rounding: the check could not pass without it).
   const SurfacePoint t{glm::normalize(Vec3{0.3, 0.5, 1}), Vec3{0, 0, 1}, Vec3{0, 0, 1}, Vec3{0, 1, 0}};
-  EXPECT_GT(mh.shade(t).fade, 0.99);
-  EXPECT_NE(mh.shade(t).colour, mc.shade(t).colour);
+  const double alpha = std::acos(glm::dot(mirror_reflection(t.normal, t.to_light), t.to_viewer));
+  EXPECT_NEAR(mh.shade(t).fade, test::ref_fade(hatched.cycle.g, alpha), 1e-12);
+  const Rgb want = documented_colour(hatched, t);
+  EXPECT_NEAR(glm::distance(mh.shade(t).colour, want), 0.0, 1e-9);
+  EXPECT_GT(glm::distance(mc.shade(t).colour, want), 1e-3);
 }
 
 TEST(ShadingModel, HatchTermIsGhOfEq5Angle) {
@@ -132,8 +194,14 @@ TEST(ShadingModel, SilhouettesDrawWhereNormalIsPerpendicularToView) {
   const ShadingModel m(p, Eval::Direct);
   const SurfacePoint edge{glm::normalize(Vec3{1, 0, 0.1}), Vec3{0, 0, 1}, Vec3{0, 0, 1}, Vec3{0, 1, 0}};
   const SurfacePoint centre{Vec3{0, 0, 1}, Vec3{0, 0, 1}, Vec3{0, 0, 1}, Vec3{0, 1, 0}};
-  EXPECT_EQ(m.shade(edge).colour, Rgb{0.0});
-  EXPECT_NE(m.shade(centre).colour, Rgb{0.0});
+  EXPECT_EQ(m.shade(edge).colour, Rgb{0.0});  // N.V = 0.0995 < 0.2
+  EXPECT_NEAR(glm::distance(m.shade(centre).colour, documented_colour(p, centre)), 0.0, 1e-9);
+  // Just either side of the threshold.
+  const auto at = [](double nv) {
+    return SurfacePoint{Vec3{std::sqrt(1 - nv * nv), 0, nv}, Vec3{0, 0, 1}, Vec3{0, 0, 1}, Vec3{0, 1, 0}};
+  };
+  EXPECT_EQ(m.shade(at(0.199)).colour, Rgb{0.0});
+  EXPECT_NEAR(glm::distance(m.shade(at(0.201)).colour, documented_colour(p, at(0.201))), 0.0, 1e-9);
 }
 
 TEST(ShadingModel, FilteredLevelsFollowTheExplicitConstruction) {
@@ -141,8 +209,20 @@ TEST(ShadingModel, FilteredLevelsFollowTheExplicitConstruction) {
   const ShadingModel m(p, Eval::Direct);
   const SurfacePoint s{glm::normalize(Vec3{0.2, 0.1, 1}), Vec3{0, 0, 1}, Vec3{0, 0, 1}, Vec3{0, 1, 0}};
   const PatternArguments a = m.arguments(s);
-  EXPECT_NEAR(m.shade(s, {2.5, 0}).s_c, evaluate_at_level(p.cycle.g, a.cycle, 2.5).sum, 1e-12);
-  EXPECT_NEAR(m.shade(s, {0, 0}).s_c, evaluate(p.cycle.g, a.cycle).sum, 1e-12);
+  // Written out from docs/model.md: level l has spacing 2^l s and maxima i = 0 .. imax / 2^l
+  // (weights all 1 in this preset); lambda = l + t blends levels l and l + 1 with weight t,
+  // both with prototype width w 2^lambda.
+  const auto level = [&](int l, double width) {
+    const int stride = 1 << l, imax = static_cast<int>(std::floor(kPi / p.cycle.g.spacing + 1e-9)) / stride;
+    double sum = 0;
+    for (int i = 0; i <= imax; ++i)
+      sum += test::ref_prototype(p.cycle.g.profile.kind, width, a.cycle - i * stride * p.cycle.g.spacing);
+    return sum;
+  };
+  const double w = p.cycle.g.profile.width * std::exp2(2.5);
+  EXPECT_NEAR(m.shade(s, {2.5, 0}).s_c, 0.5 * level(2, w) + 0.5 * level(3, w), 1e-12);
+  EXPECT_NEAR(m.shade(s, {2.0, 0}).s_c, level(2, p.cycle.g.profile.width * 4), 1e-12);
+  EXPECT_NEAR(m.shade(s, {0, 0}).s_c, test::ref_mapping(p.cycle.g, a.cycle), 1e-12);
 }
 
 }  // namespace

@@ -118,7 +118,7 @@ Expected expected_terms(const core::ShadingParams& p, const PinholeCamera& cam, 
     for (int j = 0; j <= 4; ++j) {
       const double ca = c_lo + (c_hi - c_lo) * i / 4, ha = h_lo + (h_hi - h_lo) * j / 4;
       const double rv_at = p.cycle.arccos ? std::cos(ca) : 1 - 2 * ca / M_PI;
-      const C3 col = ref_colour(p, nl, rv_at, ref_dot(n, v), ca, ha, std::acos(std::clamp(rv_at, -1.0, 1.0)));
+      const C3 col = ref_colour(p, nl, rv_at, ref_dot(n, v), ca, ha);
       const double ch[3] = {col.r, col.g, col.b};
       for (int c = 0; c < 3; ++c)
         x.colour[c] = {std::min(x.colour[c].lo, ch[c]), std::max(x.colour[c].hi, ch[c])};

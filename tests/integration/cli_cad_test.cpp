@@ -16,6 +16,7 @@
 #include "cad/test_parts.h"
 #include "integration/cli_run.h"
 #include "support/temp_dir.h"
+#include "support/require.h"
 
 namespace cs::test {
 namespace {
@@ -28,8 +29,7 @@ const fs::path kOcctData = "/usr/share/opencascade/data";
 #define REQUIRE_OCCT_DATA()                                                          \
   do {                                                                               \
     if (!fs::is_directory(kOcctData)) {                                              \
-      if (std::getenv("CI")) FAIL() << kOcctData << " missing: run scripts/install-deps"; \
-      GTEST_SKIP() << kOcctData << " missing (apt-get install occt-misc)";          \
+      CS_SKIP_OR_FAIL_IN_CI(kOcctData << " missing (apt-get install occt-misc)");    \
     }                                                                                \
   } while (0)
 
@@ -44,7 +44,7 @@ TEST(CliCad, EveryPartOfTheOcctCorpusRenders) {
       const fs::path f = entry.path();
       const std::string ext = f.extension().string();
       if (ext != ".step" && ext != ".iges" && ext != ".stl" && ext != ".brep") continue;
-      // Left out: three files of curves only (they fail, by name: see BadInputCorpus) and
+      // Left out: two files of curves only (they fail by name; BadInputCorpus checks edge.brep) and
       // a terrain whose one noisy face takes BRepMesh a minute (docs/benchmarks.md).
       const std::string name = f.filename().string();
       if (name == "edge.brep" || name == "asahi.brep" || name == "terrain.brep") continue;
@@ -92,7 +92,9 @@ TEST(CliCad, BadInputCorpusFailsInOneLineOrWarns) {
     fs::remove(out);
     ++cases;
   }
-  EXPECT_GE(cases, 25);
+  // tests/data/make-bad-inputs writes 22 cases, and 5 more from occt-misc's parts.
+  EXPECT_EQ(cases, fs::is_directory(kOcctData) ? 27 : 22);
+  if (!fs::is_directory(kOcctData)) CS_SKIP_OR_FAIL_IN_CI(kOcctData << " missing: 5 cases left out");
 }
 
 TEST(CliCad, ContinuityOfTheBottleAsJson) {

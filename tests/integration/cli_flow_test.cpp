@@ -11,6 +11,7 @@
 
 #include "integration/cli_run.h"
 #include "support/temp_dir.h"
+#include "support/require.h"
 
 namespace cs::test {
 namespace {
@@ -203,7 +204,7 @@ TEST(CliFlow, BadFieldsGetAClearMessageOrAnEmptyResultWithItsReason) {
   EXPECT_EQ(far.exit_code, 0) << far.err;
   EXPECT_NE(far.err.find("1 of 1 lines ended at their seed: domain-exit 1"), std::string::npos) << far.err;
   const CliResult flat = run({(dir / "flat.vtu").string(), "--rake", "0.1,0.1,0.1:0.1,0.2,0.1:2"});
-  if (flat.err.find("built without") != std::string::npos) GTEST_SKIP() << "no VTK in this build";
+  if (flat.err.find("built without") != std::string::npos) CS_SKIP_OR_FAIL_IN_CI("no VTK in this build");
   EXPECT_EQ(flat.exit_code, 0) << flat.err;
   EXPECT_NE(flat.err.find("flat.vtu: 1 of 2 cells are degenerate"), std::string::npos) << flat.err;
 }
@@ -308,7 +309,7 @@ TEST(CliFlowSurface, AVtkSurfaceWithItsOwnPointVectors) {
   const std::string wall = (dir / "wall.vtk").string();
   const CliResult r = run_cycleshade({"render", wall, "--on-surface", "--surface-vectors", "tau", "--colour-by", "speed",
                                       "--size", "80x60", "-o", (dir / "w.png").string()});
-  if (r.err.find("built without") != std::string::npos) GTEST_SKIP() << "no VTK in this build";
+  if (r.err.find("built without") != std::string::npos) CS_SKIP_OR_FAIL_IN_CI("no VTK in this build");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(dir / "w.png"));
   // The speed along the lines is the projected vectors' (|(1, 0.5, 0)| = 1.118 everywhere).

@@ -15,6 +15,7 @@
 #include <glm/geometric.hpp>
 
 #include "support/temp_dir.h"
+#include "support/require.h"
 
 namespace cs::io {
 namespace {
@@ -266,7 +267,7 @@ TEST(GridReaders, TimeSeriesAreLinearInTime) {
 
 TEST(GridReaders, TheMotorbikeVtiMatchesItsLegacyTwinAndReadme) {
   const fs::path base = fs::path(CS_SOURCE_DIR) / "../shared/data/motorbike";
-  if (!fs::exists(base / "U_near_128x51x51.vti")) GTEST_SKIP() << base << " is not here";
+  if (!fs::exists(base / "U_near_128x51x51.vti")) CS_SKIP_OR_FAIL_IN_CI(base << " is not here");
   const GridData xml = read_vti(base / "U_near_128x51x51.vti");
   const GridData legacy = read_vtk_legacy_grid(base / "U_near_128x51x51.vtk");
   EXPECT_EQ(xml.dims, glm::ivec3(128, 51, 51));

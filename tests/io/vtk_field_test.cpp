@@ -12,6 +12,7 @@
 #include <glm/geometric.hpp>
 
 #include "support/temp_dir.h"
+#include "support/require.h"
 
 namespace cs::io {
 namespace {
@@ -101,7 +102,7 @@ TEST(VtkField, BrokenFilesAreNamed) {
 
 TEST(VtkField, TheMotorbikeCaseMatchesItsReadme) {
   const fs::path file = fs::path(CS_SOURCE_DIR) / "../shared/data/motorbike/U_near_128x51x51.vtk";
-  if (!fs::exists(file)) GTEST_SKIP() << file << " is not here";
+  if (!fs::exists(file)) CS_SKIP_OR_FAIL_IN_CI(file << " is not here");
   const flow::GridField g = read_vtk_structured_points(file);
   EXPECT_NEAR(g.domain().lo.x, -0.6, 1e-6);
   EXPECT_NEAR(g.domain().hi.x, 3.464, 1e-5);

@@ -21,6 +21,7 @@
 #include <glm/geometric.hpp>
 
 #include "paraview/paraview_fixture.h"
+#include "support/require.h"
 
 namespace cs::test {
 namespace {
@@ -148,7 +149,7 @@ TEST_P(ParaView, StreamTracerLinesOfTheMotorbikeAreCycleShaded) {
   // along them, so their grey varies far more than that of the same lines illuminated
   // (`--lines --preset phong`, the same pipeline).
   const fs::path data = fs::path(CS_SOURCE_DIR) / ".." / "shared" / "data" / "motorbike";
-  if (!fs::exists(data / "near_cells.vtu")) GTEST_SKIP() << data << " is not here";
+  if (!fs::exists(data / "near_cells.vtu")) CS_SKIP_OR_FAIL_IN_CI(data << " is not here");
   const std::string surface = spec("surface", {});
   double sd[2] = {0, 0};
   const char* presets[2] = {"kinks", "phong"};

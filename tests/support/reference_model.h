@@ -77,9 +77,10 @@ inline double ref_fade(const core::MappingFunction& g, double alpha) {
 // A surface point's colour as docs/model.md "Putting the colour together" writes it, for a
 // cycle or hatched pattern without anti-aliasing: `cycle_arg` and `hatch_arg` are the
 // patterns' arguments (NaN hatch_arg: the hatching is undefined there), nl = N.L, rv = R.V,
-// nv = N.V, `alpha` = arccos(R.V) for the fade.
+// nv = N.V. The fade is taken at g_c's own argument (alpha, or (1 - R.V) pi / 2 without the
+// arccos: 0 at R.V = +-1 either way).
 inline C3 ref_colour(const core::ShadingParams& q, double nl, double rv, double nv, double cycle_arg,
-                     double hatch_arg, double alpha) {
+                     double hatch_arg) {
   if (q.silhouette.enabled && nv < q.silhouette.threshold) return ref_rgb(q.silhouette.colour);
   const double d = std::max(0.0, nl);
   C3 c{0, 0, 0};
@@ -96,7 +97,7 @@ inline C3 ref_colour(const core::ShadingParams& q, double nl, double rv, double 
   }
   C3 p = ref_pattern(q.cycle.g, cycle_arg);
   if (q.pattern == core::Pattern::Hatched) {
-    const double k = std::isnan(hatch_arg) ? 0.0 : q.hatch.strength * ref_fade(q.cycle.g, alpha);
+    const double k = std::isnan(hatch_arg) ? 0.0 : q.hatch.strength * ref_fade(q.cycle.g, cycle_arg);
     const C3 h = std::isnan(hatch_arg) ? C3{0, 0, 0} : ref_pattern(q.hatch.g, hatch_arg);
     if (q.hatch.combine == core::HatchCombine::Modulate)
       p = ref_mul(p, ref_add(C3{1, 1, 1}, ref_scale(k, ref_add(h, C3{-1, -1, -1}))));

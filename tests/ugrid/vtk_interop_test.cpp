@@ -29,6 +29,7 @@
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include "support/temp_dir.h"
+#include "support/require.h"
 
 namespace cs {
 namespace {
@@ -213,7 +214,7 @@ TEST(VtkInterop, DegenerateAndBrokenUnstructuredGridsAreNamed) {
 
 TEST(VtkInterop, TheMotorbikeSolverCellsMatchTheReadmeAndTheGrid) {
   const fs::path base = fs::path(CS_SOURCE_DIR) / "../shared/data/motorbike";
-  if (!fs::exists(base / "near_cells.vtu")) GTEST_SKIP() << base << " is not here";
+  if (!fs::exists(base / "near_cells.vtu")) CS_SKIP_OR_FAIL_IN_CI(base << " is not here");
   const auto f = ugrid::UnstructuredField::read(base / "near_cells.vtu");
   const auto& by = f->summary().cells_by_type;
   EXPECT_EQ(f->summary().cells, 495694u);
