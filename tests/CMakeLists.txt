@@ -13,6 +13,19 @@ function(cs_test name label)
     CS_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
     CS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   cs_set_warnings(${name})
+  # GoogleTest's header is two thirds of a test file's compile time: it is precompiled once,
+  # with the first test (core_test), and reused by the others (same flags and definitions).
+  if(name STREQUAL "core_test")
+    target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <algorithm> <cmath> <filesystem> <string> <vector>)
+  else()
+    target_precompile_headers(${name} REUSE_FROM core_test)
+  endif()
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    # With the header in front, GCC 12 warns falsely inside libstdc++'s string copy in some
+    # tests ("exceeds maximum object size", "pointer overflow": GCC bugs 105329, 105651).
+    target_compile_options(${name} PRIVATE -Wno-stringop-overflow -Wno-array-bounds)
+  endif()
+
   set(properties LABELS ${label})
   if(T_ENVIRONMENT)
     list(APPEND properties ENVIRONMENT "${T_ENVIRONMENT}")

@@ -1,6 +1,7 @@
 #include "cs/flow/integrate.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -59,25 +60,40 @@ struct Ode {
   }
 };
 
-struct StepResult {
-  std::optional<Vec3> x;  // nullopt: a stage left the domain
+// One step from x over h: its end, the error estimate (RK45) and the stage derivatives,
+// which give the curve between the two ends (dense output) without further field lookups.
+struct Step {
+  std::optional<Vec3> x;  // the end; nullopt: a stage, or the end, left the field
   double error = 0;
+  Vec3 x0{0};
+  double h = 0;
+  Integrator method = Integrator::Rk45;
+  std::array<Vec3, 7> k{};  // RK45: Dormand-Prince's k1..k7 (k7: at the end); RK4: k1 and, in k[6], the end's
+  [[nodiscard]] const Vec3& end_rate() const { return k[6]; }
 };
 
-StepResult rk4(const Ode& f, const Vec3& x, double s, double h) {
-  const auto k1 = f(x, s);
-  if (!k1) return {};
-  const auto k2 = f(x + 0.5 * h * *k1, s + 0.5 * h);
-  if (!k2) return {};
+// RK4 with the derivative at the start known (the previous step's end: one lookup fewer);
+// the end's derivative is looked up for the dense output and becomes the next step's k1.
+Step rk4(const Ode& f, const Vec3& x, const Vec3& k1, double s, double h) {
+  Step out{.x = std::nullopt, .error = 0, .x0 = x, .h = h, .method = Integrator::Rk4, .k = {}};
+  const auto k2 = f(x + 0.5 * h * k1, s + 0.5 * h);
+  if (!k2) return out;
   const auto k3 = f(x + 0.5 * h * *k2, s + 0.5 * h);
-  if (!k3) return {};
+  if (!k3) return out;
   const auto k4 = f(x + h * *k3, s + h);
-  if (!k4) return {};
-  return {x + h / 6.0 * (*k1 + 2.0 * *k2 + 2.0 * *k3 + *k4), 0};
+  if (!k4) return out;
+  const Vec3 y = x + h / 6.0 * (k1 + 2.0 * *k2 + 2.0 * *k3 + *k4);
+  const auto k_end = f(y, s + h);
+  if (!k_end) return out;
+  out.k[0] = k1;
+  out.k[6] = *k_end;
+  out.x = y;
+  return out;
 }
 
-// Dormand-Prince 5(4): the fifth-order solution and the size of its difference to the fourth.
-StepResult rk45(const Ode& f, const Vec3& x, double s, double h) {
+// Dormand-Prince 5(4): the fifth-order solution and the size of its difference to the
+// fourth. First same as last: k7 is the derivative at the end, the next step's k1.
+Step rk45(const Ode& f, const Vec3& x, const Vec3& k1, double s, double h) {
   constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
   constexpr double a21 = 1.0 / 5;
   constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
@@ -88,23 +104,89 @@ StepResult rk45(const Ode& f, const Vec3& x, double s, double h) {
   constexpr double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192, b5 = -2187.0 / 6784, b6 = 11.0 / 84;
   constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
                    e6 = 22.0 / 525, e7 = -1.0 / 40;
-  const auto k1 = f(x, s);
-  if (!k1) return {};
-  const auto k2 = f(x + h * a21 * *k1, s + c2 * h);
-  if (!k2) return {};
-  const auto k3 = f(x + h * (a31 * *k1 + a32 * *k2), s + c3 * h);
-  if (!k3) return {};
-  const auto k4 = f(x + h * (a41 * *k1 + a42 * *k2 + a43 * *k3), s + c4 * h);
-  if (!k4) return {};
-  const auto k5 = f(x + h * (a51 * *k1 + a52 * *k2 + a53 * *k3 + a54 * *k4), s + c5 * h);
-  if (!k5) return {};
-  const auto k6 = f(x + h * (a61 * *k1 + a62 * *k2 + a63 * *k3 + a64 * *k4 + a65 * *k5), s + h);
-  if (!k6) return {};
-  const Vec3 y = x + h * (b1 * *k1 + b3 * *k3 + b4 * *k4 + b5 * *k5 + b6 * *k6);
+  Step out{.x = std::nullopt, .error = 0, .x0 = x, .h = h, .method = Integrator::Rk45, .k = {}};
+  const auto k2 = f(x + h * a21 * k1, s + c2 * h);
+  if (!k2) return out;
+  const auto k3 = f(x + h * (a31 * k1 + a32 * *k2), s + c3 * h);
+  if (!k3) return out;
+  const auto k4 = f(x + h * (a41 * k1 + a42 * *k2 + a43 * *k3), s + c4 * h);
+  if (!k4) return out;
+  const auto k5 = f(x + h * (a51 * k1 + a52 * *k2 + a53 * *k3 + a54 * *k4), s + c5 * h);
+  if (!k5) return out;
+  const auto k6 = f(x + h * (a61 * k1 + a62 * *k2 + a63 * *k3 + a64 * *k4 + a65 * *k5), s + h);
+  if (!k6) return out;
+  const Vec3 y = x + h * (b1 * k1 + b3 * *k3 + b4 * *k4 + b5 * *k5 + b6 * *k6);
   const auto k7 = f(y, s + h);
-  if (!k7) return {};
-  const Vec3 e = h * (e1 * *k1 + e3 * *k3 + e4 * *k4 + e5 * *k5 + e6 * *k6 + e7 * *k7);
-  return {y, glm::length(e)};
+  if (!k7) return out;
+  out.k = {k1, *k2, *k3, *k4, *k5, *k6, *k7};
+  out.error = h * glm::length(e1 * k1 + e3 * *k3 + e4 * *k4 + e5 * *k5 + e6 * *k6 + e7 * *k7);
+  out.x = y;
+  return out;
+}
+
+// Dormand and Prince's fourth-order continuous extension (Hairer, Norsett and Wanner,
+// "Solving ODEs I", II.6): x(x0 + theta h) = x0 + h sum_i k_i sum_j P[i][j] theta^(j+1).
+constexpr std::array<std::array<double, 4>, 7> kDenseRk45{{
+    {1.0, -8048581381.0 / 2820520608, 8663915743.0 / 2820520608, -12715105075.0 / 11282082432},
+    {0.0, 0.0, 0.0, 0.0},
+    {0.0, 131558114200.0 / 32700410799, -68118460800.0 / 10900136933, 87487479700.0 / 32700410799},
+    {0.0, -1754552775.0 / 470086768, 14199869525.0 / 1410260304, -10690763975.0 / 1880347072},
+    {0.0, 127303824393.0 / 49829197408, -318862633887.0 / 49829197408, 701980252875.0 / 199316789632},
+    {0.0, -282668133.0 / 205662961, 2019193451.0 / 616988883, -1453857185.0 / 822651844},
+    {0.0, 40617522.0 / 29380423, -110615467.0 / 29380423, 69997945.0 / 29380423},
+}};
+
+// The curve within an accepted step at the fraction theta of it (0: its start, 1: its end).
+// RK4 has no continuous extension of its own: the cubic Hermite through both ends.
+Vec3 point_in(const Step& s, double theta) {
+  const double t = theta, t2 = t * t, t3 = t2 * t;
+  if (s.method == Integrator::Rk4)
+    return (2 * t3 - 3 * t2 + 1) * s.x0 + (t3 - 2 * t2 + t) * s.h * s.k[0] + (3 * t2 - 2 * t3) * *s.x +
+           (t3 - t2) * s.h * s.end_rate();
+  Vec3 sum{0};
+  for (std::size_t i = 0; i < 7; ++i) {
+    const auto& p = kDenseRk45[i];
+    sum += (p[0] * t + p[1] * t2 + p[2] * t3 + p[3] * t2 * t2) * s.k[i];
+  }
+  return s.x0 + s.h * sum;
+}
+
+// The curve's derivative (dx/dtau) within an accepted step at the fraction theta.
+Vec3 rate_in(const Step& s, double theta) {
+  const double t = theta, t2 = t * t, t3 = t2 * t;
+  if (s.method == Integrator::Rk4)
+    return ((6 * t2 - 6 * t) * (s.x0 - *s.x)) / s.h + (3 * t2 - 4 * t + 1) * s.k[0] + (3 * t2 - 2 * t) * s.end_rate();
+  Vec3 sum{0};
+  for (std::size_t i = 0; i < 7; ++i) {
+    const auto& p = kDenseRk45[i];
+    sum += (p[0] + 2 * p[1] * t + 3 * p[2] * t2 + 4 * p[3] * t3) * s.k[i];
+  }
+  return sum;
+}
+
+// The curve's arc length over the first fraction theta of a step, by Simpson's rule on its
+// speed. A line's length is booked in arc length, not as the sum of its chords, which is
+// shorter by ~h^2 kappa^2 / 24 a unit length: a line cut at max_length ends where the
+// curve, not its polygon, is that long.
+double arc_length_in(const Step& s, double theta) {
+  const double speed0 = glm::length(s.k[0]), speed_mid = glm::length(rate_in(s, 0.5 * theta)),
+               speed1 = theta == 1.0 ? glm::length(s.end_rate()) : glm::length(rate_in(s, theta));
+  return std::abs(s.h) * theta / 6 * (speed0 + 4 * speed_mid + speed1);
+}
+
+// The fraction of a step at which the curve has the arc length `wanted` (< the step's
+// `full` length), by Newton's method on arc_length_in.
+double fraction_at_length(const Step& s, double wanted, double full) {
+  double theta = wanted / full;
+  for (int i = 0; i < 8; ++i) {
+    const double speed = std::abs(s.h) * glm::length(rate_in(s, theta));
+    if (!(speed > 0)) break;
+    const double next = std::clamp(theta - (arc_length_in(s, theta) - wanted) / speed, 0.0, 1.0);
+    const bool done = std::abs(next - theta) < 1e-13;
+    theta = next;
+    if (done) break;
+  }
+  return theta;
 }
 
 struct HalfLine {
@@ -151,7 +233,8 @@ HalfLine integrate(const VectorField& field, const Vec3& seed, const Integration
   const double max_segment = o.max_segment > 0 ? o.max_segment : diagonal / 100;
   const double tau_end = o.t_end - o.t0;  // pathlines only
   const bool adaptive = o.integrator == Integrator::Rk45;
-  double length = 0;
+  double length = 0;  // of the curve (arc length), not of the polygon
+  Vec3 rate = *v0;     // dx/dtau at x: the next step's first stage
   // Once a stage has left the domain the line creeps up to the edge with halved steps that
   // never grow again, and ends when a step would move it less than this.
   bool at_edge = false;
@@ -167,7 +250,7 @@ HalfLine integrate(const VectorField& field, const Vec3& seed, const Integration
       step = tau_end - tau;
       last_in_time = true;
     }
-    const StepResult r = adaptive ? rk45(f, x, tau, step) : rk4(f, x, tau, step);
+    const Step r = adaptive ? rk45(f, x, rate, tau, step) : rk4(f, x, rate, tau, step);
     if (!r.x) {  // a stage left the domain: creep up to its edge, then stop
       at_edge = true;
       h = 0.5 * step;
@@ -190,10 +273,12 @@ HalfLine integrate(const VectorField& field, const Vec3& seed, const Integration
       h = 0.9 * step * max_segment / advance;
       continue;
     }
-    if (length + advance > max_length) {
-      // The last step, cut to the length limit along its chord.
-      const double part = (max_length - length) / advance;
-      x += part * (*r.x - x);
+    const double arc = arc_length_in(r, 1.0);
+    if (length + arc > max_length) {
+      // The last step, cut where the curve (its dense output), not the step's chord, reaches
+      // the length limit.
+      const double part = fraction_at_length(r, max_length - length, arc);
+      x = point_in(r, part);
       tau += part * step;
       record();
       ++out.steps;
@@ -201,8 +286,9 @@ HalfLine integrate(const VectorField& field, const Vec3& seed, const Integration
       return out;
     }
     x = *r.x;
+    rate = r.end_rate();
     tau += step;
-    length += advance;
+    length += arc;
     ++out.steps;
     // Creeping up to the domain's edge: move the end point instead of adding ones a hair apart.
     if (at_edge && out.points.size() > 1 && advance < 1e-3 * max_segment) {
@@ -217,12 +303,7 @@ HalfLine integrate(const VectorField& field, const Vec3& seed, const Integration
     }
     if (adaptive && !at_edge)
       h = r.error > 0 ? std::clamp(step * 0.9 * std::pow(tol / r.error, 0.2), 0.2 * step, 5.0 * step) : 5.0 * step;
-    const auto v = f(x, tau);
-    if (!v) {
-      out.end = stop_at(field, x, diagonal);
-      return out;
-    }
-    if (!(glm::length(*v) > o.stagnation_speed)) {
+    if (!(glm::length(rate) > o.stagnation_speed)) {
       out.end = Termination::Stagnation;
       return out;
     }

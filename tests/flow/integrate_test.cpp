@@ -4,8 +4,10 @@
 #include <cs/flow/seeding.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
+#include <boost/numeric/odeint.hpp>
 #include <glm/geometric.hpp>
 
 namespace cs::flow {
@@ -69,13 +71,15 @@ TEST(Integrate, Rk45MeetsItsToleranceAndTakesFewerStepsWhenLooser) {
     o.max_length = 2 * core::kPi;  // one revolution of the unit circle
     const FieldLine line = trace(Rotation(), {1, 0, 0}, o);
     EXPECT_EQ(line.forward_end, Termination::MaxLength);
-    // Every point lies on the unit circle within the accumulated local tolerance (but the
-    // last, which is cut to the length limit along its chord).
+    // Every point lies on the unit circle within the accumulated local tolerance, the last
+    // (cut on the curve, not on its step's chord) included; and the line ends where the arc
+    // is 2 pi long, back at the seed. Its polygon is shorter than the arc it samples.
     double worst = 0;
-    for (std::size_t i = 0; i + 1 < line.points.size(); ++i)
-      worst = std::max(worst, std::abs(glm::length(line.points[i]) - 1.0));
+    for (const Vec3& p : line.points) worst = std::max(worst, std::abs(glm::length(p) - 1.0));
     EXPECT_LT(worst, tol * line.steps + 1e-12) << tol;
-    EXPECT_NEAR(line.length(), 2 * core::kPi, 1e-3);
+    EXPECT_LT(glm::length(line.points.back() - Vec3{1, 0, 0}), 10 * tol * line.steps + 1e-12) << tol;
+    EXPECT_LT(line.length(), 2 * core::kPi);
+    EXPECT_GT(line.length(), 2 * core::kPi * 0.99);
     EXPECT_LT(line.steps, previous_steps) << tol;
     previous_steps = line.steps;
   }
@@ -117,10 +121,9 @@ TEST(Integrate, AbcStreamlineMatchesATightReference) {
   ASSERT_EQ(line.forward_end, Termination::MaxLength);
   ASSERT_GT(line.points.size(), 10u);
   // Every RK45 point against the reference at the same time (its points are 1e-4 apart in
-  // time, so linear interpolation between them is good to ~1e-8); the last point is cut
-  // to the length along its chord, so it is left out.
+  // time, so linear interpolation between them is good to ~1e-8).
   double worst = 0;
-  for (std::size_t i = 1; i + 1 < line.points.size(); ++i) {
+  for (std::size_t i = 1; i < line.points.size(); ++i) {
     const double k = line.times[i] / 1e-4;
     const std::size_t j = static_cast<std::size_t>(k);
     ASSERT_LT(j + 1, reference.points.size());
@@ -128,6 +131,65 @@ TEST(Integrate, AbcStreamlineMatchesATightReference) {
     worst = std::max(worst, glm::length(line.points[i] - r));
   }
   EXPECT_LT(worst, 1e-4);
+}
+
+// An independent streamline: Boost.Odeint's Runge-Kutta-Fehlberg 7(8) at 1e-12 on
+// dx/ds = v / |v|, so the curve is parametrised by arc length and s = `length` is exact.
+// Returns the points at every `spacing` of arc length, the last at `length`.
+// (GCC sees Boost's default-constructed stepper state as uninitialised when inlining its copy.)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
+std::vector<Vec3> odeint_streamline(const VectorField& field, const Vec3& seed, double length, double spacing) {
+  using State = std::array<double, 3>;
+  namespace odeint = boost::numeric::odeint;
+  const auto tangent = [&](const State& x, State& dxds, double) {
+    const Vec3 v = field.at({x[0], x[1], x[2]}, 0).value_or(Vec3{0});  // the tests stay inside
+    const Vec3 t = v / glm::length(v);
+    dxds = {t.x, t.y, t.z};
+  };
+  std::vector<Vec3> points;
+  State x{seed.x, seed.y, seed.z};
+  const int n = static_cast<int>(std::lround(length / spacing));
+  odeint::integrate_n_steps(odeint::make_controlled<odeint::runge_kutta_fehlberg78<State>>(1e-12, 1e-12), tangent, x,
+                            0.0, length / n, n,
+                            [&](const State& p, double) { points.push_back({p[0], p[1], p[2]}); });
+  return points;
+}
+#pragma GCC diagnostic pop
+
+// The distance of p to a polyline.
+double distance_to(const std::vector<Vec3>& polyline, const Vec3& p) {
+  double d = INFINITY;
+  for (std::size_t i = 1; i < polyline.size(); ++i) {
+    const Vec3 a = polyline[i - 1], ab = polyline[i] - a;
+    const double t = std::clamp(glm::dot(p - a, ab) / glm::dot(ab, ab), 0.0, 1.0);
+    d = std::min(d, glm::length(a + t * ab - p));
+  }
+  return d;
+}
+
+TEST(Integrate, TheEndPointAtTheLengthLimitLiesOnTheCurve) {
+  // A line cut at max_length must end where the curve has that arc length, as accurately
+  // as its other points lie on the curve: not on the chord of its last step, nor at the
+  // length of the polyline (shorter than the curve's).
+  const AbcFlow abc;
+  const Vec3 seed{3, 3, 3};
+  const double length = 4;
+  const std::vector<Vec3> reference = odeint_streamline(abc, seed, length, 1e-3);  // chords ~1e-7 off
+  for (const double tolerance : {1e-8, 1e-6}) {
+    IntegrationOptions o;
+    o.direction = Direction::Forward;
+    o.tolerance = tolerance;
+    o.max_length = length;
+    const FieldLine line = trace(abc, seed, o);
+    ASSERT_EQ(line.forward_end, Termination::MaxLength);
+    ASSERT_GT(line.points.size(), 10u);
+    double worst = 1e-7;  // the reference polyline's own error
+    for (std::size_t i = 1; i + 1 < line.points.size(); ++i)
+      worst = std::max(worst, distance_to(reference, line.points[i]));
+    const double end_error = glm::length(line.points.back() - reference.back());
+    EXPECT_LT(end_error, 10 * worst) << "tolerance " << tolerance << ": other points within " << worst;
+  }
 }
 
 // The double gyre's closed form, written out here, integrated with a plain RK4.
@@ -170,7 +232,9 @@ TEST(Integrate, BackwardThenForwardAroundTheSeed) {
   EXPECT_GT(line.seed_index, 0u);
   EXPECT_LT(line.points.front().y, 0);  // backward runs clockwise
   EXPECT_GT(line.points.back().y, 0);
-  EXPECT_NEAR(line.length(), 2.0, 1e-6);
+  // Each half is an arc of length 1 of the unit circle.
+  EXPECT_LT(glm::length(line.points.front() - Vec3{std::cos(1.0), -std::sin(1.0), 0}), 1e-4);
+  EXPECT_LT(glm::length(line.points.back() - Vec3{std::cos(1.0), std::sin(1.0), 0}), 1e-4);
   for (std::size_t i = 1; i < line.times.size(); ++i) EXPECT_GT(line.times[i], line.times[i - 1]);
 }
 

@@ -43,6 +43,7 @@ core::ShadingParams every_field_set() {
   p.cycle.lambert_weight = 0.41;
   p.hatch.g.profile = {core::ProfileKind::Box, core::radians(2.9)};
   p.hatch.g.spacing = core::radians(13.1);
+  p.hatch.g.imax = 9;
   p.hatch.g.weights = {0.8};
   p.hatch.g.colours = {core::Rgb{0.5, 0.4, 0.3}};
   p.hatch.g.gap = core::Rgb{0.05, 0.06, 0.07};

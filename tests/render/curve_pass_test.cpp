@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include <glm/geometric.hpp>
 
@@ -38,30 +39,90 @@ std::vector<core::Vec3> helix() {
   return c;
 }
 
-TEST(CurvePass, ScEqualsEq7ForTheReportedTangent) {
+// The helix's analytic point and unit tangent at parameter t (the polyline samples it).
+test::V3 helix_point(double t) { return {0.9 * std::cos(2 * t), -1.2 + 0.4 * t, 0.9 * std::sin(2 * t)}; }
+test::V3 helix_tangent(double t) { return test::ref_unit({-1.8 * std::sin(2 * t), 0.4, 1.8 * std::cos(2 * t)}); }
+
+// alpha = arccos(R.V) of a line with unit tangent t (Eq. 7's maximum over the normals).
+double line_alpha(const test::V3& l, const test::V3& v, const test::V3& t) {
+  const double lt = test::ref_dot(l, t), vt = test::ref_dot(v, t);
+  const double rv = std::sqrt(std::max(0.0, 1 - lt * lt)) * std::sqrt(std::max(0.0, 1 - vt * vt)) - lt * vt;
+  return std::acos(std::clamp(rv, -1.0, 1.0));
+}
+
+TEST(CurvePass, ScEqualsEq7ForTheHelixTangent) {
   geom::Scene scene;
   scene.curves.push_back(helix());
   RenderSettings s = ortho_settings();
   s.aa = false;  // the unfiltered g_c (CurveAntialiasing below checks the filtered levels)
+  s.aovs.push_back(Aov::Depth);  // channel 6
   const Frame f = make_renderer("cpu")->render(scene, s);
   // Camera space light, orthographic view: V = +z everywhere, L as given.
   const test::V3 l = test::ref_unit({0.4, 0.6, 1}), v{0, 0, 1};
-  int covered = 0;
-  double alpha_min = 10, alpha_max = -1;
+  // The renderer's tangent is the polyline's (central differences of 401 samples, dt =
+  // 0.015), blended linearly along each segment; the tangent turns by kappa ds per segment,
+  // kappa = 0.9 * 4 / 3.4 and ds = sqrt(3.4) dt: 0.029 rad. Where segments overlap on screen
+  // (the joints, the steep parts) the fragment is the segment that wins the tube ranking,
+  // which may be the neighbour of the one at the pixel's foot: one segment's turn, plus up
+  // to half of one from the blend, 1.5 kappa ds = 0.044 rad (measured 0.033).
+  const double tangent_bound = 1.5 * (0.9 * 4 / 3.4) * std::sqrt(3.4) * 0.015;
+  // alpha = pi - (angle(L, T) + angle(V, T)) (folded): each angle moves by at most T's.
+  const double alpha_bound = 2 * tangent_bound;
+  int covered = 0, on_tube = 0;
+  double alpha_min = 10, alpha_max = -1, worst_tangent = 0, worst_alpha = 0;
   for (int y = 0; y < s.height; ++y)
     for (int x = 0; x < s.width; ++x) {
       if (f.aov(x, y, 1) == 0) continue;
       ++covered;
-      const test::V3 t{f.aov(x, y, 2), f.aov(x, y, 3), f.aov(x, y, 4)};
-      const double lt = test::ref_dot(l, t), vt = test::ref_dot(v, t);
-      const double rv = std::sqrt(std::max(0.0, 1 - lt * lt)) * std::sqrt(std::max(0.0, 1 - vt * vt)) - lt * vt;
-      const double alpha = std::acos(std::clamp(rv, -1.0, 1.0));
-      EXPECT_NEAR(f.aov(x, y, 5), alpha, 1e-4) << x << "," << y;  // float storage of T
-      EXPECT_NEAR(f.aov(x, y, 0), test::ref_mapping(s.shading.cycle.g, alpha), 5e-3) << x << "," << y;
+      // The pixel's world point: its centre on the image plane at the fragment's depth; the
+      // helix parameter it shows, that of the nearest point on the analytic helix (a fine
+      // search, then a refinement).
+      const test::V3 p{(x + 0.5 - s.width / 2.0) * s.camera.view_height / s.height,
+                       (s.height / 2.0 - y - 0.5) * s.camera.view_height / s.height, 5.0 - f.aov(x, y, 6)};
+      const auto dist2 = [&](double ti) {
+        const test::V3 d = test::ref_sub(helix_point(ti), p);
+        return test::ref_dot(d, d);
+      };
+      double t = 0, best = INFINITY;
+      for (int i = 0; i <= 60000; ++i)
+        if (const double di = dist2(6.0 * i / 60000); di < best) best = di, t = 6.0 * i / 60000;
+      for (double h = 1e-4; h > 1e-10; h *= 0.5)
+        for (const double c : {t - h, t + h})
+          if (c >= 0 && c <= 6 && dist2(c) < best) best = dist2(c), t = c;
+      ASSERT_LT(std::sqrt(best), 2.5 * s.camera.view_height / s.height) << x << "," << y << ": not on the helix";
+      if (t < 0.02 || t > 5.98) continue;  // the ends: one-sided tangents and capped ribbons
+      ++on_tube;
+      const test::V3 ta = helix_tangent(t);
+      const test::V3 tr = test::ref_unit({f.aov(x, y, 2), f.aov(x, y, 3), f.aov(x, y, 4)});
+      const double turn = std::acos(std::min(1.0, std::abs(test::ref_dot(ta, tr))));
+      worst_tangent = std::max(worst_tangent, turn);
+      EXPECT_LE(turn, tangent_bound) << x << "," << y << " t " << t;
+      // Eq. 7 for the tangent the renderer reports, as tightly as float storage allows
+      // (T in float: ~1e-7 rad, times slopes up to 35/rad for a 1-degree Gaussian).
+      EXPECT_NEAR(f.aov(x, y, 5), line_alpha(l, v, tr), 1e-4) << x << "," << y;
+      EXPECT_NEAR(f.aov(x, y, 0), test::ref_mapping(s.shading.cycle.g, line_alpha(l, v, tr)), 5e-3) << x << "," << y;
+      const double alpha = line_alpha(l, v, ta);
+      worst_alpha = std::max(worst_alpha, std::abs(f.aov(x, y, 5) - alpha));
+      EXPECT_NEAR(f.aov(x, y, 5), alpha, alpha_bound) << x << "," << y;
+      // s_c = g_c(alpha') for some alpha' within alpha_bound of alpha: within g_c's range
+      // over that interval (plus float storage).
+      double lo = INFINITY, hi = -INFINITY;
+      for (int k = -50; k <= 50; ++k) {
+        const double gk = test::ref_mapping(s.shading.cycle.g, alpha + k * alpha_bound / 50);
+        lo = std::min(lo, gk), hi = std::max(hi, gk);
+      }
+      // The 1/50 grid of the interval misses g_c's extremes by at most its slope (35/rad for
+      // a 1-degree Gaussian) times alpha_bound / 100, and float storage adds 1e-6.
+      const double slack = 35 * alpha_bound / 100 + 1e-6;
+      EXPECT_GE(f.aov(x, y, 0), lo - slack) << x << "," << y;
+      EXPECT_LE(f.aov(x, y, 0), hi + slack) << x << "," << y;
       alpha_min = std::min(alpha_min, alpha);
       alpha_max = std::max(alpha_max, alpha);
     }
+  std::printf("helix: %d pixels, worst tangent %.2e rad (bound %.2e), worst alpha %.2e (bound %.2e)\n", covered,
+              worst_tangent, tangent_bound, worst_alpha, alpha_bound);
   EXPECT_GT(covered, 500);  // about 1.9 turns, 3 px wide
+  EXPECT_GT(on_tube, covered * 9 / 10);  // all but the ends' pixels are checked
   EXPECT_GT(alpha_max - alpha_min, 1.0);  // the helix sweeps many maxima
 }
 
@@ -179,7 +240,7 @@ TEST(CurvePass, CurveAntialiasingTakesTheLevelFromTheArgumentsRateAlongTheCurve)
     const auto alpha_at = [&](double t) {
       return std::asin(std::min(1.0, std::abs(glm::dot(l, core::Vec3{-std::sin(t), std::cos(t), 0}))));
     };
-    int checked = 0;
+    int checked = 0, telling = 0;
     double deepest = 0;
     for (int y = 0; y < s.height; ++y)
       for (int x = 0; x < s.width; ++x) {
@@ -192,11 +253,19 @@ TEST(CurvePass, CurveAntialiasingTakesTheLevelFromTheArgumentsRateAlongTheCurve)
         deepest = std::max(deepest, level);
         EXPECT_NEAR(f.aov(x, y, 0), model.cycle_value(alpha_at(t), level).sum, 0.03) << radius_px << " " << x << "," << y;
         ++checked;
+        // Pixels where the filtered value stands off the unfiltered one by more than 0.1,
+        // over three times the 0.03 above: there the check tells the two apart.
+        telling += std::abs(model.cycle_value(alpha_at(t), level).sum - model.cycle_value(alpha_at(t), 0).sum) > 0.1;
       }
     EXPECT_GT(checked, 30) << radius_px;
     // Far away the stripes crowd (3 px apart): filtered; near they lie 16 px apart: not.
-    if (radius_px < 20) EXPECT_GT(deepest, 1.0);
-    else EXPECT_EQ(deepest, 0.0);
+    std::printf("radius %.0f px: %d pixels checked, %d of them tell filtered from unfiltered\n", radius_px, checked, telling);
+    if (radius_px < 20) {
+      EXPECT_GT(deepest, 1.0);
+      EXPECT_GE(telling, 30) << radius_px;
+    } else {
+      EXPECT_EQ(deepest, 0.0);
+    }
   }
 }
 

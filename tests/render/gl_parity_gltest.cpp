@@ -21,14 +21,23 @@
 namespace cs::render {
 namespace {
 
-// Outliers (a difference above 0.05: a pixel whose hit or level landed elsewhere) are
-// counted in bad_fraction; mean is the typical difference over the other pixels, so that a
-// handful of outliers neither hides nor dominates it.
-struct Stats {
-  double mean = 0, max = 0, bad_fraction = 0;
-  int pixels = 0;
-};
+// Two backends "agree" on a value within kAgree: the shaders work in float32, the cpu in
+// double; near perfect reflection the float R.V's rounding moves acos(R.V) by up to ~3e-4 rad, and a 1-degree
+// Gaussian has slopes up to 35/rad, so a pixel may differ by ~0.01; 0.05 leaves a margin.
+constexpr double kAgree = 0.05;
 
+// The comparison of one channel over the pixels on the object in both frames, away from
+// its silhouette. Pixels that differ by more than kAgree are counted by their cause; the
+// pixels of a stated cause are left out of the mean (they may differ by anything).
+struct Stats {
+  double mean = 0, max = 0;  // over the compared pixels outside the stated causes
+  int pixels = 0;             // compared (on the object in both frames, not at the rim)
+  int at_facet_edges = 0;     // differ, at a facet edge (see PixelCauses)
+  int at_creases = 0;         // differ, where two surfaces meet (see PixelCauses)
+  int grazing = 0;            // differ, where N.V < kGrazing
+  int unexplained = 0;        // differ, for no stated cause
+  int worst_x = -1, worst_y = -1;  // of the unexplained (or of max)
+};
 // Writes a and b side by side with their difference (x10) as a PPM, for a failing test.
 void write_diff(const std::filesystem::path& file, const Frame& a, const Frame& b) {
   std::ofstream out(file, std::ios::binary);
@@ -43,65 +52,165 @@ void write_diff(const std::filesystem::path& file, const Frame& a, const Frame& 
         }
 }
 
+// Colour differences over the pixels that show something (differ from the background by
+// more than 1/255 in some channel) in either frame: the object, volume or line, whichever
+// backend draws it; the background, equal on both, would dilute the mean.
+struct Overlap {
+  double sum = 0;  // of |cpu - gl| over those pixels' channels
+  int bad = 0;     // channel values of those pixels that differ by more than 0.05
+  int pixels = 0;
+};
+Overlap overlap_stats(const Frame& cpu, const Frame& gpu, const core::Rgb& background) {
+  Overlap o;
+  for (std::size_t p = 0; p < cpu.rgb.size() / 3; ++p) {
+    bool shows = false;
+    for (int c = 0; c < 3; ++c)
+      shows = shows || std::abs(cpu.rgb[3 * p + c] - background[c]) > 1.0 / 255 ||
+              std::abs(gpu.rgb[3 * p + c] - background[c]) > 1.0 / 255;
+    if (!shows) continue;
+    ++o.pixels;
+    for (int c = 0; c < 3; ++c) {
+      const double d = std::abs(cpu.rgb[3 * p + c] - gpu.rgb[3 * p + c]);
+      o.sum += d;
+      o.bad += d > 0.05;
+    }
+  }
+  return o;
+}
+
 class GlParity : public ::testing::Test {
  protected:
   static void SetUpTestSuite() { gl_ = make_renderer("gl").release(); }
   static void TearDownTestSuite() { delete gl_; }
   static Renderer* gl_;
 
-  // Compares channel `c` (AOV index, or -1..-3 for RGB) on interior pixels; with
-  // `faded_out_below`, only where the fade AOV (channel 4) reaches it.
-  static Stats compare(const Frame& a, const Frame& b, int c, std::size_t mask_channel, float faded_out_below = -1) {
-    Stats s;
-    for (int y = 1; y + 1 < a.height; ++y)
-      for (int x = 1; x + 1 < a.width; ++x) {
-        bool edge = false;
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx)
-            edge = edge || a.aov(x + dx, y + dy, mask_channel) != a.aov(x, y, mask_channel) ||
-                   b.aov(x + dx, y + dy, mask_channel) != a.aov(x, y, mask_channel);
-        if (edge || a.aov(x, y, 4) < faded_out_below) continue;
-        const double d = c >= 0 ? std::abs(a.aov(x, y, c) - b.aov(x, y, c))
-                                : std::abs(a.rgb[a.pixel(x, y) * 3 + (-c - 1)] - b.rgb[b.pixel(x, y) * 3 + (-c - 1)]);
-        s.max = std::max(s.max, d), ++s.pixels;
-        if (d > 0.05) {
-          s.bad_fraction += 1;
-        } else {
-          s.mean += d;
-        }
-      }
-    s.mean /= std::max(s.pixels - s.bad_fraction, 1.0);
-    s.bad_fraction /= std::max(s.pixels, 1);
-    return s;
+  // The channels check() asks for.
+  static constexpr std::size_t kSc = 0, kSh = 1, kMask = 2, kFade = 4, kNx = 5;
+
+  static bool on_object(const Frame& f, int x, int y, std::size_t mask_channel) {
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if (f.aov(x + dx, y + dy, mask_channel) != 1.0f) return false;
+    return true;
+  }
+  static core::Vec3 normal(const Frame& f, int x, int y) {
+    return {f.aov(x, y, kNx), f.aov(x, y, kNx + 1), f.aov(x, y, kNx + 2)};
   }
 
-  // `facets`: flat-shaded facets, where a pixel centre on an edge may go to either facet
-  // (Embree's and the rasteriser's tie-breaking differ) and so take a wholly other normal;
-  // the share of such pixels and the mean grow with the number of edges on screen.
-  static void check(const std::string& name, const geom::Scene& scene, RenderSettings s, bool facets = false) {
-    s.aovs = {Aov::SC, Aov::SH, Aov::Mask, Aov::Alpha, Aov::Fade};
+  // Why a pixel's values may differ between the backends, from the normal AOVs and camera.
+  struct PixelCauses {
+    // `facets`: flat-shaded facets, where a pixel centre on an edge between two facets may go
+    // to either (Embree's and the rasteriser's tie-breaking differ) and so take the other
+    // facet's normal, and where the anti-aliasing level (taken from the quad's neighbours)
+    // straddles an edge: a pixel whose 3x3 neighbourhood, in either frame, holds a normal
+    // more than kFacetAngle from its own. Smooth normals never turn that far in a pixel here.
+    bool facet_edge = false;
+    // Where two surfaces cross or meet (a mesh pushed into an analytic sphere): which one a
+    // pixel centre hits is a tie of two depths there, so it may take the other surface's
+    // normal; a pixel whose 3x3 neighbourhood, in either frame, holds a normal more than
+    // kCreaseAngle from its own (smooth surfaces turn by under 0.05 rad a pixel here,
+    // away from grazing view).
+    bool crease = false;
+    // N.V below kGrazing at the pixel or a neighbour (cpu normals, the camera's ray through
+    // the pixel centre): there a pixel's worth of float error in the hit moves it far across
+    // the pattern, and a sub-sample (spp > 1) sees the neighbours' normals.
+    bool grazing = false;
+  };
+  static constexpr double kCreaseAngle = 0.2;  // rad
+  static constexpr double kFacetAngle = 2e-3;  // rad: far above float noise (1e-6), below 1/4 of
+                                               // the meshes' smallest facet angles (see callers)
+  static constexpr double kGrazing = 0.1;
+
+  static PixelCauses causes(const Frame& a, const Frame& b, const RenderSettings& s, int x, int y, bool facets) {
+    PixelCauses c;
+    const core::Vec3 n = normal(a, x, y);
+    const geom::Ray ray = geom::primary_ray(s.camera, geom::camera_frame(s.camera), s.width, s.height, x + 0.5, y + 0.5);
+    for (const Frame* f : {&a, &b})
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const double turn = glm::dot(n, normal(*f, x + dx, y + dy));
+          if (facets) c.facet_edge = c.facet_edge || turn < std::cos(kFacetAngle);
+          c.crease = c.crease || turn < std::cos(kCreaseAngle);
+          if (f == &a) c.grazing = c.grazing || std::abs(glm::dot(normal(a, x + dx, y + dy), ray.direction)) < kGrazing;
+        }
+    c.crease = c.crease && !c.facet_edge;
+    return c;
+  }
+
+  // Compares channel `c` (AOV index, or -1..-3 for RGB) on the pixels that are on the object
+  // in both frames, with their 8 neighbours (the silhouette left out); with
+  // `faded_out_below`, only where the fade AOV reaches it.
+  static Stats compare(const Frame& a, const Frame& b, const RenderSettings& s, int c, bool facets,
+                       float faded_out_below = -1) {
+    Stats st;
+    int n = 0;
+    for (int y = 1; y + 1 < a.height; ++y)
+      for (int x = 1; x + 1 < a.width; ++x) {
+        if (!on_object(a, x, y, kMask) || !on_object(b, x, y, kMask) || a.aov(x, y, kFade) < faded_out_below) continue;
+        ++st.pixels;
+        const double d = c >= 0 ? std::abs(a.aov(x, y, c) - b.aov(x, y, c))
+                                : std::abs(a.rgb[a.pixel(x, y) * 3 + (-c - 1)] - b.rgb[b.pixel(x, y) * 3 + (-c - 1)]);
+        const PixelCauses why = causes(a, b, s, x, y, facets);
+        if (why.facet_edge || why.grazing || why.crease) {
+          if (d > kAgree) ++(why.facet_edge ? st.at_facet_edges : why.crease ? st.at_creases : st.grazing);
+          continue;
+        }
+        if (d > kAgree) ++st.unexplained;
+        if (d > st.max) st.max = d, st.worst_x = x, st.worst_y = y;
+        st.mean += d, ++n;
+      }
+    st.mean /= std::max(n, 1);
+    return st;
+  }
+
+  // `facets`: flat-shaded facets (see PixelCauses). `min_share`: the least share of the image
+  // the object covers (away from its rim) in both frames, so that the statistics are the
+  // object's. `grazing_share`: the most pixels (a share of the compared ones) that may
+  // differ at grazing view.
+  static void check(const std::string& name, const geom::Scene& scene, RenderSettings s, bool facets = false,
+                    double min_share = 0.25, double grazing_share = 0.0, double crease_share = 0.0,
+                    double hatch_level_share = 0.0) {
+    s.aovs = {Aov::SC, Aov::SH, Aov::Mask, Aov::Alpha, Aov::Fade, Aov::NX, Aov::NY, Aov::NZ};
     const Frame cpu = make_renderer("cpu")->render(scene, s);
     const Frame gpu = gl_->render(scene, s);
-    // Tolerances: the shaders work in float32, the CPU in double. Near perfect reflection
-    // acos(R.V) in float loses up to ~3e-4 rad, and a 1-degree Gaussian has slopes up to
-    // 35/rad, so single pixels may differ by a few 0.01; on average the channels agree to
-    // well under 1/255, and fewer than 1% of the pixels differ by more than 0.05 (grazing
-    // rays, where the float intersection lands a pixel's worth elsewhere on the surface).
     // s_h is compared where the hatching shows (fade >= 0.5): next to perfect reflection its
     // angle is ill-conditioned, and so is its anti-aliasing level.
-    const Stats sc = compare(cpu, gpu, 0, 2), sh = compare(cpu, gpu, 1, 2, 0.5f);
-    Stats rgb[3] = {compare(cpu, gpu, -1, 2), compare(cpu, gpu, -2, 2), compare(cpu, gpu, -3, 2)};
-    const double mean = facets ? 1e-2 : 2e-3, bad = facets ? 0.02 : 0.01;
-    bool ok = sc.mean < mean && sh.mean < mean && sc.bad_fraction < bad && sh.bad_fraction < bad;
-    for (const Stats& r : rgb) ok = ok && r.mean < 1.0 / 255 && r.bad_fraction < bad;
-    EXPECT_GT(sc.pixels, s.width * s.height / 10) << name;
-    EXPECT_TRUE(ok) << name << ": s_c mean " << sc.mean << " max " << sc.max << " bad " << sc.bad_fraction
-                    << "; s_h mean " << sh.mean << " bad " << sh.bad_fraction << "; rgb mean " << rgb[1].mean
-                    << " bad " << rgb[1].bad_fraction;
+    const Stats sc = compare(cpu, gpu, s, static_cast<int>(kSc), facets),
+                sh = compare(cpu, gpu, s, static_cast<int>(kSh), facets, 0.5f);
+    const Stats rgb[3] = {compare(cpu, gpu, s, -1, facets), compare(cpu, gpu, s, -2, facets),
+                          compare(cpu, gpu, s, -3, facets)};
+    // Means over the pixels outside the stated causes: float against double; measured at
+    // most 3.3e-5 (s_h, mesh-flat) on every channel of the scenes that pass, so 2e-4.
+    const double mean = 2e-4;
+    // Facet edges: measured 34 of 3931 compared pixels (0.9%) on mesh-flat's s_c; the share
+    // is that of the pixels along the 24 x 48 facets' edges whose hit the backends break
+    // differently, so at most 2%. Grazing view: no pixel measured (0).
+    const double facet_edge_share = 0.02;
+    const double share = static_cast<double>(sc.pixels) / (s.width * s.height);
+    std::printf("%-28s share %.3f | s_c mean %.2e max %.3f edges %d creases %d grazing %d unexplained %d | s_h mean "
+                "%.2e edges %d creases %d grazing %d unexplained %d | g mean %.2e edges %d creases %d grazing %d "
+                "unexplained %d\n",
+                name.c_str(), share, sc.mean, sc.max, sc.at_facet_edges, sc.at_creases, sc.grazing, sc.unexplained,
+                sh.mean, sh.at_facet_edges, sh.at_creases, sh.grazing, sh.unexplained, rgb[1].mean,
+                rgb[1].at_facet_edges, rgb[1].at_creases, rgb[1].grazing, rgb[1].unexplained);
+    bool ok = true;
+    for (const Stats* t : {&sc, &sh, &rgb[0], &rgb[1], &rgb[2]}) {
+      // `hatch_level_share`: s_h pixels with anti-aliasing on whose level differs (see callers).
+      const double allowed = t == &sh ? hatch_level_share * t->pixels : 0.0;
+      ok = ok && t->unexplained <= allowed && t->grazing <= grazing_share * t->pixels && t->mean < mean;
+      ok = ok && t->at_creases <= crease_share * t->pixels;
+      ok = ok && t->at_facet_edges <= (facets ? facet_edge_share * t->pixels : 0.0);
+    }
+    EXPECT_GT(share, min_share) << name << ": the object covers too little of the image to judge";
+    EXPECT_TRUE(ok) << name << ": s_c mean " << sc.mean << " max " << sc.max << " at " << sc.worst_x << ","
+                    << sc.worst_y << " unexplained " << sc.unexplained << " grazing " << sc.grazing << "; s_h mean "
+                    << sh.mean << " max " << sh.max << " at " << sh.worst_x << "," << sh.worst_y << " unexplained " << sh.unexplained << " grazing " << sh.grazing << "; rgb mean "
+                    << rgb[1].mean << " max " << rgb[1].max << " at " << rgb[1].worst_x << "," << rgb[1].worst_y
+                    << " unexplained " << rgb[1].unexplained << " grazing " << rgb[1].grazing << " of " << sc.pixels;
     // The object masks agree except on the rim.
     int mask_diff = 0;
     for (int y = 0; y < s.height; ++y)
-      for (int x = 0; x < s.width; ++x) mask_diff += cpu.aov(x, y, 2) != gpu.aov(x, y, 2);
+      for (int x = 0; x < s.width; ++x) mask_diff += cpu.aov(x, y, kMask) != gpu.aov(x, y, kMask);
     EXPECT_LT(mask_diff, s.width + s.height) << name;
     if (!ok) {
       const auto file = std::filesystem::path(CS_TEST_OUTPUT_DIR) / ("gl-parity-" + name + ".ppm");
@@ -146,7 +255,7 @@ TEST_F(GlParity, LookupTablesAndOrthographicCamera) {
   s.camera.projection = geom::Projection::Orthographic;
   s.camera.view_height = 3.5;
   s.eval = core::Eval::Direct;
-  check("torus-ortho", scene, s);
+  check("torus-ortho", scene, s, false, 0.2);  // view_height 3.5 frames it small: 22.6% measured
 }
 
 TEST_F(GlParity, TessellatedMeshSmoothAndFlat) {
@@ -158,7 +267,10 @@ TEST_F(GlParity, TessellatedMeshSmoothAndFlat) {
   s.aa = false;
   check("mesh-smooth-noaa", scene, s);
   s.aa = true;
-  check("mesh-smooth", scene, s);
+  // The hatching's level on a mesh: gl takes the rate of its argument from the 2x2 quad's
+  // float differences of interpolated normals, where the argument turns slowly a few ulps
+  // move the level; measured 1 s_h pixel of 3972 by 0.057 (its colour agrees to 0.005).
+  check("mesh-smooth", scene, s, false, 0.25, 0.0, 0.0, 0.001);
   s.flat_normals = true;
   check("mesh-flat", scene, s, true);
 }
@@ -168,7 +280,8 @@ TEST_F(GlParity, MeshesAndAnalyticSurfacesOccludeEachOther) {
   // both backends must show the same one (the depths of both passes are consistent).
   geom::Scene scene = *geom::builtin_scene("sphere");
   scene.meshes.push_back(geom::tessellate_sphere(core::Vec3{0.7, 0.2, 0.4}, 0.6, 64, 128));
-  check("mixed", scene, settings(scene, "fig8b"));
+  // Creases: the pixels along the curve where the spheres cross (measured 24 of 4718, 0.5%).
+  check("mixed", scene, settings(scene, "fig8b"), false, 0.25, 0.0, 0.01);
 }
 
 TEST_F(GlParity, LockedPatternsAgreeWithTheCpu) {
@@ -182,11 +295,12 @@ TEST_F(GlParity, LockedPatternsAgreeWithTheCpu) {
   s.pattern_camera = s.camera;
   s.pattern_camera->eye = {2.0, 1.0, 2.5};
   s.aa = false;
-  check("locked-perspective-noaa", scene, s);
+  // Creases: where the spheres cross, as in MeshesAndAnalyticSurfacesOccludeEachOther.
+  check("locked-perspective-noaa", scene, s, false, 0.25, 0.0, 0.01);
   s.aa = true;
-  check("locked-perspective", scene, s);
+  check("locked-perspective", scene, s, false, 0.25, 0.0, 0.01);
   s.pattern_camera->projection = geom::Projection::Orthographic;
-  check("locked-orthographic", scene, s);
+  check("locked-orthographic", scene, s, false, 0.25, 0.0, 0.01);
 }
 
 TEST_F(GlParity, ObjectsOfTheirOwnColourAreTintedAlike) {
@@ -198,9 +312,9 @@ TEST_F(GlParity, ObjectsOfTheirOwnColourAreTintedAlike) {
   scene.meshes.back().colour = glm::vec3(0.9f, 0.3f, 0.1f);
   scene.meshes.push_back(geom::tessellate_sphere(core::Vec3{0.6, 0, 0}, 0.5, 48, 96));
   RenderSettings s = settings(scene, "default");
-  check("tinted-phong", scene, s);
+  check("tinted-phong", scene, s, false, 0.18);  // two small spheres: 20.1% measured
   s.shading.base = core::Base::CoolWarm;
-  check("tinted-coolwarm", scene, s);
+  check("tinted-coolwarm", scene, s, false, 0.18);
   // And the tint shows: the left sphere's centre is redder than the right one's.
   s.aovs.clear();
   const Frame f = gl_->render(scene, s);
@@ -286,7 +400,10 @@ TEST_F(GlParity, IsosurfacesOfVolumesAgreeWithTheCpu) {
   o.volume_samples = 48;
   for (const char* name : {"sphere-sdf", "marschner-lobb"}) {
     const geom::Scene scene = *geom::builtin_scene(name, o);
-    for (const char* preset : {"default", "hatched"}) check(std::string(name) + "-" + preset, scene, settings(scene, preset), true);
+    // Small in their frames: 9.6% (sphere-sdf) and 17.0% (marschner-lobb) measured.
+    for (const char* preset : {"default", "hatched"})
+      check(std::string(name) + "-" + preset, scene, settings(scene, preset), true,
+            std::string(name) == "sphere-sdf" ? 0.08 : 0.15);
   }
   // A torus' distance field on a rotated grid of anisotropic voxels: the gradient goes
   // through the inverse transpose of the index-to-world map on both.
@@ -294,7 +411,7 @@ TEST_F(GlParity, IsosurfacesOfVolumesAgreeWithTheCpu) {
   torus.name = "rotated-torus-sdf";
   torus.surfaces.push_back(std::make_shared<geom::IsoSurface>(rotated_torus(0.6, {40, 30, 20}), 0.0));
   torus.camera = geom::framing_camera(torus.bounds(), {0.8, -1.4, 1.0}, core::radians(40));
-  check("rotated-torus-sdf", torus, settings(torus, "default"), true);
+  check("rotated-torus-sdf", torus, settings(torus, "default"), true, 0.05);  // 6.7% measured
 }
 
 // A torus distance field (on a rotated grid of anisotropic voxels) drawn by DVR or MIP,
@@ -342,19 +459,19 @@ TEST_F(GlParity, DirectVolumeRenderingAndMipAgreeWithTheCpu) {
     s.curve_width_px = 3;
     const Frame cpu = make_renderer("cpu")->render(scene, s);
     const Frame gpu = gl_->render(scene, s);
-    double sum = 0;
-    int bad = 0, changed = 0;
-    for (std::size_t i = 0; i < cpu.rgb.size(); ++i) {
-      const double d = std::abs(cpu.rgb[i] - gpu.rgb[i]);
-      sum += d;
-      bad += d > 0.05;
-      changed += std::abs(cpu.rgb[i] - s.background[static_cast<int>(i % 3)]) > 0.1;
-    }
-    const auto n = static_cast<double>(cpu.rgb.size());
-    EXPECT_GT(changed, n / 8) << c.name << ": the volume is in view";
-    EXPECT_LT(sum / n, 1.0 / 255) << c.name << ": mean difference";
-    EXPECT_LT(bad, n / 50) << c.name << ": " << bad << " channel values differ by more than 0.05";
-    if (sum / n >= 1.0 / 255 || bad >= n / 50) {
+    // Over the pixels that show something: measured mean at most 5.0e-4 (mip-codes) and at
+    // most 0.25% of the channel values above 0.05 (mip-codes 65 of 26169, dvr-float-central
+    // 33 of 13830): the silhouettes of the sphere and the line, where one backend's sample
+    // falls on the other side. Bounds twice that.
+    constexpr double kDvrMean = 1e-3, kDvrBad = 0.005;
+    const Overlap o = overlap_stats(cpu, gpu, s.background);
+    const double n = 3.0 * o.pixels;
+    std::printf("%-30s on the objects %d of %d pixels, mean %.2e, %d values differ > 0.05\n", c.name, o.pixels,
+                s.width * s.height, o.sum / n, o.bad);
+    EXPECT_GT(o.pixels, s.width * s.height / 4) << c.name << ": the volume is in view";  // 37% and more measured
+    EXPECT_LT(o.sum / n, kDvrMean) << c.name << ": mean difference";
+    EXPECT_LT(o.bad, kDvrBad * n) << c.name << ": " << o.bad << " channel values differ by more than 0.05";
+    if (o.sum / n >= kDvrMean || o.bad >= kDvrBad * n) {
       const auto file = std::filesystem::path(CS_TEST_OUTPUT_DIR) / ("gl-parity-" + std::string(c.name) + ".ppm");
       write_diff(file, cpu, gpu);
       std::printf("cpu | gl | 10 x difference written to %s\n", file.c_str());
@@ -425,17 +542,18 @@ TEST_F(GlParity, CurveColoursAndHalosAgreeWithTheCpu) {
   s.curve_halo_px = 3;
   const Frame cpu = make_renderer("cpu")->render(scene, s);
   const Frame gpu = gl_->render(scene, s);
-  int bad = 0, lit = 0;
-  double sum = 0;
-  for (std::size_t i = 0; i < cpu.rgb.size(); ++i) {
-    const double d = std::abs(cpu.rgb[i] - gpu.rgb[i]);
-    sum += d;
-    bad += d > 0.05;
-    lit += cpu.rgb[i] > 0.3f;
-  }
+  int lit = 0;
+  for (std::size_t i = 0; i < cpu.rgb.size(); ++i) lit += cpu.rgb[i] > 0.3f;
   EXPECT_GT(lit, 1500);  // the lines are there
-  EXPECT_LT(sum / static_cast<double>(cpu.rgb.size()), 2.0 / 255) << "mean difference";
-  EXPECT_LT(bad, static_cast<int>(cpu.rgb.size()) / 40) << bad << " channel values differ by more than 0.05";
+  // Over the pixels the lines touch on either backend: measured mean 7.3e-4 and 12 of 4320
+  // channel values (0.28%) above 0.05, on the soft fringes where gl blends every
+  // overlapping fragment and the cpu keeps the nearest. Bounds twice that.
+  constexpr double kCurveMean = 1.5e-3, kCurveBad = 0.006;
+  const Overlap o = overlap_stats(cpu, gpu, s.background);
+  const double n = 3.0 * o.pixels;
+  std::printf("curve colours: on the lines %d pixels, mean %.2e, %d values differ > 0.05\n", o.pixels, o.sum / n, o.bad);
+  EXPECT_LT(o.sum / n, kCurveMean) << "mean difference";
+  EXPECT_LT(o.bad, kCurveBad * n) << o.bad << " channel values differ by more than 0.05";
   // The far line is cut beside the near one on both (4 px off its centre: in the halo).
   const std::size_t cut = cpu.pixel(s.width / 2, s.height / 2 - 4) * 3 + 1;
   EXPECT_NEAR(cpu.rgb[cut], s.background.g, 1e-6);
@@ -455,7 +573,7 @@ TEST_F(GlParity, FilteredPatternsMatchTheCpu) {
   const geom::Scene scene = *geom::builtin_scene("heightfield");
   RenderSettings s = test::distant_heightfield();
   s.aovs.clear();
-  check("heightfield-aa", scene, s);
+  check("heightfield-aa", scene, s, false, 0.18);  // the distant view: 21.1% measured
 }
 
 TEST(GlBackend, ReportsItsRendererAndRejectsUnknownSurfaces) {

@@ -128,10 +128,12 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
   std::vector<float> map_value(map ? pixels * static_cast<std::size_t>(s.spp) : 0, NAN);
   std::vector<float> map_shade(map_value.size(), 0.0f);  // 0: no analysed surface (the background)
 
-  // The pattern arguments through pixel (x, y)'s centre on the surface `like` was found on:
-  // for a mesh, its triangle's plane (as a GPU's helper pixel); else whatever the ray hits.
-  const auto arguments_through = [&](int x, int y, const Hit& like) -> std::optional<core::PatternArguments> {
-    const geom::Ray ray = primary_ray(s.camera, cf, s.width, s.height, x + 0.5, y + 0.5);
+  // The pattern arguments through pixel (x, y) at the sample offset (ox, oy) on the surface
+  // `like` was found on: for a mesh, its triangle's plane (as a GPU's helper pixel); else
+  // whatever the ray hits.
+  const auto arguments_through = [&](int x, int y, double ox, double oy,
+                                     const Hit& like) -> std::optional<core::PatternArguments> {
+    const geom::Ray ray = primary_ray(s.camera, cf, s.width, s.height, x + ox, y + oy);
     std::optional<geom::Vec3> n;
     double t = like.t;  // where V is taken when locked: a mesh's neighbour on the triangle's plane
     if (like.mesh >= 0) {
@@ -143,11 +145,13 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
     const core::Vec3 v = pf.view(ray.origin + t * ray.direction, ray.direction);
     return model.arguments({facing(*n, -ray.direction), pf.light, v, pf.up});
   };
-  const auto levels_at = [&](int x, int y, const Hit& hit, const core::PatternArguments& own) {
+  // Each sample's levels from its quad partners' samples at the same offset, as gl's
+  // derivatives in the pass that draws that sample.
+  const auto levels_at = [&](int x, int y, double ox, double oy, const Hit& hit, const core::PatternArguments& own) {
     const QuadPartners q = quad_partners(x, y, s.width, s.height);
-    auto ax = arguments_through(q.x, y, hit), ay = arguments_through(x, q.y, hit);
-    if (!ax) ax = arguments_through(q.other_x, y, hit);
-    if (!ay) ay = arguments_through(x, q.other_y, hit);
+    auto ax = arguments_through(q.x, y, ox, oy, hit), ay = arguments_through(x, q.y, ox, oy, hit);
+    if (!ax) ax = arguments_through(q.other_x, y, ox, oy, hit);
+    if (!ay) ay = arguments_through(x, q.other_y, ox, oy, hit);
     return pixel_levels(own, ax, ay, s.shading, s.aa_min_spacing_px);
   };
 
@@ -156,7 +160,6 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
       for (int x = 0; x < s.width; ++x) {
         const std::size_t pixel = frame.pixel(x, y);
         core::Rgb sum{0};
-        core::Levels levels;  // from the centre sample, for all samples of the pixel
         for (int k = 0; k < s.spp; ++k) {
           const auto [ox, oy] = sample_offset(k);
           const geom::Ray ray = primary_ray(s.camera, cf, s.width, s.height, x + ox, y + oy);
@@ -170,7 +173,8 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
           }
           const core::Vec3 n = facing(hit.normal, -ray.direction);  // shade the side facing the viewer
           const core::SurfacePoint point{n, pf.light, pf.view(ray.origin + hit.t * ray.direction, ray.direction), pf.up};
-          if (k == 0 && s.aa && (!map || !s.aovs.empty())) levels = levels_at(x, y, hit, model.arguments(point));
+          core::Levels levels;
+          if (s.aa && (!map || !s.aovs.empty())) levels = levels_at(x, y, ox, oy, hit, model.arguments(point));
           AnalysisValues values;
           if (analysis.active() && (map || k == 0)) {
             const geom::Vec3 outward = analysis.outward_normal(hit, ray);

@@ -33,6 +33,9 @@ EmbreeMeshes::EmbreeMeshes(const std::vector<geom::TriangleMesh>& meshes, bool f
   handles_->device = rtcNewDevice(nullptr);
   if (!handles_->device) fail(nullptr, "creating a device");
   handles_->scene = rtcNewScene(handles_->device);
+  // Watertight intersection: a ray through an edge shared by two triangles hits one of them.
+  // Without it, rays through a tessellated sphere's diagonal edges slipped through to its back.
+  rtcSetSceneFlags(handles_->scene, RTC_SCENE_FLAG_ROBUST);
   for (const geom::TriangleMesh& m : meshes) {
     RTCGeometry g = rtcNewGeometry(handles_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
     // Embree reads 16 bytes at a time, so the last vertex needs padding: shared buffers
