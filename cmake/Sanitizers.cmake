@@ -9,3 +9,12 @@ if(CS_SANITIZE)
     add_compile_options(-Wno-maybe-uninitialized)
   endif()
 endif()
+
+# cs_light_optimisation(target OPT): compiles a target whose own code does little work (the
+# programs' option parsing, the tests' checks) at OPT under the sanitizers, where -O2
+# triples the compile time of such template-heavy code; the libraries keep -O2.
+function(cs_light_optimisation target opt)
+  if(CS_SANITIZE)
+    target_compile_options(${target} PRIVATE ${opt})
+  endif()
+endfunction()

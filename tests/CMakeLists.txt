@@ -13,6 +13,14 @@ function(cs_test name label)
     CS_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
     CS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   cs_set_warnings(${name})
+  # The tests' own code needs little optimisation: -O1 (-O0 under the sanitizers) compiles it
+  # in a third to two thirds of the time and keeps CI within its time; the libraries and
+  # programs under test keep the build type's optimisation.
+  if(CS_SANITIZE)
+    target_compile_options(${name} PRIVATE -O0)
+  else()
+    target_compile_options(${name} PRIVATE -O1)
+  endif()
   # GoogleTest's header is two thirds of a test file's compile time: it is precompiled once,
   # with the first test (core_test), and reused by the others (same flags and definitions).
   if(name STREQUAL "core_test")
@@ -22,8 +30,9 @@ function(cs_test name label)
   endif()
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
     # With the header in front, GCC 12 warns falsely inside libstdc++'s string copy in some
-    # tests ("exceeds maximum object size", "pointer overflow": GCC bugs 105329, 105651).
-    target_compile_options(${name} PRIVATE -Wno-stringop-overflow -Wno-array-bounds)
+    # tests ("exceeds maximum object size", "pointer overflow", "reading N bytes from a region
+    # of size 16": GCC bugs 105329, 105651).
+    target_compile_options(${name} PRIVATE -Wno-stringop-overflow -Wno-stringop-overread -Wno-array-bounds)
   endif()
 
   set(properties LABELS ${label})
