@@ -148,6 +148,7 @@ cs_test(cli_test integration
   integration/cli_volume_test.cpp
   integration/cli_run.cpp
   LIBS cs::io cs::core)
+target_compile_definitions(cli_test PRIVATE CS_HAVE_GL=$<BOOL:${CS_WITH_GL}>)
 if(TARGET cs::cad)
   cs_test(cli_cad_test integration integration/cli_cad_test.cpp integration/cli_run.cpp cad/test_parts.cpp
           LIBS cs::io cs::cad nlohmann_json::nlohmann_json)

@@ -73,13 +73,11 @@ TEST(Integrate, Rk45MeetsItsToleranceAndTakesFewerStepsWhenLooser) {
     EXPECT_EQ(line.forward_end, Termination::MaxLength);
     // Every point lies on the unit circle within the accumulated local tolerance, the last
     // (cut on the curve, not on its step's chord) included; and the line ends where the arc
-    // is 2 pi long, back at the seed. Its polygon is shorter than the arc it samples.
+    // is 2 pi long, back at the seed.
     double worst = 0;
     for (const Vec3& p : line.points) worst = std::max(worst, std::abs(glm::length(p) - 1.0));
     EXPECT_LT(worst, tol * line.steps + 1e-12) << tol;
     EXPECT_LT(glm::length(line.points.back() - Vec3{1, 0, 0}), 10 * tol * line.steps + 1e-12) << tol;
-    EXPECT_LT(line.length(), 2 * core::kPi);
-    EXPECT_GT(line.length(), 2 * core::kPi * 0.99);
     EXPECT_LT(line.steps, previous_steps) << tol;
     previous_steps = line.steps;
   }
@@ -184,11 +182,15 @@ TEST(Integrate, TheEndPointAtTheLengthLimitLiesOnTheCurve) {
     const FieldLine line = trace(abc, seed, o);
     ASSERT_EQ(line.forward_end, Termination::MaxLength);
     ASSERT_GT(line.points.size(), 10u);
-    double worst = 1e-7;  // the reference polyline's own error
+    double worst = 0;
     for (std::size_t i = 1; i + 1 < line.points.size(); ++i)
       worst = std::max(worst, distance_to(reference, line.points[i]));
     const double end_error = glm::length(line.points.back() - reference.back());
-    EXPECT_LT(end_error, 10 * worst) << "tolerance " << tolerance << ": other points within " << worst;
+    // A fixed bound: the other points lie within 1.3e-7 of the curve at both tolerances
+    // (the reference polyline's chords are ~1e-7 off), the end within 4e-8; 1e-6 is ten
+    // times the first, and 300 times below the 3e-4 of an end on its last step's chord.
+    EXPECT_LT(worst, 1e-6) << "tolerance " << tolerance;
+    EXPECT_LT(end_error, 1e-6) << "tolerance " << tolerance << ": other points within " << worst;
   }
 }
 

@@ -155,7 +155,7 @@ void check_scene(const std::vector<std::string>& scene_args, const std::function
   ASSERT_EQ(image.width, kW);
   const core::ShadingParams p = *core::preset(preset);
   const PinholeCamera cam;
-  int on_object = 0;
+  int on_object = 0, hatch_checked = 0;
   for (int y = 0; y < kH; ++y)
     for (int x = 0; x < kW; ++x) {
       const std::size_t pixel = static_cast<std::size_t>(y) * kW + x;
@@ -192,6 +192,7 @@ void check_scene(const std::vector<std::string>& scene_args, const std::function
       EXPECT_WITHIN(px[0], e.s_c, 1e-4) << " s_c at " << x << "," << y;
       if (e.fade.lo > 1e-3 && e.s_h_defined) {  // beta is ill-conditioned near R = V, where the fade hides it
         EXPECT_WITHIN(px[1], e.s_h, 1e-3) << " s_h at " << x << "," << y;
+        ++hatch_checked;
       }
       EXPECT_WITHIN(px[2], e.fade, 1e-4) << " fade at " << x << "," << y;
       // The PNG stores round(255 v): within half a level of the colour.
@@ -201,6 +202,9 @@ void check_scene(const std::vector<std::string>& scene_args, const std::function
       if (::testing::Test::HasFailure()) return;  // the first pixel that fails tells enough
     }
   EXPECT_GT(on_object, kW * kH / 4);
+  if (mode.empty()) {
+    EXPECT_GT(hatch_checked, on_object / 4) << "s_h must be checked on much of the sphere";
+  }
 }
 
 // Both backends against the reference, every AOV and the colour.
@@ -247,7 +251,11 @@ TEST_P(CliAovOn, AlphaIsTheReflectionAngleInEveryMode) {
   }
 }
 
+#if CS_HAVE_GL
 INSTANTIATE_TEST_SUITE_P(Backends, CliAovOn, ::testing::Values(std::string("cpu"), std::string("gl")), backend_name);
+#else  // a build without libepoxy has no gl backend (CI requires it: CS_REQUIRE_ALL)
+INSTANTIATE_TEST_SUITE_P(Backends, CliAovOn, ::testing::Values(std::string("cpu")), backend_name);
+#endif
 
 // A local maximum of s_c along the row through the centre of an orthographic sphere lit
 // from the viewer: alpha there, and the alpha step from that pixel to the next.

@@ -102,14 +102,14 @@ class GlParity : public ::testing::Test {
     // `facets`: flat-shaded facets, where a pixel centre on an edge between two facets may go
     // to either (Embree's and the rasteriser's tie-breaking differ) and so take the other
     // facet's normal, and where the anti-aliasing level (taken from the quad's neighbours)
-    // straddles an edge: a pixel whose 3x3 neighbourhood, in either frame, holds a normal
-    // more than kFacetAngle from its own. Smooth normals never turn that far in a pixel here.
+    // straddles such a pixel: a pixel in whose 3x3 neighbourhood the two frames' normals
+    // differ by more than kFacetAngle (they hit different facets there).
     bool facet_edge = false;
     // Where two surfaces cross or meet (a mesh pushed into an analytic sphere): which one a
     // pixel centre hits is a tie of two depths there, so it may take the other surface's
     // normal; a pixel whose 3x3 neighbourhood, in either frame, holds a normal more than
-    // kCreaseAngle from its own (smooth surfaces turn by under 0.05 rad a pixel here,
-    // away from grazing view).
+    // kCreaseAngle from its own. Only in scenes where two surfaces meet (the callers say so):
+    // a wildly curved single surface (Marschner-Lobb) turns that far from pixel to pixel.
     bool crease = false;
     // N.V below kGrazing at the pixel or a neighbour (cpu normals, the camera's ray through
     // the pixel centre): there a pixel's worth of float error in the hit moves it far across
@@ -121,18 +121,22 @@ class GlParity : public ::testing::Test {
                                                // the meshes' smallest facet angles (see callers)
   static constexpr double kGrazing = 0.1;
 
-  static PixelCauses causes(const Frame& a, const Frame& b, const RenderSettings& s, int x, int y, bool facets) {
+  // `facets`: flat facets, `creases`: a scene where two surfaces meet (see PixelCauses).
+  static PixelCauses causes(const Frame& a, const Frame& b, const RenderSettings& s, int x, int y, bool facets,
+                            bool creases) {
     PixelCauses c;
     const core::Vec3 n = normal(a, x, y);
     const geom::Ray ray = geom::primary_ray(s.camera, geom::camera_frame(s.camera), s.width, s.height, x + 0.5, y + 0.5);
-    for (const Frame* f : {&a, &b})
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const double turn = glm::dot(n, normal(*f, x + dx, y + dy));
-          if (facets) c.facet_edge = c.facet_edge || turn < std::cos(kFacetAngle);
-          c.crease = c.crease || turn < std::cos(kCreaseAngle);
-          if (f == &a) c.grazing = c.grazing || std::abs(glm::dot(normal(a, x + dx, y + dy), ray.direction)) < kGrazing;
-        }
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const core::Vec3 na = normal(a, x + dx, y + dy), nb = normal(b, x + dx, y + dy);
+        // A facet edge: here or at a neighbour (whose differences set the level) the two
+        // backends hit different facets.
+        if (facets) c.facet_edge = c.facet_edge || glm::dot(na, nb) < std::cos(kFacetAngle);
+        if (creases)
+          c.crease = c.crease || glm::dot(n, na) < std::cos(kCreaseAngle) || glm::dot(n, nb) < std::cos(kCreaseAngle);
+        c.grazing = c.grazing || std::abs(glm::dot(na, ray.direction)) < kGrazing;
+      }
     c.crease = c.crease && !c.facet_edge;
     return c;
   }
@@ -140,7 +144,7 @@ class GlParity : public ::testing::Test {
   // Compares channel `c` (AOV index, or -1..-3 for RGB) on the pixels that are on the object
   // in both frames, with their 8 neighbours (the silhouette left out); with
   // `faded_out_below`, only where the fade AOV reaches it.
-  static Stats compare(const Frame& a, const Frame& b, const RenderSettings& s, int c, bool facets,
+  static Stats compare(const Frame& a, const Frame& b, const RenderSettings& s, int c, bool facets, bool creases,
                        float faded_out_below = -1) {
     Stats st;
     int n = 0;
@@ -150,7 +154,7 @@ class GlParity : public ::testing::Test {
         ++st.pixels;
         const double d = c >= 0 ? std::abs(a.aov(x, y, c) - b.aov(x, y, c))
                                 : std::abs(a.rgb[a.pixel(x, y) * 3 + (-c - 1)] - b.rgb[b.pixel(x, y) * 3 + (-c - 1)]);
-        const PixelCauses why = causes(a, b, s, x, y, facets);
+        const PixelCauses why = causes(a, b, s, x, y, facets, creases);
         if (why.facet_edge || why.grazing || why.crease) {
           if (d > kAgree) ++(why.facet_edge ? st.at_facet_edges : why.crease ? st.at_creases : st.grazing);
           continue;
@@ -160,6 +164,8 @@ class GlParity : public ::testing::Test {
         st.mean += d, ++n;
       }
     st.mean /= std::max(n, 1);
+    // The causes leave out the few pixels they name: most pixels must be compared in full.
+    EXPECT_GE(2 * n, st.pixels) << "the stated causes left out " << st.pixels - n << " of " << st.pixels;
     return st;
   }
 
@@ -175,10 +181,11 @@ class GlParity : public ::testing::Test {
     const Frame gpu = gl_->render(scene, s);
     // s_h is compared where the hatching shows (fade >= 0.5): next to perfect reflection its
     // angle is ill-conditioned, and so is its anti-aliasing level.
-    const Stats sc = compare(cpu, gpu, s, static_cast<int>(kSc), facets),
-                sh = compare(cpu, gpu, s, static_cast<int>(kSh), facets, 0.5f);
-    const Stats rgb[3] = {compare(cpu, gpu, s, -1, facets), compare(cpu, gpu, s, -2, facets),
-                          compare(cpu, gpu, s, -3, facets)};
+    const bool creases = crease_share > 0;
+    const Stats sc = compare(cpu, gpu, s, static_cast<int>(kSc), facets, creases),
+                sh = compare(cpu, gpu, s, static_cast<int>(kSh), facets, creases, 0.5f);
+    const Stats rgb[3] = {compare(cpu, gpu, s, -1, facets, creases), compare(cpu, gpu, s, -2, facets, creases),
+                          compare(cpu, gpu, s, -3, facets, creases)};
     // Means over the pixels outside the stated causes: float against double; measured at
     // most 3.3e-5 (s_h, mesh-flat) on every channel of the scenes that pass, so 2e-4.
     const double mean = 2e-4;
@@ -402,7 +409,7 @@ TEST_F(GlParity, IsosurfacesOfVolumesAgreeWithTheCpu) {
     const geom::Scene scene = *geom::builtin_scene(name, o);
     // Small in their frames: 9.6% (sphere-sdf) and 17.0% (marschner-lobb) measured.
     for (const char* preset : {"default", "hatched"})
-      check(std::string(name) + "-" + preset, scene, settings(scene, preset), true,
+      check(std::string(name) + "-" + preset, scene, settings(scene, preset), false,
             std::string(name) == "sphere-sdf" ? 0.08 : 0.15);
   }
   // A torus' distance field on a rotated grid of anisotropic voxels: the gradient goes
@@ -411,7 +418,7 @@ TEST_F(GlParity, IsosurfacesOfVolumesAgreeWithTheCpu) {
   torus.name = "rotated-torus-sdf";
   torus.surfaces.push_back(std::make_shared<geom::IsoSurface>(rotated_torus(0.6, {40, 30, 20}), 0.0));
   torus.camera = geom::framing_camera(torus.bounds(), {0.8, -1.4, 1.0}, core::radians(40));
-  check("rotated-torus-sdf", torus, settings(torus, "default"), true, 0.05);  // 6.7% measured
+  check("rotated-torus-sdf", torus, settings(torus, "default"), false, 0.05);  // 6.7% measured
 }
 
 // A torus distance field (on a rotated grid of anisotropic voxels) drawn by DVR or MIP,
