@@ -209,19 +209,9 @@ TEST(ShadingModel, FilteredLevelsFollowTheExplicitConstruction) {
   const ShadingModel m(p, Eval::Direct);
   const SurfacePoint s{glm::normalize(Vec3{0.2, 0.1, 1}), Vec3{0, 0, 1}, Vec3{0, 0, 1}, Vec3{0, 1, 0}};
   const PatternArguments a = m.arguments(s);
-  // Written out from docs/model.md: level l has spacing 2^l s and maxima i = 0 .. imax / 2^l
-  // (weights all 1 in this preset); lambda = l + t blends levels l and l + 1 with weight t,
-  // both with prototype width w 2^lambda.
-  const auto level = [&](int l, double width) {
-    const int stride = 1 << l, imax = static_cast<int>(std::floor(kPi / p.cycle.g.spacing + 1e-9)) / stride;
-    double sum = 0;
-    for (int i = 0; i <= imax; ++i)
-      sum += test::ref_prototype(p.cycle.g.profile.kind, width, a.cycle - i * stride * p.cycle.g.spacing);
-    return sum;
-  };
-  const double w = p.cycle.g.profile.width * std::exp2(2.5);
-  EXPECT_NEAR(m.shade(s, {2.5, 0}).s_c, 0.5 * level(2, w) + 0.5 * level(3, w), 1e-12);
-  EXPECT_NEAR(m.shade(s, {2.0, 0}).s_c, level(2, p.cycle.g.profile.width * 4), 1e-12);
+  // The explicit construction of docs/model.md, written out in the reference model.
+  EXPECT_NEAR(m.shade(s, {2.5, 0}).s_c, test::ref_filtered_mapping(p.cycle.g, a.cycle, 2.5), 1e-12);
+  EXPECT_NEAR(m.shade(s, {2.0, 0}).s_c, test::ref_filtered_mapping(p.cycle.g, a.cycle, 2.0), 1e-12);
   EXPECT_NEAR(m.shade(s, {0, 0}).s_c, test::ref_mapping(p.cycle.g, a.cycle), 1e-12);
 }
 

@@ -13,26 +13,6 @@ namespace {
 
 TEST(Antialiasing, RemovesShimmerAndSparesCloseViews) { test::check_antialiasing(*make_renderer("cpu")); }
 
-// g_c at the anti-aliasing level lambda, written out from docs/model.md: level l has spacing
-// 2^l s, maxima i = 0 .. imax / 2^l taking the weight of level-0 maximum i 2^l; lambda =
-// l + t blends levels l and l + 1 with weight t, both with prototype width w 2^lambda.
-double filtered_mapping(const core::MappingFunction& g, double alpha, double lambda) {
-  const int imax0 = g.imax ? *g.imax : static_cast<int>(std::floor(M_PI / g.spacing + 1e-9));
-  const double width = g.profile.width * std::exp2(lambda);
-  const auto level = [&](int l) {
-    const int stride = 1 << l;
-    double sum = 0;
-    for (int i = 0; i <= imax0 / stride; ++i) {
-      const double w = g.weights.empty() ? 1.0 : g.weights[(i * stride) % g.weights.size()];
-      sum += w * test::ref_prototype(g.profile.kind, width, alpha - i * stride * g.spacing);
-    }
-    return sum;
-  };
-  const int l = static_cast<int>(std::floor(lambda));
-  const double t = lambda - l;
-  return t > 0 ? (1 - t) * level(l) + t * level(l + 1) : level(l);
-}
-
 TEST(Antialiasing, FilteredAovsHoldTheFilteredValues) {
   // With --aa on, each pixel's s_c is g_c at the level its own rate of alpha asks for:
   // lambda = clamp(log2(|grad alpha| min_spacing_px / spacing), 0, coarsest), the gradient
@@ -60,7 +40,7 @@ TEST(Antialiasing, FilteredAovsHoldTheFilteredValues) {
       // alpha is stored in float (6e-8 relative, ~1e-7 rad): the rate is off by ~2e-7 rad,
       // lambda by 3e-7 / rate; at the rates that filter (a level above 0 needs 4e-3 rad a
       // pixel here) that is 1e-4 of a level, which moves s_c by under 1e-3.
-      EXPECT_NEAR(on.aov(x, y, 0), filtered_mapping(g, a, lambda), 1e-3) << x << "," << y << " level " << lambda;
+      EXPECT_NEAR(on.aov(x, y, 0), test::ref_filtered_mapping(g, a, lambda), 1e-3) << x << "," << y << " level " << lambda;
       ++checked;
       filtered += lambda > 1;
       if (::testing::Test::HasFailure()) return;

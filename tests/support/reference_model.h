@@ -33,6 +33,26 @@ inline double ref_mapping(const core::MappingFunction& g, double alpha) {
   return sum;
 }
 
+// g_c at the anti-aliasing level lambda, written out from docs/model.md: level l has spacing
+// 2^l s, maxima i = 0 .. imax / 2^l taking the weight of level-0 maximum i 2^l; lambda =
+// l + t blends levels l and l + 1 with weight t, both with prototype width w 2^lambda.
+inline double ref_filtered_mapping(const core::MappingFunction& g, double alpha, double lambda) {
+  const int imax0 = g.imax ? *g.imax : static_cast<int>(std::floor(M_PI / g.spacing + 1e-9));
+  const double width = g.profile.width * std::exp2(lambda);
+  const auto level = [&](int l) {
+    const int stride = 1 << l;
+    double sum = 0;
+    for (int i = 0; i <= imax0 / stride; ++i) {
+      const double w = g.weights.empty() ? 1.0 : g.weights[(i * stride) % g.weights.size()];
+      sum += w * ref_prototype(g.profile.kind, width, alpha - i * stride * g.spacing);
+    }
+    return sum;
+  };
+  const int l = static_cast<int>(std::floor(lambda));
+  const double t = lambda - l;
+  return t > 0 ? (1 - t) * level(l) + t * level(l + 1) : level(l);
+}
+
 struct V3 {
   double x, y, z;
 };
