@@ -2,6 +2,8 @@
 // and a whole shade() in each mode. Run: build/bench/core_benchmark.
 #include <benchmark/benchmark.h>
 
+#include "bench_context.h"
+
 #include <cmath>
 #include <random>
 #include <vector>
@@ -58,3 +60,5 @@ BENCHMARK_CAPTURE(shade, hatched_lut, "default", Pattern::Hatched, Eval::Lut, fa
 BENCHMARK_CAPTURE(shade, all_terms_lut, "default", Pattern::Hatched, Eval::Lut, true);
 
 }  // namespace
+
+int main(int argc, char** argv) { return cs::bench::run(argc, argv); }

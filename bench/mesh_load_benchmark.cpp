@@ -1,8 +1,10 @@
-// Loading a big binary STL: cycleshade's import (assimp, welding, normals) next to a plain
-// assimp import of the same file, with the memory the loaded mesh keeps. Run each
-// benchmark in its own process (--benchmark_filter) so that max_rss is its own:
+// Loading a big binary STL, and the memory it takes: a plain assimp import of the file,
+// cycleshade's import (io::import_meshes: the streaming binary STL reader, welding, smooth
+// normals with creases), and `cycleshade render FILE` on each backend (the scene loader and
+// one 800x600 frame). Each counter max_rss_MiB is the process's peak, so run each benchmark
+// in its own process (--benchmark_filter); scripts/bench-records does:
 //   CS_BENCH_STL=/tmp/big.stl CS_BENCH_TRIANGLES=10000000 build/bench/mesh_load_benchmark
-//       --benchmark_filter=cycleshade
+//       --benchmark_filter=cycleshade_import
 // The file is written first if it does not exist (a finely tessellated torus: a welded,
 // closed mesh like a scanned or exported part).
 #include <benchmark/benchmark.h>
@@ -13,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <numbers>
 #include <string>
 
@@ -20,6 +23,10 @@
 #include <assimp/scene.h>
 
 #include <cs/io/mesh_import.h>
+#include <cs/render/renderer.h>
+#include <cs/scene/scene_request.h>
+
+#include "bench_context.h"
 
 namespace {
 namespace fs = std::filesystem;
@@ -85,6 +92,19 @@ double max_rss_mib() {
   return static_cast<double>(u.ru_maxrss) / 1024.0;  // KiB on Linux
 }
 
+// The process before it reads anything (its libraries): what every other row includes.
+void process_baseline(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(max_rss_mib());
+  state.counters["max_rss_MiB"] = max_rss_mib();
+}
+
+// The peak RSS, and what it comes to a triangle (process_baseline's included).
+void count_memory(benchmark::State& state, double triangles) {
+  state.counters["triangles"] = triangles;
+  state.counters["max_rss_MiB"] = max_rss_mib();
+  state.counters["peak_rss_bytes_per_triangle"] = max_rss_mib() * 1024 * 1024 / triangles;
+}
+
 void assimp_plain(benchmark::State& state) {
   const fs::path& f = bench_file();
   double triangles = 0;
@@ -99,8 +119,7 @@ void assimp_plain(benchmark::State& state) {
     for (unsigned m = 0; m < scene->mNumMeshes; ++m) triangles += scene->mMeshes[m]->mNumFaces;
     benchmark::DoNotOptimize(scene);
   }
-  state.counters["triangles"] = triangles;
-  state.counters["max_rss_MiB"] = max_rss_mib();
+  count_memory(state, triangles);
 }
 
 void cycleshade_import(benchmark::State& state) {
@@ -117,12 +136,32 @@ void cycleshade_import(benchmark::State& state) {
     }
     benchmark::DoNotOptimize(meshes);
   }
-  state.counters["triangles"] = triangles;
+  count_memory(state, triangles);
   state.counters["mesh_bytes_per_triangle"] = bytes / triangles;
-  state.counters["max_rss_MiB"] = max_rss_mib();
 }
 
+// `cycleshade render FILE --backend B --size 800x600`: the scene loader, then one frame.
+void cycleshade_render(benchmark::State& state, const std::string& backend) {
+  const fs::path& f = bench_file();
+  std::unique_ptr<cs::render::Renderer> renderer = cs::render::make_renderer(backend);
+  double triangles = 0;
+  for (auto _ : state) {
+    cs::scene::SceneRequest request;
+    request.model = f.string();
+    const cs::geom::Scene scene = cs::scene::load_scene(request);
+    triangles = 0;
+    for (const auto& m : scene.meshes) triangles += static_cast<double>(m.triangle_count());
+    benchmark::DoNotOptimize(renderer->render(scene, cs::scene::render_settings(request, scene)));
+  }
+  count_memory(state, triangles);
+}
+
+BENCHMARK(process_baseline)->Iterations(1);
 BENCHMARK(assimp_plain)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(cycleshade_import)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(cycleshade_render, cpu, std::string("cpu"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(cycleshade_render, gl, std::string("gl"))->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
+
+int main(int argc, char** argv) { return cs::bench::run(argc, argv); }

@@ -4,6 +4,8 @@
 // does) and uploaded again each frame (as before). docs/benchmarks.md quotes the figures.
 #include <benchmark/benchmark.h>
 
+#include "bench_context.h"
+
 #include <cs/core/presets.h>
 #include <cs/geom/benchmark_scenes.h>
 #include <cs/geom/camera.h>
@@ -44,3 +46,5 @@ BENCHMARK(BM_ViewerFrame)
     ->MinTime(2.0);
 
 }  // namespace
+
+int main(int argc, char** argv) { return cs::bench::run(argc, argv); }

@@ -8,6 +8,8 @@
 // the same view).
 #include <benchmark/benchmark.h>
 
+#include "bench_context.h"
+
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -84,8 +86,9 @@ void ours(benchmark::State& state, bool dvr, const char* preset, const char* nam
 }
 
 // VTK with the same camera, opacity per voxel of path (the unit distance one voxel), the
-// same step and colours, Phong on the gradient (VTK's only shading).
-void vtk_gpu_mapper(benchmark::State& state, bool dvr) {
+// same step and colours, Phong on the gradient (VTK's only shading). `jitter`: VTK's ray
+// starts jittered as ours always are (its default is off), the like-for-like row.
+void vtk_gpu_mapper(benchmark::State& state, bool dvr, bool jitter) {
   const Case& c = the_case();
   const cs::geom::VolumeObject& v = c.dvr.volumes.front();
   const double voxel = v.volume->index_to_world()[0][0];
@@ -93,6 +96,7 @@ void vtk_gpu_mapper(benchmark::State& state, bool dvr) {
   mapper->SetInputData(c.image);
   mapper->SetAutoAdjustSampleDistances(false);
   mapper->SetSampleDistance(static_cast<float>(v.step * voxel));
+  mapper->SetUseJittering(jitter ? 1 : 0);
   vtkNew<vtkColorTransferFunction> colour;
   vtkNew<vtkPiecewiseFunction> opacity;
   const cs::geom::TransferFunction& tf = *v.transfer;
@@ -135,13 +139,13 @@ void vtk_gpu_mapper(benchmark::State& state, bool dvr) {
     window->WaitForCompletion();
     state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
-  state.SetLabel("vtkGPUVolumeRayCastMapper");
+  state.SetLabel(std::string("vtkGPUVolumeRayCastMapper") + (jitter ? ", jittered" : ""));
   if (const char* dir = std::getenv("CS_BENCH_IMAGES")) {
     vtkNew<vtkWindowToImageFilter> grab;
     grab->SetInput(window);
     vtkNew<vtkPNGWriter> png;
     png->SetInputConnection(grab->GetOutputPort());
-    png->SetFileName((std::string(dir) + (dvr ? "/vtk-dvr.png" : "/vtk-iso.png")).c_str());
+    png->SetFileName((std::string(dir) + "/vtk-" + (dvr ? "dvr" : "iso") + (jitter ? "-jittered" : "") + ".png").c_str());
     png->Write();
   }
 }
@@ -149,11 +153,15 @@ void vtk_gpu_mapper(benchmark::State& state, bool dvr) {
 }  // namespace
 
 // VTK first: its GLX context cannot be made current once our EGL one has been (Mesa).
-BENCHMARK_CAPTURE(vtk_gpu_mapper, dvr_phong, true)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK_CAPTURE(vtk_gpu_mapper, iso_phong, false)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(vtk_gpu_mapper, dvr_phong, true, false)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(vtk_gpu_mapper, dvr_phong_jittered, true, true)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(vtk_gpu_mapper, iso_phong, false, false)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(vtk_gpu_mapper, iso_phong_jittered, false, true)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(ours, dvr_phong, true, "phong", "dvr-phong")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(ours, dvr_cycle, true, "default", "dvr-cycle")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(ours, dvr_hatched, true, "hatched", "dvr-hatched")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(ours, iso_phong, false, "phong", "iso-phong")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(ours, iso_cycle, false, "default", "iso-cycle")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(ours, iso_hatched, false, "hatched", "iso-hatched")->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+
+int main(int argc, char** argv) { return cs::bench::run(argc, argv); }

@@ -83,6 +83,7 @@ cs_test(io_test unit
   io/preset_json_test.cpp
   io/camera_json_test.cpp
   io/mesh_import_test.cpp
+  io/binary_stl_test.cpp
   io/vtk_field_test.cpp
   io/grid_readers_test.cpp
   io/volume_file_test.cpp

@@ -101,6 +101,87 @@ def test_bad_blocks_and_records_are_errors(tmp_path):
     assert r.returncode == 2 and "not a record this script knows" in r.stderr
 
 
+def gbench_run(name, real_time, **more):
+    """A run as Google Benchmark's --benchmark_out writes it (ms)."""
+    run = {"name": name, "run_name": name, "run_type": "iteration", "repetitions": 1, "repetition_index": 0,
+           "threads": 1, "iterations": 1, "real_time": real_time, "cpu_time": real_time, "time_unit": "ms"}
+    run.update(more)
+    return run
+
+
+def test_google_benchmark_labels_memory_and_context(tmp_path):
+    context = {"date": "2026-12-18T09:00:00+00:00", "host_name": "vm", "num_cpus": 2, "mhz_per_cpu": 2096,
+               "executable": "build/bench/mesh_load_benchmark", "cpu": "AMD EPYC", "commit": "abc1234",
+               "command_line": "build/bench/mesh_load_benchmark --benchmark_filter=cycleshade",
+               "renderer": "embree on the cpu backend"}
+    record = tmp_path / "load.json"
+    record.write_text(json.dumps({"context": context, "benchmarks": [
+        gbench_run("assimp_plain/iterations:1", 6800.0, label="plain ReadFile", triangles=9999392.0,
+                   max_rss_MiB=1554.5),
+        gbench_run("cycleshade_import/iterations:1", 14900.0, triangles=9999392.0, max_rss_MiB=700.0,
+                   mesh_bytes_per_triangle=24.04)]}))
+    r = bench_report(record)
+    assert r.returncode == 0, r.stderr
+    for text in ("machine vm, AMD EPYC, 2 CPUs, 2096 MHz", "renderer embree on the cpu backend", "commit abc1234",
+                 "command `build/bench/mesh_load_benchmark --benchmark_filter=cycleshade`",
+                 "| benchmark | label | triangles | time | peak RSS | mesh B/triangle |",
+                 "| `assimp_plain/iterations:1` | plain ReadFile | 9,999,392 | 6.8 s | 1.63 GB |  |",
+                 "| `cycleshade_import/iterations:1` |  | 9,999,392 | 14.9 s | 734 MB | 24.0 |"):
+        assert text in r.stdout, text
+    unlabelled = tmp_path / "plain.json"
+    unlabelled.write_text(json.dumps({"context": {}, "benchmarks": [gbench_run("BM_a", 2.0, triangles=10.0)]}))
+    r = bench_report(unlabelled)
+    assert r.returncode == 0, r.stderr
+    assert "| triangles | time |" in r.stdout and "| label |" not in r.stdout
+    assert "commit not recorded" in r.stdout and "renderer none (no rendering)" in r.stdout
+
+
+def test_google_benchmark_field_lines_and_skipped_runs(tmp_path):
+    record = tmp_path / "lines.json"
+    record.write_text(json.dumps({"context": {}, "benchmarks": [
+        gbench_run("trace/abc/min_time:1.000/real_time", 540.0, lines=10000.0, steps=833490.0,
+                   steps_per_second=1543500.0, lines_per_second=18400.0),
+        gbench_run("trace/motorbike/min_time:1.000/real_time", 0.0, error_occurred=True,
+                   error_message="/data/motorbike/U_near_128x51x51.vtk is not here")]}))
+    r = bench_report(record)
+    assert r.returncode == 0, r.stderr
+    for text in ("| lines | RK45 steps | time | steps/s | lines/s |",
+                 "| 10,000 | 833,490 | 540 ms | 1.5 M | 18,400 |",
+                 "| /data/motorbike/U_near_128x51x51.vtk is not here |"):
+        assert text in r.stdout, text
+
+
+def paraview_row(representation, preset, aa, ms):
+    return {"representation": representation, "preset": preset, "aa": aa, "triangles": 1044480, "frames": 20,
+            "ms_min": ms - 10, "ms_median": ms - 1, "ms_max": ms + 20, "ms_mean": ms}
+
+
+def test_a_paraview_bench_record_reads(tmp_path):
+    record = tmp_path / "pv.json"
+    record.write_text(json.dumps({
+        "kind": "paraview-bench", "cpu": "AMD EPYC", "cores": 2, "renderer": "llvmpipe (LLVM 15.0.6, 256 bits)",
+        "paraview_version": "5.11", "commit": "abc1234", "date": "2026-12-18T09:00:00Z",
+        "command_line": "pvpython scripts/paraview-bench.py 1024 20 --json pv.json", "view": [1400, 1100],
+        "warmup": 2, "rows": [paraview_row("Surface", None, None, 250.0),
+                              paraview_row("Cycle Shading", "phong", False, 200.0),
+                              paraview_row("Cycle Shading", "default", False, 220.0),
+                              paraview_row("Cycle Shading", "hatched", True, 360.0),
+                              paraview_row("Surface", None, None, 255.0)]}))
+    r = bench_report(record)
+    assert r.returncode == 0, r.stderr
+    for text in ("machine AMD EPYC, 2 cores", "renderer llvmpipe (LLVM 15.0.6, 256 bits)", "commit abc1234",
+                 "date 2026-12-18T09:00:00Z", "ParaView 5.11", "view 1400x1100",
+                 "command `pvpython scripts/paraview-bench.py 1024 20 --json pv.json`",
+                 "| representation | preset | aa | triangles | frames | ms/frame | median ms | min ms | max ms | "
+                 "x Surface | x plugin phong |",
+                 "| ParaView Surface |  |  | 1,044,480 | 20 | 250.0 | 249.0 | 240.0 | 270.0 | 1.00 |  |",
+                 "| Cycle Shading | phong | off | 1,044,480 | 20 | 200.0 | 199.0 | 190.0 | 220.0 | 0.80 | 1.00 |",
+                 "| Cycle Shading | default | off | 1,044,480 | 20 | 220.0 | 219.0 | 210.0 | 240.0 | 0.88 | 1.10 |",
+                 "| Cycle Shading | hatched | on | 1,044,480 | 20 | 360.0 | 359.0 | 350.0 | 380.0 | 1.44 | 1.80 |",
+                 "| ParaView Surface |  |  | 1,044,480 | 20 | 255.0 | 254.0 | 245.0 | 275.0 | 1.02 |  |"):
+        assert text in r.stdout, text
+
+
 def test_cycleshade_bench_records_what_the_script_reads(tmp_path):
     exe = pathlib.Path(os.environ.get("CS_CYCLESHADE_EXE", ROOT / "build" / "apps" / "cycleshade" / "cycleshade"))
     if not exe.exists():

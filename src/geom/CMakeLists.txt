@@ -6,6 +6,7 @@ add_library(cs_geom
   height_field.cpp
   study_sphere.cpp
   triangle_mesh.cpp
+  vertex_welder.cpp
   builtin_scenes.cpp
   benchmark_scenes.cpp
   smooth_normals.cpp

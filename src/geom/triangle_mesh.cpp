@@ -1,5 +1,7 @@
 #include "cs/geom/triangle_mesh.h"
 
+#include "cs/geom/vertex_welder.h"
+
 #include <array>
 #include <cstring>
 
@@ -102,21 +104,14 @@ void weld_vertices(TriangleMesh& mesh) {
   constexpr std::uint32_t kEmpty = 0xFFFFFFFFu;
   std::vector<std::uint32_t> table(capacity, kEmpty);
   std::vector<std::uint32_t> remap(n);
-  const auto bits = [](const glm::vec3& v) {
-    std::uint32_t b[3];
-    std::memcpy(b, &v, sizeof b);
-    return std::array<std::uint32_t, 3>{b[0], b[1], b[2]};
-  };
   const auto same = [&](std::size_t a, std::size_t b) {
-    return bits(mesh.positions[a]) == bits(mesh.positions[b]) &&
-           (!with_normals || bits(mesh.normals[a]) == bits(mesh.normals[b]));
+    return vertex_bits(mesh.positions[a]) == vertex_bits(mesh.positions[b]) &&
+           (!with_normals || vertex_bits(mesh.normals[a]) == vertex_bits(mesh.normals[b]));
   };
   std::size_t kept = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    std::uint64_t h = 0x9E3779B97F4A7C15ull;
-    for (std::uint32_t b : bits(mesh.positions[i])) h = (h ^ b) * 0xFF51AFD7ED558CCDull;
-    if (with_normals)
-      for (std::uint32_t b : bits(mesh.normals[i])) h = (h ^ b) * 0xC4CEB9FE1A85EC53ull;
+    std::uint64_t h = mix_vertex_bits(kVertexHashSeed, mesh.positions[i], kPositionHashMultiplier);
+    if (with_normals) h = mix_vertex_bits(h, mesh.normals[i], kNormalHashMultiplier);
     std::size_t slot = static_cast<std::size_t>(h ^ (h >> 29)) & (capacity - 1);
     while (table[slot] != kEmpty && !same(table[slot], i)) slot = (slot + 1) & (capacity - 1);
     if (table[slot] == kEmpty) {

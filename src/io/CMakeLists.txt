@@ -8,6 +8,7 @@ add_library(cs_io
   camera_json.cpp
   text_file.cpp
   mesh_import.cpp
+  binary_stl.cpp
   bench_report.cpp
   line_export.cpp
   points_csv.cpp

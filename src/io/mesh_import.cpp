@@ -15,6 +15,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "cs/io/binary_stl.h"
 #include "cs/io/file_extension.h"
 #include "cs/io/io_error.h"
 
@@ -107,6 +108,37 @@ void collect(const std::filesystem::path& file, const aiScene& scene, const aiNo
   for (unsigned i = 0; i < node.mNumChildren; ++i) collect(file, scene, *node.mChildren[i], transform, out, degenerate);
 }
 
+// What every imported mesh gets last: smooth normals where it has none, no spare capacity
+// (a 10M-triangle mesh would keep 80 MB), and a check that it can be rendered.
+void finish_mesh(const std::filesystem::path& file, geom::TriangleMesh& m, double crease) {
+  if (m.normals.empty()) geom::smooth_normals(m, crease);
+  m.positions.shrink_to_fit();
+  m.normals.shrink_to_fit();
+  m.indices.shrink_to_fit();
+  if (auto e = geom::validate(m); !e.empty()) throw IoError(file, e);
+}
+
+std::string degenerate_warning(std::size_t degenerate) {
+  return std::to_string(degenerate) + " degenerate (zero-area) triangles skipped";
+}
+
+// Binary STL through our streaming reader (cs/io/binary_stl.h says why not assimp's).
+geom::TriangleMesh import_binary_stl(const std::filesystem::path& file, std::uint32_t triangles,
+                                     const MeshImportOptions& options) {
+  // Reading and welding take about four fifths of the time, the normals the rest.
+  BinaryStl stl = read_binary_stl(file, triangles, [&](double f) {
+    if (options.progress) options.progress(0.8 * f);
+  });
+  if (stl.mesh.indices.empty())
+    throw IoError(file, stl.degenerate > 0 ? "no triangles (all " + std::to_string(stl.degenerate) + " are degenerate)"
+                                           : std::string("has no triangles"));
+  if (stl.degenerate > 0 && options.warning) options.warning(degenerate_warning(stl.degenerate));
+  if (options.progress) options.progress(0.8);
+  finish_mesh(file, stl.mesh, options.crease);
+  if (options.progress) options.progress(1.0);
+  return std::move(stl.mesh);
+}
+
 bool usable_normals(const geom::TriangleMesh& m) {
   if (m.normals.size() != m.positions.size()) return false;
   for (const glm::vec3& n : m.normals)
@@ -123,6 +155,12 @@ std::vector<geom::TriangleMesh> import_meshes(const std::filesystem::path& file,
   if (std::filesystem::is_directory(file, ec)) throw IoError(file, "is a directory");
   if (std::filesystem::file_size(file, ec) == 0 && !ec) throw IoError(file, "is empty");
   check_ply_header(file);
+  if (lower_extension(file) == ".stl")
+    if (const auto triangles = binary_stl_triangles(file)) {
+      std::vector<geom::TriangleMesh> meshes;  // (a braced list would copy the mesh)
+      meshes.push_back(import_binary_stl(file, *triangles, options));
+      return meshes;
+    }
   const std::lock_guard lock(import_mutex);
   AssimpErrors& errors = AssimpErrors::instance();
   errors.messages.clear();
@@ -165,7 +203,7 @@ std::vector<geom::TriangleMesh> import_meshes(const std::filesystem::path& file,
     throw IoError(file, degenerate > 0 ? "no triangles (all " + std::to_string(degenerate) + " are degenerate)"
                                        : std::string("has no triangles"));
   if (degenerate > 0 && options.warning)
-    options.warning(std::to_string(degenerate) + " degenerate (zero-area) triangles skipped");
+    options.warning(degenerate_warning(degenerate));
   // An STL's normals are its facets' (every corner of a facet has the facet's normal):
   // they would keep every triangle apart. Smooth normals with creases are computed instead.
   const std::string ext = lower_extension(file);
@@ -175,12 +213,7 @@ std::vector<geom::TriangleMesh> import_meshes(const std::filesystem::path& file,
     if (ext == ".stl") m.normals.clear();
     if (!usable_normals(m)) m.normals.clear();
     geom::weld_vertices(m);
-    if (m.normals.empty()) geom::smooth_normals(m, options.crease);
-    // What the scene keeps: no spare capacity (a 10M-triangle mesh would keep 80 MB).
-    m.positions.shrink_to_fit();
-    m.normals.shrink_to_fit();
-    m.indices.shrink_to_fit();
-    if (auto e = geom::validate(m); !e.empty()) throw IoError(file, e);
+    finish_mesh(file, m, options.crease);
   }
   if (options.progress) options.progress(1.0);
   return meshes;

@@ -57,5 +57,23 @@ TEST(SmoothNormals, DegenerateFacesDoNotPoisonTheirNeighbours) {
   EXPECT_NEAR(m.normals[m.indices[0]].z, 1.0f, 1e-6f);
 }
 
+TEST(SmoothNormals, TrianglesKeepTheirCornersAndUnusedVerticesGo) {
+  // The cube with three vertices no triangle uses, one before, one among and one after its
+  // corners: the vertices split at the creases and the renumbering must not move a corner.
+  TriangleMesh m = cube(false);
+  m.positions.insert(m.positions.begin(), glm::vec3(9, 9, 9));
+  for (std::uint32_t& i : m.indices) i += i >= 4 ? 2 : 1;
+  m.positions.insert(m.positions.begin() + 5, glm::vec3(8, 8, 8));
+  m.positions.emplace_back(7, 7, 7);
+  const TriangleMesh before = m;
+  smooth_normals(m, core::radians(40));
+  EXPECT_EQ(validate(m), "");
+  EXPECT_EQ(m.positions.size(), 24u);
+  ASSERT_EQ(m.indices.size(), before.indices.size());
+  for (std::size_t c = 0; c < m.indices.size(); ++c)
+    EXPECT_EQ(m.positions[m.indices[c]], before.positions[before.indices[c]]) << "corner " << c;
+  for (const glm::vec3& p : m.positions) EXPECT_LT(p.x, 1.0f);  // the unused ones are gone
+}
+
 }  // namespace
 }  // namespace cs::geom

@@ -95,7 +95,8 @@ TEST(SceneLoader, ReportsAMeshFilesProgressAndErrorsNamingTheFile) {
   r = wait(loader);
   EXPECT_FALSE(r.scene);
   // The reader's own words after the file's name (the loader adds the name where a message lacks it).
-  EXPECT_EQ(r.error.rfind(o.model + ": cannot import:", 0), 0u) << r.error;
+  EXPECT_EQ(r.error.rfind(o.model + ": is not an STL: 10 bytes", 0), 0u) << r.error;
+  EXPECT_EQ(r.error.find(o.model, 1), std::string::npos) << "the name once: " << r.error;
   o.model.clear();
   o.shading.spacing = -3;  // an option's error stays the option's, without a file in front
   ASSERT_TRUE(loader.start(o));

@@ -217,7 +217,9 @@ class GlRenderer::Prepared {
     textures_[1] = lut ? make_lut(s.shading.cycle.g, max_size) : make_texture(1, 1, none.data(), false);
     textures_[2] = lut ? make_lut(s.shading.hatch.g, max_size) : make_texture(1, 1, none.data(), false);
 
-    attachments_ = analysis_ ? kAttachments : kAnalysisAttachment;
+    // Only the attachments that are written: without AOVs that is the colour alone (each
+    // RGBA32F target of 1400x1100 is 25 MB of host memory on llvmpipe, cleared every frame).
+    attachments_ = analysis_ ? kAttachments : s.aovs.empty() ? 1 : kAnalysisAttachment;
     glCreateTextures(GL_TEXTURE_2D, attachments_, targets_);
     glCreateFramebuffers(1, &fbo_);
     GLenum draw_buffers[kAttachments];
