@@ -20,10 +20,9 @@ cs_set_warnings(mesh_curvature_benchmark)
 
 if(TARGET cs::ugrid)
   # Our streamlines next to VTK's vtkStreamTracer (docs/benchmarks.md).
-  add_executable(flow_vs_vtk_benchmark flow_vs_vtk_benchmark.cpp)
-  target_link_libraries(flow_vs_vtk_benchmark PRIVATE cs::flow benchmark::benchmark_main TBB::tbb
+  cs_bench_program(flow_vs_vtk_benchmark)
+  target_link_libraries(flow_vs_vtk_benchmark PRIVATE cs::flow TBB::tbb
     VTK::CommonCore VTK::CommonDataModel VTK::FiltersFlowPaths)
-  cs_set_warnings(flow_vs_vtk_benchmark)
 endif()
 
 if(TARGET cs::ugrid AND TARGET VTK::RenderingVolumeOpenGL2 AND TARGET VTK::IOImage)

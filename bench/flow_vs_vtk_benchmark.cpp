@@ -11,6 +11,8 @@
 //   build/bench/flow_vs_vtk_benchmark --benchmark_out=docs/bench/flow-vs-vtk-2core.json --benchmark_out_format=json
 #include <benchmark/benchmark.h>
 
+#include "bench_context.h"
+
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -245,3 +247,5 @@ BENCHMARK(BM_vtkStreamTracer_rk45)
     ->UseRealTime();
 
 }  // namespace
+
+int main(int argc, char** argv) { return cs::bench::run(argc, argv); }

@@ -47,4 +47,7 @@ BENCHMARK(BM_ViewerFrame)
 
 }  // namespace
 
-int main(int argc, char** argv) { return cs::bench::run(argc, argv); }
+int main(int argc, char** argv) {
+  benchmark::AddCustomContext("renderer", renderer().device() + " on the gl backend");
+  return cs::bench::run(argc, argv);
+}

@@ -22,6 +22,7 @@ cs_fuzz_target(preset_json_fuzz preset_json_fuzz.cpp 4000 cs::io)
 cs_fuzz_target(camera_json_fuzz camera_json_fuzz.cpp 4000 cs::io)
 cs_fuzz_target(npy_fuzz npy_fuzz.cpp 4000 cs::io)
 cs_fuzz_target(grid_fuzz grid_fuzz.cpp 6000 cs::io)
+cs_fuzz_target(stl_fuzz stl_fuzz.cpp 3000 cs::io)
 cs_fuzz_target(volume_fuzz volume_fuzz.cpp 3000 cs::io nifti::nifti)
 if(TARGET cs::cad)
   # Each input is read, tessellated and measured: fewer of them. A hang fails by timeout.

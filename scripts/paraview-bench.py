@@ -23,7 +23,9 @@ from cycleshade_paraview import *  # noqa: E402,F403
 import paraview.simple as pv  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-WIDTH, HEIGHT, WARMUP = 1400, 1100, 2  # as `cycleshade bench`
+# 1400x1100 as `cycleshade bench`; five untimed frames a row (with two, the first row of a
+# run came out 1.5x its repeat at the end: ParaView's first frames do more than later ones).
+WIDTH, HEIGHT, WARMUP = 1400, 1100, 5
 # (representation, preset, pattern anti-aliasing); ParaView's Surface takes neither.
 ROWS = [('Surface', None, None),
         ('Cycle Shading', 'phong', 0),
@@ -95,7 +97,8 @@ def main():
         if preset is not None:  # each row sets both, so that no row inherits the last one's
             display.CycleShadingPreset = preset
             display.CyclePatternAntiAliasing = aa
-        for _ in range(WARMUP):
+        for _ in range(WARMUP):  # turned as the timed frames are
+            camera.Azimuth(1.0)
             Render(view)
         window.WaitForCompletion()
         ms = []

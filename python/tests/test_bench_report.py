@@ -51,7 +51,7 @@ def test_an_old_record_says_what_it_does_not_carry(tmp_path):
         assert f"{field} not recorded" in r.stdout
     assert "renderer embree on the cpu backend" in r.stdout
     assert "median ms" not in r.stdout  # no column of nothing but "not recorded"
-    assert "| quad | cycle | lut | off | 2 | 25.00 | 40.0 | 1.25 |" in r.stdout  # x Phong from the file's rows
+    assert "| quad | cycle | lut | off | 2 | 25.00 | 40.0 | 1.25 | 31.5 MB |" in r.stdout  # x Phong from the file's rows
 
 
 def test_a_new_record_shows_where_it_ran_and_its_frame_times(tmp_path):
@@ -119,14 +119,15 @@ def test_google_benchmark_labels_memory_and_context(tmp_path):
         gbench_run("assimp_plain/iterations:1", 6800.0, label="plain ReadFile", triangles=9999392.0,
                    max_rss_MiB=1554.5),
         gbench_run("cycleshade_import/iterations:1", 14900.0, triangles=9999392.0, max_rss_MiB=700.0,
-                   mesh_bytes_per_triangle=24.04)]}))
+                   mesh_bytes_per_triangle=24.04, index_bytes_per_triangle=12.0)]}))
     r = bench_report(record)
     assert r.returncode == 0, r.stderr
     for text in ("machine vm, AMD EPYC, 2 CPUs, 2096 MHz", "renderer embree on the cpu backend", "commit abc1234",
                  "command `build/bench/mesh_load_benchmark --benchmark_filter=cycleshade`",
-                 "| benchmark | label | triangles | time | peak RSS | mesh B/triangle |",
-                 "| `assimp_plain/iterations:1` | plain ReadFile | 9,999,392 | 6.8 s | 1.63 GB |  |",
-                 "| `cycleshade_import/iterations:1` |  | 9,999,392 | 14.9 s | 734 MB | 24.0 |"):
+                 "| benchmark | label | triangles | time | peak RSS | mesh kept a triangle | index B/triangle |",
+                 # (the run settings Google Benchmark appends to a name are left out)
+                 "| `assimp_plain` | plain ReadFile | 9,999,392 | 6.8 s | 1.63 GB |  |  |",
+                 "| `cycleshade_import` |  | 9,999,392 | 14.9 s | 734 MB | 24.0 B | 12.0 |"):
         assert text in r.stdout, text
     unlabelled = tmp_path / "plain.json"
     unlabelled.write_text(json.dumps({"context": {}, "benchmarks": [gbench_run("BM_a", 2.0, triangles=10.0)]}))
@@ -200,3 +201,43 @@ def test_cycleshade_bench_records_what_the_script_reads(tmp_path):
     r = bench_report(record)
     assert r.returncode == 0, r.stderr
     assert "not recorded" not in r.stdout and "| median ms | min ms | max ms |" in r.stdout
+
+
+def test_flow_vs_vtk_ratios_at_equal_error(tmp_path):
+    def run(who, exp, setting, threads, ms, median, p95, short=0):
+        names = {"cycleshade": "tol_exp:%d/seg_cells:%d", "vtkStreamTracer": "err_exp:%d/max_step_half_cells:%d"}
+        return {"name": f"BM_{who}_rk45/{names[who] % (exp, setting)}/threads:{threads}/real_time",
+                "run_type": "iteration", "real_time": ms, "time_unit": "ms", "median_end_error": median,
+                "p95_end_error": p95, "short_lines": short, "compared_lines": 100 - short}
+    # Ours: 1e-4 median in 10 ms, 1e-6 in 100 ms; VTK: 1e-4 in 100 ms, 1e-6 in 1000 ms and a
+    # faster row that ends lines short (never on its front).
+    rows = [run("cycleshade", 4, 0, 1, 10.0, 1e-4, 1e-3), run("cycleshade", 8, 0, 1, 100.0, 1e-6, 1e-5),
+            run("vtkStreamTracer", 3, 1, 1, 100.0, 1e-4, 1e-3), run("vtkStreamTracer", 5, 1, 0, 1000.0, 1e-6, 1e-5),
+            run("vtkStreamTracer", 6, 1, 1, 1.0, 1e-7, 1e-6, short=3)]
+    record = tmp_path / "flow.json"
+    record.write_text(json.dumps({"context": {}, "benchmarks": rows}))
+    r = bench_report(record)
+    assert r.returncode == 0, r.stderr
+    assert "| median 1e-4 | 10.0x (10 / 100 ms) | neither reaches it |" in r.stdout
+    # A p95 of 1e-4 lies halfway in log(error) between 1e-3 and 1e-5 on both fronts: sqrt(10 * 100),
+    # sqrt(100 * 1000); 1e-5 is a measured row.
+    assert "| p95 1e-4 | 10.0x (32 / 316 ms) |" in r.stdout
+    assert "| p95 1e-5 | 10.0x (100 / 1,000 ms) |" in r.stdout
+    assert "| 1e-6 | 1,000 / 1.0e-06 / 1.0e-05 |" not in r.stdout  # the Sequential run is its own column
+    assert "| 1e-5 |  |  |  | 1,000 / 1.0e-06 / 1.0e-05 |" in r.stdout
+    assert "1 / 1.0e-07 / 1.0e-06 (3 short)" in r.stdout
+
+
+def test_volume_vs_vtk_has_our_phong_as_the_control_row(tmp_path):
+    runs = [gbench_run("vtk_gpu_mapper/dvr_phong/iterations:3/manual_time", 4000.0, label="vtkGPUVolumeRayCastMapper"),
+            gbench_run("vtk_gpu_mapper/dvr_phong_jittered/iterations:3/manual_time", 5000.0),
+            gbench_run("ours/dvr_phong/iterations:3/manual_time", 6000.0, label="llvmpipe"),
+            gbench_run("ours/dvr_cycle/iterations:3/manual_time", 9000.0, label="llvmpipe"),
+            gbench_run("ours/dvr_hatched/iterations:3/manual_time", 12000.0, label="llvmpipe")]
+    record = tmp_path / "volumes.json"
+    record.write_text(json.dumps({"context": {}, "benchmarks": runs}))
+    r = bench_report(record)
+    assert r.returncode == 0, r.stderr
+    assert "renderer llvmpipe on our gl backend" in r.stdout
+    assert "| dvr | 4 s | 5 s | 6 s | 9 s | 12 s | 1.20 | 1.50 | 2.00 |" in r.stdout
+    assert "| iso |  |  |  |  |  |  |  |  |" in r.stdout  # a case not run: empty, not made up
