@@ -110,6 +110,7 @@ cs_test(render_test unit
   render/curve_pass_test.cpp
   render/volume_render_test.cpp
   render/surface_analysis_test.cpp
+  render/transparent_background_test.cpp
   LIBS cs::render)
 
 if(CS_WITH_GL)
@@ -194,3 +195,8 @@ if(TARGET cycleshade-view)
   target_compile_definitions(viewer_test PRIVATE CS_VIEWER_EXE="$<TARGET_FILE:cycleshade-view>")
   add_dependencies(viewer_test cycleshade-view cycleshade)
 endif()
+
+# The README's commands, run as written (from a folder laid out as a checkout).
+add_test(NAME ReadmeCommands
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/readme_commands.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(ReadmeCommands PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 1200)

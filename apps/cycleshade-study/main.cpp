@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "study_window.h"
+#include "usage_error.h"
 
 int main(int argc, char** argv) {
   CLI::App app("cycleshade-study: find the flaw on the sphere (the user study of Weiskopf & Hauser 2005, Sec. 8)");
@@ -46,7 +47,7 @@ int main(int argc, char** argv) {
     if (code == 3) std::fprintf(stderr, "cycleshade-study: error: the script ended before the last trial\n");
     return code;
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return cs::app::report_parse_error(app, e, "cycleshade-study");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "cycleshade-study: error: %s\n", e.what());
     return 1;

@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "cli_options.h"
+#include "usage_error.h"
 #include "viewer.h"
 
 int main(int argc, char** argv) {
@@ -17,7 +18,7 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
     cs::view::run_viewer(o);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return cs::app::report_parse_error(app, e, "cycleshade-view");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "cycleshade-view: error: %s\n", e.what());
     return 1;

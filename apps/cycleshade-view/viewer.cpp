@@ -525,6 +525,11 @@ void panels(GLFWwindow* window, render::Renderer& r, Viewer& v, int width, int h
   // The spacing first: the one parameter the user must steer (ctrl+wheel over the view).
   ImGui::SetNextItemWidth(-70);
   changed |= angle_slider("spacing", v.shading.spacing, p.cycle.g.spacing, 1.0f, 90.0f);
+  for (const std::string& w : core::shading_warnings(p)) {  // stripes that fill the surface: say why it went flat
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.75f, 0.3f, 1.0f));
+    ImGui::TextWrapped("%s", w.c_str());
+    ImGui::PopStyleColor();
+  }
   std::string preset = v.shading.preset_is_file() ? std::string() : v.shading.preset;
   if (combo("preset", preset, core::preset_names(), v.shading.preset.c_str())) {
     // Another built-in preset under the same overrides (spacing, width, ...), as --preset does.
@@ -609,7 +614,8 @@ void panels(GLFWwindow* window, render::Renderer& r, Viewer& v, int width, int h
   if (changed) v.dirty = true, v.error.clear();
 
   if (v.show_help) {
-    ImGui::SetNextWindowPos(ImVec2(static_cast<float>(width) - 340, 8), ImGuiCond_Always);
+    // Its top-right corner at the window's (pivot 1, 0): the auto-sized box never runs off the right edge.
+    ImGui::SetNextWindowPos(ImVec2(static_cast<float>(width) - 8, 8), ImGuiCond_Always, ImVec2(1, 0));
     ImGui::Begin("Help", &v.show_help, ImGuiWindowFlags_AlwaysAutoResize);
     ImGui::Text("left drag          orbit\nshift+left, middle pan\nctrl+left drag     move the light\n"
                 "wheel              zoom\nctrl+wheel         spacing\n"

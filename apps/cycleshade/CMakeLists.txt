@@ -2,7 +2,8 @@
 # option table registered with CLI11, and a Reporter that writes to the terminal.
 add_library(cs_cli STATIC
   cli_options.cpp
-  terminal_reporter.cpp)
+  terminal_reporter.cpp
+  usage_error.cpp)
 add_library(cs::cli ALIAS cs_cli)
 target_include_directories(cs_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cs_cli PUBLIC cs::scene CLI11::CLI11)

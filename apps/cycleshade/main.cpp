@@ -11,6 +11,7 @@
 #include "plot_command.h"
 #include "render_command.h"
 #include "streamlines_command.h"
+#include "usage_error.h"
 #include "study_analyze_command.h"
 
 int main(int argc, char** argv) {
@@ -25,13 +26,8 @@ int main(int argc, char** argv) {
   cs::app::add_paraview_preset_command(app);
   try {
     app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "cycleshade: error: %s\n", e.what());
-    return 2;
+    return cs::app::report_parse_error(app, e, "cycleshade");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "cycleshade: error: %s\n", e.what());
     return 1;

@@ -14,6 +14,7 @@
 #include <cs/io/preset_json.h>
 #include <cs/render/line_overlay.h>
 #include <cs/render/renderer.h>
+#include <cs/render/transparent_background.h>
 
 #include <cs/scene/scene_request.h>
 #include <cs/scene/values.h>
@@ -60,28 +61,34 @@ void run_render(const RenderOptions& r) {
   TerminalReporter reporter("cycleshade", o.verbose);
   geom::Scene scene = scene::load_scene(o, reporter);
   render::RenderSettings settings = scene::render_settings(o, scene);
+  for (const std::string& w : core::shading_warnings(settings.shading)) reporter.message(scene::Level::Warning, w);
   settings.progress = scene::progress_of(reporter, "rendering");
   std::string note;
   auto renderer = render::make_renderer(r.backend, &note);
   if (!note.empty()) std::fprintf(stderr, "cycleshade: note: %s\n", note.c_str());
   const auto start = std::chrono::steady_clock::now();
-  render::Frame frame = render::render_with_lines(*renderer, scene, settings, scene::line_style(scene));
+  render::Frame frame = scene::background(o).transparent
+                            ? render::render_transparent(*renderer, scene, settings, scene::line_style(scene))
+                            : render::render_with_lines(*renderer, scene, settings, scene::line_style(scene));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (o.verbose)
+  if (o.verbose) {
     std::fprintf(stderr, "%s (%s): %dx%d, %d spp, %.3f s\n", renderer->backend().c_str(),
                  renderer->device().c_str(), frame.width, frame.height, settings.spp, seconds);
+    std::fprintf(stderr, "camera: %s\n", scene::camera_arguments(settings.camera).c_str());
+  }
 
   if (renderer->backend() == "gl" && scene.exact_normals && settings.analysis.kind == core::AnalysisKind::Curvature)
     reporter.message(scene::Level::Note, "the gl backend interpolates a CAD part's curvature between the B-rep's "
                                          "values at the vertices; --backend cpu evaluates it at every pixel");
   if (frame.analysis_range)
     reporter.message(scene::Level::Note, scene::range_note(settings.analysis, *frame.analysis_range));
-  if (o.analysis.legend &&
-      !report::draw_analysis_legend(frame.width, frame.height, frame.rgb, settings.analysis, frame.analysis_range))
+  if (o.analysis.legend && !report::draw_analysis_legend(frame.width, frame.height, frame.rgb, settings.analysis,
+                                                         frame.analysis_range, &frame.alpha))
     reporter.message(scene::Level::Warning, "--legend: no legend drawn (the image is under " +
                                                 std::to_string(report::kLegendMinWidth) + "x" +
                                                 std::to_string(report::kLegendMinHeight) + ")");
-  io::write_png(output, frame.width, frame.height, frame.rgb);
+  if (!frame.alpha.empty()) io::write_png_rgba(output, frame.width, frame.height, frame.rgb, frame.alpha);
+  else io::write_png(output, frame.width, frame.height, frame.rgb);
   std::cout << output.string() << "\n";
   if (!r.aov_out.empty()) {
     const fs::path aov(r.aov_out);

@@ -63,9 +63,22 @@ void bind_frame(py::module_& m) {
             return d;
           },
           "dict: every AOV channel by name")
+      .def_property_readonly(
+          "alpha",
+          [](const render::Frame& f) -> py::object {
+            if (f.alpha.empty()) return py::none();
+            py::array_t<float> out({f.height, f.width});
+            std::copy(f.alpha.begin(), f.alpha.end(), out.mutable_data());
+            return out;
+          },
+          "(H, W) float32: each pixel's coverage where background='transparent', else None")
       .def(
-          "save", [](const render::Frame& f, const std::filesystem::path& path) { io::write_png(path, f.width, f.height, f.rgb); },
-          py::arg("path"), "Writes the image as an 8-bit RGB PNG (atomically)")
+          "save",
+          [](const render::Frame& f, const std::filesystem::path& path) {
+            if (f.alpha.empty()) io::write_png(path, f.width, f.height, f.rgb);
+            else io::write_png_rgba(path, f.width, f.height, f.rgb, f.alpha);
+          },
+          py::arg("path"), "Writes the image as an 8-bit PNG (atomically): RGB, or RGBA over a transparent background")
       .def("_repr_png_",
            [](const render::Frame& f) {
              const std::vector<unsigned char> png = io::encode_png(f.width, f.height, f.rgb);

@@ -7,6 +7,7 @@
 
 #include <cs/io/preset_json.h>
 #include <cs/render/line_overlay.h>
+#include <cs/render/transparent_background.h>
 #include <cs/render/renderer.h>
 #include <cs/report/analysis_legend.h>
 #include <cs/scene/values.h>
@@ -101,9 +102,11 @@ class Renderer {
         renderer_->keep_uploaded(drawn.get());
         kept_ = drawn;
       }
-      frame = render::render_with_lines(*renderer_, *drawn, settings, scene::line_style(*drawn));
-      if (request.analysis.legend &&
-          !report::draw_analysis_legend(frame.width, frame.height, frame.rgb, settings.analysis, frame.analysis_range))
+      frame = scene::background(request).transparent
+                  ? render::render_transparent(*renderer_, *drawn, settings, scene::line_style(*drawn))
+                  : render::render_with_lines(*renderer_, *drawn, settings, scene::line_style(*drawn));
+      if (request.analysis.legend && !report::draw_analysis_legend(frame.width, frame.height, frame.rgb,
+                                                                   settings.analysis, frame.analysis_range, &frame.alpha))
         reporter.message(scene::Level::Warning, "legend=: no legend drawn (the image is too small)");
     });
     return frame;

@@ -28,6 +28,19 @@ def test_the_image_equals_the_clis_byte_for_byte(out, backend):
     assert frame.image.std() > 10, "a picture, not a flat colour"
 
 
+def test_a_transparent_background_and_views_as_the_cli_makes_them(out):
+    cli_png, py_png = out / "cli.png", out / "python.png"
+    cycleshade("render", "--scene", "sphere", "--size", "40x30", "--spp", "4", "--background", "transparent",
+               "--view", "top", "--zoom", "1.5", "--backend", "cpu", "-o", cli_png)
+    frame = cs.render(scene="sphere", size=(40, 30), spp=4, background="transparent", view="top", zoom=1.5,
+                      backend="cpu")
+    frame.save(py_png)
+    assert py_png.read_bytes() == cli_png.read_bytes()  # an RGBA PNG, the same bytes
+    assert frame.alpha.shape == (30, 40) and frame.alpha.dtype == np.float32
+    assert frame.alpha[0, 0] == 0 and frame.alpha[15, 20] == 1
+    assert cs.render(scene="sphere", size=(8, 6), backend="cpu").alpha is None
+
+
 def test_keywords_are_the_command_lines_flags(out):
     cli = ["--scene", "sphere", "--size", "80x60", "--aa", "off", "--hspacing", "12", "--mode", "hatched",
            "--eye", "0.5,-3,1", "--target", "0,0,0.1", "--light", "1,1,0.5", "--spacing", "7.5", "--silhouettes"]

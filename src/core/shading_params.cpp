@@ -1,6 +1,7 @@
 #include "cs/core/shading_params.h"
 
 #include "cs/core/mapping_table.h"
+#include "cs/core/presets.h"
 
 #include <cmath>
 #include <sstream>
@@ -70,7 +71,17 @@ void apply_mode(ShadingParams& p, Mode m) {
       break;
     case Mode::Cycle: p.pattern = Pattern::Cycle; break;
     case Mode::Hatched: p.pattern = Pattern::Hatched; break;
-    case Mode::Zebra: p.pattern = Pattern::Zebra; break;
+    case Mode::Zebra: {
+      // Zebra means the classic look, whatever the preset: the zebra preset's black and white
+      // tubes of equal width without a base (issue 23: the default preset's faint stripes
+      // over another argument looked like cycle shading). The tubes' direction stays.
+      const ShadingParams zebra = *preset("zebra");
+      p.pattern = Pattern::Zebra;
+      p.base = zebra.base;
+      p.cycle = zebra.cycle;
+      p.highlights = zebra.highlights;
+      break;
+    }
     case Mode::Isophotes: p.pattern = Pattern::Isophotes; break;
     case Mode::HighlightLines: p.pattern = Pattern::HighlightLines; break;
   }
@@ -150,6 +161,40 @@ ShadingParams tinted(const ShadingParams& p, const Rgb& tint) {
   t.phong.colour *= tint;
   t.cool_warm.object *= tint;
   return t;
+}
+
+namespace {
+
+// The spacing at or below which neighbouring stripes of this profile leave no gap.
+bool stripes_leave_no_gap(const MappingFunction& g) {
+  const double w = g.profile.width, d = g.spacing;
+  switch (g.profile.kind) {
+    case ProfileKind::Box:
+    case ProfileKind::Gauss: return d <= 2 * w;  // gauss: the dips 3% below the peaks, or less
+    case ProfileKind::Hat: return d < 2 * w;     // touching hats are a full triangle wave
+    case ProfileKind::Ramp: return d < w;
+  }
+  return false;
+}
+
+std::string no_gap_warning(const char* which, const MappingFunction& g) {
+  std::ostringstream s;
+  s << which << ": a spacing of " << degrees(g.spacing) << " degrees leaves no gap between " << to_string(g.profile.kind)
+    << " stripes " << degrees(g.profile.width) << " degrees wide, so they fill the surface with one tone (give a "
+    << (g.profile.kind == ProfileKind::Ramp ? "spacing above the width" : "spacing above twice the width")
+    << ", or a narrower width)";
+  return s.str();
+}
+
+}  // namespace
+
+std::vector<std::string> shading_warnings(const ShadingParams& p) {
+  std::vector<std::string> out;
+  if (p.pattern == Pattern::None) return out;
+  if (p.cycle.strength > 0 && stripes_leave_no_gap(p.cycle.g)) out.push_back(no_gap_warning("stripes", p.cycle.g));
+  if (p.pattern == Pattern::Hatched && p.hatch.strength > 0 && stripes_leave_no_gap(p.hatch.g))
+    out.push_back(no_gap_warning("hatching", p.hatch.g));
+  return out;
 }
 
 }  // namespace cs::core

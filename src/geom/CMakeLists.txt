@@ -8,6 +8,7 @@ add_library(cs_geom
   triangle_mesh.cpp
   vertex_welder.cpp
   builtin_scenes.cpp
+  standard_view.cpp
   benchmark_scenes.cpp
   smooth_normals.cpp
   polyline_tangents.cpp

@@ -22,6 +22,7 @@ add_library(cs_render
   analysis_map.cpp
   frame.cpp
   line_overlay.cpp
+  transparent_background.cpp
   mapping_plot.cpp
   render_settings.cpp
   renderer_registry.cpp

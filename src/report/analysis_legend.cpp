@@ -41,9 +41,14 @@ constexpr int kMargin = 10, kPad = 8, kBar = 14;
 }  // namespace
 
 bool draw_analysis_legend(int width, int height, std::vector<float>& rgb, const core::AnalysisParams& p,
-                          const std::optional<std::pair<double, double>>& range) {
+                          const std::optional<std::pair<double, double>>& range, std::vector<float>* alpha) {
   if (width < kLegendMinWidth || height < kLegendMinHeight || p.kind == core::AnalysisKind::None) return false;
   Canvas c(width, height, rgb);
+  const auto opaque = [&](int x0, int y0, int x1, int y1) {  // the panel, inclusive, clipped to the image
+    if (!alpha || alpha->size() != static_cast<std::size_t>(width) * height) return;
+    for (int y = std::max(y0, 0); y <= std::min(y1, height - 1); ++y)
+      for (int x = std::max(x0, 0); x <= std::min(x1, width - 1); ++x) (*alpha)[static_cast<std::size_t>(y) * width + x] = 1;
+  };
   const int line = Canvas::text_height() + 4;
   if (p.kind == core::AnalysisKind::Draft) {
     const std::pair<core::DraftClass, std::string> rows[] = {
@@ -58,6 +63,7 @@ bool draw_analysis_legend(int width, int height, std::vector<float>& rgb, const 
     const int x1 = width - kMargin, x0 = x1 - text_w - 2 * kPad, y0 = kMargin;
     const int y1 = y0 + 2 * kPad + line * 5;
     c.rect(x0, y0, x1, y1, kPanel, 0.75f);
+    opaque(x0, y0, x1, y1);
     c.text(x0 + kPad, y0 + kPad, heading, kText);
     int y = y0 + kPad + line;
     for (const auto& [cls, label] : rows) {
@@ -79,6 +85,7 @@ bool draw_analysis_legend(int width, int height, std::vector<float>& rgb, const 
   const int x1 = width - kMargin, x0 = x1 - panel_w, y0 = kMargin;
   const int bar_x0 = x0 + kPad, bar_y0 = y0 + kPad + 2 * line;
   c.rect(x0, y0, x1, bar_y0 + bar_h + kPad, kPanel, 0.75f);
+  opaque(x0, y0, x1, bar_y0 + bar_h + kPad);
   c.text(x0 + kPad, y0 + kPad, name, kText);
   c.text(x0 + kPad, y0 + kPad + line, units, kText);
   for (int j = 0; j < bar_h; ++j) {

@@ -27,7 +27,7 @@ std::vector<std::vector<core::Rgb>> CurveRequest::colours(const std::vector<flow
   const auto map = core::ColourMap::named(colour_map);
   if (!map) throw std::invalid_argument("--colour-map: expected " + join(core::ColourMap::names()) + ", got '" + colour_map + "'");
   std::vector<std::vector<double>> values;
-  double lo = INFINITY, hi = -INFINITY;
+  std::vector<double> all;
   for (const flow::FieldLine& l : lines) {
     auto& v = values.emplace_back();
     for (std::size_t i = 0; i < l.points.size(); ++i) {
@@ -40,18 +40,28 @@ std::vector<std::vector<core::Rgb>> CurveRequest::colours(const std::vector<flow
         x = u ? glm::length(*u) : (v.empty() ? 0.0 : v.back());
       }
       v.push_back(x);
-      lo = std::min(lo, x);
-      hi = std::max(hi, x);
+      if (std::isfinite(x)) all.push_back(x);
     }
   }
-  if (!std::isfinite(lo)) return {};  // no points: nothing to colour
+  if (all.empty()) return {};  // no points: nothing to colour
+  // The 2nd to the 98th percentile of the points' values: lines that stall near a wall or
+  // at a stagnation point would otherwise pull the range down to nothing (a 6e-11 start
+  // on the motorbike), and one fast point up.
+  const auto percentile = [&](double q) {
+    const auto k = static_cast<std::ptrdiff_t>(std::lround(q * static_cast<double>(all.size() - 1)));
+    std::nth_element(all.begin(), all.begin() + k, all.end());
+    return all[static_cast<std::size_t>(k)];
+  };
+  double lo = percentile(0.02), hi = percentile(0.98);
+  std::string where = " (the 2nd percentile of its points, the map's start) to " + format_number(hi) +
+                      " (the 98th, its end; --colour-range sets them)";
   if (!colour_range.empty()) {
     std::tie(lo, hi) = parse_pair("--colour-range", colour_range);
     if (!(hi > lo)) throw std::invalid_argument("--colour-range: expected lo,hi with lo < hi, got '" + colour_range + "'");
+    where = " (map's start) to " + format_number(hi) + " (end)";
   }
   if (!(hi > lo)) hi = lo + 1;  // a constant: the lowest colour
-  reporter.message(Level::Note, colour_map + " " + colour_by + " from " + format_number(lo) + " (map's start) to " +
-                                    format_number(hi) + " (end; --colour-range sets them)");
+  reporter.message(Level::Note, colour_map + " " + colour_by + " from " + format_number(lo) + where);
   std::vector<std::vector<core::Rgb>> out;
   for (const auto& v : values) {
     auto& c = out.emplace_back();

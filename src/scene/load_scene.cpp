@@ -10,6 +10,7 @@
 #include <cs/geom/builtin_scenes.h>
 #include <cs/geom/iso_surface.h>
 #include <cs/geom/scalar_volume.h>
+#include <cs/geom/standard_view.h>
 #include <cs/io/camera_json.h>
 #include <cs/io/grid_data.h>
 #include <cs/io/io_error.h>
@@ -237,16 +238,34 @@ render::RenderSettings render_settings(const SceneRequest& o, const geom::Scene&
   std::tie(s.width, s.height) = parse_size("--size", o.size);
   s.spp = o.spp;
   s.camera = scene.camera;
+  if (!o.view.empty()) {
+    if (!o.eye.empty() || !o.camera_file.empty())
+      throw std::invalid_argument(std::string("--view and ") + (o.eye.empty() ? "--camera" : "--eye") +
+                                  " exclude each other");
+    const auto view = geom::standard_view_from_string(o.view);
+    if (!view)
+      throw std::invalid_argument("--view: unknown view '" + o.view + "' (" + geom::standard_view_names() + ")");
+    s.camera = geom::standard_view_camera(scene.bounds(), scene.camera.up, *view);
+  }
   if (!o.camera_file.empty()) s.camera = io::read_camera_file(o.camera_file);
   if (!o.eye.empty()) s.camera.eye = parse_vec3("--eye", o.eye);
   if (!o.target.empty()) s.camera.target = parse_vec3("--target", o.target);
-  if (!o.up.empty()) s.camera.up = parse_vec3("--up", o.up);
+  // With --view, --up was the model's up axis the view was taken about (load_scene).
+  if (!o.up.empty() && o.view.empty()) s.camera.up = parse_vec3("--up", o.up);
   if (o.fov && o.ortho) throw std::invalid_argument("--fov and --ortho exclude each other");
   if (o.fov) s.camera.fov_y = core::radians(*o.fov);
   if (o.ortho) {
     s.camera.projection = geom::Projection::Orthographic;
     s.camera.view_height = *o.ortho;
   }
+  if (o.zoom) {
+    if (!(std::isfinite(*o.zoom) && *o.zoom >= 1e-3 && *o.zoom <= 1e3))
+      throw std::invalid_argument("--zoom: must be between 0.001 and 1000 (2: the model twice as large), got " +
+                                  format_number(*o.zoom));
+    s.camera.eye = s.camera.target + (s.camera.eye - s.camera.target) / *o.zoom;
+    s.camera.view_height /= *o.zoom;
+  }
+  if (!o.background.empty()) s.background = background(o).colour;
   if (!o.light.empty()) s.light.direction = parse_vec3("--light", o.light);
   s.light.world_space = o.world_light;
   if (!o.lock_eye.empty()) {
@@ -277,6 +296,48 @@ render::RenderSettings render_settings(const SceneRequest& o, const geom::Scene&
   if (!o.aov_list.empty()) s.aovs = parse_aovs(o.aov_list);
   if (auto e = render::validate(s); !e.empty()) throw std::invalid_argument(e);
   return s;
+}
+
+Background background(const SceneRequest& o) {
+  Background b;
+  const std::string& v = o.background;
+  const auto bad = [&] {
+    return std::invalid_argument("--background: expected r,g,b (each 0 to 1), #rrggbb, white, black or transparent, "
+                                 "got '" + v + "'");
+  };
+  if (v.empty()) return b;
+  if (v == "transparent") return {core::Rgb{0, 0, 0}, true};
+  if (v == "white") return {core::Rgb{1, 1, 1}, false};
+  if (v == "black") return {core::Rgb{0, 0, 0}, false};
+  if (v.size() == 7 && v[0] == '#') {
+    double c[3];
+    for (int k = 0; k < 3; ++k) {
+      const std::string hex = v.substr(1 + 2 * k, 2);
+      if (hex.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos) throw bad();
+      c[k] = std::stoi(hex, nullptr, 16) / 255.0;
+    }
+    return {core::Rgb{c[0], c[1], c[2]}, false};
+  }
+  core::Vec3 c;
+  try {
+    c = parse_vec3("--background", v);
+  } catch (const std::invalid_argument&) {
+    throw bad();
+  }
+  for (int k = 0; k < 3; ++k)
+    if (!(c[k] >= 0 && c[k] <= 1)) throw bad();
+  return {core::Rgb{c.x, c.y, c.z}, false};
+}
+
+// Exact numbers (the shortest text that reads back as the same double), so that the options
+// give the same image, not a nearly equal one.
+std::string camera_arguments(const geom::Camera& c) {
+  const auto vec = [](const core::Vec3& v) {
+    return exact_number(v.x) + "," + exact_number(v.y) + "," + exact_number(v.z);
+  };
+  std::string text = "--eye " + vec(c.eye) + " --target " + vec(c.target) + " --up " + vec(c.up);
+  if (c.projection == geom::Projection::Orthographic) return text + " --ortho " + exact_number(c.view_height);
+  return text + " --fov " + exact_number(core::degrees(c.fov_y));
 }
 
 // Edges lie on the faces; the tessellation may put a face up to two deflections in front.

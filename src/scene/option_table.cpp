@@ -68,6 +68,10 @@ std::vector<Option> make_table() {
        "Add a volume (a file as for MODEL) to the scene, drawn by --volume-mode with the surfaces and lines",
        CS_FIELD(volume_file)},
       {"--size", G::Render, "Image size WIDTHxHEIGHT in pixels", CS_FIELD(size), F::Size},
+      {"--background", G::Render,
+       "Background: r,g,b (each 0 to 1), #rrggbb, white, black, or transparent (a PNG with alpha; twice the "
+       "render time); default dark grey",
+       CS_FIELD(background)},
       {"--camera", G::Camera,
        "Camera from a JSON file (as cycleshade-view saves it); --eye, --target, --up, --fov, --ortho override parts "
        "of it",
@@ -75,6 +79,11 @@ std::vector<Option> make_table() {
       {"--eye", G::Camera, "Camera position x,y,z (world units; default frames the scene)", CS_FIELD(eye), F::Vec3},
       {"--target", G::Camera, "Point looked at x,y,z (world units)", CS_FIELD(target), F::Vec3},
       {"--up", G::Camera, "Camera up vector x,y,z", CS_FIELD(up), F::Vec3},
+      {"--view", G::Camera,
+       "A standard view of the model instead of the first one: front, top, side or iso (relative to the model's up "
+       "axis; not with --eye or --camera)",
+       CS_FIELD(view)},
+      {"--zoom", G::Camera, "Bring the view this much nearer (2: the model twice as large, 0.5: half)", CS_FIELD(zoom)},
       {"--fov", G::Camera, "Perspective: vertical field of view, degrees", CS_FIELD(fov)},
       {"--ortho", G::Camera, "Orthographic projection: view height in world units", CS_FIELD(ortho)},
       {"--light", G::Camera,

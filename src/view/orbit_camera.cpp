@@ -82,19 +82,11 @@ void OrbitCamera::frame(const geom::Bounds& b) {
 
 void OrbitCamera::look_from(StandardView v) {
   const auto [e1, e2] = horizon(up);
-  // Front: from cross(x, up) (-y for z up, +z for y up), side: from +x.
-  const core::Vec3 front = glm::normalize(glm::cross(core::Vec3{1, 0, 0}, up) + 1e-9 * e2);
-  const auto set_direction = [&](const core::Vec3& d) {
-    const core::Vec3 u = glm::normalize(d);
-    pitch = std::clamp(std::asin(std::clamp(glm::dot(u, up), -1.0, 1.0)), -kMaxPitch, kMaxPitch);
-    yaw = std::atan2(glm::dot(u, e2), glm::dot(u, e1));
-  };
-  switch (v) {
-    case StandardView::Front: set_direction(front); break;
-    case StandardView::Top: set_direction(up); break;
-    case StandardView::Side: set_direction(e1); break;
-    case StandardView::Iso: set_direction(front + e1 + up); break;
-  }
+  const core::Vec3 u = geom::standard_view_direction(v, up);
+  pitch = std::clamp(std::asin(std::clamp(glm::dot(u, up), -1.0, 1.0)), -kMaxPitch, kMaxPitch);
+  // Looking straight down, the yaw is the one of the front view (the model's back up on screen).
+  const core::Vec3 level = std::abs(glm::dot(u, up)) > 0.999 ? geom::standard_view_direction(StandardView::Front, up) : u;
+  yaw = std::atan2(glm::dot(level, e2), glm::dot(level, e1));
 }
 
 core::Vec3 drag_light(const core::Vec3& direction, double dx, double dy, int height) {

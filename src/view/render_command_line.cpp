@@ -25,7 +25,7 @@ std::string shell_quoted(const std::string& s) {
 scene::SceneRequest request_of(const scene::SceneRequest& shown, const ViewState& v) {
   scene::SceneRequest r = shown;
   const geom::Camera& c = v.camera;
-  r.camera_file.clear();  // the camera is given in full
+  r.camera_file.clear(), r.view.clear(), r.zoom.reset();  // the camera is given in full
   r.eye = vec3(c.eye), r.target = vec3(c.target), r.up = vec3(c.up);
   r.fov.reset(), r.ortho.reset();
   if (c.projection == geom::Projection::Orthographic) r.ortho = c.view_height;

@@ -51,6 +51,11 @@ bool SceneLoader::start(scene::SceneRequest options) {
     try {
       geom::Scene scene = load_(o, watcher);
       r.settings = scene::render_settings(o, scene);
+      // The window draws with the gl backend, which shades with the tessellation's normals.
+      if (o.exact_normals)
+        r.warnings.push_back("--exact-normals: the viewer draws with the tessellation's normals (gl); "
+                             "`cycleshade render --exact-normals` evaluates them at every pixel");
+      for (const std::string& w : core::shading_warnings(r.settings->shading)) r.warnings.push_back(w);
       r.scene = std::move(scene);
     } catch (const std::invalid_argument& e) {
       r.error = e.what();  // an option, named in the message

@@ -15,6 +15,38 @@ TEST(Presets, EveryNamedPresetIsValid) {
   EXPECT_FALSE(preset("fig8e"));
 }
 
+TEST(ShadingWarnings, StripesThatLeaveNoGapAreNamedAndNoPresetHasThem) {
+  for (const std::string& name : preset_names()) EXPECT_TRUE(shading_warnings(*preset(name)).empty()) << name;
+  ShadingParams p = *preset("zebra");  // box stripes 2.5 degrees either side of their centre
+  p.cycle.g.spacing = radians(5.0);    // twice the width: the boxes touch
+  ASSERT_EQ(shading_warnings(p).size(), 1u);
+  EXPECT_EQ(shading_warnings(p)[0], "stripes: a spacing of 5 degrees leaves no gap between box stripes 2.5 degrees "
+                                    "wide, so they fill the surface with one tone (give a spacing above twice the "
+                                    "width, or a narrower width)");
+  p.cycle.g.spacing = radians(5.01);
+  EXPECT_TRUE(shading_warnings(p).empty());
+  // Touching hats are a full triangle wave; overlapping ones are not.
+  p.cycle.g.profile.kind = ProfileKind::Hat;
+  p.cycle.g.spacing = radians(5.0);
+  EXPECT_TRUE(shading_warnings(p).empty());
+  p.cycle.g.spacing = radians(4.99);
+  EXPECT_EQ(shading_warnings(p).size(), 1u);
+  p.cycle.g.profile.kind = ProfileKind::Ramp;  // a ramp covers one width
+  EXPECT_TRUE(shading_warnings(p).empty());
+  p.cycle.g.spacing = radians(2.4);
+  ASSERT_EQ(shading_warnings(p).size(), 1u);
+  EXPECT_NE(shading_warnings(p)[0].find("spacing above the width"), std::string::npos);
+  // Hatching only where the pattern has it, and nothing for plain Phong.
+  ShadingParams h = *preset("hatched");
+  h.hatch.g.spacing = 2 * h.hatch.g.profile.width;
+  ASSERT_EQ(shading_warnings(h).size(), 1u);
+  EXPECT_EQ(shading_warnings(h)[0].rfind("hatching: ", 0), 0u);
+  h.pattern = Pattern::Cycle;
+  EXPECT_TRUE(shading_warnings(h).empty());
+  p.pattern = Pattern::None;
+  EXPECT_TRUE(shading_warnings(p).empty());
+}
+
 TEST(Presets, MatchThePapersFigures) {
   EXPECT_EQ(preset("fig8a")->base, Base::None);
   EXPECT_EQ(preset("fig8a")->cycle.g.colours.size(), 3u);

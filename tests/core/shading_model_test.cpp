@@ -234,7 +234,7 @@ TEST(ShadingModes, EachModeSetsItsPatternAndPlainIlluminationItsBase) {
                         {"coolwarm", Pattern::None, Base::CoolWarm, true},
                         {"cycle", Pattern::Cycle, start.base, start.highlights},
                         {"hatched", Pattern::Hatched, start.base, start.highlights},
-                        {"zebra", Pattern::Zebra, start.base, start.highlights},
+                        {"zebra", Pattern::Zebra, Base::None, preset("zebra")->highlights},
                         {"isophotes", Pattern::Isophotes, start.base, start.highlights},
                         {"highlight-lines", Pattern::HighlightLines, start.base, start.highlights}};
   for (const Case& c : cases) {
@@ -245,7 +245,12 @@ TEST(ShadingModes, EachModeSetsItsPatternAndPlainIlluminationItsBase) {
     EXPECT_EQ(p.pattern, c.pattern) << c.name;
     EXPECT_EQ(p.base, c.base) << c.name;
     EXPECT_EQ(p.highlights, c.highlights) << c.name;
-    EXPECT_EQ(p.cycle.g.spacing, start.cycle.g.spacing) << c.name << ": the rest stays";
+    if (c.name == "zebra") {  // zebra is the zebra preset's tubes, whatever the preset was
+      EXPECT_TRUE(p.cycle == preset("zebra")->cycle);
+      EXPECT_EQ(p.zebra.vertical, start.zebra.vertical) << "the tubes' direction stays";
+    } else {
+      EXPECT_EQ(p.cycle.g.spacing, start.cycle.g.spacing) << c.name << ": the rest stays";
+    }
   }
   EXPECT_FALSE(mode_from_string("Phong"));
   EXPECT_FALSE(mode_from_string(""));

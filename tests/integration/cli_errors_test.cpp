@@ -4,6 +4,10 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include <cs/io/image_writers.h>
 
 #include "integration/cli_run.h"
 #include "support/temp_dir.h"
@@ -63,6 +67,12 @@ TEST(CliErrors, BadValuesAreNamed) {
       {{"--fov", "0"}, "field of view"},
       {{"--fov", "nan"}, "field of view"},
       {{"--fov", "30", "--ortho", "2"}, "exclude each other"},
+      {{"--view", "under"}, "--view: unknown view 'under' (front, top, side, iso)"},
+      {{"--view", "top", "--eye", "1,2,3"}, "--view and --eye exclude each other"},
+      {{"--zoom", "0"}, "--zoom: must be between 0.001 and 1000"},
+      {{"--background", "pink"}, "--background: expected r,g,b (each 0 to 1), #rrggbb, white, black or transparent"},
+      {{"--background", "1,2,0"}, "--background: expected r,g,b (each 0 to 1)"},
+      {{"--background", "#12345g"}, "--background"},
       {{"--ortho", "-1"}, "view height"},
       {{"--spp", "0"}, "samples per pixel"},
       {{"--aov", "colour", "--aov-out", "x.npy"}, "unknown channel 'colour'"},
@@ -247,6 +257,77 @@ TEST(CliBackend, AutoNamesItsRendererWithVerbose) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // Either the GL renderer's name, or the CPU fallback with a note saying why.
   EXPECT_TRUE(r.err.find("gl (") != std::string::npos || r.err.find("note:") != std::string::npos) << r.err;
+}
+
+TEST(Cli, VerbosePrintsACameraThatReproducesTheImage) {
+  const fs::path dir = temp_dir();
+  const CliResult r = run_cycleshade({"render", "--backend", "cpu", "--scene", "torus", "--view", "top", "--zoom", "1.5",
+                                      "--size", "48x36", "-v", "-o", (dir / "a.png").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::size_t at = r.err.find("camera: ");
+  ASSERT_NE(at, std::string::npos) << r.err;
+  const std::string line = r.err.substr(at + 8, r.err.find('\n', at) - at - 8);
+  std::vector<std::string> again{"render", "--backend", "cpu", "--scene", "torus", "--size", "48x36", "-o",
+                                 (dir / "b.png").string()};
+  std::istringstream words(line);
+  for (std::string w; words >> w;) again.push_back(w);
+  ASSERT_EQ(again.size(), 9u + 8u) << line;  // --eye, --target, --up and --fov with their values
+  const CliResult b = run_cycleshade(again);
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  std::ifstream fa(dir / "a.png", std::ios::binary), fb(dir / "b.png", std::ios::binary);
+  const std::string pa((std::istreambuf_iterator<char>(fa)), {}), pb((std::istreambuf_iterator<char>(fb)), {});
+  ASSERT_FALSE(pa.empty());
+  EXPECT_TRUE(pa == pb) << line;  // exact numbers: the same camera, the same PNG bytes
+}
+
+TEST(Cli, StripesThatFillTheSurfaceAreWarnedAbout) {
+  const fs::path dir = temp_dir();
+  const CliResult r = run_cycleshade({"render", "--backend", "cpu", "--preset", "zebra", "--spacing", "5", "--size",
+                                      "32x24", "-o", (dir / "a.png").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: stripes: a spacing of 5 degrees leaves no gap between box stripes 2.5 degrees wide"),
+            std::string::npos)
+      << r.err;
+  const CliResult fine = run_cycleshade({"render", "--backend", "cpu", "--preset", "zebra", "--size", "32x24", "-o",
+                                         (dir / "b.png").string()});
+  ASSERT_EQ(fine.exit_code, 0) << fine.err;
+  EXPECT_EQ(fine.err.find("warning"), std::string::npos) << fine.err;
+}
+
+TEST(Cli, BackgroundsColouredAndTransparent) {
+  const fs::path dir = temp_dir();
+  const auto render = [&](const std::string& background, const std::string& name) {
+    const CliResult r = run_cycleshade({"render", "--backend", "cpu", "--scene", "sphere", "--size", "40x30", "--spp",
+                                        "4", "--background", background, "-o", (dir / name).string()});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return io::read_png_rgba(dir / name);
+  };
+  const io::RgbaImage white = render("#ffffff", "white.png"), grey = render("0.5,0.5,0.5", "grey.png");
+  const io::RgbaImage clear = render("transparent", "clear.png");
+  EXPECT_EQ(white.rgb[0], 1.0f);  // a corner is background
+  EXPECT_EQ(white.alpha[0], 1.0f);  // an opaque PNG reads with alpha 1
+  EXPECT_NEAR(grey.rgb[0], 0.5f, 0.5f / 255 + 1e-6f);  // half an 8-bit level (0.5 rounds to 128)
+  EXPECT_EQ(clear.alpha[0], 0.0f);
+  const std::size_t centre = 15 * 40 + 20;
+  EXPECT_EQ(clear.alpha[centre], 1.0f);
+  // Composited over white, the transparent picture is the one rendered over white (to 8 bits).
+  int partial = 0;
+  for (std::size_t i = 0; i < clear.alpha.size(); ++i) {
+    const float a = clear.alpha[i];
+    partial += a > 0 && a < 1;
+    for (int c = 0; c < 3; ++c)
+      ASSERT_NEAR(a * clear.rgb[3 * i + c] + (1 - a), white.rgb[3 * i + c], 2.5 / 255) << i;
+  }
+  EXPECT_GT(partial, 10);  // the rim's anti-aliased pixels keep their share
+}
+
+TEST(CliErrors, UnexpectedArgumentsAreNamedInTheOrderTyped) {
+  const CliResult r = run_cycleshade({"plot", "--backend", "cpu"});
+  EXPECT_EQ(r.exit_code, 2);  // a malformed command line (docs/cli.md)
+  EXPECT_EQ(r.err, "cycleshade: error: unexpected arguments: --backend cpu (--help lists the options)\n");
+  const CliResult help = run_cycleshade({"render", "--help"});
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.out.find("--background"), std::string::npos);
 }
 
 }  // namespace

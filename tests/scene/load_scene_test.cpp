@@ -6,9 +6,12 @@
 #include <cmath>
 #include <fstream>
 #include <mutex>
+#include <sstream>
 
 #include <glm/geometric.hpp>
 
+#include <cs/core/colour_map.h>
+#include <cs/flow/integrate.h>
 #include <cs/io/io_error.h>
 #include <cs/scene/scene_request.h>
 
@@ -116,6 +119,121 @@ TEST(LoadScene, ModelsAndFieldsAreFramedFromTheFrontRightAbove) {
   EXPECT_NEAR(glm::length(from - glm::normalize(core::Vec3(1.2, -1.6, 1.0))), 0, 1e-12);
   // The domain's bounding sphere fills 90% of the 40-degree view.
   EXPECT_NEAR(glm::length(c.eye - c.target), 0.9 * std::sqrt(3.0) * M_PI / std::tan(core::radians(20)), 1e-9);
+}
+
+TEST(CurveColours, TheAutomaticRangeIsThe2ndTo98thPercentile) {
+  // 1000 points with speeds 1..1000 on one line, and a line of three stalled points.
+  flow::FieldLine fast, stalled;
+  for (int i = 1; i <= 1000; ++i) {
+    fast.points.emplace_back(i, 0, 0);
+    fast.speeds.push_back(i);
+  }
+  for (int i = 0; i < 3; ++i) {
+    stalled.points.emplace_back(0, i, 0);
+    stalled.speeds.push_back(6.4e-11);
+  }
+  CurveRequest c;
+  c.colour_by = "speed";
+  Recorder recorder;
+  const auto colours = c.colours({fast, stalled}, nullptr, recorder);
+  ASSERT_EQ(recorder.notes.size(), 1u);
+  // 1003 values: the 2nd percentile is the 20th smallest (index round(0.02 * 1002) = 20:
+  // speed 18), the 98th the value at index 982 (speed 980).
+  EXPECT_EQ(recorder.notes[0].rfind("viridis speed from 18 (the 2nd percentile", 0), 0u) << recorder.notes[0];
+  EXPECT_NE(recorder.notes[0].find(" to 980 (the 98th"), std::string::npos) << recorder.notes[0];
+  const auto map = core::ColourMap::named("viridis");
+  EXPECT_EQ(colours[1][0], map->at(0.0));  // below the range: the map's start
+  EXPECT_EQ(colours[0][999], map->at(1.0));
+  EXPECT_EQ(colours[0][98], map->at((99.0 - 18) / (980 - 18)));
+  c.colour_range = "0,1000";  // given: the ends as given
+  Recorder given;
+  (void)c.colours({fast, stalled}, nullptr, given);
+  EXPECT_EQ(given.notes.at(0), "viridis speed from 0 (map's start) to 1000 (end)");
+}
+
+TEST(RenderSettings, StandardViewsAndZoomFrameTheModel) {
+  const fs::path dir = test::temp_dir();
+  std::ofstream(dir / "box.obj") << "v 0 0 0\nv 4 0 0\nv 0 2 0\nv 0 0 1\nf 1 2 3\nf 1 2 4\n";
+  SceneRequest r;
+  r.model = (dir / "box.obj").string();
+  r.up = "0,0,1";
+  const geom::Scene scene = load_scene(r);
+  const core::Vec3 centre = scene.bounds().centre();
+  const double framed = glm::length(scene.camera.eye - scene.camera.target);  // the first view's distance
+  const auto from = [](const geom::Camera& c) { return glm::normalize(c.eye - c.target); };
+  const auto near = [](const core::Vec3& a, const core::Vec3& b) { return glm::length(a - b) < 1e-9; };
+  r.view = "front";
+  geom::Camera c = render_settings(r, scene).camera;
+  EXPECT_TRUE(near(from(c), {0, -1, 0})) << from(c).x << "," << from(c).y << "," << from(c).z;
+  EXPECT_TRUE(near(c.target, centre));
+  EXPECT_NEAR(glm::length(c.eye - c.target), framed, 1e-9);  // framed as the first view is
+  EXPECT_EQ(c.up, core::Vec3(0, 0, 1));
+  r.view = "side";
+  EXPECT_TRUE(near(from(render_settings(r, scene).camera), {1, 0, 0}));
+  r.view = "top";
+  c = render_settings(r, scene).camera;
+  EXPECT_TRUE(near(from(c), {0, 0, 1}));
+  EXPECT_TRUE(near(c.up, {0, 1, 0}));  // the model's back up on the screen
+  r.view = "iso";
+  EXPECT_TRUE(near(from(render_settings(r, scene).camera), glm::normalize(core::Vec3{1, -1, 1})));
+  // A y-up model's front is +z.
+  r.up = "0,1,0";
+  r.view = "front";
+  EXPECT_TRUE(near(from(render_settings(r, load_scene(r)).camera), {0, 0, 1}));
+  r.up = "0,0,1";
+  // --zoom 2: half the distance, and half the orthographic view's height.
+  r.zoom = 2.0;
+  c = render_settings(r, scene).camera;
+  EXPECT_NEAR(glm::length(c.eye - c.target), framed / 2, 1e-9);
+  EXPECT_TRUE(near(from(c), {0, -1, 0}));
+  r.ortho = 3.0;
+  EXPECT_NEAR(render_settings(r, scene).camera.view_height, 1.5, 1e-12);
+  r.ortho.reset();
+  // What -v prints reproduces the camera.
+  const std::string printed = camera_arguments(c);
+  SceneRequest again;
+  again.model = r.model;
+  std::istringstream words(printed);
+  std::string flag, value;
+  while (words >> flag >> value) {
+    if (flag == "--eye") again.eye = value;
+    else if (flag == "--target") again.target = value;
+    else if (flag == "--up") again.up = value;
+    else if (flag == "--fov") again.fov = std::stod(value);
+    else ADD_FAILURE() << "unexpected " << flag << " in " << printed;
+  }
+  const geom::Camera back = render_settings(again, scene).camera;
+  EXPECT_EQ(back.eye, c.eye) << printed;  // exact numbers, the same doubles
+  EXPECT_EQ(back.target, c.target) << printed;
+  EXPECT_EQ(back.up, c.up) << printed;
+  EXPECT_NEAR(back.fov_y, c.fov_y, 1e-15);  // (through degrees and back)
+}
+
+TEST(RenderSettings, ViewAndZoomSayWhatIsAccepted) {
+  const fs::path dir = test::temp_dir();
+  std::ofstream(dir / "tri.obj") << "v 0 0 0\nv 1 0 0\nv 0 0 1\nf 1 2 3\n";
+  SceneRequest r;
+  r.model = (dir / "tri.obj").string();
+  const geom::Scene scene = load_scene(r);
+  const auto error = [&](const SceneRequest& q) {
+    try {
+      (void)render_settings(q, scene);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  r.view = "under";
+  EXPECT_EQ(error(r), "--view: unknown view 'under' (front, top, side, iso)");
+  r.view = "top";
+  r.eye = "1,2,3";
+  EXPECT_EQ(error(r), "--view and --eye exclude each other");
+  r.eye.clear();
+  for (double z : {0.0, -2.0, 1e4, std::nan("")}) {
+    r.zoom = z;
+    EXPECT_EQ(error(r).rfind("--zoom: must be between 0.001 and 1000 (2: the model twice as large), got ", 0), 0u)
+        << z << ": " << error(r);
+  }
 }
 
 TEST(LoadScene, ErrorsNameTheFileOrTheOption) {

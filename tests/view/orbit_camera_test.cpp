@@ -81,6 +81,7 @@ TEST(OrbitCamera, FramesBoundsAndLooksFromTheStandardViews) {
   expect_near(direction(), {1, 0, 0}, 1e-6);
   o.look_from(StandardView::Top);
   EXPECT_GT(direction().z, std::cos(core::radians(1.01)));  // within the pole's one degree
+  EXPECT_LT(direction().y, 0);  // leaning to the front, as --view top has the model's back up on screen
   o.look_from(StandardView::Iso);
   expect_near(direction(), glm::normalize(core::Vec3{1, -1, 1}), 1e-6);
   o.up = {0, 1, 0};

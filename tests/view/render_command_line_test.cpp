@@ -74,6 +74,13 @@ TEST(RenderCommandLine, CarriesTheViewExactly) {
   EXPECT_EQ(value("--light"), "0.5,0.7,1");  // the default, said, as short as reads back exactly
   EXPECT_EQ(value("--lock-eye"), "(none)");
   EXPECT_EQ(std::find(out.begin(), out.end(), "--world-light"), out.end());
+  // The viewer's camera in full replaces the standard view and zoom it was started with
+  // (--view beside --eye would be refused).
+  const std::vector<std::string> from_view =
+      render_arguments(shown({"--scene", "torus", "--view", "top", "--zoom", "2"}), v, "o.png");
+  EXPECT_EQ(std::find(from_view.begin(), from_view.end(), "--view"), from_view.end());
+  EXPECT_EQ(std::find(from_view.begin(), from_view.end(), "--zoom"), from_view.end());
+  EXPECT_NE(std::find(from_view.begin(), from_view.end(), "--eye"), from_view.end());
 }
 
 TEST(RenderCommandLine, CarriesLockedPatternsLightAndEdges) {

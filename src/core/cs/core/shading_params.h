@@ -3,6 +3,7 @@
 // on unchanged. Angles in radians. See docs/model.md for how the terms combine.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "cs/core/illumination.h"
 #include "cs/core/mapping_function.h"
@@ -90,7 +91,7 @@ struct ShadingParams {
 
 // The programs' --mode and the ParaView plugin's Mode, applied to a preset: a pattern over
 // the preset's base illumination, or plain illumination (Phong or cool/warm, no pattern,
-// with highlights).
+// with highlights); zebra is the zebra preset's tubes without a base, whatever the preset.
 enum class Mode { Phong, CoolWarm, Cycle, Hatched, Zebra, Isophotes, HighlightLines };
 // "phong" .. "zebra", "isophotes", "highlight-lines"
 [[nodiscard]] std::optional<Mode> mode_from_string(const std::string& s);
@@ -103,5 +104,11 @@ void apply_mode(ShadingParams& p, Mode m);
 // Empty if the parameters can be evaluated, else one line naming the first bad value.
 // Limits keep tables and sums bounded: spacing and widths in [0.01 deg, 180 deg].
 [[nodiscard]] std::string validate(const ShadingParams& p);
+
+// Valid parameters that will not show what the user wants, one line each (empty: none):
+// stripes whose spacing leaves no gap between neighbours for their profile (a box or gauss
+// at most twice its width apart, a hat less than twice, a ramp less than once), which fill
+// the surface with one tone.
+[[nodiscard]] std::vector<std::string> shading_warnings(const ShadingParams& p);
 
 }  // namespace cs::core

@@ -36,4 +36,14 @@ struct RgbImage {
 };
 [[nodiscard]] RgbImage read_png(const std::filesystem::path& file);
 
+// A PNG with an alpha channel: `rgb` as write_png stores it, `alpha` (width * height, 0..1)
+// the coverage; the colour is not multiplied by it (PNG's alpha is straight).
+void write_png_rgba(const std::filesystem::path& file, int width, int height, const std::vector<float>& rgb,
+                    const std::vector<float>& alpha);
+struct RgbaImage {
+  int width = 0, height = 0;
+  std::vector<float> rgb, alpha;
+};
+[[nodiscard]] RgbaImage read_png_rgba(const std::filesystem::path& file);
+
 }  // namespace cs::io

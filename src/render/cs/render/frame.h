@@ -14,6 +14,9 @@ struct Frame {
   std::vector<float> rgb;  // width * height * 3, linear values in [0, 1]
   std::vector<Aov> aovs;   // channel order as requested
   std::vector<float> aov_data;  // width * height * aovs.size(), channels interleaved
+  // Empty, or over a transparent background (render_transparent) each pixel's coverage,
+  // width * height, 0..1; rgb is then the colour of what covers it (not multiplied by it).
+  std::vector<float> alpha;
   // A curvature map's colour range (the ends of its colour bar), as given or chosen.
   std::optional<std::pair<double, double>> analysis_range;
 

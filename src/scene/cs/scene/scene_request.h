@@ -30,6 +30,9 @@ struct SceneRequest {
   std::string lock_eye, lock_target, lock_up;  // lock patterns: the camera they are shaded from
   bool lock_ortho = false;
   std::optional<double> fov, ortho;  // only when given, so a NaN reaches validation
+  std::string background;            // --background: empty (the renderer's dark grey), a colour, or "transparent"
+  std::string view;                  // --view: a standard view (geom::StandardView) instead of the first view
+  std::optional<double> zoom;        // --zoom: the view this much nearer (2: the model twice as large)
   bool world_light = false, flat = false, verbose = false, exact_normals = false;
   std::string edges = "none";
   CadRequest cad;
@@ -55,6 +58,17 @@ struct SceneRequest {
 [[nodiscard]] geom::Scene load_scene(const SceneRequest& request, Reporter& reporter = silent());
 // The render settings for `scene`; throws std::invalid_argument naming the option.
 [[nodiscard]] render::RenderSettings render_settings(const SceneRequest& request, const geom::Scene& scene);
+// --background: "r,g,b" (each 0..1), "#rrggbb", "white", "black" or "transparent" (the
+// colour is then black, and the image is made with render::render_transparent). Throws
+// std::invalid_argument naming the option and what it accepts.
+struct Background {
+  core::Rgb colour{0.16, 0.17, 0.2};  // RenderSettings' own
+  bool transparent = false;
+};
+[[nodiscard]] Background background(const SceneRequest& request);
+// The camera as the options that reproduce it exactly ("--eye X,Y,Z --target X,Y,Z --up
+// X,Y,Z --fov DEGREES", or --ortho HEIGHT), for `render -v`.
+[[nodiscard]] std::string camera_arguments(const geom::Camera& camera);
 // How CAD edges are drawn over the image.
 [[nodiscard]] render::LineStyle line_style(const geom::Scene& scene);
 // The file name a render of `request` is saved under by default, without extension: the

@@ -5,10 +5,11 @@
 // pan, the wheel to zoom.
 #include <cs/geom/camera.h>
 #include <cs/geom/ray.h>
+#include <cs/geom/standard_view.h>
 
 namespace cs::view {
 
-enum class StandardView { Front, Top, Side, Iso };
+using geom::StandardView;  // the views of `--view` too
 
 struct OrbitCamera {
   core::Vec3 target{0}, up{0, 0, 1};
@@ -29,7 +30,7 @@ struct OrbitCamera {
   void zoom(double steps);
   // The target at the centre of `b`, far enough that its bounding sphere fills the view.
   void frame(const geom::Bounds& b);
-  // Front (looking along -x cross up), top (down the up axis), side (from +x), iso.
+  // From geom::standard_view_direction (front, top, side, iso), the pitch within +-89 degrees.
   void look_from(StandardView v);
 };
 
