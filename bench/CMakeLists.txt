@@ -14,9 +14,7 @@ endfunction()
 cs_bench_program(core_benchmark)
 
 # The mesh curvature estimator's time and error on tori (docs/benchmarks.md).
-add_executable(mesh_curvature_benchmark mesh_curvature_benchmark.cpp)
-target_link_libraries(mesh_curvature_benchmark PRIVATE cs::geom benchmark::benchmark_main)
-cs_set_warnings(mesh_curvature_benchmark)
+cs_bench_program(mesh_curvature_benchmark)
 
 if(TARGET cs::ugrid)
   # Our streamlines next to VTK's vtkStreamTracer (docs/benchmarks.md).

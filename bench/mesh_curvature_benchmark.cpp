@@ -5,6 +5,8 @@
 //   mesh_curvature_benchmark --benchmark_out=docs/bench/mesh-curvature-2core.json
 #include <benchmark/benchmark.h>
 
+#include "bench_context.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -42,3 +44,5 @@ void BM_TorusJetFit(benchmark::State& state) {
 BENCHMARK(BM_TorusJetFit)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
+
+int main(int argc, char** argv) { return cs::bench::run(argc, argv); }

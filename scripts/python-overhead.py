@@ -48,10 +48,20 @@ def python(options, backend):
     return time.perf_counter() - start
 
 
+def commit():
+    """`git describe --always --dirty` of the checkout, or "unknown" (as cycleshade bench records)."""
+    try:
+        return subprocess.run(["git", "-C", os.path.dirname(os.path.abspath(__file__)), "describe", "--always",
+                               "--dirty"], capture_output=True, text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", help="write the record here")
     args = parser.parse_args()
+    started = time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())
     out = "/tmp/cycleshade-overhead.png"
     rows = []
     for backend in ["cpu", "gl"]:
@@ -68,7 +78,8 @@ def main():
                   f"Python call {row['python_call_s']:.3f} s = {row['python_over_cli_render']:.2f}x the CLI's render, "
                   f"{row['python_over_cli_wall']:.2f}x its wall time")
     record = {"machine": f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores",
-              "renderers": {b: cs.Renderer(b).device for b in ["cpu", "gl"]}, "runs": RUNS, "rows": rows}
+              "renderers": {b: cs.Renderer(b).device for b in ["cpu", "gl"]}, "runs": RUNS, "rows": rows,
+              "commit": commit(), "date": started}
     if args.json:
         with open(args.json, "w") as f:
             json.dump(record, f, indent=2)

@@ -16,6 +16,8 @@
 #include <iostream>
 #include <utility>
 
+#include <glm/geometric.hpp>
+
 #include <cs/core/mapping_function.h>
 #include <cs/core/presets.h>
 #include <cs/geom/camera.h>
@@ -43,6 +45,17 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 // The scene, what the panels edit, and the image last drawn.
+// The orbit of the first view. A --view is taken about the model's up axis (the top view's
+// camera has the model's back as its up, which would make that the orbit's axis).
+OrbitCamera orbit_of(const geom::Camera& first, const scene::SceneRequest& request, const geom::Scene& scene) {
+  OrbitCamera o = OrbitCamera::from(first);
+  if (const auto view = geom::standard_view_from_string(request.view)) {
+    o.up = request.up.empty() ? glm::normalize(scene.camera.up) : glm::normalize(scene::parse_vec3("--up", request.up));
+    o.look_from(*view);
+  }
+  return o;
+}
+
 struct Viewer {
   const ViewerOptions& options;
   scene::SceneRequest view;  // as given, MODEL replaced by what was opened since
@@ -85,7 +98,7 @@ struct Viewer {
     scene = scene::load_scene(view, reporter);
     lines = scene::line_style(scene);
     settings = scene::render_settings(view, scene);
-    camera = OrbitCamera::from(settings.camera);
+    camera = orbit_of(settings.camera, view, scene);
     lock = settings.pattern_camera;
     preset = shading.preset_params();
   }
@@ -126,7 +139,7 @@ void finish_loading(Viewer& v) {
   v.renderer->keep_uploaded(&v.scene);
   if (!same_model) {
     v.settings.camera = r->settings->camera;
-    v.camera = OrbitCamera::from(r->settings->camera);
+    v.camera = orbit_of(r->settings->camera, r->options, v.scene);
     v.lock.reset();
   }
   const std::string opened = "opened " + (r->options.model.empty() ? r->options.scene : r->options.model);

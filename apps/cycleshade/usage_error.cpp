@@ -9,15 +9,17 @@ namespace cs::app {
 
 namespace {
 
-// CLI11 names the arguments it did not expect last one first ("cpu --backend" for
-// "--backend cpu"): in the order they were typed.
-std::string unexpected(const std::string& message) {
-  const std::size_t colon = message.find(": ");
-  if (colon == std::string::npos) return message;
-  std::istringstream words(message.substr(colon + 2));
-  std::vector<std::string> args;
-  for (std::string w; words >> w;) args.push_back(w);
-  std::reverse(args.begin(), args.end());
+// CLI11's message names the arguments it did not expect last one first ("cpu --backend" for
+// "--backend cpu"); the parse keeps them in the order typed (a subcommand's with it).
+std::string unexpected(const CLI::App& app, const std::string& message) {
+  std::vector<std::string> args = app.remaining(true);
+  if (args.empty()) {  // not kept: undo the message's reversal, word by word
+    const std::size_t colon = message.find(": ");
+    if (colon == std::string::npos) return message;
+    std::istringstream words(message.substr(colon + 2));
+    for (std::string w; words >> w;) args.push_back(w);
+    std::reverse(args.begin(), args.end());
+  }
   std::string out = args.size() > 1 ? "unexpected arguments:" : "unexpected argument:";
   for (const std::string& a : args) out += " " + a;
   return out + " (--help lists the options)";
@@ -27,7 +29,7 @@ std::string unexpected(const std::string& message) {
 
 int report_parse_error(const CLI::App& app, const CLI::ParseError& e, const std::string& program) {
   if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);  // --help
-  const std::string message = dynamic_cast<const CLI::ExtrasError*>(&e) ? unexpected(e.what()) : e.what();
+  const std::string message = dynamic_cast<const CLI::ExtrasError*>(&e) ? unexpected(app, e.what()) : e.what();
   std::fprintf(stderr, "%s: error: %s\n", program.c_str(), message.c_str());
   return 2;
 }

@@ -218,11 +218,13 @@ def test_flow_vs_vtk_ratios_at_equal_error(tmp_path):
     record.write_text(json.dumps({"context": {}, "benchmarks": rows}))
     r = bench_report(record)
     assert r.returncode == 0, r.stderr
-    assert "| median 1e-4 | 10.0x (10 / 100 ms) | neither reaches it |" in r.stdout
+    assert "| median 1e-4 | 10.0x (10 / 100 ms) | not measured |" in r.stdout  # no 2-thread rows
     # A p95 of 1e-4 lies halfway in log(error) between 1e-3 and 1e-5 on both fronts: sqrt(10 * 100),
     # sqrt(100 * 1000); 1e-5 is a measured row.
     assert "| p95 1e-4 | 10.0x (32 / 316 ms) |" in r.stdout
     assert "| p95 1e-5 | 10.0x (100 / 1,000 ms) |" in r.stdout
+    # 2e-6 is 0.85 of the way from 1e-4 to 1e-6 in log(error): 10 * 10^0.85 and 100 * 10^0.85 ms.
+    assert "| median 2e-6 | 10.0x (71 / 707 ms) |" in r.stdout
     assert "| 1e-6 | 1,000 / 1.0e-06 / 1.0e-05 |" not in r.stdout  # the Sequential run is its own column
     assert "| 1e-5 |  |  |  | 1,000 / 1.0e-06 / 1.0e-05 |" in r.stdout
     assert "1 / 1.0e-07 / 1.0e-06 (3 short)" in r.stdout

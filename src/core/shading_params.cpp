@@ -165,24 +165,37 @@ ShadingParams tinted(const ShadingParams& p, const Rgb& tint) {
 
 namespace {
 
-// The spacing at or below which neighbouring stripes of this profile leave no gap.
+// Whether neighbouring stripes of this profile, summed and clamped at 1 as g is, cover
+// every angle fully: one tone. Box stripes 2w wide do at d <= 2w; gaussians of sigma w sum
+// above 1 everywhere at d <= 2w; two hats sum to 2 - d/w at their midpoint, 1 at d = w;
+// ramps w long leave 1 - d/w + 1 - 2d/w + ... before the next, 1 at d = w/3.
 bool stripes_leave_no_gap(const MappingFunction& g) {
-  const double w = g.profile.width, d = g.spacing;
+  const double w = g.profile.width * (1 + 1e-9), d = g.spacing;  // (a spacing given as w/3 in degrees rounds)
   switch (g.profile.kind) {
     case ProfileKind::Box:
-    case ProfileKind::Gauss: return d <= 2 * w;  // gauss: the dips 3% below the peaks, or less
-    case ProfileKind::Hat: return d < 2 * w;     // touching hats are a full triangle wave
-    case ProfileKind::Ramp: return d < w;
+    case ProfileKind::Gauss: return d <= 2 * w;
+    case ProfileKind::Hat: return d <= w;
+    case ProfileKind::Ramp: return d <= w / 3;
   }
   return false;
+}
+
+// The spacing above which the stripes leave a gap (what the warning asks for).
+const char* gap_spacing(ProfileKind kind) {
+  switch (kind) {
+    case ProfileKind::Hat: return "a spacing above the width";
+    case ProfileKind::Ramp: return "a spacing above a third of the width";
+    case ProfileKind::Box:
+    case ProfileKind::Gauss: break;
+  }
+  return "a spacing above twice the width";
 }
 
 std::string no_gap_warning(const char* which, const MappingFunction& g) {
   std::ostringstream s;
   s << which << ": a spacing of " << degrees(g.spacing) << " degrees leaves no gap between " << to_string(g.profile.kind)
-    << " stripes " << degrees(g.profile.width) << " degrees wide, so they fill the surface with one tone (give a "
-    << (g.profile.kind == ProfileKind::Ramp ? "spacing above the width" : "spacing above twice the width")
-    << ", or a narrower width)";
+    << " stripes " << degrees(g.profile.width) << " degrees wide, so they fill the surface with one tone (give "
+    << gap_spacing(g.profile.kind) << ", or a narrower width)";
   return s.str();
 }
 

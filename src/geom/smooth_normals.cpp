@@ -78,6 +78,8 @@ void smooth_normals(TriangleMesh& mesh, double crease) {
           index = static_cast<std::uint32_t>(v);
           mesh.normals[v] = normal;
         } else {
+          if (n + split_positions.size() >= std::numeric_limits<std::uint32_t>::max())
+            throw std::length_error("more than 2^32 - 2 vertices after splitting at creases");
           index = static_cast<std::uint32_t>(n + split_positions.size());
           split_positions.push_back(mesh.positions[v]);
           split_normals.push_back(normal);

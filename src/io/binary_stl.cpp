@@ -1,7 +1,9 @@
 #include "cs/io/binary_stl.h"
 
+#include <algorithm>
 #include <array>
 #include <bit>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -41,10 +43,15 @@ std::optional<std::uint32_t> binary_stl_triangles(const std::filesystem::path& f
   const std::uintmax_t size = std::filesystem::file_size(file, ec);
   if (ec) throw IoError(file, "cannot read its size (" + ec.message() + ")");
   std::ifstream in(file, std::ios::binary);
+  if (!in) throw IoError(file, "cannot open it");
   std::array<char, kHeaderBytes> head{};
   in.read(head.data(), head.size());
   const auto got = static_cast<std::size_t>(in.gcount());
-  if (starts_as_ascii(head.data(), got)) {
+  // ASCII STL holds no zero byte; a binary header that starts with "solid" usually does
+  // (its count, or padding), and then a size that disagrees gets the binary message.
+  const bool has_zero = std::find(head.begin(), head.begin() + static_cast<std::ptrdiff_t>(got), '\0') !=
+                        head.begin() + static_cast<std::ptrdiff_t>(got);
+  if (starts_as_ascii(head.data(), got) && !(has_zero && got == kHeaderBytes)) {
     // Some binary writers start the header with "solid" too: the size decides.
     if (got == kHeaderBytes &&
         size == kHeaderBytes + kFacetBytes * little_endian_u32(reinterpret_cast<unsigned char*>(head.data()) + 80))
@@ -76,8 +83,8 @@ BinaryStl read_binary_stl(const std::filesystem::path& file, std::uint32_t trian
   geom::PositionWelder welder(mesh.positions, triangles / 2 + 16);
   constexpr std::uint32_t kChunk = 1 << 16;  // facets a read: 3.2 MB
   std::vector<unsigned char> buffer(kChunk * kFacetBytes);
-  for (std::uint32_t first = 0; first < triangles; first += kChunk) {
-    const std::uint32_t n = std::min(kChunk, triangles - first);
+  for (std::uint64_t first = 0; first < triangles; first += kChunk) {  // 64 bits: no wrap near 2^32
+    const auto n = static_cast<std::uint32_t>(std::min<std::uint64_t>(kChunk, triangles - first));
     in.read(reinterpret_cast<char*>(buffer.data()), static_cast<std::streamsize>(n * kFacetBytes));
     if (static_cast<std::uintmax_t>(in.gcount()) != n * kFacetBytes)
       throw IoError(file, "binary STL ends in facet " +

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <limits>
 #include <mutex>
+#include <stdexcept>
 
 #include <glm/geometric.hpp>
 
@@ -126,15 +127,24 @@ std::string degenerate_warning(std::size_t degenerate) {
 geom::TriangleMesh import_binary_stl(const std::filesystem::path& file, std::uint32_t triangles,
                                      const MeshImportOptions& options) {
   // Reading and welding take about four fifths of the time, the normals the rest.
-  BinaryStl stl = read_binary_stl(file, triangles, [&](double f) {
-    if (options.progress) options.progress(0.8 * f);
-  });
+  BinaryStl stl;
+  try {
+    stl = read_binary_stl(file, triangles, [&](double f) {
+      if (options.progress) options.progress(0.8 * f);
+    });
+  } catch (const std::length_error& e) {  // more vertices than 32-bit indices reach
+    throw IoError(file, e.what());
+  }
   if (stl.mesh.indices.empty())
     throw IoError(file, stl.degenerate > 0 ? "no triangles (all " + std::to_string(stl.degenerate) + " are degenerate)"
                                            : std::string("has no triangles"));
   if (stl.degenerate > 0 && options.warning) options.warning(degenerate_warning(stl.degenerate));
   if (options.progress) options.progress(0.8);
-  finish_mesh(file, stl.mesh, options.crease);
+  try {
+    finish_mesh(file, stl.mesh, options.crease);
+  } catch (const std::length_error& e) {
+    throw IoError(file, e.what());
+  }
   if (options.progress) options.progress(1.0);
   return std::move(stl.mesh);
 }

@@ -245,12 +245,14 @@ render::RenderSettings render_settings(const SceneRequest& o, const geom::Scene&
     const auto view = geom::standard_view_from_string(o.view);
     if (!view)
       throw std::invalid_argument("--view: unknown view '" + o.view + "' (" + geom::standard_view_names() + ")");
-    s.camera = geom::standard_view_camera(scene.bounds(), scene.camera.up, *view);
+    // About --up where given (not every loader frames with it), else the model's own up.
+    const core::Vec3 up = o.up.empty() ? scene.camera.up : parse_vec3("--up", o.up);
+    s.camera = geom::standard_view_camera(scene.bounds(), up, *view);
   }
   if (!o.camera_file.empty()) s.camera = io::read_camera_file(o.camera_file);
   if (!o.eye.empty()) s.camera.eye = parse_vec3("--eye", o.eye);
   if (!o.target.empty()) s.camera.target = parse_vec3("--target", o.target);
-  // With --view, --up was the model's up axis the view was taken about (load_scene).
+  // With --view, --up was the axis the view was taken about (above).
   if (!o.up.empty() && o.view.empty()) s.camera.up = parse_vec3("--up", o.up);
   if (o.fov && o.ortho) throw std::invalid_argument("--fov and --ortho exclude each other");
   if (o.fov) s.camera.fov_y = core::radians(*o.fov);

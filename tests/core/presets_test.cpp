@@ -25,17 +25,20 @@ TEST(ShadingWarnings, StripesThatLeaveNoGapAreNamedAndNoPresetHasThem) {
                                     "width, or a narrower width)");
   p.cycle.g.spacing = radians(5.01);
   EXPECT_TRUE(shading_warnings(p).empty());
-  // Touching hats are a full triangle wave; overlapping ones are not.
+  // Overlapping hats (half-width 2.5) still swing between 2 - d/w and 1 until d = w.
   p.cycle.g.profile.kind = ProfileKind::Hat;
-  p.cycle.g.spacing = radians(5.0);
+  p.cycle.g.spacing = radians(3.75);  // the midpoint at 0.5
   EXPECT_TRUE(shading_warnings(p).empty());
-  p.cycle.g.spacing = radians(4.99);
-  EXPECT_EQ(shading_warnings(p).size(), 1u);
-  p.cycle.g.profile.kind = ProfileKind::Ramp;  // a ramp covers one width
-  EXPECT_TRUE(shading_warnings(p).empty());
-  p.cycle.g.spacing = radians(2.4);
+  p.cycle.g.spacing = radians(2.5);
   ASSERT_EQ(shading_warnings(p).size(), 1u);
-  EXPECT_NE(shading_warnings(p)[0].find("spacing above the width"), std::string::npos);
+  EXPECT_NE(shading_warnings(p)[0].find("(give a spacing above the width,"), std::string::npos);
+  // Ramps 2.5 long: 1 - d/w + 1 - 2d/w + ... is 1 at d = w/3.
+  p.cycle.g.profile.kind = ProfileKind::Ramp;
+  p.cycle.g.spacing = radians(1.0);  // 0.6 + 0.2 below the next ramp's start
+  EXPECT_TRUE(shading_warnings(p).empty());
+  p.cycle.g.spacing = radians(2.5 / 3);
+  ASSERT_EQ(shading_warnings(p).size(), 1u);
+  EXPECT_NE(shading_warnings(p)[0].find("above a third of the width"), std::string::npos);
   // Hatching only where the pattern has it, and nothing for plain Phong.
   ShadingParams h = *preset("hatched");
   h.hatch.g.spacing = 2 * h.hatch.g.profile.width;

@@ -72,6 +72,11 @@ TEST(SmoothNormals, TrianglesKeepTheirCornersAndUnusedVerticesGo) {
   ASSERT_EQ(m.indices.size(), before.indices.size());
   for (std::size_t c = 0; c < m.indices.size(); ++c)
     EXPECT_EQ(m.positions[m.indices[c]], before.positions[before.indices[c]]) << "corner " << c;
+  for (std::size_t t = 0; t < m.indices.size(); t += 3) {  // and each corner its face's normal (40-degree crease)
+    const glm::vec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]], c = m.positions[m.indices[t + 2]];
+    const glm::vec3 face = glm::normalize(glm::cross(b - a, c - a));
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(glm::dot(m.normals[m.indices[t + k]], face), 1.0f, 1e-6f) << t;
+  }
   for (const glm::vec3& p : m.positions) EXPECT_LT(p.x, 1.0f);  // the unused ones are gone
 }
 

@@ -325,6 +325,8 @@ TEST(CliErrors, UnexpectedArgumentsAreNamedInTheOrderTyped) {
   const CliResult r = run_cycleshade({"plot", "--backend", "cpu"});
   EXPECT_EQ(r.exit_code, 2);  // a malformed command line (docs/cli.md)
   EXPECT_EQ(r.err, "cycleshade: error: unexpected arguments: --backend cpu (--help lists the options)\n");
+  const CliResult spaced = run_cycleshade({"plot", "my part.stl"});  // one argument with a space stays one
+  EXPECT_EQ(spaced.err, "cycleshade: error: unexpected argument: my part.stl (--help lists the options)\n");
   const CliResult help = run_cycleshade({"render", "--help"});
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.out.find("--background"), std::string::npos);

@@ -159,6 +159,13 @@ TEST(BinaryStl, SaysWhatIsWrongInTheFilesTerms) {
   EXPECT_EQ(error_of(dir / "long.stl"), (dir / "long.stl").string() +
                                             ": binary STL header claims 12 triangles; the file has room for 12 (it has "
                                             "bytes after them)");
+  // A binary header that starts with "solid" (as many exporters write) and a cut file: the
+  // binary message, not an ASCII parser's.
+  write_binary_stl(dir / "solid-cut.stl", cube(), "solid exported by a CAD program");
+  fs::resize_file(dir / "solid-cut.stl", fs::file_size(dir / "solid-cut.stl") - 10);
+  EXPECT_EQ(error_of(dir / "solid-cut.stl"), (dir / "solid-cut.stl").string() +
+                                                 ": binary STL header claims 12 triangles; the file has room for 11 "
+                                                 "(it ends early)");
   std::ofstream(dir / "short.stl", std::ios::binary) << "tiny";
   EXPECT_NE(error_of(dir / "short.stl").find("short.stl: is not an STL: 4 bytes"), std::string::npos);
   std::vector<Facet> facets = cube();

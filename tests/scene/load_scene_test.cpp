@@ -181,6 +181,14 @@ TEST(RenderSettings, StandardViewsAndZoomFrameTheModel) {
   r.view = "front";
   EXPECT_TRUE(near(from(render_settings(r, load_scene(r)).camera), {0, 0, 1}));
   r.up = "0,0,1";
+  // --up counts where the loader does not frame with it (a built-in scene).
+  SceneRequest builtin_scene;
+  builtin_scene.scene = "torus";
+  builtin_scene.view = "front";
+  builtin_scene.up = "0,1,0";
+  const geom::Camera torus_front = render_settings(builtin_scene, load_scene(builtin_scene)).camera;
+  EXPECT_TRUE(near(from(torus_front), {0, 0, 1}));
+  EXPECT_EQ(torus_front.up, core::Vec3(0, 1, 0));
   // --zoom 2: half the distance, and half the orthographic view's height.
   r.zoom = 2.0;
   c = render_settings(r, scene).camera;

@@ -107,8 +107,8 @@ void apply_mode(ShadingParams& p, Mode m);
 
 // Valid parameters that will not show what the user wants, one line each (empty: none):
 // stripes whose spacing leaves no gap between neighbours for their profile (a box or gauss
-// at most twice its width apart, a hat less than twice, a ramp less than once), which fill
-// the surface with one tone.
+// at most twice its width apart, a hat at most its width, a ramp at most a third of it),
+// which fill the surface with one tone.
 [[nodiscard]] std::vector<std::string> shading_warnings(const ShadingParams& p);
 
 }  // namespace cs::core
