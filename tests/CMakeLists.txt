@@ -187,7 +187,7 @@ if(TARGET cycleshade-study)
 endif()
 
 # The viewer's windowless parts (cs::view).
-cs_test(view_test unit view/orbit_camera_test.cpp view/render_command_line_test.cpp view/viewer_parts_test.cpp
+cs_test(view_test unit view/orbit_camera_test.cpp view/drag_gesture_test.cpp view/render_command_line_test.cpp view/viewer_parts_test.cpp
         LIBS cs::view)
 if(TARGET cycleshade-view)
   # The real viewer under Xvfb with xdotool's input events.

@@ -35,14 +35,17 @@
 #include "terminal_reporter.h"
 #include "file_browser.h"
 #include "cs/view/analysis_readout.h"
+#include "cs/view/drag_gesture.h"
 #include "cs/view/orbit_camera.h"
 #include "cs/view/render_command_line.h"
 #include "cs/view/scene_loader.h"
+#include "cs/view/view_layout.h"
 
 namespace cs::view {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr int kPanelWidth = 340;  // the panels' column at the window's left (view_layout.h)
 
 // The scene, what the panels edit, and the image last drawn.
 // The orbit of the first view. A --view is taken about the model's up axis (the top view's
@@ -72,6 +75,11 @@ struct Viewer {
   FileBrowser browser;
   enum class Browse { Model, Preset, Camera } browsing = Browse::Model;
   bool dirty = true, moving = false, show_help = false;
+  bool panels_shown = true;  // Tab hides them: the view takes the whole window
+  ViewRect area;             // where the view is drawn this frame (right of the panels)
+  DragGesture drag;          // the drag under way: by the distance from where it began
+  double drag_x = 0, drag_y = 0;  // the cursor the view was last drawn for
+  bool frame_first = true;   // a model's first view is framed into the view's area (once it is known)
   bool high_res = false;  // R: the view at `scale` times the window's size
   bool quit = false;      // Esc (with no dialog open: then Esc closes that)
   int scale = 4;
@@ -141,12 +149,22 @@ void finish_loading(Viewer& v) {
     v.settings.camera = r->settings->camera;
     v.camera = orbit_of(r->settings->camera, r->options, v.scene);
     v.lock.reset();
+    v.frame_first = true;
   }
   const std::string opened = "opened " + (r->options.model.empty() ? r->options.scene : r->options.model);
   std::cout << opened << std::endl;
   v.message = r->warnings.empty() ? opened : r->warnings.back();  // the panel shows the last warning
   v.view = std::move(r->options);
   v.error.clear();
+  v.dirty = true;
+}
+
+// A model's first view, unless the camera was given (--eye, --camera, --zoom): the part
+// framed into the view beside the panels, from the first view's direction.
+void frame_first_view(Viewer& v) {
+  if (!std::exchange(v.frame_first, false)) return;
+  if (!v.view.eye.empty() || !v.view.camera_file.empty() || v.view.zoom) return;
+  v.camera.frame(v.scene.bounds(), static_cast<double>(v.area.width) / v.area.height);
   v.dirty = true;
 }
 
@@ -196,11 +214,6 @@ void set_light_from_camera_space(Viewer& v, const core::Vec3& d) {
   l.direction = l.world_space ? light_frame(v).to_world(d) : d;
 }
 
-// Ctrl+drag: the light follows the cursor, about the view's axes (fixed in the world too).
-void move_light(Viewer& v, double dx, double dy, int height) {
-  set_light_from_camera_space(v, drag_light(light_in_camera_space(v), dx, dy, height));
-}
-
 // The light's space switched, its direction kept (it does not jump).
 void set_world_light(Viewer& v, bool world) {
   const core::Vec3 d = light_in_camera_space(v);
@@ -217,19 +230,41 @@ void toggle_lock(Viewer& v) {
   v.dirty = true;
 }
 
-// Mouse and keys the panels do not take: orbit, pan, zoom; ctrl+wheel steers the spacing.
-void handle_input(Viewer& v, int height) {
+// A drag that starts in the view orbits (left), pans (shift+left, middle) or moves the light
+// (ctrl+left) by the distance from the press (drag_gesture.h): the same at any frame rate.
+void handle_drag(Viewer& v) {
   const ImGuiIO& io = ImGui::GetIO();
-  const bool dragging = !io.WantCaptureMouse && (ImGui::IsMouseDown(0) || ImGui::IsMouseDown(2));
-  if (dragging && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) {
-    if (ImGui::IsMouseDown(2) || io.KeyShift) v.camera.pan(io.MouseDelta.x, io.MouseDelta.y, height);
-    else if (io.KeyCtrl) move_light(v, io.MouseDelta.x, io.MouseDelta.y, height);
-    else v.camera.orbit(io.MouseDelta.x, io.MouseDelta.y, height);
-    v.dirty = true;
+  const int button = ImGui::IsMouseDown(2) ? 2 : 0;
+  const bool down = ImGui::IsMouseDown(0) || ImGui::IsMouseDown(2);
+  if (!v.drag.active() && down && !io.WantCaptureMouse) {
+    // From where the button went down (a press and the first motion may share a frame).
+    const ImVec2 press = io.MouseClickedPos[button];
+    if (!v.area.contains(press.x, press.y)) return;
+    using K = DragGesture::Kind;
+    const K kind = button == 2 || io.KeyShift ? K::Pan : io.KeyCtrl ? K::Light : K::Orbit;
+    v.drag.begin(kind, press.x, press.y, v.camera, light_in_camera_space(v));
+    v.drag_x = press.x, v.drag_y = press.y;
   }
-  if (v.moving && !dragging) v.dirty = true;  // full quality once still
-  v.moving = dragging;
-  if (!io.WantCaptureMouse && io.MouseWheel != 0) {
+  if (!v.drag.active()) return;
+  if (!down) {
+    v.drag.end();
+    v.moving = false;
+    v.dirty = true;  // full quality once still
+    return;
+  }
+  v.moving = true;
+  if (io.MousePos.x == v.drag_x && io.MousePos.y == v.drag_y) return;
+  v.drag_x = io.MousePos.x, v.drag_y = io.MousePos.y;
+  if (v.drag.kind() == DragGesture::Kind::Light) set_light_from_camera_space(v, v.drag.light_at(v.drag_x, v.drag_y, v.area.height));
+  else v.camera = v.drag.camera_at(v.drag_x, v.drag_y, v.area.height);
+  v.dirty = true;
+}
+
+// Mouse and keys the panels do not take: drags, zoom; ctrl+wheel steers the spacing.
+void handle_input(Viewer& v) {
+  const ImGuiIO& io = ImGui::GetIO();
+  handle_drag(v);
+  if (!io.WantCaptureMouse && io.MouseWheel != 0 && v.area.contains(io.MousePos.x, io.MousePos.y)) {
     if (io.KeyCtrl) {
       const double spacing = v.params().cycle.g.spacing * 180 / kPi;
       v.shading.spacing = std::clamp(spacing * std::pow(1.1, io.MouseWheel), 0.5, 180.0);
@@ -249,7 +284,10 @@ void handle_input(Viewer& v, int height) {
   if (io.WantTextInput) return;  // typed into a field (a dialog open leaves the keys to the view)
   for (const auto& [key, mods] : keys) {
     switch (key) {
-      case GLFW_KEY_F: v.camera.frame(v.scene.bounds()), v.dirty = true; break;
+      case GLFW_KEY_F:  // into the view beside the panels
+        v.camera.frame(v.scene.bounds(), static_cast<double>(v.area.width) / v.area.height), v.dirty = true;
+        break;
+      case GLFW_KEY_TAB: v.panels_shown = !v.panels_shown, v.dirty = true; break;
       case GLFW_KEY_1: v.camera.look_from(StandardView::Front), v.dirty = true; break;
       case GLFW_KEY_2: v.camera.look_from(StandardView::Top), v.dirty = true; break;
       case GLFW_KEY_3: v.camera.look_from(StandardView::Side), v.dirty = true; break;
@@ -259,7 +297,7 @@ void handle_input(Viewer& v, int height) {
       case GLFW_KEY_F1: v.show_help = !v.show_help; break;
       case GLFW_KEY_S: ((mods & GLFW_MOD_SHIFT) ? v.window_shot : v.shot) = true; break;
       case GLFW_KEY_C: v.command = true; break;
-      case GLFW_KEY_O: v.focus_open = true; break;
+      case GLFW_KEY_O: v.focus_open = true, v.panels_shown = true; break;
       case GLFW_KEY_L: toggle_lock(v); break;
       case GLFW_KEY_R: v.high_res = true; break;
       default: break;
@@ -459,12 +497,9 @@ bool analysis_panel(Viewer& v) {
     if (a.pull.empty()) ImGui::TextDisabled("pull: the view's up");
   }
   const ImGuiIO& io = ImGui::GetIO();
-  if (!io.WantCaptureMouse && v.probe.width > 0) {
-    const ImVec2 size = io.DisplaySize;
-    const int x = static_cast<int>(io.MousePos.x / size.x * static_cast<float>(v.probe.width));
-    const int y = static_cast<int>(io.MousePos.y / size.y * static_cast<float>(v.probe.height));
+  int x = 0, y = 0;
+  if (!io.WantCaptureMouse && frame_pixel(v.area, v.probe.width, v.probe.height, io.MousePos.x, io.MousePos.y, x, y))
     if (auto text = readout(v.probe, x, y)) ImGui::TextUnformatted(text->c_str());
-  }
   return changed;
 }
 
@@ -523,10 +558,20 @@ void files_panel(Viewer& v) {
            [&] { load_camera(v, v.camera_path); });
 }
 
-void panels(GLFWwindow* window, render::Renderer& r, Viewer& v, int width, int height) {
-  ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Shading", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+// The keys' and buttons' actions on the view (S, C, R), with the panels shown or not; the
+// images are of the view's area, as the window shows it.
+void actions(GLFWwindow* window, render::Renderer& r, Viewer& v) {
+  const int width = v.area.width, height = v.area.height;
+  if (std::exchange(v.shot, false)) guarded(v, [&] { screenshot(r, v, width, height); });
+  if (std::exchange(v.command, false)) guarded(v, [&] { copy_command(window, v, width, height); });
+  if (std::exchange(v.high_res, false)) guarded(v, [&] { high_res_render(r, v, width, height); });
+}
+
+// The panels, docked in a column at the window's left (scrolling where they are longer).
+void panels(Viewer& v, int window_height) {
+  ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(v.area.x), static_cast<float>(window_height)), ImGuiCond_Always);
+  ImGui::Begin("Shading", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
   core::ShadingParams p;
   try {
     p = v.params();
@@ -582,12 +627,10 @@ void panels(GLFWwindow* window, render::Renderer& r, Viewer& v, int width, int h
   plot_mapping(p);
   if (ImGui::CollapsingHeader("Colours and light")) changed |= appearance_panel(v);
   if (ImGui::CollapsingHeader("Presets and cameras")) files_panel(v);
-  if (ImGui::Button("Screenshot (S)") || std::exchange(v.shot, false)) guarded(v, [&] { screenshot(r, v, width, height); });
+  if (ImGui::Button("Screenshot (S)")) v.shot = true;
   ImGui::SameLine();
-  if (ImGui::Button("Copy render command (C)") || std::exchange(v.command, false))
-    guarded(v, [&] { copy_command(window, v, width, height); });
-  if (ImGui::Button("Render (R)") || std::exchange(v.high_res, false))
-    guarded(v, [&] { high_res_render(r, v, width, height); });
+  if (ImGui::Button("Copy render command (C)")) v.command = true;
+  if (ImGui::Button("Render (R)")) v.high_res = true;
   ImGui::SameLine();
   ImGui::SetNextItemWidth(80);
   ImGui::SliderInt("x the window", &v.scale, 1, 8);
@@ -612,10 +655,17 @@ void panels(GLFWwindow* window, render::Renderer& r, Viewer& v, int width, int h
     ImGui::ProgressBar(f >= 0 ? static_cast<float>(f) : 0.0f, ImVec2(-1, 0), text);
     ImGui::TextDisabled("loading %s%s", v.loader.file().c_str(), f >= 0 ? "" : " (no progress known)");
   }
-  ImGui::Text("%s  %dx%d  %.0f ms a frame", v.moving ? "moving: half resolution" : "still", width, height, v.frame_ms);
+  ImGui::Text("%s  %dx%d  %.0f ms a frame", v.moving ? "moving: half resolution" : "still", v.area.width,
+              v.area.height, v.frame_ms);
   if (!v.message.empty()) ImGui::TextWrapped("%s", v.message.c_str());
   if (!v.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", v.error.c_str());
-  ImGui::TextDisabled("H: help");
+  ImGui::TextDisabled("H: help, Tab: hide the panels");
+  ImGui::End();
+  if (changed) v.dirty = true, v.error.clear();
+}
+
+// The file dialog and the help, over the view (with the panels shown or not).
+void dialogs(Viewer& v, int window_width) {
   if (auto file = v.browser.draw()) {
     switch (v.browsing) {
       case Viewer::Browse::Model: open_model(v, *file); break;
@@ -623,12 +673,9 @@ void panels(GLFWwindow* window, render::Renderer& r, Viewer& v, int width, int h
       case Viewer::Browse::Camera: guarded(v, [&] { load_camera(v, *file); }); break;
     }
   }
-  ImGui::End();
-  if (changed) v.dirty = true, v.error.clear();
-
   if (v.show_help) {
     // Its top-right corner at the window's (pivot 1, 0): the auto-sized box never runs off the right edge.
-    ImGui::SetNextWindowPos(ImVec2(static_cast<float>(width) - 8, 8), ImGuiCond_Always, ImVec2(1, 0));
+    ImGui::SetNextWindowPos(ImVec2(static_cast<float>(window_width) - 8, 8), ImGuiCond_Always, ImVec2(1, 0));
     ImGui::Begin("Help", &v.show_help, ImGuiWindowFlags_AlwaysAutoResize);
     ImGui::Text("left drag          orbit\nshift+left, middle pan\nctrl+left drag     move the light\n"
                 "wheel              zoom\nctrl+wheel         spacing\n"
@@ -636,7 +683,7 @@ void panels(GLFWwindow* window, render::Renderer& r, Viewer& v, int width, int h
                 "P                  perspective / orthographic\nL                  lock patterns to the object\n"
                 "S                  screenshot (shift: with the panels)\nR                  render at N x the window\n"
                 "C                  copy the render command\nO                  open a file (or drop one)\n"
-                "H, F1              this help\nEsc                quit");
+                "Tab                hide / show the panels\nH, F1              this help\nEsc                quit");
     ImGui::End();
   }
 }
@@ -679,14 +726,19 @@ void run_viewer(const ViewerOptions& o) {
     ImGui::NewFrame();
     if (!v.pending_open.empty()) open_model(v, std::exchange(v.pending_open, std::string()));
     finish_loading(v);
-    handle_input(v, height);
-    panels(window.window(), renderer, v, width, height);
+    v.area = view_area(width, height, v.panels_shown, kPanelWidth);
+    frame_first_view(v);
+    handle_input(v);
+    if (v.panels_shown) panels(v, height);
+    dialogs(v, width);
+    actions(window.window(), renderer, v);
     if (v.dirty || v.texture.width() == 0) {
       // Half the resolution while dragging keeps big models responsive; full once still.
       const int scale = v.moving ? 2 : 1;
       try {
         const auto start = std::chrono::steady_clock::now();
-        render::Frame f = render_frame(renderer, v, std::max(width / scale, 1), std::max(height / scale, 1));
+        render::Frame f =
+            render_frame(renderer, v, std::max(v.area.width / scale, 1), std::max(v.area.height / scale, 1));
         v.texture.upload(f);
         f.rgb.clear();  // the readout keeps the channels only
         v.probe = std::move(f);
@@ -696,8 +748,10 @@ void run_viewer(const ViewerOptions& o) {
       }
       v.dirty = false;
     }
+    const ViewRect& a = v.area;
     ImGui::GetBackgroundDrawList()->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(v.texture.id())),
-                                             ImVec2(0, 0), ImVec2(static_cast<float>(width), static_cast<float>(height)));
+                                             ImVec2(static_cast<float>(a.x), static_cast<float>(a.y)),
+                                             ImVec2(static_cast<float>(a.x + a.width), static_cast<float>(a.y + a.height)));
     ImGui::Render();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, width, height);

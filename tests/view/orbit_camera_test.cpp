@@ -74,6 +74,17 @@ TEST(OrbitCamera, FramesBoundsAndLooksFromTheStandardViews) {
   EXPECT_GT(o.distance * std::sin(0.5 * o.fov_y), radius);  // the bounding sphere fits
   EXPECT_LT(o.distance * std::sin(0.5 * o.fov_y), 1.3 * radius);
 
+  // A view half as wide as high: the sphere fits across its width, whose half-angle is
+  // atan(0.5 tan(fov_y / 2)) (computed here from the projection, not from frame()).
+  OrbitCamera narrow = o;
+  narrow.frame(b, 0.5);
+  const double half_width_angle = std::atan(0.5 * std::tan(0.5 * o.fov_y));
+  EXPECT_GT(narrow.distance * std::sin(half_width_angle), radius);
+  EXPECT_LT(narrow.distance * std::sin(half_width_angle), 1.3 * radius);
+  OrbitCamera wide = o;
+  wide.frame(b, 2.0);  // wider than high: the height is the narrower side, as for 1
+  EXPECT_NEAR(wide.distance, o.distance, 1e-12);
+
   const auto direction = [&] { return glm::normalize(o.camera().eye - o.target); };
   o.look_from(StandardView::Front);
   expect_near(direction(), {0, -1, 0}, 1e-6);
