@@ -127,14 +127,15 @@ endif()
 if(CS_WITH_VTK)
   add_subdirectory(src/ugrid)
 endif()
+# Dear ImGui for the windows, and its font for the pictures' labels, legends and the study
+# report's plots (cs::report, which the scene library draws the annotations with).
+include(DearImGui)
+add_subdirectory(src/report)
 add_subdirectory(src/scene)
 add_subdirectory(src/view)
 if(CS_WITH_PARAVIEW)
   add_subdirectory(src/paraview)
 endif()
-# Dear ImGui for the windows, and its font for the study report's plots.
-include(DearImGui)
-add_subdirectory(src/report)
 add_subdirectory(apps/cycleshade)
 if(CS_WITH_PYTHON AND CS_SANITIZE)
   # A shared object built with the sanitizers cannot load into Debian's python3.

@@ -64,6 +64,7 @@ cs_test(core_test unit
 
 cs_test(geom_test unit
   geom/camera_test.cpp
+  geom/view_fit_test.cpp
   geom/analytic_surfaces_test.cpp
   geom/builtin_scenes_test.cpp
   geom/triangle_mesh_test.cpp
@@ -100,7 +101,7 @@ cs_test(study_test unit
   study/study_analysis_test.cpp
   LIBS cs::study)
 
-cs_test(report_test unit report/analysis_legend_test.cpp LIBS cs::report)
+cs_test(report_test unit report/analysis_legend_test.cpp report/legend_test.cpp report/edge_labels_test.cpp LIBS cs::report)
 
 cs_test(render_test unit
   render/cpu_renderer_test.cpp
@@ -128,7 +129,7 @@ endif()
 if(TARGET cs::cad)
   # The parts are made with Open CASCADE in the test itself; the module under test only
   # sees the files they are written to.
-  cs_test(cad_test unit cad/cad_model_test.cpp cad/exact_normals_render_test.cpp cad/exact_curvature_test.cpp cad/test_parts.cpp LIBS cs::cad cs::render
+  cs_test(cad_test unit cad/cad_model_test.cpp cad/edge_report_test.cpp cad/exact_normals_render_test.cpp cad/exact_curvature_test.cpp cad/test_parts.cpp LIBS cs::cad cs::render
           TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo TKPrim
           TKXSBase TKSTEP TKXCAF TKCDF TKLCAF TKCAF TKXDESTEP)
   target_include_directories(cad_test SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
@@ -141,18 +142,21 @@ cs_test(scene_test unit
   scene/load_scene_test.cpp
   scene/option_table_test.cpp
   scene/terminal_reporter_test.cpp
+  scene/up_axis_test.cpp
   LIBS cs::scene cs::cli)
 
 cs_test(cli_test integration
   integration/cli_aov_test.cpp
   integration/cli_errors_test.cpp
   integration/cli_flow_test.cpp
+  integration/cli_legend_test.cpp
   integration/cli_volume_test.cpp
   integration/cli_run.cpp
   LIBS cs::io cs::core)
 target_compile_definitions(cli_test PRIVATE CS_HAVE_GL=$<BOOL:${CS_WITH_GL}>)
 if(TARGET cs::cad)
-  cs_test(cli_cad_test integration integration/cli_cad_test.cpp integration/cli_run.cpp cad/test_parts.cpp
+  cs_test(cli_cad_test integration integration/cli_cad_test.cpp integration/cli_continuity_test.cpp
+          integration/cli_run.cpp cad/test_parts.cpp
           LIBS cs::io cs::cad nlohmann_json::nlohmann_json)
   target_include_directories(cli_cad_test SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
   add_dependencies(cli_cad_test cycleshade)
@@ -160,9 +164,12 @@ endif()
 add_dependencies(cli_test cycleshade)
 
 if(TARGET cs::ugrid)
+  # VTK's vtkCellSizeFilter: the reference for our cell volumes.
   cs_test(ugrid_test unit
     ugrid/vtk_interop_test.cpp
-    LIBS cs::ugrid cs::io VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy)
+    LIBS cs::ugrid cs::io VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy VTK::FiltersVerdict)
+  # The .vtp export read back by VTK's reader.
+  cs_test(line_export_test unit io/line_export_test.cpp LIBS cs::io cs::flow VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 endif()
 
 cs_test(study_cli_test integration study/study_analyze_cli_test.cpp LIBS cs::study cs::io)

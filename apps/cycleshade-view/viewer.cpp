@@ -18,18 +18,22 @@
 
 #include <glm/geometric.hpp>
 
+#include <cs/core/colour_map.h>
 #include <cs/core/mapping_function.h>
 #include <cs/core/presets.h>
 #include <cs/geom/camera.h>
+#include <cs/geom/view_fit.h>
 #include <cs/io/camera_json.h>
 #include <cs/io/image_writers.h>
 #include <cs/io/preset_json.h>
 #include <cs/render/line_overlay.h>
-#include <cs/report/analysis_legend.h>
+#include <cs/report/legend.h>
 #include "gl/frame_texture.h"
 #include "gl/gl_renderer.h"
 #include "gl/glfw_context.h"
 
+#include <cs/scene/annotations.h>
+#include <cs/scene/option_table.h>
 #include <cs/scene/values.h>
 
 #include "terminal_reporter.h"
@@ -100,15 +104,19 @@ struct Viewer {
   std::string pending_open;  // a file dropped on the window
   render::Frame probe;  // a curvature or draft map's channels of the last frame (the readout)
   char pull_text[64] = "";  // the draft's pull direction as typed (empty: the view's up)
+  char rake_text[256] = "", range_text[64] = "";  // field lines' seeds and colour range as typed
 
   explicit Viewer(const ViewerOptions& o) : options(o), view(o.view), shading(o.view.shading) {
     app::TerminalReporter reporter("cycleshade-view", false);
     scene = scene::load_scene(view, reporter);
     lines = scene::line_style(scene);
     settings = scene::render_settings(view, scene);
+    settings.spp = view.spp;  // --quality final is for pictures (the copied command carries it), not every frame
     camera = orbit_of(settings.camera, view, scene);
     lock = settings.pattern_camera;
     preset = shading.preset_params();
+    std::snprintf(rake_text, sizeof rake_text, "%s", view.flow.rake.c_str());
+    std::snprintf(range_text, sizeof range_text, "%s", view.curves.colour_range.c_str());
   }
 
   // The parameters shown: the (edited) preset with the overrides applied.
@@ -159,13 +167,19 @@ void finish_loading(Viewer& v) {
   v.dirty = true;
 }
 
-// A model's first view, unless the camera was given (--eye, --camera, --zoom): the part
-// framed into the view beside the panels, from the first view's direction.
-void frame_first_view(Viewer& v) {
-  if (!std::exchange(v.frame_first, false)) return;
-  if (!v.view.eye.empty() || !v.view.camera_file.empty() || v.view.zoom) return;
-  v.camera.frame(v.scene.bounds(), static_cast<double>(v.area.width) / v.area.height);
+// F: the part framed into the view beside the panels by what is drawn, from where the view
+// looks (geom::fitted_camera, as `render` frames a first view).
+void frame_view(Viewer& v) {
+  const double aspect = static_cast<double>(v.area.width) / v.area.height;
+  v.camera = OrbitCamera::from(geom::fitted_camera(v.camera.camera(), v.scene, aspect));  // about the same up
   v.dirty = true;
+}
+
+// A model's first view, as render frames it (scene::fits_first_view; and not after --zoom):
+// the part framed into the view beside the panels by what is drawn, from its direction.
+void frame_first_view(Viewer& v) {
+  if (!std::exchange(v.frame_first, false) || !scene::fits_first_view(v.view, v.scene) || v.view.zoom) return;
+  frame_view(v);
 }
 
 // The view state as `render` takes it: camera, shading options, size.
@@ -178,6 +192,7 @@ ViewState state_of(const Viewer& v, int width, int height) {
   s.world_light = v.settings.light.world_space;
   s.edges = v.view.edges;
   s.aa = v.settings.aa;
+  s.legend = !report::scene_legends(v.scene, v.view.analysis.params(v.shading.mode), v.probe.analysis_range).empty();
   s.width = width, s.height = height;
   return s;
 }
@@ -192,9 +207,17 @@ render::Frame render_frame(render::Renderer& r, Viewer& v, int width, int height
   s.analysis = v.view.analysis.params(v.shading.mode);
   const bool map = s.analysis.kind != core::AnalysisKind::None;
   s.aovs = map ? readout_channels() : std::vector<render::Aov>{};
+  const bool labels = v.view.edge_labels && !v.scene.labels.empty();
+  if (labels) s.aovs.push_back(render::Aov::Depth);  // labels behind the part are left out
   if (auto e = render::validate(s); !e.empty()) throw std::invalid_argument(e);
   render::Frame f = render::render_with_lines(r, v.scene, s, v.lines);
-  if (map) (void)report::draw_analysis_legend(f.width, f.height, f.rgb, s.analysis, f.analysis_range);
+  if (labels) {  // the edges' numbers as `render --edge-labels` draws them (the depth dropped again)
+    scene::SceneRequest numbers = v.view;
+    numbers.analysis.legend = false, numbers.aov_list.clear();
+    (void)scene::annotate(f, numbers, v.scene, s);
+  }
+  // The keys of the map, the coloured field lines and the edges by continuity.
+  (void)report::draw_legends(f.width, f.height, f.rgb, report::scene_legends(v.scene, s.analysis, f.analysis_range));
   return f;
 }
 
@@ -260,6 +283,12 @@ void handle_drag(Viewer& v) {
   v.dirty = true;
 }
 
+// A drag under way starts again from the camera as it is now (a key or the wheel changed
+// it), at the cursor: else its next motion would put back the camera it started from.
+void restart_drag(Viewer& v) {
+  if (v.drag.active()) v.drag.begin(v.drag.kind(), v.drag_x, v.drag_y, v.camera, light_in_camera_space(v));
+}
+
 // Mouse and keys the panels do not take: drags, zoom; ctrl+wheel steers the spacing.
 void handle_input(Viewer& v) {
   const ImGuiIO& io = ImGui::GetIO();
@@ -270,6 +299,7 @@ void handle_input(Viewer& v) {
       v.shading.spacing = std::clamp(spacing * std::pow(1.1, io.MouseWheel), 0.5, 180.0);
     } else {
       v.camera.zoom(io.MouseWheel);
+      restart_drag(v);
     }
     v.dirty = true;
   }
@@ -284,9 +314,7 @@ void handle_input(Viewer& v) {
   if (io.WantTextInput) return;  // typed into a field (a dialog open leaves the keys to the view)
   for (const auto& [key, mods] : keys) {
     switch (key) {
-      case GLFW_KEY_F:  // into the view beside the panels
-        v.camera.frame(v.scene.bounds(), static_cast<double>(v.area.width) / v.area.height), v.dirty = true;
-        break;
+      case GLFW_KEY_F: frame_view(v); break;
       case GLFW_KEY_TAB: v.panels_shown = !v.panels_shown, v.dirty = true; break;
       case GLFW_KEY_1: v.camera.look_from(StandardView::Front), v.dirty = true; break;
       case GLFW_KEY_2: v.camera.look_from(StandardView::Top), v.dirty = true; break;
@@ -302,6 +330,7 @@ void handle_input(Viewer& v) {
       case GLFW_KEY_R: v.high_res = true; break;
       default: break;
     }
+    restart_drag(v);  // a drag under way goes on from the camera the key made
   }
 }
 
@@ -503,6 +532,40 @@ bool analysis_panel(Viewer& v) {
   return changed;
 }
 
+// Field lines, as `render`'s curve options: width and halo at once; colours, seeds and
+// tracing with the lines traced again on the worker thread (the view stays meanwhile).
+bool field_lines_panel(Viewer& v) {
+  scene::CurveRequest& c = v.view.curves;
+  bool changed = false;
+  float width = static_cast<float>(c.width), halo = static_cast<float>(c.halo);
+  if (ImGui::SliderFloat("line width", &width, 0.5f, 12.0f, "%.1f px")) c.width = width, changed = true;
+  if (ImGui::SliderFloat("halo", &halo, 0.0f, 8.0f, "%.1f px")) c.halo = halo, changed = true;
+  if (changed) c.apply(v.settings);
+  scene::SceneRequest next = v.view;
+  bool retrace = combo("colour by", next.curves.colour_by, {"none", "speed", "time"}, "none");
+  if (next.curves.colour_by != "none") {
+    retrace |= combo("colour map", next.curves.colour_map, core::ColourMap::names(), "viridis");
+    if (ImGui::InputText("range lo,hi", v.range_text, sizeof v.range_text, ImGuiInputTextFlags_EnterReturnsTrue))
+      next.curves.colour_range = v.range_text, retrace = true;
+    if (next.curves.colour_range.empty()) ImGui::TextDisabled("range: 2nd to 98th percentile");
+  }
+  retrace |= combo("direction", next.flow.direction, {"forward", "backward", "both"}, "both");
+  if (ImGui::InputText("rake", v.rake_text, sizeof v.rake_text, ImGuiInputTextFlags_EnterReturnsTrue))
+    next.flow.rake = v.rake_text, next.flow.random = -1, retrace = true;
+  ImGui::TextDisabled("rake: x,y,z:x,y,z:N, then Enter");
+  int random = std::max(next.flow.random, 0);
+  if (next.flow.rake.empty() && next.flow.plane.empty() && next.flow.seeds_file.empty() && next.flow.even <= 0 &&
+      ImGui::InputInt("random seeds (0: 100)", &random, 0, 0, ImGuiInputTextFlags_EnterReturnsTrue))
+    next.flow.random = random > 0 ? std::min(random, 100000) : -1, retrace = true;
+  float length = static_cast<float>(next.flow.max_length);
+  if (ImGui::InputFloat("max length", &length, 0, 0, "%.4g", ImGuiInputTextFlags_EnterReturnsTrue))
+    next.flow.max_length = std::max(length, 0.0f), retrace = true;
+  if (next.flow.max_length <= 0) ImGui::TextDisabled("max length 0: 4 diagonals of the domain");
+  // (A combo picked again, a value typed as it was: nothing to trace again.)
+  if (retrace && scene::to_arguments(next) != scene::to_arguments(v.view)) start_loading(v, std::move(next));
+  return changed;
+}
+
 // Lambert weight, strengths, base and colours of the preset (then taken as edited), the light.
 bool appearance_panel(Viewer& v) {
   bool changed = false, edited = false;
@@ -621,10 +684,19 @@ void panels(Viewer& v, int window_height) {
     if (ImGui::Checkbox("edges by continuity", &edges)) {
       scene::SceneRequest next = v.view;
       next.edges = edges ? "continuity" : "none";
+      next.edge_labels = next.edge_labels && edges;
+      start_loading(v, std::move(next));
+    }
+    bool numbers = v.view.edge_labels;
+    if (edges && ImGui::Checkbox("edge numbers", &numbers)) {  // as `continuity` lists them
+      scene::SceneRequest next = v.view;
+      next.edge_labels = numbers;
       start_loading(v, std::move(next));
     }
   }
   plot_mapping(p);
+  if ((!v.view.field.empty() || !v.scene.curves.empty()) && ImGui::CollapsingHeader("Field lines"))
+    changed |= field_lines_panel(v);
   if (ImGui::CollapsingHeader("Colours and light")) changed |= appearance_panel(v);
   if (ImGui::CollapsingHeader("Presets and cameras")) files_panel(v);
   if (ImGui::Button("Screenshot (S)")) v.shot = true;

@@ -1,5 +1,6 @@
 #include "continuity_command.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -10,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cs/scene/cad_request.h>
+#include <cs/scene/values.h>
 
 #include "cli_options.h"
 #include "terminal_reporter.h"
@@ -20,10 +22,24 @@ namespace {
 struct ContinuityCommand {
   std::string file;
   bool json = false, faces = false;
-  scene::SceneRequest request;  // its CAD tolerances, and the pull for --faces
+  std::vector<std::string> classes;  // --class: the classes to list (as continuity_classes() spells them); empty: all
+  scene::SceneRequest request;       // its CAD tolerances, and the pull for --faces
 };
 
-void print_json(const scene::ContinuityReport& r, const std::map<std::string, int>& counts) {
+// The rows --class asks for (all without it); the counts stay the whole part's.
+std::vector<scene::EdgeRow> shown(const scene::ContinuityReport& r, const std::vector<std::string>& classes) {
+  std::vector<scene::EdgeRow> rows;
+  for (const auto& e : r.edges)
+    if (classes.empty() || std::find(classes.begin(), classes.end(), e.continuity) != classes.end()) rows.push_back(e);
+  return rows;
+}
+
+// JSON has no NaN or infinity: a value that is not finite is null.
+nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+nlohmann::json point(const core::Vec3& p) { return {number(p.x), number(p.y), number(p.z)}; }
+
+void print_json(const scene::ContinuityReport& r, const std::map<std::string, int>& counts,
+                const std::vector<std::string>& classes) {
   nlohmann::json j;
   j["file"] = r.file;
   j["faces"] = r.faces;
@@ -31,16 +47,16 @@ void print_json(const scene::ContinuityReport& r, const std::map<std::string, in
   j["tolerances"] = {{"g1_angle_deg", r.g1_angle_deg}, {"g2_curvature_percent", r.g2_curvature_percent},
                      {"samples", r.samples}};
   for (const std::string& c : scene::continuity_classes()) j["counts"][c] = counts.at(c);
+  if (!classes.empty()) j["class_filter"] = classes;
   j["edges"] = nlohmann::json::array();
-  for (const auto& e : r.edges)
-    j["edges"].push_back({{"edge", e.edge}, {"faces", {e.face_a, e.face_b}}, {"class", e.continuity},
-                          {"length", e.length}, {"max_angle_deg", e.max_angle_deg},
+  for (const auto& e : shown(r, classes))
+    j["edges"].push_back({{"edge", e.edge}, {"faces", e.faces}, {"class", e.continuity}, {"length", e.length},
+                          {"midpoint", point(e.midpoint)}, {"ends", {point(e.start), point(e.end)}},
+                          {"curve", e.curve}, {"surfaces", e.surfaces}, {"max_angle_deg", e.max_angle_deg},
                           {"max_curvature_jump_percent", e.max_curvature_jump_percent}, {"max_gap", e.max_gap}});
   if (!r.faces_shape.empty()) {
     j["draft"] = {{"pull", {r.pull.x, r.pull.y, r.pull.z}}, {"angle_deg", r.draft_angle_deg}};
     j["face_shapes"] = nlohmann::json::array();
-    // JSON has no NaN or infinity: a face without curvature (or draft) has null there.
-    const auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
     for (const auto& f : r.faces_shape)
       j["face_shapes"].push_back(
           {{"face", f.face}, {"surface", f.surface}, {"area", f.area}, {"k1_max", number(f.k1_max)},
@@ -52,21 +68,46 @@ void print_json(const scene::ContinuityReport& r, const std::map<std::string, in
   std::cout << j.dump(2) << "\n";
 }
 
-void print_table(const scene::ContinuityReport& r, const std::map<std::string, int>& counts) {
-  std::cout << r.file << ": " << r.solids << " solids, " << r.faces << " faces, " << r.edges.size()
-            << " edges (G1 within " << r.g1_angle_deg << " deg, G2 within " << r.g2_curvature_percent
-            << "% curvature)\n";
+// Items with `sep` between them: faces "3/5" (JSON's [3, 5]), surfaces "plane/cylinder".
+template <class T>
+std::string joined(const std::vector<T>& items, const char* sep) {
+  std::ostringstream s;
+  for (std::size_t i = 0; i < items.size(); ++i) s << (i ? sep : "") << items[i];
+  return s.str();
+}
+
+// "x,y,z" in 4 significant digits: enough to find the edge on the part. Rounding noise
+// (below 1e-9 of the largest coordinate: "-1.8e-15" for a point on a plane through 0) is 0.
+std::string xyz(const core::Vec3& p) {
+  const double scale = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+  const auto clean = [&](double v) { return std::abs(v) < 1e-9 * scale ? 0.0 : v; };
+  std::ostringstream s;
+  s << std::setprecision(4) << clean(p.x) << "," << clean(p.y) << "," << clean(p.z);
+  return s.str();
+}
+
+// The curve's type and the faces' surface types: "line plane/cylinder".
+std::string types(const scene::EdgeRow& e) {
+  return e.curve + (e.surfaces.empty() ? "" : " " + joined(e.surfaces, "/"));
+}
+
+void print_table(const scene::ContinuityReport& r, const std::map<std::string, int>& counts,
+                 const std::vector<std::string>& classes) {
+  const std::vector<scene::EdgeRow> rows = shown(r, classes);
+  std::cout << r.file << ": " << r.solids << " solids, " << r.faces << " faces, " << r.edges.size() << " edges"
+            << (classes.empty() ? "" : ", " + std::to_string(rows.size()) + " shown: " + scene::join(classes)) << " (G1 within "
+            << r.g1_angle_deg << " deg, G2 within " << r.g2_curvature_percent << "% curvature)\n";
   for (const std::string& c : scene::continuity_classes())
     std::cout << "  " << std::left << std::setw(13) << c << counts.at(c) << "\n";
   std::cout << "\n" << std::right << std::setw(6) << "edge" << std::setw(13) << "faces" << "  " << std::left
             << std::setw(13) << "class" << std::right << std::setw(12) << "length" << std::setw(12) << "angle deg"
-            << std::setw(14) << "curv jump %" << std::setw(12) << "gap" << "\n";
-  for (const auto& e : r.edges) {
-    const std::string faces = std::to_string(e.face_a) + (e.face_b ? "/" + std::to_string(e.face_b) : "");
-    std::cout << std::setw(6) << e.edge << std::setw(13) << faces << "  " << std::left << std::setw(13)
-              << e.continuity << std::right << std::setprecision(4) << std::setw(12) << e.length << std::setw(12)
-              << e.max_angle_deg << std::setw(14) << e.max_curvature_jump_percent << std::setw(12) << e.max_gap
-              << "\n";
+            << std::setw(14) << "curv jump %" << std::setw(12) << "gap" << "  " << std::left << std::setw(28)
+            << "midpoint x,y,z" << "curve surfaces" << "\n";
+  for (const auto& e : rows) {
+    std::cout << std::right << std::setw(6) << e.edge << std::setw(13) << (e.faces.empty() ? "-" : joined(e.faces, "/")) << "  " << std::left
+              << std::setw(13) << e.continuity << std::right << std::setprecision(4) << std::setw(12) << e.length
+              << std::setw(12) << e.max_angle_deg << std::setw(14) << e.max_curvature_jump_percent << std::setw(12)
+              << e.max_gap << "  " << std::left << std::setw(28) << xyz(e.midpoint) << types(e) << "\n";
   }
 }
 
@@ -98,9 +139,9 @@ void run_continuity(const ContinuityCommand& o) {
   for (const std::string& c : scene::continuity_classes()) counts[c] = 0;
   for (const auto& e : r.edges) ++counts[e.continuity];
   if (o.json) {
-    print_json(r, counts);
+    print_json(r, counts, o.classes);
   } else {
-    print_table(r, counts);
+    print_table(r, counts, o.classes);
     if (o.faces) print_faces(r);
   }
 }
@@ -117,9 +158,24 @@ void add_continuity_command(CLI::App& parent) {
   cmd->add_flag("--faces", o->faces,
                 "Also each face: its surface type, area, extreme curvatures and draft classes against --pull (from "
                 "the B-rep; the part is tessellated for it)");
+  cmd->add_option("--class", o->classes,
+                  "Only list edges of these classes (repeat it, or a comma list): " +
+                      scene::join(scene::continuity_classes()) + " (any case); the counts stay the whole part's")
+      ->delimiter(',');
   add_options(*cmd, o->request, {scene::Group::Continuity});
   add_options(*cmd, o->request, std::vector<std::string>{"--pull", "--draft-angle"});
-  cmd->callback([o] { run_continuity(*o); });
+  cmd->callback([o] {
+    // The classes as the reports spell them (CLI11 leaves a vector option's validators to
+    // its results, which a delimiter skips: checked here, a usage error all the same).
+    for (std::string& name : o->classes) {
+      const std::optional<std::string> c = scene::continuity_class(name);
+      if (!c)
+        throw CLI::ValidationError("--class: unknown class '" + name + "' (expected " +
+                                   scene::join(scene::continuity_classes()) + ")");
+      name = *c;
+    }
+    run_continuity(*o);
+  });
 }
 
 }  // namespace cs::app

@@ -16,13 +16,13 @@
 #include <cs/render/renderer.h>
 #include <cs/render/transparent_background.h>
 
+#include <cs/scene/annotations.h>
 #include <cs/scene/scene_request.h>
 #include <cs/scene/values.h>
 
 #include "cli_options.h"
 #include "terminal_reporter.h"
 
-#include <cs/report/analysis_legend.h>
 
 namespace cs::app {
 namespace fs = std::filesystem;
@@ -61,6 +61,8 @@ void run_render(const RenderOptions& r) {
   TerminalReporter reporter("cycleshade", o.verbose);
   geom::Scene scene = scene::load_scene(o, reporter);
   render::RenderSettings settings = scene::render_settings(o, scene);
+  if (const std::string problem = scene::annotation_problem(o, scene, settings); !problem.empty())
+    throw std::invalid_argument(problem);
   for (const std::string& w : core::shading_warnings(settings.shading)) reporter.message(scene::Level::Warning, w);
   settings.progress = scene::progress_of(reporter, "rendering");
   std::string note;
@@ -82,11 +84,7 @@ void run_render(const RenderOptions& r) {
                                          "values at the vertices; --backend cpu evaluates it at every pixel");
   if (frame.analysis_range)
     reporter.message(scene::Level::Note, scene::range_note(settings.analysis, *frame.analysis_range));
-  if (o.analysis.legend && !report::draw_analysis_legend(frame.width, frame.height, frame.rgb, settings.analysis,
-                                                         frame.analysis_range, &frame.alpha))
-    reporter.message(scene::Level::Warning, "--legend: no legend drawn (the image is under " +
-                                                std::to_string(report::kLegendMinWidth) + "x" +
-                                                std::to_string(report::kLegendMinHeight) + ")");
+  for (const std::string& w : scene::annotate(frame, o, scene, settings)) reporter.message(scene::Level::Warning, w);
   if (!frame.alpha.empty()) io::write_png_rgba(output, frame.width, frame.height, frame.rgb, frame.alpha);
   else io::write_png(output, frame.width, frame.height, frame.rgb);
   std::cout << output.string() << "\n";

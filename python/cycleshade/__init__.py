@@ -202,7 +202,8 @@ def streaklines(field, seeds=None, *, releases=20, **options):
 def continuity(path, **options):
     """The edges of a CAD part by continuity class (G0, G1, G2, boundary, seam,
     non-manifold) as records, with g1_angle=, g2_curvature=, samples= as for
-    `cycleshade continuity`."""
+    `cycleshade continuity`: its JSON's edges (faces, class, length, midpoint, ends,
+    curve, surfaces, ...) with tuples for lists."""
     return _cycleshade._continuity(str(path), options)
 
 

@@ -8,6 +8,11 @@
 #include "watch.h"
 
 namespace cs::py {
+namespace {
+
+py::tuple point(const core::Vec3& p) { return py::make_tuple(p.x, p.y, p.z); }
+
+}  // namespace
 
 void bind_cad(py::module_& m) {
   m.def(
@@ -22,9 +27,13 @@ void bind_cad(py::module_& m) {
         for (const scene::EdgeRow& e : report.edges) {
           py::dict d;
           d["edge"] = e.edge;
-          d["faces"] = e.face_b ? py::make_tuple(e.face_a, e.face_b) : py::make_tuple(e.face_a);
+          d["faces"] = py::tuple(py::cast(e.faces));  // (a, b); a seam (a, a); a boundary (a,)
           d["class"] = e.continuity;
           d["length"] = e.length;
+          d["midpoint"] = point(e.midpoint);
+          d["ends"] = py::make_tuple(point(e.start), point(e.end));
+          d["curve"] = e.curve;
+          d["surfaces"] = py::tuple(py::cast(e.surfaces));
           d["max_angle_deg"] = e.max_angle_deg;
           d["max_curvature_jump_percent"] = e.max_curvature_jump_percent;
           d["max_gap"] = e.max_gap;

@@ -9,7 +9,7 @@
 #include <cs/render/line_overlay.h>
 #include <cs/render/transparent_background.h>
 #include <cs/render/renderer.h>
-#include <cs/report/analysis_legend.h>
+#include <cs/scene/annotations.h>
 #include <cs/scene/values.h>
 
 #include "bindings.h"
@@ -96,6 +96,8 @@ class Renderer {
       std::shared_ptr<const geom::Scene> drawn = scene;
       if (!drawn) drawn = std::make_shared<const geom::Scene>(scene::load_scene(request, reporter));
       render::RenderSettings settings = scene::render_settings(request, *drawn);
+      if (const std::string problem = scene::annotation_problem(request, *drawn, settings); !problem.empty())
+        throw std::invalid_argument("legend=" + problem.substr(std::min(problem.find(':'), problem.size())));
       if (shading) settings.shading = request.shading.applied_to(*shading);
       settings.progress = scene::progress_of(reporter, "rendering");
       if (drawn != kept_) {  // a new scene: the old one's buffers go, this one's stay
@@ -105,9 +107,8 @@ class Renderer {
       frame = scene::background(request).transparent
                   ? render::render_transparent(*renderer_, *drawn, settings, scene::line_style(*drawn))
                   : render::render_with_lines(*renderer_, *drawn, settings, scene::line_style(*drawn));
-      if (request.analysis.legend && !report::draw_analysis_legend(frame.width, frame.height, frame.rgb,
-                                                                   settings.analysis, frame.analysis_range, &frame.alpha))
-        reporter.message(scene::Level::Warning, "legend=: no legend drawn (the image is too small)");
+      for (const std::string& w : scene::annotate(frame, request, *drawn, settings))
+        reporter.message(scene::Level::Warning, "legend=" + w.substr(std::min(w.find(':'), w.size())));
     });
     return frame;
   }

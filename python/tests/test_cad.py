@@ -17,9 +17,15 @@ def test_the_continuity_table_equals_the_clis():
     assert len(rows) == len(cli["edges"]) == 141
     for row, e in zip(rows, cli["edges"]):
         assert row["edge"] == e["edge"] and row["class"] == e["class"]
-        assert list(row["faces"]) == [f for f in e["faces"] if f]
+        assert list(row["faces"]) == e["faces"]
         assert row["max_angle_deg"] == e["max_angle_deg"]
+        assert list(row["midpoint"]) == e["midpoint"] and [list(p) for p in row["ends"]] == e["ends"]
+        assert row["curve"] == e["curve"] and list(row["surfaces"]) == e["surfaces"]
+        assert len(row["surfaces"]) == len(row["faces"])
     assert {r["class"] for r in rows} <= {"G0", "G1", "G2", "boundary", "seam", "non-manifold"}
+    # A seam is a face meeting itself: the same face on both sides.
+    seams = [r for r in rows if r["class"] == "seam"]
+    assert seams and all(len(r["faces"]) == 2 and r["faces"][0] == r["faces"][1] for r in seams)
 
 
 def test_a_part_with_exact_normals_renders_as_the_cli(out):

@@ -6,6 +6,7 @@
 
 #include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
+#include <TopoDS_Face.hxx>
 #include <TopoDS_Shape.hxx>
 #include <glm/vec3.hpp>
 
@@ -27,5 +28,9 @@ struct CadModel::Impl {
   void index();
   [[nodiscard]] double diagonal() const { return 2 * bounds.radius(); }
 };
+
+// The type of a face's surface, as FaceShape::surface names it (plane, cylinder, ...); empty
+// where the face has none. Shared by face_shapes and the edge reports' `surfaces`.
+[[nodiscard]] std::string surface_type(const TopoDS_Face& face);
 
 }  // namespace cs::cad

@@ -98,6 +98,38 @@ void measure(const TopoDS_Edge& edge, const TopoDS_Face& fa, const TopoDS_Face& 
   else r.continuity = EdgeClass::G2;
 }
 
+std::string curve_type(GeomAbs_CurveType t) {
+  switch (t) {
+    case GeomAbs_Line: return "line";
+    case GeomAbs_Circle: return "circle";
+    case GeomAbs_Ellipse: return "ellipse";
+    case GeomAbs_Hyperbola: return "hyperbola";
+    case GeomAbs_Parabola: return "parabola";
+    case GeomAbs_BezierCurve: return "bezier";
+    case GeomAbs_BSplineCurve: return "bspline";
+    case GeomAbs_OffsetCurve: return "offset";
+    default: return "other";
+  }
+}
+
+core::Vec3 vec(const gp_Pnt& p) { return {p.X(), p.Y(), p.Z()}; }
+
+// Where the edge is, so that a person can find it on the part: its ends, and its midpoint by
+// arc length (not the parameter's middle, which a B-spline's uneven speed moves off centre).
+// A curve that fails to evaluate leaves them NaN and its class as measured.
+void locate(const BRepAdaptor_Curve& curve, EdgeReport& r) {
+  r.curve = curve_type(curve.GetType());
+  try {
+    const double t0 = curve.FirstParameter(), t1 = curve.LastParameter();
+    r.start = vec(curve.Value(t0));
+    r.end = vec(curve.Value(t1));
+    const GCPnts_AbscissaPoint half(curve, r.length / 2, t0);
+    r.midpoint = vec(curve.Value(half.IsDone() ? half.Parameter() : 0.5 * (t0 + t1)));
+  } catch (const Standard_Failure&) {
+    r.start = r.end = r.midpoint = core::Vec3(NAN);
+  }
+}
+
 }  // namespace
 
 std::string to_string(EdgeClass c) {
@@ -136,25 +168,27 @@ std::vector<EdgeReport> CadModel::continuity(const ContinuityOptions& o) const {
     r.edge = e;
     std::vector<TopoDS_Face> faces;
     const std::vector<Standard_Integer> ids = faces_of(impl, edge, faces);
+    r.faces.assign(ids.begin(), ids.end());
     try {
       BRepAdaptor_Curve curve(edge);
       r.length = GCPnts_AbscissaPoint::Length(curve);
+      locate(curve, r);
       if (ids.size() > 2) {
         r.continuity = EdgeClass::NonManifold;
-      } else if (ids.size() == 1) {
-        r.face_a = ids[0];
-        r.continuity = BRep_Tool::IsClosed(edge, faces[0]) ? EdgeClass::Seam : EdgeClass::Boundary;
+      } else if (ids.size() == 1 && BRep_Tool::IsClosed(edge, faces[0])) {
+        r.continuity = EdgeClass::Seam;
+        r.faces.push_back(ids[0]);  // the face meets itself: both sides are face ids[0]
       } else if (ids.size() == 2) {
-        r.face_a = ids[0];
-        r.face_b = ids[1];
         measure(edge, faces[0], faces[1], impl.diagonal(), o, r);
       } else {
-        r.continuity = EdgeClass::Boundary;  // a free edge, on no face
+        r.continuity = EdgeClass::Boundary;  // one face, or a free edge on none
       }
+      for (const int f : r.faces) r.surfaces.push_back(surface_type(TopoDS::Face(impl.faces(f))));
     } catch (const Standard_Failure&) {
       r.continuity = EdgeClass::G0;  // an edge that cannot be evaluated is not smooth
       r.max_angle = core::kPi;
     }
+    r.surfaces.resize(r.faces.size(), "other");  // where the failure came before them
     out.push_back(r);
   }
   return out;

@@ -17,8 +17,19 @@
 namespace cs::cad {
 namespace {
 
-std::string surface_type(const Handle(Geom_Surface) & s) {
-  switch (GeomAdaptor_Surface(s).GetType()) {
+void take_curvature(FaceShape& f, const std::optional<core::Curvature>& c) {
+  if (!c) return;
+  f.k1_max = std::isnan(f.k1_max) ? c->k1 : std::max(f.k1_max, c->k1);
+  f.k2_min = std::isnan(f.k2_min) ? c->k2 : std::min(f.k2_min, c->k2);
+  f.min_radius = std::min(f.min_radius, core::value(*c, core::CurvatureQuantity::Radius));
+}
+
+}  // namespace
+
+std::string surface_type(const TopoDS_Face& face) {
+  const std::optional<FaceSurface> surface = face_surface(face);
+  if (!surface) return "none";  // one word still: the continuity table's rows have fixed columns
+  switch (GeomAdaptor_Surface(surface->surface).GetType()) {
     case GeomAbs_Plane: return "plane";
     case GeomAbs_Cylinder: return "cylinder";
     case GeomAbs_Cone: return "cone";
@@ -32,15 +43,6 @@ std::string surface_type(const Handle(Geom_Surface) & s) {
     default: return "other";
   }
 }
-
-void take_curvature(FaceShape& f, const std::optional<core::Curvature>& c) {
-  if (!c) return;
-  f.k1_max = std::isnan(f.k1_max) ? c->k1 : std::max(f.k1_max, c->k1);
-  f.k2_min = std::isnan(f.k2_min) ? c->k2 : std::min(f.k2_min, c->k2);
-  f.min_radius = std::min(f.min_radius, core::value(*c, core::CurvatureQuantity::Radius));
-}
-
-}  // namespace
 
 std::vector<FaceShape> CadModel::face_shapes(const FaceShapeOptions& options) const {
   const Impl& impl = *impl_;
@@ -58,7 +60,7 @@ std::vector<FaceShape> CadModel::face_shapes(const FaceShapeOptions& options) co
     const std::optional<FaceSurface> surface = face_surface(face);
     TopLoc_Location loc;
     const Handle(Poly_Triangulation) tri = BRep_Tool::Triangulation(face, loc);
-    if (surface) f.surface = surface_type(surface->surface);
+    f.surface = surface_type(face);
     if (!surface || tri.IsNull() || !tri->HasUVNodes()) {
       out.push_back(f);
       continue;

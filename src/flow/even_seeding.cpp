@@ -47,10 +47,14 @@ FieldLine cut_near_others(const FieldLine& line, const PointGrid& grid, double r
   while (lo > 0 && !grid.near(line.points[lo - 1], radius, self)) --lo;
   while (hi + 1 < line.points.size() && !grid.near(line.points[hi + 1], radius, self)) ++hi;
   FieldLine cut = line;
-  cut.points.assign(line.points.begin() + static_cast<std::ptrdiff_t>(lo), line.points.begin() + static_cast<std::ptrdiff_t>(hi + 1));
-  cut.times.assign(line.times.begin() + static_cast<std::ptrdiff_t>(lo), line.times.begin() + static_cast<std::ptrdiff_t>(hi + 1));
-  if (line.speeds.size() == line.points.size())
-    cut.speeds.assign(line.speeds.begin() + static_cast<std::ptrdiff_t>(lo), line.speeds.begin() + static_cast<std::ptrdiff_t>(hi + 1));
+  const auto run = [&](const auto& per_point, auto& out) {  // the run's part of an array a point
+    if (per_point.size() == line.points.size())
+      out.assign(per_point.begin() + static_cast<std::ptrdiff_t>(lo), per_point.begin() + static_cast<std::ptrdiff_t>(hi + 1));
+  };
+  run(line.points, cut.points);
+  run(line.times, cut.times);
+  run(line.velocities, cut.velocities);
+  run(line.speeds, cut.speeds);
   cut.seed_index = line.seed_index - lo;
   return cut;
 }

@@ -192,6 +192,7 @@ double fraction_at_length(const Step& s, double wanted, double full) {
 struct HalfLine {
   std::vector<Vec3> points;
   std::vector<double> times;
+  std::vector<Vec3> velocities;  // the field's, v(x, t): not the ODE's sign * v
   Termination end = Termination::MaxSteps;
   int steps = 0;
 };
@@ -210,12 +211,14 @@ HalfLine integrate(const VectorField& field, const Vec3& seed, const Integration
   const Ode f{field, o, sign};
   double tau = 0;
   Vec3 x = seed;
-  const auto record = [&] {
+  // `rate`: dx/dtau there, which is sign * v.
+  const auto record = [&](const Vec3& rate) {
     out.points.push_back(x);
     out.times.push_back(o.t0 + sign * tau);
+    out.velocities.push_back(sign * rate);
   };
-  record();
   const auto v0 = f(x, tau);
+  record(v0 ? *v0 : Vec3{0});
   if (!v0) {
     out.end = stop_at(field, x, diagonal);
     return out;
@@ -280,7 +283,10 @@ HalfLine integrate(const VectorField& field, const Vec3& seed, const Integration
       const double part = fraction_at_length(r, max_length - length, arc);
       x = point_in(r, part);
       tau += part * step;
-      record();
+      // The field there; the step's own curve only if a lookup on it fails (it stays in cells
+      // the stages saw, so it should not).
+      const auto v = f(x, tau);
+      record(v ? *v : rate_in(r, part));
       ++out.steps;
       out.end = Termination::MaxLength;
       return out;
@@ -294,8 +300,9 @@ HalfLine integrate(const VectorField& field, const Vec3& seed, const Integration
     if (at_edge && out.points.size() > 1 && advance < 1e-3 * max_segment) {
       out.points.back() = x;
       out.times.back() = o.t0 + sign * tau;
+      out.velocities.back() = sign * rate;
     } else {
-      record();
+      record(rate);
     }
     if (last_in_time) {
       out.end = Termination::TimeEnd;
@@ -321,6 +328,7 @@ FieldLine trace(const VectorField& field, const Vec3& seed, const IntegrationOpt
   if (o.direction == Direction::Forward) {
     line.points = std::move(forward.points);
     line.times = std::move(forward.times);
+    line.velocities = std::move(forward.velocities);
     line.forward_end = forward.end;
     line.steps = forward.steps;
     return line;
@@ -328,12 +336,14 @@ FieldLine trace(const VectorField& field, const Vec3& seed, const IntegrationOpt
   // Backward half reversed, then the forward half without its seed.
   line.points.assign(backward.points.rbegin(), backward.points.rend());
   line.times.assign(backward.times.rbegin(), backward.times.rend());
+  line.velocities.assign(backward.velocities.rbegin(), backward.velocities.rend());
   line.seed_index = line.points.size() - 1;
   line.backward_end = backward.end;
   line.steps = backward.steps;
   if (o.direction == Direction::Both) {
     line.points.insert(line.points.end(), forward.points.begin() + 1, forward.points.end());
     line.times.insert(line.times.end(), forward.times.begin() + 1, forward.times.end());
+    line.velocities.insert(line.velocities.end(), forward.velocities.begin() + 1, forward.velocities.end());
     line.forward_end = forward.end;
     line.steps += forward.steps;
   }
@@ -378,7 +388,8 @@ std::vector<FieldLine> streaklines(const VectorField& field, const std::vector<V
       for (int k = injections - 1; k >= 0; --k) {  // the newest particle first
         const double release = options.t0 + (options.t_end - options.t0) * k / (injections - 1);
         Vec3 at = seeds[i];
-        bool alive = field.at(at, release).has_value();
+        std::optional<Vec3> velocity = field.at(at, release);
+        bool alive = velocity.has_value();
         if (alive && release < options.t_end) {
           IntegrationOptions o = options;
           o.pathline = true;
@@ -389,10 +400,12 @@ std::vector<FieldLine> streaklines(const VectorField& field, const std::vector<V
           alive = path.forward_end == Termination::TimeEnd;
           line.steps += path.steps;
           at = path.points.back();
+          velocity = path.velocities.back();  // at t_end
         }
         if (!alive) continue;
         line.points.push_back(at);
         line.times.push_back(release);
+        line.velocities.push_back(*velocity);
       }
       progress.add(1);
     }

@@ -246,7 +246,7 @@ struct Walker {
 };
 
 void trace_one_way(const SurfaceField& f, MeshPoint m, double sign, const SurfaceTraceOptions& o, double h,
-                   double max_length, std::vector<Vec3>& points, std::vector<double>& speeds, Termination& end,
+                   double max_length, std::vector<Vec3>& points, std::vector<Vec3>& velocities, Termination& end,
                    int& steps) {
   const Walker w{f, sign};
   double length = 0;
@@ -274,7 +274,7 @@ void trace_one_way(const SurfaceField& f, MeshPoint m, double sign, const Surfac
     }
     const bool inside = w.walk(m, d, step);
     points.push_back(f.position(m));
-    speeds.push_back(glm::length(f.at(m)));
+    velocities.push_back(f.at(m));
     // A sink (a pole of a projected field, a vertex the field points into): the line goes
     // back and forth. Over the last kWindow steps it got less than a tenth of the way.
     constexpr std::size_t kWindow = 20;
@@ -306,18 +306,19 @@ FieldLine trace_on_surface(const SurfaceField& f, const Vec3& seed, const Surfac
   const auto start = f.locate(seed);
   if (!start) return line;
   std::vector<Vec3> forward, backward;
-  std::vector<double> forward_speed, backward_speed;  // the surface field's, as walked
+  std::vector<Vec3> forward_velocity, backward_velocity;  // the surface field's, as walked
   if (o.direction != Direction::Backward)
-    trace_one_way(f, *start, 1, o, h, max_length, forward, forward_speed, line.forward_end, line.steps);
+    trace_one_way(f, *start, 1, o, h, max_length, forward, forward_velocity, line.forward_end, line.steps);
   if (o.direction != Direction::Forward)
-    trace_one_way(f, *start, -1, o, h, max_length, backward, backward_speed, line.backward_end, line.steps);
+    trace_one_way(f, *start, -1, o, h, max_length, backward, backward_velocity, line.backward_end, line.steps);
   line.points.assign(backward.rbegin(), backward.rend());
-  line.speeds.assign(backward_speed.rbegin(), backward_speed.rend());
+  line.velocities.assign(backward_velocity.rbegin(), backward_velocity.rend());
   line.seed_index = line.points.size();
   line.points.push_back(f.position(*start));
-  line.speeds.push_back(glm::length(f.at(*start)));
+  line.velocities.push_back(f.at(*start));
   line.points.insert(line.points.end(), forward.begin(), forward.end());
-  line.speeds.insert(line.speeds.end(), forward_speed.begin(), forward_speed.end());
+  line.velocities.insert(line.velocities.end(), forward_velocity.begin(), forward_velocity.end());
+  for (const Vec3& v : line.velocities) line.speeds.push_back(glm::length(v));
   // "time": the arc length from the seed, signed (a surface field here is steady).
   line.times.resize(line.points.size());
   for (std::size_t i = 0; i < line.points.size(); ++i)

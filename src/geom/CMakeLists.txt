@@ -1,6 +1,7 @@
 # cs::geom: cameras, rays, analytic surfaces, triangle meshes and the built-in scenes.
 add_library(cs_geom
   camera.cpp
+  view_fit.cpp
   sphere.cpp
   torus.cpp
   height_field.cpp

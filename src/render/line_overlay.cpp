@@ -52,16 +52,7 @@ Frame render_with_lines(Renderer& renderer, const geom::Scene& scene, RenderSett
   if (!had_depth) settings.aovs.push_back(Aov::Depth);
   Frame frame = renderer.render(scene, settings);
   draw_lines(frame, settings.camera, scene.lines, style);
-  if (had_depth) return frame;
-  // Drop the depth channel (the last) again.
-  const std::size_t n = frame.aovs.size(), pixels = static_cast<std::size_t>(frame.width) * frame.height;
-  std::vector<float> kept;
-  kept.reserve(pixels * (n - 1));
-  for (std::size_t p = 0; p < pixels; ++p)
-    kept.insert(kept.end(), frame.aov_data.begin() + static_cast<std::ptrdiff_t>(p * n),
-                frame.aov_data.begin() + static_cast<std::ptrdiff_t>(p * n + n - 1));
-  frame.aov_data = std::move(kept);
-  frame.aovs.pop_back();
+  if (!had_depth) frame.drop_aov(Aov::Depth);
   return frame;
 }
 

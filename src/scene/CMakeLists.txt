@@ -13,11 +13,14 @@ add_library(cs_scene
   curve_request.cpp
   volume_request.cpp
   load_scene.cpp
+  annotations.cpp
   option_table.cpp
   benchmark.cpp)
 add_library(cs::scene ALIAS cs_scene)
 target_include_directories(cs_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cs_scene PUBLIC cs::core cs::geom cs::flow cs::io cs::render)
+# The annotations (annotations.cpp) draw with cs::report; its headers stay inside.
+target_link_libraries(cs_scene PRIVATE cs::report)
 if(TARGET cs::cad)
   target_link_libraries(cs_scene PUBLIC cs::cad)
 endif()

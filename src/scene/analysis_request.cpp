@@ -30,8 +30,6 @@ core::AnalysisParams AnalysisRequest::params(const std::string& mode) const {
                                                                : percentiles;
     throw std::invalid_argument(e + ", got " + given);
   }
-  if (legend && p.kind == core::AnalysisKind::None)
-    throw std::invalid_argument("--legend: needs --mode curvature or --mode draft");
   return p;
 }
 

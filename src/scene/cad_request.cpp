@@ -1,6 +1,9 @@
 #include "cs/scene/cad_request.h"
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -18,6 +21,16 @@ namespace fs = std::filesystem;
 const std::vector<std::string>& continuity_classes() {
   static const std::vector<std::string> names{"G0", "G1", "G2", "boundary", "seam", "non-manifold"};
   return names;
+}
+
+std::optional<std::string> continuity_class(const std::string& name) {
+  const auto lower = [](std::string t) {
+    for (char& c : t) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return t;
+  };
+  for (const std::string& c : continuity_classes())
+    if (lower(c) == lower(name)) return c;
+  return std::nullopt;
 }
 
 #if CS_HAVE_CAD
@@ -54,7 +67,7 @@ std::string format(const char* f, auto... args) {
 
 }  // namespace
 
-geom::Scene load_cad_scene(const std::string& file, const CadRequest& o, bool edges, Reporter& reporter) {
+geom::Scene load_cad_scene(const std::string& file, const CadRequest& o, bool edges, Reporter& reporter, bool labels) {
   const cad::TessellationOptions t = tessellation_options(o);
   const cad::ContinuityOptions c = continuity_options(o);
   const cad::CadModel model = cad::CadModel::read(file);
@@ -73,7 +86,21 @@ geom::Scene load_cad_scene(const std::string& file, const CadRequest& o, bool ed
   scene.name = fs::path(file).stem().string();
   scene.meshes = std::move(tess.meshes);
   scene.exact_normals = std::move(tess.exact_normals);
-  if (edges) scene.lines = model.edge_lines(model.continuity(c), tess.deflection);
+  if (!edges) return scene;
+  const std::vector<cad::EdgeReport> report = model.continuity(c);
+  scene.lines = model.edge_lines(report, tess.deflection);
+  // The legend's rows: the classes present, in the reports' order, with what they mean.
+  using K = cad::EdgeClass;
+  const std::pair<K, const char*> meanings[] = {{K::G0, "G0 crease"},        {K::G1, "G1 tangent"},
+                                                {K::G2, "G2 curvature cont."}, {K::Boundary, "boundary (open)"},
+                                                {K::Seam, "seam"},           {K::NonManifold, "non-manifold"}};
+  for (const auto& [k, meaning] : meanings)
+    if (std::any_of(report.begin(), report.end(), [k = k](const cad::EdgeReport& e) { return e.continuity == k; }))
+      scene.line_key.emplace_back(meaning, cad::continuity_colour(k));
+  if (labels)
+    for (const cad::EdgeReport& e : report)
+      if (std::isfinite(e.midpoint.x))
+        scene.labels.push_back({e.midpoint, std::to_string(e.edge), cad::continuity_colour(e.continuity)});
   return scene;
 }
 
@@ -91,8 +118,8 @@ ContinuityReport continuity_report(const std::string& file, const CadRequest& o,
   r.g2_curvature_percent = o.g2_curvature;
   r.samples = options.samples;
   for (const cad::EdgeReport& e : model.continuity(options))
-    r.edges.push_back({e.edge, e.face_a, e.face_b, cad::to_string(e.continuity), e.length, core::degrees(e.max_angle),
-                       100 * e.max_curvature_jump, e.max_gap});
+    r.edges.push_back({e.edge, e.faces, cad::to_string(e.continuity), e.length, e.midpoint, e.start, e.end, e.curve,
+                       e.surfaces, core::degrees(e.max_angle), 100 * e.max_curvature_jump, e.max_gap});
   if (o.faces) {
     const core::AnalysisParams a = analysis.params("draft");
     cad::FaceShapeOptions f;
@@ -117,7 +144,7 @@ namespace {
 }
 }  // namespace
 
-geom::Scene load_cad_scene(const std::string& file, const CadRequest&, bool, Reporter&) { no_cad(file); }
+geom::Scene load_cad_scene(const std::string& file, const CadRequest&, bool, Reporter&, bool) { no_cad(file); }
 ContinuityReport continuity_report(const std::string& file, const CadRequest&, Reporter&, const AnalysisRequest&) {
   no_cad(file);
 }

@@ -19,8 +19,8 @@ void CurveRequest::apply(render::RenderSettings& s) const {
 }
 
 std::vector<std::vector<core::Rgb>> CurveRequest::colours(const std::vector<flow::FieldLine>& lines,
-                                                          const flow::VectorField* field,
-                                                          Reporter& reporter) const {
+                                                          const flow::VectorField* field, Reporter& reporter,
+                                                          std::optional<geom::Scene::CurveColourKey>* key) const {
   if (colour_by == "none") return {};
   if (colour_by != "speed" && colour_by != "time")
     throw std::invalid_argument("--colour-by: expected none, speed or time, got '" + colour_by + "'");
@@ -62,6 +62,12 @@ std::vector<std::vector<core::Rgb>> CurveRequest::colours(const std::vector<flow
   }
   if (!(hi > lo)) hi = lo + 1;  // a constant: the lowest colour
   reporter.message(Level::Note, colour_map + " " + colour_by + " from " + format_number(lo) + where);
+  if (key) {
+    const bool speed = colour_by == "speed";
+    // Time: the integration time of field lines; on a surface, the step count times its step.
+    *key = geom::Scene::CurveColourKey{colour_by, speed ? "|v|, the field's units" : "integration time", colour_map, lo,
+                                       hi};
+  }
   std::vector<std::vector<core::Rgb>> out;
   for (const auto& v : values) {
     auto& c = out.emplace_back();

@@ -27,7 +27,15 @@ namespace cs::scene {
 namespace {
 std::shared_ptr<const flow::VectorField> unstructured(const std::string& name, const FlowRequest& o, Reporter& reporter) {
 #if CS_HAVE_UGRID
-  const auto f = ugrid::UnstructuredField::read(name, o.array);
+  // A solver's grid takes seconds: each step is said as it begins, and the read's own progress
+  // is shown; a cancel between steps ends the read.
+  ugrid::ReadReport report;
+  report.status = [&reporter](const std::string& line) {
+    if (reporter.cancelled()) throw Cancelled();
+    reporter.message(Level::Status, line);
+  };
+  report.progress = progress_of(reporter, "reading");
+  const auto f = ugrid::UnstructuredField::read(name, o.array, report);
   const ugrid::GridSummary& s = f->summary();
   if (s.degenerate > 0)
     reporter.message(Level::Warning, name + ": " + std::to_string(s.degenerate) + " of " + std::to_string(s.cells) +

@@ -1,5 +1,6 @@
 #include "cs/scene/scene_request.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -11,6 +12,7 @@
 #include <cs/geom/iso_surface.h>
 #include <cs/geom/scalar_volume.h>
 #include <cs/geom/standard_view.h>
+#include <cs/geom/view_fit.h>
 #include <cs/io/camera_json.h>
 #include <cs/io/grid_data.h>
 #include <cs/io/io_error.h>
@@ -25,7 +27,6 @@
 
 namespace cs::scene {
 namespace fs = std::filesystem;
-namespace {
 
 std::vector<render::Aov> parse_aovs(const std::string& list) {
   std::vector<render::Aov> out;
@@ -38,6 +39,8 @@ std::vector<render::Aov> parse_aovs(const std::string& list) {
   if (out.empty()) throw std::invalid_argument("--aov: no channels given");
   return out;
 }
+
+namespace {
 
 // The reader of a MODEL file: the registry's, a legacy .vtk file's by its dataset.
 Reader model_reader(const std::string& file) {
@@ -67,20 +70,31 @@ core::Vec3 up_or(const SceneRequest& o, const core::Vec3& fallback) {
   return o.up.empty() ? fallback : parse_vec3("--up", o.up);
 }
 
-// A model file (a mesh, a CAD part, a VTK surface), with --up as its up axis: z for CAD parts
-// (modelled z-up: STEP, IGES, BREP), else y (mesh files are mostly y-up: glTF, OBJ).
+// A model's up axis where --up gives none (docs/cli.md, --up). Drawn with flow (--field,
+// --surface-vectors) the model lies in the field's coordinates, whatever its format, and CFD
+// data is z up (OpenFOAM's and the other solvers' cases put gravity along -z and the ground
+// at z = 0; fields alone are framed so). CAD parts are modelled z up (STEP, IGES, BREP).
+// Other meshes alone keep y: glTF's by its specification, OBJ's by convention; STL and PLY
+// say nothing (an STL header names the program that wrote it, not its axes).
+core::Vec3 default_up(const SceneRequest& o, Reader reader) {
+  if (!o.field.empty() || !o.surface_vectors.empty() || reader == Reader::Cad) return {0, 0, 1};
+  return {0, 1, 0};
+}
+
+// A model file (a mesh, a CAD part, a VTK surface), with --up as its up axis, else default_up.
 geom::Scene model_scene(const SceneRequest& o, Reader reader, Reporter& reporter) {
   if (!o.scene.empty()) throw std::invalid_argument("give either MODEL or --scene, not both");
   if (!(o.crease >= 0 && o.crease <= 180)) throw std::invalid_argument("--crease: must be between 0 and 180 degrees");
   if (o.edges != "none" && o.edges != "continuity")
     throw std::invalid_argument("--edges: expected none or continuity, got '" + o.edges + "'");
+  if (o.edge_labels && o.edges != "continuity") throw std::invalid_argument("--edge-labels: goes with --edges continuity");
   if (reader != Reader::Cad) {
     if (o.edges != "none") throw std::invalid_argument("--edges: only CAD parts (STEP, IGES, BREP) have edges");
     if (o.exact_normals) throw std::invalid_argument("--exact-normals: only CAD parts (STEP, IGES, BREP) have exact normals");
   }
   geom::Scene scene;
   if (reader == Reader::Cad) {
-    scene = load_cad_scene(o.model, o.cad, o.edges == "continuity", reporter);
+    scene = load_cad_scene(o.model, o.cad, o.edges == "continuity", reporter, o.edge_labels);
   } else if (reader == Reader::VtkSurface) {
     scene.meshes = {read_vtk_surface(o.model, "").mesh};
   } else if (reader == Reader::Mesh) {
@@ -95,7 +109,7 @@ geom::Scene model_scene(const SceneRequest& o, Reader reader, Reporter& reporter
     throw io::IoError(o.model, "is a vector field, not a surface: draw its lines with --field " + o.model);
   }
   scene.name = fs::path(o.model).stem().string();
-  scene.camera = geom::model_camera(scene.bounds(), up_or(o, reader == Reader::Cad ? core::Vec3{0, 0, 1} : core::Vec3{0, 1, 0}));
+  scene.camera = geom::model_camera(scene.bounds(), up_or(o, default_up(o, reader)));
   return scene;
 }
 
@@ -111,7 +125,7 @@ geom::Scene surface_vector_scene(const SceneRequest& o, const FlowRequest& flow,
   const flow::SurfaceField field(mesh, std::move(surface.vectors));
   std::vector<flow::FieldLine> lines = flow.trace_on(field, fs::path(o.model).stem().string() + ":" + surface.array, reporter);
   std::erase_if(lines, [](const flow::FieldLine& l) { return l.points.size() < 2; });
-  scene.curve_colours = o.curves.colours(lines, nullptr, reporter);  // surface lines carry their speeds
+  scene.curve_colours = o.curves.colours(lines, nullptr, reporter, &scene.curve_key);  // surface lines carry their speeds
   for (flow::FieldLine& line : lines) scene.curves.push_back(std::move(line.points));
 #else
   (void)flow, (void)reporter;
@@ -133,7 +147,7 @@ geom::Scene field_scene(const SceneRequest& o, Reporter& reporter) {
   std::vector<flow::FieldLine> lines =
       o.on_surface ? flow.trace_on_surface(*field, scene.meshes, reporter) : flow.trace(*field, reporter);
   std::erase_if(lines, [](const flow::FieldLine& l) { return l.points.size() < 2; });
-  scene.curve_colours = o.curves.colours(lines, field.get(), reporter);
+  scene.curve_colours = o.curves.colours(lines, field.get(), reporter, &scene.curve_key);
   for (flow::FieldLine& line : lines) scene.curves.push_back(std::move(line.points));
   if (scene.curves.empty() && scene.meshes.empty())
     throw std::invalid_argument("--field " + o.field + ": no seed gave a line (all outside the domain or stagnant)");
@@ -198,6 +212,7 @@ geom::Scene builtin(const SceneRequest& o) {
     for (const auto& v : geom::analytic_volume_names()) names.push_back(v);
     throw std::invalid_argument("--scene: unknown scene '" + name + "' (" + join(names) + ")");
   }
+  scene->composed_camera = true;  // the paper's figures: render_settings keeps it
   return std::move(*scene);
 }
 
@@ -233,10 +248,18 @@ std::string output_stem(const SceneRequest& o) {
   return o.scene.empty() ? std::string(geom::kDefaultScene) : o.scene;
 }
 
+bool fits_first_view(const SceneRequest& o, const geom::Scene& scene) {
+  return !scene.composed_camera && o.eye.empty() && o.camera_file.empty() && o.target.empty() && !o.ortho;
+}
+
 render::RenderSettings render_settings(const SceneRequest& o, const geom::Scene& scene) {
   render::RenderSettings s;
   std::tie(s.width, s.height) = parse_size("--size", o.size);
-  s.spp = o.spp;
+  if (o.quality != "draft" && o.quality != "final")
+    throw std::invalid_argument("--quality: expected draft or final, got '" + o.quality + "'");
+  // A final picture: enough samples that silhouettes, lines and fine stripes are smooth
+  // (render_settings' users need not know --spp).
+  s.spp = o.quality == "final" ? std::max(o.spp, 16) : o.spp;
   s.camera = scene.camera;
   if (!o.view.empty()) {
     if (!o.eye.empty() || !o.camera_file.empty())
@@ -260,6 +283,7 @@ render::RenderSettings render_settings(const SceneRequest& o, const geom::Scene&
     s.camera.projection = geom::Projection::Orthographic;
     s.camera.view_height = *o.ortho;
   }
+  if (fits_first_view(o, scene)) s.camera = geom::fitted_camera(s.camera, scene, static_cast<double>(s.width) / s.height);
   if (o.zoom) {
     if (!(std::isfinite(*o.zoom) && *o.zoom >= 1e-3 && *o.zoom <= 1e3))
       throw std::invalid_argument("--zoom: must be between 0.001 and 1000 (2: the model twice as large), got " +
@@ -296,6 +320,10 @@ render::RenderSettings render_settings(const SceneRequest& o, const geom::Scene&
   s.shading = o.shading.resolve();
   s.analysis = o.analysis.params(o.shading.mode);
   if (!o.aov_list.empty()) s.aovs = parse_aovs(o.aov_list);
+  // Edge labels behind the part are left out: the depth channel says where it is
+  // (annotate() drops it again unless --aov asked for it).
+  if (o.edge_labels && std::find(s.aovs.begin(), s.aovs.end(), render::Aov::Depth) == s.aovs.end())
+    s.aovs.push_back(render::Aov::Depth);
   if (auto e = render::validate(s); !e.empty()) throw std::invalid_argument(e);
   return s;
 }

@@ -100,6 +100,10 @@ std::vector<Option> make_table() {
       {"--lock-up", G::Camera, "Lock patterns: the locked camera's up (default --up)", CS_FIELD(lock_up), F::Vec3},
       {"--lock-ortho", G::Camera, "Lock patterns: the locked camera is orthographic", CS_FIELD(lock_ortho)},
       {"--spp", G::Render, "Samples per pixel (1 .. 4096; the first at the pixel centre)", CS_FIELD(spp)},
+      {"--quality", G::Render,
+       "draft | final: a picture for a report, at least 16 samples per pixel (anti-aliased silhouettes, stripes, "
+       "edges and field lines)",
+       CS_FIELD(quality)},
       {"--flat", G::Render, "Meshes: flat (face) normals instead of interpolated ones", CS_FIELD(flat)},
       {"--crease", G::Scene, "Meshes without normals: crease angle of the computed smooth normals, degrees",
        CS_FIELD(crease)},
@@ -110,6 +114,10 @@ std::vector<Option> make_table() {
       {"--edges", G::Scene,
        "CAD parts: draw edges: none | continuity (G0 red, G1 yellow, G2 green, open blue, seam grey)",
        CS_FIELD(edges)},
+      {"--edge-labels", G::Scene,
+       "CAD parts with --edges continuity: write each edge's number (as `continuity` lists it) at its midpoint, in "
+       "its colour (render)",
+       CS_FIELD(edge_labels)},
       {"--field", G::Scene,
        "Draw field lines of a vector field (built in: abc, tornado, double-gyre, resolution-change; or a field file) "
        "as shaded curves; seeding and integration as for `streamlines`",
@@ -222,8 +230,8 @@ std::vector<Option> make_table() {
        "signed quantities)",
        CS_FIELD(analysis.percentiles), F::Pair},
       {"--legend", G::Analysis,
-       "Draw the map's key into the image: a colour bar with its values and units (curvature) or the draft "
-       "classes",
+       "Draw keys into the image: a curvature map's colour bar (values, units), the draft classes, the colour "
+       "bar of field lines coloured by --colour-by, the continuity classes of --edges continuity",
        CS_FIELD(analysis.legend)},
       {"--aov", G::Output, "Float channels to write, comma-separated: " + join(render::aov_names()),
        CS_FIELD(aov_list)},

@@ -1,5 +1,6 @@
 #include "cs/ugrid/unstructured_field.h"
 
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
@@ -9,8 +10,6 @@
 #include <cs/io/grid_data.h>
 #include <cs/io/io_error.h>
 
-#include <vtkCellData.h>
-#include <vtkCellSizeFilter.h>
 #include <vtkCellTypes.h>
 #include <vtkDataArray.h>
 #include <vtkExecutive.h>
@@ -25,6 +24,7 @@
 #include <vtkUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
+#include "cell_volume.h"
 #include "vtk_errors.h"
 
 namespace cs::ugrid {
@@ -44,23 +44,29 @@ UnstructuredField::~UnstructuredField() = default;
 
 namespace {
 
-vtkSmartPointer<vtkUnstructuredGrid> read_grid(const fs::path& file) {
+vtkSmartPointer<vtkUnstructuredGrid> read_grid(const fs::path& file, const std::function<void(double)>& progress) {
   const bool xml = io::lower_extension(file) == ".vtu";
-  auto grid = read_with_vtk<vtkXMLUnstructuredGridReader, vtkUnstructuredGridReader, vtkUnstructuredGrid>(file, xml);
+  auto grid = read_with_vtk<vtkXMLUnstructuredGridReader, vtkUnstructuredGridReader, vtkUnstructuredGrid>(file, xml, progress);
   if (!xml && !is_unstructured_file(file)) throw io::IoError(file, "is not a VTK unstructured grid");
   if (!grid || grid->GetNumberOfCells() == 0) throw io::IoError(file, "holds no cells");
   return grid;
 }
 
+void say(const ReadReport& report, const std::string& line) {
+  if (report.status) report.status(line);
+}
+
 }  // namespace
 
-std::shared_ptr<const UnstructuredField> UnstructuredField::read(const fs::path& file, const std::string& array) {
+std::shared_ptr<const UnstructuredField> UnstructuredField::read(const fs::path& file, const std::string& array,
+                                                                const ReadReport& report) {
   std::shared_ptr<UnstructuredField> f(new UnstructuredField());
   f->impl_ = std::make_unique<Impl>();
   Impl& m = *f->impl_;
   static std::atomic<std::uint64_t> next_id{1};
   m.id = next_id++;
-  m.grid = read_grid(file);
+  say(report, "reading " + file.filename().string() + " ...");
+  m.grid = read_grid(file, report.progress);
   vtkPointData* pd = m.grid->GetPointData();
   m.vectors = array.empty() ? pd->GetVectors() : pd->GetArray(array.c_str());
   if (!m.vectors && array.empty())
@@ -80,22 +86,18 @@ std::shared_ptr<const UnstructuredField> UnstructuredField::read(const fs::path&
     if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
       throw io::IoError(file, "vector '" + s.vectors + "' is not finite at point " + std::to_string(i));
   }
+  say(report, "checking " + std::to_string(s.cells) + " cells ...");
+  std::array<std::size_t, 256> by_type{};  // counted by type id (VTK stores them as bytes), named once
   for (vtkIdType c = 0; c < m.grid->GetNumberOfCells(); ++c) {
-    ++s.cells_by_type[vtkCellTypes::GetClassNameFromTypeId(m.grid->GetCellType(c))];
+    ++by_type[static_cast<unsigned char>(m.grid->GetCellType(c))];
     m.max_cell_points = std::max(m.max_cell_points, static_cast<int>(m.grid->GetCells()->GetCellSize(c)));
   }
+  for (std::size_t t = 0; t < by_type.size(); ++t)
+    if (by_type[t] > 0) s.cells_by_type[vtkCellTypes::GetClassNameFromTypeId(static_cast<int>(t))] = by_type[t];
   // Zero-volume cells cannot hold a point: counted so the user hears of them.
-  vtkNew<vtkCellSizeFilter> size;
-  size->SetInputData(m.grid);
-  size->SetComputeVertexCount(false);
-  size->SetComputeLength(false);
-  size->SetComputeArea(false);
-  size->SetComputeSum(false);
-  size->Update();
-  if (vtkDataArray* volume = vtkDataSet::SafeDownCast(size->GetOutput())->GetCellData()->GetArray("Volume"))
-    for (vtkIdType c = 0; c < volume->GetNumberOfTuples(); ++c)
-      if (!(std::abs(volume->GetTuple1(c)) > 0)) ++s.degenerate;
+  s.degenerate = count_degenerate_cells(*m.grid);
   if (s.degenerate == s.cells) throw io::IoError(file, "every cell is degenerate (zero volume)");
+  say(report, "building the cell locator ...");
   m.locator->SetDataSet(m.grid);
   m.locator->BuildLocator();
   f->name_ = file.stem().string();

@@ -2,12 +2,15 @@
 // VTK's readers report errors as events instead of failing: this observer keeps the first
 // message, so callers can turn it into one IoError. (An object with an error observer does
 // not print its errors; VTK's global warning switch must stay on, or no event is sent.)
+#include <exception>
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include <cs/io/grid_data.h>
 #include <cs/io/io_error.h>
 
+#include <vtkAlgorithm.h>
 #include <vtkCommand.h>
 #include <vtkExecutive.h>
 #include <vtkNew.h>
@@ -54,17 +57,60 @@ class ErrorCatcher {
   vtkSmartPointer<Observer> observer_;
 };
 
+// Forwards an algorithm's progress events to a callback: those strictly between 0 and 1, since
+// VTK's XML readers also send a 1 and 0s around their passes, and 1 from finished(). An
+// exception from the callback (a cancelled read) is never thrown through VTK: it asks the
+// algorithm to stop and is kept for rethrow() once VTK has returned.
+class ProgressForwarder {
+ public:
+  explicit ProgressForwarder(std::function<void(double)> progress) : observer_(vtkSmartPointer<Observer>::New()) {
+    observer_->progress = std::move(progress);
+  }
+  void watch(vtkAlgorithm* a) {
+    if (observer_->progress) a->AddObserver(vtkCommand::ProgressEvent, observer_);
+  }
+  void rethrow() const {
+    if (observer_->error) std::rethrow_exception(observer_->error);
+  }
+  void finished() const {
+    if (observer_->progress) observer_->progress(1.0);
+  }
+
+ private:
+  struct Observer : vtkCommand {
+    static Observer* New() { return new Observer; }
+    void Execute(vtkObject* caller, unsigned long, void* data) override {
+      if (error || !data) return;
+      const double fraction = *static_cast<const double*>(data);
+      if (!(fraction > 0 && fraction < 1)) return;
+      try {
+        progress(fraction);
+      } catch (...) {
+        error = std::current_exception();
+        if (auto* a = vtkAlgorithm::SafeDownCast(caller)) a->SetAbortExecute(1);
+      }
+    }
+    std::function<void(double)> progress;
+    std::exception_ptr error;
+  };
+  vtkSmartPointer<Observer> observer_;
+};
+
 // Reads `file` with VTK: the XML reader where `xml`, else the legacy one; every error
 // either raises (itself, its parsers, its pipeline) becomes one IoError naming the file.
-// Also the common checks before: missing, a directory, empty.
+// Also the common checks before: missing, a directory, empty. `progress` (may be empty)
+// hears the reader's progress and may throw to cancel.
 template <class XmlReader, class LegacyReader, class Output>
-vtkSmartPointer<Output> read_with_vtk(const std::filesystem::path& file, bool xml) {
+vtkSmartPointer<Output> read_with_vtk(const std::filesystem::path& file, bool xml,
+                                      const std::function<void(double)>& progress = {}) {
   io::check_readable_file(file);
   ErrorCatcher errors;
+  ProgressForwarder forward(progress);
   vtkSmartPointer<Output> out;
   const auto run = [&](auto& reader) {
     errors.watch(reader);
     errors.watch(reader->GetExecutive());
+    forward.watch(reader);
     reader->SetFileName(file.c_str());
     reader->Update();
     out = reader->GetOutput();
@@ -78,7 +124,9 @@ vtkSmartPointer<Output> read_with_vtk(const std::filesystem::path& file, bool xm
     vtkNew<LegacyReader> r;
     run(r);
   }
+  forward.rethrow();  // a cancel first: the stopped reader may have complained as well
   if (errors.failed()) throw io::IoError(file, "VTK could not read it: " + errors.first());
+  forward.finished();
   return out;
 }
 

@@ -73,16 +73,6 @@ void OrbitCamera::zoom(double steps) {
   view_height = std::max(view_height * factor, 1e-9);
 }
 
-void OrbitCamera::frame(const geom::Bounds& b, double aspect) {
-  target = 0.5 * (b.lo + b.hi);
-  const double radius = std::max(0.5 * glm::length(b.hi - b.lo), 1e-6);
-  // A view narrower than high fits the sphere across its width: the smaller half-angle.
-  const double narrow = std::clamp(aspect, 1e-3, 1.0);
-  const double half_angle = std::atan(narrow * std::tan(0.5 * fov_y));
-  distance = 1.15 * radius / std::sin(half_angle);
-  view_height = 2.3 * radius / narrow;
-}
-
 void OrbitCamera::look_from(StandardView v) {
   const auto [e1, e2] = horizon(up);
   const core::Vec3 u = geom::standard_view_direction(v, up);

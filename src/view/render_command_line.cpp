@@ -41,6 +41,7 @@ scene::SceneRequest request_of(const scene::SceneRequest& shown, const ViewState
   r.shading = v.shading;
   r.shading.save_preset.clear();
   r.aa = v.aa ? "on" : "off";
+  r.analysis.legend = v.legend;
   r.size = std::to_string(v.width) + "x" + std::to_string(v.height);
   r.verbose = false;
   return r;

@@ -104,7 +104,7 @@ TEST(CadModel, ClassifiesEveryEdgeOfTheProfileShell) {
   std::vector<EdgeReport> shared;
   for (const auto& e : edges) {
     ++count[e.continuity];
-    if (e.face_b != 0) shared.push_back(e);
+    if (e.faces.size() == 2) shared.push_back(e);
   }
   EXPECT_EQ(count[EdgeClass::Boundary], 16);
   EXPECT_EQ(count[EdgeClass::G0], 1);
@@ -121,7 +121,7 @@ TEST(CadModel, ClassifiesEveryEdgeOfTheProfileShell) {
   const Expected expected[] = {{EdgeClass::G2, 0, 0},   {EdgeClass::G1, 0, 1.0}, {EdgeClass::G2, 0, 0},
                                {EdgeClass::G1, 0, 0.5}, {EdgeClass::G1, 0, 1.0}, {EdgeClass::G0, 45, 0}};
   std::sort(shared.begin(), shared.end(),
-            [](const EdgeReport& a, const EdgeReport& b) { return std::min(a.face_a, a.face_b) < std::min(b.face_a, b.face_b); });
+            [](const EdgeReport& a, const EdgeReport& b) { return std::min(a.faces[0], a.faces[1]) < std::min(b.faces[0], b.faces[1]); });
   for (std::size_t i = 0; i < shared.size(); ++i) {
     SCOPED_TRACE("shared edge " + std::to_string(i));
     EXPECT_EQ(shared[i].continuity, expected[i].c);

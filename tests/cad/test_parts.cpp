@@ -15,9 +15,11 @@
 #include <BRepPrimAPI_MakeTorus.hxx>
 #include <BRepTools.hxx>
 #include <GC_MakeArcOfCircle.hxx>
+#include <Geom_BezierCurve.hxx>
 #include <Quantity_Color.hxx>
 #include <STEPCAFControl_Writer.hxx>
 #include <STEPControl_Writer.hxx>
+#include <TColgp_Array1OfPnt.hxx>
 #include <TDocStd_Document.hxx>
 #include <TopExp_Explorer.hxx>
 #include <XCAFApp_Application.hxx>
@@ -81,6 +83,17 @@ fs::path write_cone(const fs::path& dir, double r_bottom, double r_top, double h
 
 fs::path write_cylinder(const fs::path& dir, double r, double height) {
   return write_brep(BRepPrimAPI_MakeCylinder(r, height).Shape(), dir / "cylinder.brep");
+}
+
+fs::path write_box(const fs::path& dir, double dx, double dy, double dz) {
+  return write_brep(BRepPrimAPI_MakeBox(dx, dy, dz).Shape(), dir / "box.brep");
+}
+
+fs::path write_uneven_bezier_face(const fs::path& dir) {
+  TColgp_Array1OfPnt poles(1, 3);
+  poles(1) = gp_Pnt(0, 0, 0), poles(2) = gp_Pnt(0.1, 0, 0), poles(3) = gp_Pnt(1, 0, 0);
+  const TopoDS_Edge edge = BRepBuilderAPI_MakeEdge(Handle(Geom_BezierCurve)(new Geom_BezierCurve(poles)));
+  return write_brep(BRepPrimAPI_MakePrism(edge, gp_Vec(0, 0, 1)).Shape(), dir / "bezier_face.brep");
 }
 
 fs::path write_coloured_box_step(const fs::path& dir) {

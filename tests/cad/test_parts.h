@@ -20,6 +20,11 @@ std::filesystem::path write_torus(const std::filesystem::path& dir, double R, do
 std::filesystem::path write_cone(const std::filesystem::path& dir, double r_bottom, double r_top, double height);
 // A solid cylinder about z from z = 0 to z = height, as BREP.
 std::filesystem::path write_cylinder(const std::filesystem::path& dir, double r, double height);
+// A solid box from the origin to (dx, dy, dz), as BREP.
+std::filesystem::path write_box(const std::filesystem::path& dir, double dx, double dy, double dz);
+// One face: the Bezier curve with poles (0,0,0), (0.1,0,0), (1,0,0) (the segment from x = 0
+// to 1, run unevenly: at its parameter's middle it is at x = 0.3) extruded 1 along z, as BREP.
+std::filesystem::path write_uneven_bezier_face(const std::filesystem::path& dir);
 // A box 1 x 2 x 3 as STEP, the whole solid coloured (0.8, 0.2, 0.1) and one face (0.1, 0.3, 0.9).
 std::filesystem::path write_coloured_box_step(const std::filesystem::path& dir);
 // A STEP file that holds only a cartesian point: no solids, no faces.

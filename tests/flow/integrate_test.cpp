@@ -240,6 +240,40 @@ TEST(Integrate, BackwardThenForwardAroundTheSeed) {
   for (std::size_t i = 1; i < line.times.size(); ++i) EXPECT_GT(line.times[i], line.times[i - 1]);
 }
 
+// Every point's velocity is the field there (at the point's time for pathlines): the tracer
+// records its own evaluations, so they are exact, also at the length limit's cut, at the
+// domain's edge, at a seed without a field (zero) and for the particles of a streakline.
+TEST(Integrate, EveryPointCarriesTheFieldsVelocity) {
+  const auto expect_field = [](const FieldLine& l, const VectorField& f, bool pathline, double t, const char* what) {
+    ASSERT_EQ(l.velocities.size(), l.points.size()) << what;
+    for (std::size_t i = 0; i < l.points.size(); ++i) {
+      const auto v = f.at(l.points[i], pathline ? l.times[i] : t);
+      ASSERT_TRUE(v) << what << " point " << i;
+      EXPECT_LT(glm::length(l.velocities[i] - *v), 1e-14 * (1 + glm::length(*v))) << what << " point " << i;
+    }
+  };
+  IntegrationOptions o;
+  o.max_length = 1.0;
+  expect_field(trace(Rotation(), {1, 0, 0.5}, o), Rotation(), false, 0, "rk45, both ways, cut at the length");
+  o.integrator = Integrator::Rk4;
+  o.step = 0.01;
+  expect_field(trace(Rotation(), {1, 0, 0.5}, o), Rotation(), false, 0, "rk4");
+  o = IntegrationOptions{};
+  const Uniform uniform({0.3, 1, 0});
+  expect_field(trace(uniform, {0.5, 0.5, 0.5}, o), uniform, false, 0, "crept up to the domain's edge");
+  const FieldLine outside = trace(uniform, {2, 0.5, 0.5}, o);
+  ASSERT_EQ(outside.velocities.size(), 1u);
+  EXPECT_EQ(outside.velocities[0], Vec3{0});
+  o.pathline = true;
+  o.direction = Direction::Forward;
+  o.t_end = 3;
+  expect_field(trace(DoubleGyre(), {0.3, 0.4, 0}, o), DoubleGyre(), true, 0, "double-gyre pathline");
+  o.t_end = 2;
+  const auto streak = streaklines(DoubleGyre(), {{1.2, 0.3, 0}}, o, 5);
+  ASSERT_EQ(streak[0].points.size(), 5u);
+  expect_field(streak[0], DoubleGyre(), false, 2, "streakline particles at t_end");
+}
+
 TEST(Integrate, ParallelTracingIsDeterministic) {
   const AbcFlow abc;
   const auto seeds = random_in_box(abc.domain(), 200, 7);
@@ -446,6 +480,11 @@ TEST(EvenSpacing, LinesKeepTheirDistanceAndFillTheDomain) {
   const auto again = evenly_spaced_lines(swirl, o, e);
   ASSERT_EQ(again.size(), lines.size());
   EXPECT_EQ(again.back().points, lines.back().points);
+  // Lines cut short keep each point's velocity with the point.
+  for (const auto& l : lines) {
+    ASSERT_EQ(l.velocities.size(), l.points.size());
+    for (std::size_t i = 0; i < l.points.size(); ++i) EXPECT_EQ(l.velocities[i], *swirl.at(l.points[i], 0));
+  }
   e.test_ratio = 0;
   EXPECT_THROW((void)evenly_spaced_lines(swirl, o, e), std::invalid_argument);
 }

@@ -74,6 +74,21 @@ TEST(SurfaceFlow, LinesOfARotationAreCirclesOfLatitude) {
   EXPECT_LT(glm::length(line.points.back() - line.points.front()), 0.03);
   // Counter-clockwise seen from +z, as the field turns.
   EXPECT_GT(line.points[10].y, 0);
+  // Its velocities are the surface field it follows, and their lengths its speeds: the
+  // rotation's, interpolated inside the sphere's triangles and projected onto their planes.
+  ASSERT_EQ(line.velocities.size(), line.points.size());
+  ASSERT_EQ(line.speeds.size(), line.points.size());
+  double worst_speed = 0, worst_turn = 1;
+  for (std::size_t i = 0; i < line.points.size(); ++i) {
+    const Vec3 v = line.velocities[i], exact = *Spin{}.at(line.points[i], 0);
+    worst_speed = std::max(worst_speed, std::abs(glm::length(v) - glm::length(exact)));
+    worst_turn = std::min(worst_turn, glm::dot(glm::normalize(v), glm::normalize(exact)));
+    EXPECT_DOUBLE_EQ(line.speeds[i], glm::length(v)) << i;
+  }
+  // Seen: 4.4e-4 (the chords' depth is 8e-4) and 1.9 degrees (the triangles' planes tilt
+  // up to pi / 40 = 4.5 degrees from the sphere's).
+  EXPECT_LT(worst_speed, 2e-3);
+  EXPECT_GT(worst_turn, std::cos(core::radians(3.0)));
 }
 
 TEST(SurfaceFlow, AProjectedUpdraftFlowsToThePoleAndStops) {

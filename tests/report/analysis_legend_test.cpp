@@ -30,13 +30,20 @@ int count(const Image& image, const core::Rgb& c) {
   return n;
 }
 
+// The map's legend alone, drawn as render --legend draws it (false: none, or it did not fit).
+bool draw_map_legend(int width, int height, std::vector<float>& rgb, const core::AnalysisParams& p,
+                     const std::optional<std::pair<double, double>>& range) {
+  const std::optional<Legend> legend = analysis_legend(p, range);
+  return legend && draw_legends(width, height, rgb, {*legend});
+}
+
 TEST(AnalysisLegend, BarRunsThroughTheMapsColoursFromHiToLo) {
   core::AnalysisParams p;
   p.kind = core::AnalysisKind::Curvature;
   p.quantity = core::CurvatureQuantity::Mean;
   const std::pair range{-2.0, 3.0};
   Image image(400, 300);
-  ASSERT_TRUE(draw_analysis_legend(image.width, image.height, image.rgb, p, range));
+  ASSERT_TRUE(draw_map_legend(image.width, image.height, image.rgb, p, range));
   // The bar's column: the one whose top pixel is the map's colour at hi (to rounding).
   int bar_x = -1, bar_top = -1;
   for (int y = 0; y < 100 && bar_x < 0; ++y)
@@ -69,7 +76,7 @@ TEST(AnalysisLegend, DraftKeyShowsTheFourClasses) {
   core::AnalysisParams p;
   p.kind = core::AnalysisKind::Draft;
   Image image(400, 300);
-  ASSERT_TRUE(draw_analysis_legend(image.width, image.height, image.rgb, p, std::nullopt));
+  ASSERT_TRUE(draw_map_legend(image.width, image.height, image.rgb, p, std::nullopt));
   for (auto c : {core::DraftClass::Positive, core::DraftClass::Negative, core::DraftClass::InBetween,
                  core::DraftClass::Vertical})
     EXPECT_GT(count(image, core::draft_colour(c)), 100) << core::to_string(c);
@@ -80,12 +87,12 @@ TEST(AnalysisLegend, NothingIsDrawnWhereItDoesNotFitOrHasNoRange) {
   p.kind = core::AnalysisKind::Curvature;
   Image small(kLegendMinWidth - 1, 300);
   const std::vector<float> before = small.rgb;
-  EXPECT_FALSE(draw_analysis_legend(small.width, small.height, small.rgb, p, std::pair{0.0, 1.0}));
+  EXPECT_FALSE(draw_map_legend(small.width, small.height, small.rgb, p, std::pair{0.0, 1.0}));
   EXPECT_EQ(small.rgb, before);
   Image big(400, 300);
-  EXPECT_FALSE(draw_analysis_legend(big.width, big.height, big.rgb, p, std::nullopt));
+  EXPECT_FALSE(draw_map_legend(big.width, big.height, big.rgb, p, std::nullopt));
   p.kind = core::AnalysisKind::None;
-  EXPECT_FALSE(draw_analysis_legend(big.width, big.height, big.rgb, p, std::pair{0.0, 1.0}));
+  EXPECT_FALSE(draw_map_legend(big.width, big.height, big.rgb, p, std::pair{0.0, 1.0}));
 }
 
 }  // namespace

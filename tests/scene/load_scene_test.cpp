@@ -135,8 +135,14 @@ TEST(CurveColours, TheAutomaticRangeIsThe2ndTo98thPercentile) {
   CurveRequest c;
   c.colour_by = "speed";
   Recorder recorder;
-  const auto colours = c.colours({fast, stalled}, nullptr, recorder);
+  std::optional<geom::Scene::CurveColourKey> key;
+  const auto colours = c.colours({fast, stalled}, nullptr, recorder, &key);
   ASSERT_EQ(recorder.notes.size(), 1u);
+  ASSERT_TRUE(key);  // the legend's bar spans what the note says
+  EXPECT_EQ(key->quantity, "speed");
+  EXPECT_EQ(key->colour_map, "viridis");
+  EXPECT_EQ(key->lo, 18);
+  EXPECT_EQ(key->hi, 980);
   // 1003 values: the 2nd percentile is the 20th smallest (index round(0.02 * 1002) = 20:
   // speed 18), the 98th the value at index 982 (speed 980).
   EXPECT_EQ(recorder.notes[0].rfind("viridis speed from 18 (the 2nd percentile", 0), 0u) << recorder.notes[0];
@@ -151,6 +157,24 @@ TEST(CurveColours, TheAutomaticRangeIsThe2ndTo98thPercentile) {
   EXPECT_EQ(given.notes.at(0), "viridis speed from 0 (map's start) to 1000 (end)");
 }
 
+TEST(RenderSettings, AFinalPictureHasAtLeastSixteenSamplesAPixel) {
+  SceneRequest r;
+  r.scene = "torus";
+  const geom::Scene scene = load_scene(r);
+  EXPECT_EQ(render_settings(r, scene).spp, 1);  // draft: as --spp says
+  r.quality = "final";
+  EXPECT_EQ(render_settings(r, scene).spp, 16);
+  r.spp = 64;  // more where asked for
+  EXPECT_EQ(render_settings(r, scene).spp, 64);
+  r.quality = "best";
+  try {
+    (void)render_settings(r, scene);
+    ADD_FAILURE() << "--quality best accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "--quality: expected draft or final, got 'best'");
+  }
+}
+
 TEST(RenderSettings, StandardViewsAndZoomFrameTheModel) {
   const fs::path dir = test::temp_dir();
   std::ofstream(dir / "box.obj") << "v 0 0 0\nv 4 0 0\nv 0 2 0\nv 0 0 1\nf 1 2 3\nf 1 2 4\n";
@@ -159,14 +183,29 @@ TEST(RenderSettings, StandardViewsAndZoomFrameTheModel) {
   r.up = "0,0,1";
   const geom::Scene scene = load_scene(r);
   const core::Vec3 centre = scene.bounds().centre();
-  const double framed = glm::length(scene.camera.eye - scene.camera.target);  // the first view's distance
+  // How far out the model's vertices reach in the image (1: its edge), computed here from
+  // the camera's own frame, for the default 800x600.
+  const auto reach = [&](const geom::Camera& c) {
+    const core::Vec3 f = glm::normalize(c.target - c.eye), rt = glm::normalize(glm::cross(f, c.up)), u = glm::cross(rt, f);
+    const double ty = std::tan(0.5 * c.fov_y), tx = 800.0 / 600.0 * ty;
+    double most = 0;
+    for (const glm::vec3& p : scene.meshes[0].positions) {
+      const core::Vec3 q = core::Vec3(p) - c.eye;
+      most = std::max({most, std::abs(glm::dot(q, rt)) / (glm::dot(q, f) * tx), std::abs(glm::dot(q, u)) / (glm::dot(q, f) * ty)});
+    }
+    return most;
+  };
   const auto from = [](const geom::Camera& c) { return glm::normalize(c.eye - c.target); };
   const auto near = [](const core::Vec3& a, const core::Vec3& b) { return glm::length(a - b) < 1e-9; };
   r.view = "front";
   geom::Camera c = render_settings(r, scene).camera;
   EXPECT_TRUE(near(from(c), {0, -1, 0})) << from(c).x << "," << from(c).y << "," << from(c).z;
-  EXPECT_TRUE(near(c.target, centre));
-  EXPECT_NEAR(glm::length(c.eye - c.target), framed, 1e-9);  // framed as the first view is
+  EXPECT_NEAR(c.target.y, centre.y, 1e-9);  // moved only across the view, to centre the picture
+  EXPECT_NEAR(reach(c), 0.85, 1e-9);  // framed by what is drawn, as the first view is (geom::fitted_camera)
+  SceneRequest first = r;
+  first.view.clear();
+  EXPECT_NEAR(reach(render_settings(first, scene).camera), 0.85, 1e-9);
+  const double framed = glm::length(c.eye - c.target);
   EXPECT_EQ(c.up, core::Vec3(0, 0, 1));
   r.view = "side";
   EXPECT_TRUE(near(from(render_settings(r, scene).camera), {1, 0, 0}));
@@ -192,7 +231,7 @@ TEST(RenderSettings, StandardViewsAndZoomFrameTheModel) {
   // --zoom 2: half the distance, and half the orthographic view's height.
   r.zoom = 2.0;
   c = render_settings(r, scene).camera;
-  EXPECT_NEAR(glm::length(c.eye - c.target), framed / 2, 1e-9);
+  EXPECT_NEAR(glm::length(c.eye - c.target), framed / 2, 1e-9);  // nearer than the fitted front view
   EXPECT_TRUE(near(from(c), {0, -1, 0}));
   r.ortho = 3.0;
   EXPECT_NEAR(render_settings(r, scene).camera.view_height, 1.5, 1e-12);

@@ -7,7 +7,10 @@
 #include <cs/ugrid/unstructured_field.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include <glm/geometric.hpp>
 #include <vtkDoubleArray.h>
@@ -20,6 +23,8 @@
 #include <vtkPolyDataWriter.h>
 #include <vtkXMLPolyDataWriter.h>
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCellSizeFilter.h>
 #include <vtkRectilinearGrid.h>
 #include <vtkRectilinearGridWriter.h>
 #include <vtkStructuredPointsWriter.h>
@@ -28,6 +33,7 @@
 #include <vtkXMLImageDataWriter.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
+#include "cell_volume.h"
 #include "support/temp_dir.h"
 #include "support/require.h"
 
@@ -212,6 +218,82 @@ TEST(VtkInterop, DegenerateAndBrokenUnstructuredGridsAreNamed) {
   EXPECT_NE(error_of(dir / "empty.vtu").find("is empty"), std::string::npos);
 }
 
+TEST(VtkInterop, OurCellVolumesAreThoseOfVtksCellSizeFilter) {
+  // The mixed cells, the flat tetrahedron, and the cells taken by VTK's own triangulation:
+  // a voxel of 1 x 2 x 3 and a quadratic tetrahedron (its edge nodes at the midpoints); a
+  // triangle is no volume at all.
+  const auto g = mixed_cells(true);
+  vtkPoints* pts = g->GetPoints();
+  const vtkIdType base = pts->GetNumberOfPoints();
+  for (double z : {0.0, 3.0})
+    for (double y : {0.0, 2.0})
+      for (double x : {0.0, 1.0}) pts->InsertNextPoint(x + 5, y, z);
+  vtkIdType voxel[8];
+  for (vtkIdType i = 0; i < 8; ++i) voxel[i] = base + i;
+  g->InsertNextCell(VTK_VOXEL, 8, voxel);
+  const double corner[4][3] = {{0, 0, 5}, {2, 0, 5}, {0, 3, 5}, {0, 0, 9}};
+  const int edges[6][2] = {{0, 1}, {1, 2}, {2, 0}, {0, 3}, {1, 3}, {2, 3}};  // VTK's order
+  vtkIdType quadratic[10];
+  for (int i = 0; i < 4; ++i) quadratic[i] = pts->InsertNextPoint(corner[i]);
+  for (int e = 0; e < 6; ++e) {
+    const double* a = corner[edges[e][0]];
+    const double* b = corner[edges[e][1]];
+    quadratic[4 + e] = pts->InsertNextPoint((a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2);
+  }
+  g->InsertNextCell(VTK_QUADRATIC_TETRA, 10, quadratic);
+  const vtkIdType triangle[3] = {0, 1, 2};
+  g->InsertNextCell(VTK_TRIANGLE, 3, triangle);
+  g->GetPointData()->SetVectors(vectors_at(*g));
+  vtkNew<vtkCellSizeFilter> size;
+  size->SetInputData(g);
+  size->Update();
+  vtkDataArray* volume = vtkDataSet::SafeDownCast(size->GetOutput())->GetCellData()->GetArray("Volume");
+  ASSERT_TRUE(volume);
+  ASSERT_EQ(g->GetNumberOfCells(), 10);
+  for (vtkIdType c = 0; c < 9; ++c)
+    EXPECT_NEAR(ugrid::cell_volume(*g, c), std::abs(volume->GetTuple1(c)), 1e-12) << "cell " << c;
+  EXPECT_NEAR(ugrid::cell_volume(*g, 0), 1.0, 1e-12);     // the unit hexahedron
+  EXPECT_NEAR(ugrid::cell_volume(*g, 7), 6.0, 1e-12);     // the voxel
+  EXPECT_NEAR(ugrid::cell_volume(*g, 8), 4.0, 1e-12);     // 2 x 3 x 4 / 6
+  EXPECT_EQ(ugrid::cell_volume(*g, 6), 0.0);              // the flat tetrahedron
+  EXPECT_EQ(ugrid::cell_volume(*g, 9), 0.0);              // the triangle
+  EXPECT_EQ(ugrid::count_degenerate_cells(*g), 2u);
+}
+
+TEST(VtkInterop, ReadingSaysEachStepAndStopsWhenCancelled) {
+  const fs::path file = test::temp_dir() / "mixed.vtu";
+  vtkNew<vtkXMLUnstructuredGridWriter> w;
+  w->SetInputData(mixed_cells(false));
+  w->SetFileName(file.c_str());
+  ASSERT_EQ(w->Write(), 1);
+  std::vector<std::string> steps;
+  std::vector<double> fractions;
+  ugrid::ReadReport report;
+  report.status = [&](const std::string& line) { steps.push_back(line); };
+  report.progress = [&](double f) { fractions.push_back(f); };
+  (void)ugrid::UnstructuredField::read(file, "", report);
+  EXPECT_EQ(steps, (std::vector<std::string>{"reading mixed.vtu ...", "checking 6 cells ...", "building the cell locator ..."}));
+  ASSERT_GE(fractions.size(), 2u);  // VTK's own reports, then done
+  EXPECT_GT(fractions.front(), 0.0);
+  EXPECT_EQ(fractions.back(), 1.0);
+  EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
+  // A cancel is the caller's exception, out of read() as it was thrown: from a step, and from
+  // within VTK's reader (kept there, thrown once VTK has returned, not as an IoError).
+  struct Stop {};
+  report.status = [](const std::string& line) {
+    if (line.rfind("building", 0) == 0) throw Stop{};
+  };
+  EXPECT_THROW((void)ugrid::UnstructuredField::read(file, "", report), Stop);
+  report.status = nullptr;
+  double thrown_at = -1;
+  report.progress = [&](double f) {
+    thrown_at = f;
+    throw Stop{};
+  };
+  EXPECT_THROW((void)ugrid::UnstructuredField::read(file, "", report), Stop);
+  EXPECT_LT(thrown_at, 1.0);
+}
+
 TEST(VtkInterop, TheMotorbikeSolverCellsMatchTheReadmeAndTheGrid) {
   const fs::path base = fs::path(CS_SOURCE_DIR) / "../shared/data/motorbike";
   if (!fs::exists(base / "near_cells.vtu")) CS_SKIP_OR_FAIL_IN_CI(base << " is not here");
@@ -222,6 +304,7 @@ TEST(VtkInterop, TheMotorbikeSolverCellsMatchTheReadmeAndTheGrid) {
   EXPECT_EQ(by.at("vtkPyramid"), 216498u);
   EXPECT_EQ(by.at("vtkWedge"), 9140u);
   EXPECT_EQ(by.at("vtkTetra"), 70432u);
+  EXPECT_EQ(f->summary().degenerate, 0u);  // as VTK's vtkCellSizeFilter counted them
   // Upstream the flow is uniform: the cells and the resampled grid agree there.
   const auto grid = io::read_vector_field(base / "U_near_128x51x51.vti");
   for (const flow::Vec3 p : {flow::Vec3{-0.5, 0.0, 1.0}, flow::Vec3{-0.4, 0.5, 0.5}, flow::Vec3{2.5, 0.0, 1.2}}) {

@@ -1,6 +1,8 @@
-// A drag turns the view by the distance dragged, whatever the frame rate: the same cursor
-// path seen in 1, 7 or 200 frames (and with positions repeated, as frames without motion
-// give) ends at the same camera, and N pixels turn by N * pi / height.
+// A drag turns the view by the distance dragged: the gesture keeps no per-frame state, so
+// the same cursor path seen in 1, 7 or 200 frames (positions repeated, as frames without
+// motion give) ends at the same camera, N pixels turn by N * pi / height, and a pitch held
+// at its limit comes back. (The viewer's use of it, with real events, is tested under Xvfb
+// in viewer_xvfb_test.cpp.)
 #include <gtest/gtest.h>
 
 #include <cmath>

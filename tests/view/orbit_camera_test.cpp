@@ -63,28 +63,12 @@ TEST(OrbitCamera, DragsTurnPansAndZooms) {
   EXPECT_NEAR(z.distance, 5, 1e-12);
 }
 
-TEST(OrbitCamera, FramesBoundsAndLooksFromTheStandardViews) {
+TEST(OrbitCamera, LooksFromTheStandardViews) {
   OrbitCamera o;
   o.up = {0, 0, 1};
   o.fov_y = 0.7;
-  const geom::Bounds b{{1, 1, 1}, {3, 5, 2}};
-  o.frame(b);
-  expect_near(o.target, {2, 3, 1.5}, 1e-12);
-  const double radius = 0.5 * glm::length(b.hi - b.lo);
-  EXPECT_GT(o.distance * std::sin(0.5 * o.fov_y), radius);  // the bounding sphere fits
-  EXPECT_LT(o.distance * std::sin(0.5 * o.fov_y), 1.3 * radius);
-
-  // A view half as wide as high: the sphere fits across its width, whose half-angle is
-  // atan(0.5 tan(fov_y / 2)) (computed here from the projection, not from frame()).
-  OrbitCamera narrow = o;
-  narrow.frame(b, 0.5);
-  const double half_width_angle = std::atan(0.5 * std::tan(0.5 * o.fov_y));
-  EXPECT_GT(narrow.distance * std::sin(half_width_angle), radius);
-  EXPECT_LT(narrow.distance * std::sin(half_width_angle), 1.3 * radius);
-  OrbitCamera wide = o;
-  wide.frame(b, 2.0);  // wider than high: the height is the narrower side, as for 1
-  EXPECT_NEAR(wide.distance, o.distance, 1e-12);
-
+  o.target = {2, 3, 1.5};
+  o.distance = 6;
   const auto direction = [&] { return glm::normalize(o.camera().eye - o.target); };
   o.look_from(StandardView::Front);
   expect_near(direction(), {0, -1, 0}, 1e-6);

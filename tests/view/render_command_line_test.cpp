@@ -73,6 +73,11 @@ TEST(RenderCommandLine, CarriesTheViewExactly) {
   EXPECT_NE(std::find(out.begin(), out.end(), "--silhouettes"), out.end());
   EXPECT_EQ(value("--light"), "0.5,0.7,1");  // the default, said, as short as reads back exactly
   EXPECT_EQ(value("--lock-eye"), "(none)");
+  EXPECT_EQ(std::find(out.begin(), out.end(), "--legend"), out.end());  // no legend shown, none asked for
+  ViewState with_legend = v;
+  with_legend.legend = true;  // the view shows the scene's legends: the command draws them too
+  const std::vector<std::string> legend_out = render_arguments(shown({"--scene", "torus"}), with_legend, "o.png");
+  EXPECT_NE(std::find(legend_out.begin(), legend_out.end(), "--legend"), legend_out.end());
   EXPECT_EQ(std::find(out.begin(), out.end(), "--world-light"), out.end());
   // The viewer's camera in full replaces the standard view and zoom it was started with
   // (--view beside --eye would be refused).

@@ -55,10 +55,22 @@ struct ContinuityOptions {
 };
 
 struct EdgeReport {
-  int edge = 0;              // 1-based, in the order Open CASCADE explores the shape
-  int face_a = 0, face_b = 0;  // 1-based; 0 where there is no second face
+  int edge = 0;  // 1-based, in the order Open CASCADE explores the shape
+  // The faces along the edge (1-based, in Open CASCADE's order), as they meet
+  // there: two for an edge between faces, the same face twice for a seam (the face meets
+  // itself), one for a boundary, none for a free edge, three or more for a non-manifold one.
+  std::vector<int> faces;
   EdgeClass continuity = EdgeClass::G2;
   double length = 0;
+  // Where it is (model units; NaN where the edge's curve cannot be evaluated): the point
+  // halfway along its length, and the points at the start and end of its curve's parameter
+  // range (the same point for a closed curve).
+  core::Vec3 midpoint{NAN}, start{NAN}, end{NAN};
+  // Its curve's type: line, circle, ellipse, hyperbola, parabola, bezier, bspline, offset,
+  // other ("none" where the edge has no curve to evaluate); and the surface type of each of
+  // `faces` (as FaceShape::surface).
+  std::string curve = "none";
+  std::vector<std::string> surfaces;
   double max_angle = 0;            // radians, largest normal jump along the edge
   double max_curvature_jump = 0;   // relative (see ContinuityOptions::g2_curvature)
   double max_gap = 0;              // model units, largest distance between the two faces' points
@@ -69,7 +81,7 @@ struct EdgeReport {
 // face bends away from its outside).
 struct FaceShape {
   int face = 0;          // 1-based, as EdgeReport's
-  std::string surface;   // plane, cylinder, cone, sphere, torus, bezier, bspline, revolution, extrusion, offset, other
+  std::string surface;   // plane, cylinder, cone, sphere, torus, bezier, bspline, revolution, extrusion, offset, other, none
   double area = 0;       // of its triangles, model units^2
   double k1_max = NAN, k2_min = NAN;  // the largest k1 and the smallest k2 found (NaN: none defined)
   double min_radius = INFINITY;       // 1 / the largest |k| found

@@ -51,6 +51,11 @@ struct IntegrationOptions {
 struct FieldLine {
   std::vector<Vec3> points;   // from the backward end through the seed to the forward end
   std::vector<double> times;  // the integration time at each point
+  // The field's vector at each point (at the point's time for pathlines), as the tracers
+  // record it: trace() and streaklines() from their own evaluations, the surface tracer the
+  // tangential field it follows; zero at a seed where the field is undefined (a line of one
+  // point). Empty for lines made otherwise.
+  std::vector<Vec3> velocities;
   std::vector<double> speeds;  // the field's speed at each point, where the tracer knows it (surfaces); else empty
   std::size_t seed_index = 0;  // where the seed is in `points`
   Direction direction = Direction::Both;  // which ends were integrated (and have a reason)
@@ -81,7 +86,7 @@ class ProgressCounter {
 // options.t0 to options.t_end (the first at t0, the last at t_end) and carried forward as
 // pathlines to t_end; a streakline is where those particles are at t_end, newest (at the
 // seed) first. Particles that left the field before t_end are dropped. `times` holds each
-// particle's release time.
+// particle's release time, `velocities` the field at each particle at t_end.
 [[nodiscard]] std::vector<FieldLine> streaklines(const VectorField& field, const std::vector<Vec3>& seeds,
                                                  const IntegrationOptions& options, int injections);
 

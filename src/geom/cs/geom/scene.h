@@ -2,6 +2,8 @@
 // What a renderer draws: analytic surfaces and triangle meshes, plus the view that shows
 // them well. Scenes own their geometry; renderers only read it.
 #include <memory>
+#include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -17,6 +19,14 @@ namespace cs::geom {
 // A line drawn over the shaded surfaces (CAD edges coloured by their continuity).
 struct Polyline {
   std::vector<Vec3> points;
+  core::Rgb colour{1.0};
+};
+
+// A short text over the image at a point (a CAD edge's number at its midpoint, render
+// --edge-labels). The renderers ignore it; the program draws it into the frame after them.
+struct Label {
+  Vec3 point;
+  std::string text;
   core::Rgb colour{1.0};
 };
 
@@ -39,9 +49,23 @@ struct Scene {
   // Where the meshes tessellate parametric surfaces: their exact normals (may be null).
   std::shared_ptr<const ExactNormals> exact_normals;
   std::vector<Polyline> lines;
+  // The camera was composed for the scene (a built-in scene, the paper's figures), not framed
+  // from its bounds: it is kept as it is for any image size.
+  bool composed_camera = false;
+  // What the lines' colours mean, one row per colour (CAD edges: the continuity classes
+  // present), for a legend; empty where they mean nothing.
+  std::vector<std::pair<std::string, core::Rgb>> line_key;
+  std::vector<Label> labels;
   // Curves shaded by the model (spec section 3): field lines drawn as screen-aligned
   // ribbons (RenderSettings::curve_width_px wide), each a polyline of at least 2 points.
   std::vector<std::vector<Vec3>> curves;
+  // What the curves' colours (curve_colours) show, for a colour bar; unset when uncoloured.
+  struct CurveColourKey {
+    std::string quantity, units;  // "speed", "|v| in the field's units"
+    std::string colour_map;       // core::ColourMap::named
+    double lo = 0, hi = 1;        // the values at the map's ends
+  };
+  std::optional<CurveColourKey> curve_key;
   // Colours of the curves' points (curves coloured by a scalar through a colour map): empty,
   // or one list per curve with one colour per point, multiplying the model's base colour.
   std::vector<std::vector<core::Rgb>> curve_colours;

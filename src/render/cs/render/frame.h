@@ -29,6 +29,8 @@ struct Frame {
   [[nodiscard]] float aov(int x, int y, std::size_t c) const {
     return aov_data[pixel(x, y) * aovs.size() + c];
   }
+  // Removes channel `a` (a channel rendered for a pass over the frame, not asked for).
+  void drop_aov(Aov a);
 };
 
 }  // namespace cs::render

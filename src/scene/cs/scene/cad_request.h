@@ -1,6 +1,7 @@
 #pragma once
 // CAD parts (STEP, IGES, BREP through cs::cad): how they are tessellated and how their edges
 // are classified, a part as a scene, and the table of its edges by continuity.
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,17 +23,27 @@ struct CadRequest {
 };
 
 // The part's faces as meshes with exact normals; with `edges`, its edges as lines
-// coloured by continuity. Warnings and the tessellation's status go to `reporter`.
-// Throws io::IoError (the file) or std::invalid_argument (an option, named).
+// coloured by continuity, and with `labels` also each edge's number at its midpoint in the
+// same colour (geom::Scene::labels, for render --edge-labels). Warnings and the
+// tessellation's status go to `reporter`. Throws io::IoError (the file) or
+// std::invalid_argument (an option, named).
 [[nodiscard]] geom::Scene load_cad_scene(const std::string& file, const CadRequest& request, bool edges,
-                                         Reporter& reporter);
+                                         Reporter& reporter, bool labels = false);
 
 // One edge of a part, as `cycleshade continuity` lists it.
 struct EdgeRow {
-  int edge = 0;              // 1-based, in Open CASCADE's order
-  int face_a = 0, face_b = 0;  // 1-based; face_b 0 where the edge bounds one face
+  int edge = 0;  // 1-based, in Open CASCADE's order
+  // 1-based, as the edge's sides meet (cad::EdgeReport::faces): [a, b] between two faces,
+  // [a, a] for a seam (a face meeting itself), [a] for a boundary, [] for a free edge, three
+  // or more for a non-manifold edge. The table writes them joined by '/', JSON as a list.
+  std::vector<int> faces;
   std::string continuity;    // G0, G1, G2, boundary, seam, non-manifold
   double length = 0;         // model units
+  // Model units; NaN where the edge's curve cannot be evaluated: the point halfway along its
+  // length, and the start and end of its curve's parameter range.
+  core::Vec3 midpoint{NAN}, start{NAN}, end{NAN};
+  std::string curve;                  // line, circle, ellipse, ..., bspline, other
+  std::vector<std::string> surfaces;  // each face's surface type (plane, cylinder, ...), as `faces`
   double max_angle_deg = 0;  // the largest normal jump along the edge
   double max_curvature_jump_percent = 0;
   double max_gap = 0;  // model units
@@ -63,6 +74,9 @@ struct ContinuityReport {
 
 // The classes in the order reports list them.
 [[nodiscard]] const std::vector<std::string>& continuity_classes();
+// The class of that name, spelled as continuity_classes() spells it ("g1" is G1, "Seam" is
+// seam); nullopt if there is none.
+[[nodiscard]] std::optional<std::string> continuity_class(const std::string& name);
 
 // Every edge of the part classified by `request`'s tolerances, and with request.faces each
 // face's shape, its draft against analysis.pull (default z) and analysis.draft_angle.

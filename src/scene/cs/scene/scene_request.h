@@ -35,6 +35,7 @@ struct SceneRequest {
   std::optional<double> zoom;        // --zoom: the view this much nearer (2: the model twice as large)
   bool world_light = false, flat = false, verbose = false, exact_normals = false;
   std::string edges = "none";
+  bool edge_labels = false;  // --edge-labels: with edges = continuity, each edge's number in the image
   CadRequest cad;
   std::string field;
   VolumeRequest volume;
@@ -44,6 +45,7 @@ struct SceneRequest {
   CurveRequest curves;
   FlowRequest flow;
   int spp = 1;
+  std::string quality = "draft";  // final: at least 16 samples per pixel (a picture for a report)
   std::string study_type = "line", study_at;
   std::optional<double> study_orient;
   double study_tilt = 4.0;
@@ -71,6 +73,13 @@ struct Background {
 [[nodiscard]] std::string camera_arguments(const geom::Camera& camera);
 // How CAD edges are drawn over the image.
 [[nodiscard]] render::LineStyle line_style(const geom::Scene& scene);
+// Whether render_settings frames the first view (or --view) by what is drawn, for the
+// image's aspect (geom::fitted_camera): not for a built-in scene's composed camera, nor
+// where --eye, --camera, --target or an --ortho height says where to look.
+[[nodiscard]] bool fits_first_view(const SceneRequest& o, const geom::Scene& scene);
+// The channels of an --aov list ("depth,normal"); throws std::invalid_argument naming an
+// unknown one.
+[[nodiscard]] std::vector<render::Aov> parse_aovs(const std::string& list);
 // The file name a render of `request` is saved under by default, without extension: the
 // model's or field's stem, or the scene's name.
 [[nodiscard]] std::string output_stem(const SceneRequest& request);

@@ -7,6 +7,7 @@
 // see the mesh as the solver did (its resolution changes included) and no resampling error
 // is added. resample() makes a regular GridField of a chosen resolution for speed.
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -22,11 +23,22 @@ struct GridSummary {
   std::string vectors;         // the array the field is made of
 };
 
+// What a read reports while it works. Either may be empty, and either may throw to cancel the
+// read (the exception comes out of read()).
+struct ReadReport {
+  // The step it begins, one line: "reading near_cells.vtu ...", "checking 495694 cells ...",
+  // "building the cell locator ...".
+  std::function<void(const std::string&)> status;
+  // The fraction of the file VTK's reader has read, 0..1.
+  std::function<void(double)> progress;
+};
+
 class UnstructuredField final : public flow::VectorField {
  public:
   // Reads `file`; `array`: the point-data vector array, or empty for the active vectors or
   // else the first 3-component array. Throws io::IoError naming the file and the problem.
-  static std::shared_ptr<const UnstructuredField> read(const std::filesystem::path& file, const std::string& array = "");
+  static std::shared_ptr<const UnstructuredField> read(const std::filesystem::path& file, const std::string& array = "",
+                                                       const ReadReport& report = {});
   ~UnstructuredField() override;
 
   [[nodiscard]] std::optional<flow::Vec3> at(const flow::Vec3& p, double t) const override;

@@ -28,9 +28,6 @@ struct OrbitCamera {
   void pan(double dx, double dy, int height);
   // Wheel steps: each brings the eye 10% nearer (or widens the orthographic view).
   void zoom(double steps);
-  // The target at the centre of `b`, far enough that its bounding sphere fills a view of
-  // this aspect (width / height) across its narrower side.
-  void frame(const geom::Bounds& b, double aspect = 1);
   // From geom::standard_view_direction (front, top, side, iso), the pitch within +-89 degrees.
   void look_from(StandardView v);
 };

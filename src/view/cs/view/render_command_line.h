@@ -23,10 +23,11 @@ struct ViewState {
   bool world_light = false;
   std::string edges = "none";
   bool aa = true;
+  bool legend = false;  // the view shows legends (the viewer draws the scene's always): --legend
   int width = 800, height = 600;
 };
 
-// `shown` with the view state in place of its camera, light, shading, edges, aa and size.
+// `shown` with the view state in place of its camera, light, shading, edges, aa, legend and size.
 [[nodiscard]] scene::SceneRequest request_of(const scene::SceneRequest& shown, const ViewState& v);
 
 // The command as arguments (the first is "cycleshade") and as one shell line.
