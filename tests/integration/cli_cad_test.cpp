@@ -26,12 +26,7 @@ const fs::path kOcctData = "/usr/share/opencascade/data";
 
 // occt-misc is installed by scripts/install-deps, so CI always has it; elsewhere the
 // corpus tests are skipped when it is missing.
-#define REQUIRE_OCCT_DATA()                                                          \
-  do {                                                                               \
-    if (!fs::is_directory(kOcctData)) {                                              \
-      CS_SKIP_OR_FAIL_IN_CI(kOcctData << " missing (apt-get install occt-misc)");    \
-    }                                                                                \
-  } while (0)
+#define REQUIRE_OCCT_DATA() CS_REQUIRE_PATH(kOcctData, "occt-misc")
 
 int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 

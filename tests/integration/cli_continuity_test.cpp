@@ -23,10 +23,7 @@ namespace fs = std::filesystem;
 
 const fs::path kBottle = "/usr/share/opencascade/data/occ/bottle.brep";
 
-#define REQUIRE_BOTTLE()                                                                  \
-  do {                                                                                    \
-    if (!fs::exists(kBottle)) CS_SKIP_OR_FAIL_IN_CI(kBottle << " missing (apt-get install occt-misc)"); \
-  } while (0)
+#define REQUIRE_BOTTLE() CS_REQUIRE_PATH(kBottle, "occt-misc")
 
 nlohmann::json continuity_json(const std::vector<std::string>& more = {}) {
   std::vector<std::string> args{"continuity", kBottle.string(), "--json"};

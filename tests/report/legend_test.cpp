@@ -7,18 +7,12 @@
 
 #include <glm/geometric.hpp>
 
+#include "report/test_image.h"
+
 namespace cs::report {
 namespace {
 
-struct Image {
-  int width, height;
-  std::vector<float> rgb;
-  Image(int w, int h) : width(w), height(h), rgb(static_cast<std::size_t>(w) * h * 3, 0.5f) {}
-  [[nodiscard]] core::Rgb at(int x, int y) const {
-    const float* p = &rgb[3 * (static_cast<std::size_t>(y) * width + x)];
-    return {p[0], p[1], p[2]};
-  }
-};
+using test::Image;
 
 // The rows (top, bottom) where pixels of colour `c` (within `tol`) appear; (-1, -1) if none.
 std::pair<int, int> rows_of(const Image& image, const core::Rgb& c, double tol = 1e-6, int* count = nullptr) {

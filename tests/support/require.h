@@ -5,6 +5,7 @@
 // which .ci/run sets and where all of it is present), so that a missing dependency never
 // turns a red suite green.
 #include <cstdlib>
+#include <filesystem>
 #include <cstring>
 
 #include <gtest/gtest.h>
@@ -14,4 +15,10 @@
     if (const char* ci = std::getenv("CI"); ci && std::strcmp(ci, "true") == 0)             \
       FAIL() << why << " (CI must have it: scripts/install-deps, ../shared/data)";          \
     GTEST_SKIP() << why;                                                   \
+  } while (0)
+
+// Skips (fails under CI) unless `path` exists, naming the Debian package that installs it.
+#define CS_REQUIRE_PATH(path, package)                                                       \
+  do {                                                                                     \
+    if (!std::filesystem::exists(path)) CS_SKIP_OR_FAIL_IN_CI((path) << " missing (apt-get install " package ")"); \
   } while (0)
