@@ -162,7 +162,11 @@ void finish_loading(Viewer& v) {
   const std::string opened = "opened " + (r->options.model.empty() ? r->options.scene : r->options.model);
   std::cout << opened << std::endl;
   v.message = r->warnings.empty() ? opened : r->warnings.back();  // the panel shows the last warning
+  // The line width and halo apply at once, not through a load: edits made while it ran stay.
+  const double width = v.view.curves.width, halo = v.view.curves.halo;
   v.view = std::move(r->options);
+  v.view.curves.width = width, v.view.curves.halo = halo;
+  v.view.curves.apply(v.settings);
   v.error.clear();
   v.dirty = true;
 }

@@ -14,7 +14,7 @@ namespace cs::io {
 void write_lines_csv(const std::filesystem::path& file, const std::vector<flow::FieldLine>& lines) {
   std::ostringstream out;
   out.precision(17);
-  out << "line,point,x,y,z,t,end_backward,end_forward\n";
+  out << "line,point,x,y,z,t,vx,vy,vz,speed,end_backward,end_forward\n";
   for (std::size_t l = 0; l < lines.size(); ++l) {
     const flow::FieldLine& line = lines[l];
     const bool backward = line.direction != flow::Direction::Forward, forward = line.direction != flow::Direction::Backward;
@@ -22,7 +22,14 @@ void write_lines_csv(const std::filesystem::path& file, const std::vector<flow::
                              (forward ? to_string(line.forward_end) : std::string(""));
     for (std::size_t i = 0; i < line.points.size(); ++i) {
       const core::Vec3& p = line.points[i];
-      out << l << ',' << i << ',' << p.x << ',' << p.y << ',' << p.z << ',' << line.times[i] << ends << '\n';
+      out << l << ',' << i << ',' << p.x << ',' << p.y << ',' << p.z << ',' << line.times[i];
+      if (line.velocities.size() == line.points.size()) {
+        const core::Vec3& v = line.velocities[i];
+        out << ',' << v.x << ',' << v.y << ',' << v.z << ',' << glm::length(v);
+      } else {
+        out << ",,,,";
+      }
+      out << ends << '\n';
     }
   }
   write_text_atomically(file, out.str(), "CSV");

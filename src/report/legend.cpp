@@ -109,12 +109,16 @@ bool draw_legends(int width, int height, std::vector<float>& rgb, const std::vec
   Canvas c(width, height, rgb);
   const Drawer draw{c, width - kMargin, height - kMargin, alpha};
   int y = kMargin;
-  for (const Legend& l : legends) {
+  bool all = true;
+  for (const Legend& l : legends) {  // one that does not fit is left out; a smaller next one may
     const int bottom = std::visit([&](const auto& legend) { return draw(y, legend); }, l);
-    if (bottom < 0) return false;
+    if (bottom < 0) {
+      all = false;
+      continue;
+    }
     y = bottom + kGap;
   }
-  return true;
+  return all;
 }
 
 std::vector<Legend> scene_legends(const geom::Scene& scene, const core::AnalysisParams& analysis,

@@ -63,15 +63,18 @@ TEST(CliFlow, RakeAndSeedFileAsCsvWithTheReasonsLinesEnded) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto rows = csv_rows(dir / "t.csv");
   ASSERT_GT(rows.size(), 10u);
-  EXPECT_EQ(rows[0], (std::vector<std::string>{"line", "point", "x", "y", "z", "t", "end_backward", "end_forward"}));
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"line", "point", "x", "y", "z", "t", "vx", "vy", "vz", "speed",
+                                               "end_backward", "end_forward"}));
   int lines = 0;
   for (std::size_t i = 1; i < rows.size(); ++i) {
-    ASSERT_EQ(rows[i].size(), 8u) << i;
+    ASSERT_EQ(rows[i].size(), 12u) << i;
     lines = std::max(lines, std::stoi(rows[i][0]) + 1);
-    EXPECT_EQ(rows[i][6], "");  // forward only
-    EXPECT_TRUE(rows[i][7] == "max-length" || rows[i][7] == "domain-exit" || rows[i][7] == "stagnation" ||
-                rows[i][7] == "masked")
-        << rows[i][7];
+    const double vx = std::stod(rows[i][6]), vy = std::stod(rows[i][7]), vz = std::stod(rows[i][8]);
+    EXPECT_NEAR(std::stod(rows[i][9]), std::sqrt(vx * vx + vy * vy + vz * vz), 1e-12) << i;  // speed = |v|
+    EXPECT_EQ(rows[i][10], "");  // forward only
+    EXPECT_TRUE(rows[i][11] == "max-length" || rows[i][11] == "domain-exit" || rows[i][11] == "stagnation" ||
+                rows[i][11] == "masked")
+        << rows[i][11];
   }
   EXPECT_EQ(lines, 2 + 4);
   EXPECT_EQ(rows[1][2] + "," + rows[1][3] + "," + rows[1][4], "0.5,0.5,0.20000000000000001");
@@ -83,7 +86,7 @@ TEST(CliFlow, PathlinesOfTheDoubleGyreEndAtTheEndTime) {
                                       "--rake", "0.3,0.3,0:1.7,0.3,0:3", "-o", (dir / "p.csv").string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto rows = csv_rows(dir / "p.csv");
-  for (std::size_t i = 1; i < rows.size(); ++i) EXPECT_EQ(rows[i][7], "time-end");
+  for (std::size_t i = 1; i < rows.size(); ++i) EXPECT_EQ(rows[i][11], "time-end");  // end_forward
   EXPECT_NEAR(std::stod(rows.back()[5]), 5.0, 1e-9);
 }
 
@@ -96,7 +99,7 @@ TEST(CliFlow, StreaklinesOfTheDoubleGyre) {
   ASSERT_GT(rows.size(), 40u);
   // Release times run from the newest (6) down to the oldest (0) along each line.
   EXPECT_NEAR(std::stod(rows[1][5]), 6.0, 1e-12);
-  EXPECT_EQ(rows[1][7], "time-end");
+  EXPECT_EQ(rows[1][11], "time-end");  // end_forward
   const CliResult both = run_cycleshade({"streamlines", "double-gyre", "--streaklines", "5", "--pathlines", "-o",
                                          (dir / "x.csv").string()});
   EXPECT_NE(both.err.find("exclude"), std::string::npos);

@@ -4,6 +4,8 @@
 #include <cs/io/line_export.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include <glm/geometric.hpp>
@@ -97,6 +99,42 @@ TEST(LineExport, VtpCarriesTheFieldsVelocityAndWhyEachLineEnded) {
   EXPECT_EQ(cell_string(*d, "end_backward", 0), "max-length");
   EXPECT_EQ(cell_string(*d, "end_forward", 3), "max-length");
   EXPECT_EQ(cell_string(*d, "end_backward", 3), "");
+}
+
+TEST(LineExport, CsvRowsCarryTheFieldsVelocityAndSpeed) {
+  const BoxedRotation field;
+  flow::IntegrationOptions o;
+  o.max_length = 2;
+  o.direction = flow::Direction::Forward;
+  flow::FieldLine hand;  // a line without velocities: its velocity columns empty
+  hand.points = {{0, 0, 0}, {1, 0, 0}};
+  hand.times = {0, 1};
+  const auto file = test::temp_dir() / "lines.csv";
+  io::write_lines_csv(file, {flow::trace(field, {0.5, 0, 0}, o), hand});
+  std::ifstream in(file);
+  std::string row;
+  std::getline(in, row);
+  EXPECT_EQ(row, "line,point,x,y,z,t,vx,vy,vz,speed,end_backward,end_forward");
+  int rows = 0, empty = 0;
+  while (std::getline(in, row)) {
+    std::vector<std::string> f;
+    std::stringstream ss(row);
+    for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+    if (row.back() == ',') f.push_back("");
+    ASSERT_EQ(f.size(), 12u) << row;
+    ++rows;
+    if (f[0] == "1") {
+      empty += f[6].empty() && f[9].empty();
+      continue;
+    }
+    const flow::Vec3 p{std::stod(f[2]), std::stod(f[3]), std::stod(f[4])};
+    const flow::Vec3 v{std::stod(f[6]), std::stod(f[7]), std::stod(f[8])};
+    EXPECT_LT(glm::length(v - BoxedRotation::exact(p)), 1e-12) << row;  // 17 digits: the last bits
+    EXPECT_NEAR(std::stod(f[9]), glm::length(v), 1e-12) << row;
+    EXPECT_EQ(f[11], "max-length");  // a circle of radius 0.5 is longer than 2
+  }
+  EXPECT_GT(rows, 10);
+  EXPECT_EQ(empty, 2);
 }
 
 TEST(LineExport, EveryEndHasAStreamTracerCode) {

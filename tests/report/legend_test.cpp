@@ -82,6 +82,17 @@ TEST(Legends, TheMapsLegendComesFirstAndOnlyWhatFitsIsDrawn) {
   int positive = 0;
   (void)rows_of(small, core::draft_colour(core::DraftClass::Positive), 1e-6, &positive);
   EXPECT_EQ(positive, 14 * 13);
+  // A key too tall for the image is left out; a smaller one after it is still drawn.
+  Key tall{"tall", {}};
+  for (int i = 0; i < 7; ++i) tall.rows.push_back({"row", {0.2, 0.3, 0.9}});
+  const Key small_key{"small", {{"one", {0.9, 0.2, 0.6}}}};
+  Image both(200, 150);
+  EXPECT_FALSE(draw_legends(both.width, both.height, both.rgb, {tall, small_key}));
+  int tall_rows = 0, small_rows = 0;
+  (void)rows_of(both, {0.2, 0.3, 0.9}, 1e-6, &tall_rows);
+  (void)rows_of(both, {0.9, 0.2, 0.6}, 1e-6, &small_rows);
+  EXPECT_EQ(tall_rows, 0);
+  EXPECT_EQ(small_rows, 14 * 13);
   Image tiny(199, 150);  // under the minimum: nothing
   EXPECT_FALSE(draw_legends(tiny.width, tiny.height, tiny.rgb, legends));
   EXPECT_EQ(tiny.rgb, std::vector<float>(tiny.rgb.size(), 0.5f));

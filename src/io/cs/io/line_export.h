@@ -7,8 +7,9 @@
 
 namespace cs::io {
 
-// line,point,x,y,z,t,end_backward,end_forward: the header, then one row a point. Written
-// atomically; throws IoError.
+// line,point,x,y,z,t,vx,vy,vz,speed,end_backward,end_forward: the header, then one row a
+// point (the velocity columns empty for a line without velocities). Written atomically;
+// throws IoError.
 void write_lines_csv(const std::filesystem::path& file, const std::vector<flow::FieldLine>& lines);
 
 // One polyline a field line, with the arrays ParaView's StreamTracer gives its lines where

@@ -36,7 +36,7 @@ inline constexpr int kLegendMinWidth = 200, kLegendMinHeight = 150;
 
 // Draws `legends` into `rgb` (width * height * 3, row 0 at the top), the first at the top
 // right, each below the one before. False if the image is under the minimum or a legend
-// did not fit below the others (those that fit are drawn). `alpha` (width * height, an
+// did not fit below the others (it is left out; those that fit, later ones too, are drawn). `alpha` (width * height, an
 // image over a transparent background) is set to 1 under the panels.
 bool draw_legends(int width, int height, std::vector<float>& rgb, const std::vector<Legend>& legends,
                   std::vector<float>* alpha = nullptr);
