@@ -88,7 +88,9 @@ cs_test(io_test unit
   io/vtk_field_test.cpp
   io/grid_readers_test.cpp
   io/volume_file_test.cpp
+  io/hostile_grids_test.cpp
   io/transfer_function_file_test.cpp
+  io/ply_check_test.cpp
   LIBS cs::io assimp::assimp ZLIB::ZLIB nifti::nifti)
 
 cs_test(study_test unit

@@ -1,11 +1,7 @@
 // Reading STEP and IGES through XDE (so that colours come along) and BREP directly.
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <csignal>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -23,6 +19,7 @@
 #include <Quantity_Color.hxx>
 #include <STEPCAFControl_Reader.hxx>
 #include <Standard_Failure.hxx>
+#include <Standard_OutOfMemory.hxx>
 #include <TDF_LabelSequence.hxx>
 #include <TDocStd_Document.hxx>
 #include <TopExp.hxx>
@@ -36,6 +33,7 @@
 
 #include <cs/io/file_extension.h>
 #include <cs/io/io_error.h>
+#include <cs/io/isolated_read.h>
 
 #include "cad_impl.h"
 
@@ -56,36 +54,29 @@ void silence_open_cascade() {
   (void)done;
 }
 
-// Open CASCADE's readers crash on some corrupt files (a null curve in a BREP trimmed
-// curve) and print to std::cout. Each file is first read in a child process with a time
-// limit: if that child dies, the file is refused by name and this process never reads it.
-// (A second read for the real thing: the price of not trusting the file.)
-constexpr unsigned kReadSeconds = 600;
+// Open CASCADE's readers crash, loop or allocate without end on some corrupt files (a null
+// curve in a BREP trimmed curve). Each file is first read in a child process under the
+// budget's limits (io::read_isolated): if that child dies, hangs or runs out of its memory,
+// the file is refused by name and this process never reads it. The child's other errors are
+// left for the real read here to report in its own words. (A second read for the real
+// thing: the price of not trusting the file.)
 template <class Read>
-void read_in_child_first(const fs::path& file, const Read& read) {
-  std::cout.flush();
-  std::cerr.flush();
-  const pid_t pid = ::fork();
-  if (pid < 0) return;  // no process to spare: read it here
-  if (pid == 0) {
-    ::alarm(kReadSeconds);
-    std::cout.rdbuf(nullptr);
+void read_in_child_first(const fs::path& file, const io::ReadPolicy& policy, const Read& read) {
+  io::IsolationLimits limits;
+  limits.memory_bytes = policy.memory_budget;
+  std::error_code ec;
+  limits.seconds = std::min(3600.0, 60 + 2 * static_cast<double>(fs::file_size(file, ec)) / (1 << 20));
+  (void)io::read_isolated(file, "Open CASCADE", limits, [&](io::ChildReport&) {
     try {
       read();
-    } catch (...) {
-      ::_exit(1);  // an error the parent will report in its own words
+    } catch (const Standard_OutOfMemory&) {
+      throw std::bad_alloc();
+    } catch (const std::bad_alloc&) {
+      throw;
+    } catch (...) {  // reported by the read in this process
     }
-    ::_exit(0);
-  }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  if (WIFSIGNALED(status)) {
-    if (WTERMSIG(status) == SIGALRM)
-      throw io::IoError(file, "the reader did not finish in " + std::to_string(kReadSeconds) + " s (corrupt file?)");
-    throw io::IoError(file, "corrupt file: Open CASCADE's reader crashed on it (signal " +
-                                std::to_string(WTERMSIG(status)) + ")");
-  }
+    return std::string();
+  });
 }
 
 // Sends std::cout to nowhere while alive (Open CASCADE reports syntax errors there).
@@ -215,18 +206,18 @@ XdeResult read_iges_unguarded(const fs::path& file) {
   return r;
 }
 
-XdeResult read_step(const fs::path& file) {
-  read_in_child_first(file, [&file] { (void)read_step_unguarded(file); });
+XdeResult read_step(const fs::path& file, const io::ReadPolicy& policy) {
+  read_in_child_first(file, policy, [&file] { (void)read_step_unguarded(file); });
   return read_step_unguarded(file);
 }
 
-XdeResult read_iges(const fs::path& file) {
+XdeResult read_iges(const fs::path& file, const io::ReadPolicy& policy) {
   check_iges_complete(file);
-  read_in_child_first(file, [&file] { (void)read_iges_unguarded(file); });
+  read_in_child_first(file, policy, [&file] { (void)read_iges_unguarded(file); });
   return read_iges_unguarded(file);
 }
 
-TopoDS_Shape read_brep(const fs::path& file) {
+TopoDS_Shape read_brep(const fs::path& file, const io::ReadPolicy& policy) {
   if (head_of(file).find("CASCADE Topology") == std::string::npos)
     throw io::IoError(file, "not a BREP file (no 'CASCADE Topology' header)");
   const auto read = [&file] {
@@ -240,7 +231,7 @@ TopoDS_Shape read_brep(const fs::path& file) {
     BRepTools::Read(s, in, builder);
     return s;
   };
-  read_in_child_first(file, read);
+  read_in_child_first(file, policy, read);
   TopoDS_Shape shape;
   try {
     shape = read();
@@ -304,7 +295,7 @@ void CadModel::Impl::index() {
     throw io::IoError(file, "the faces are unbounded or absurdly large (infinite surfaces?)");
 }
 
-CadModel CadModel::read(const fs::path& file) {
+CadModel CadModel::read(const fs::path& file, const io::ReadPolicy& policy) {
   check_readable(file);
   silence_open_cascade();
   auto impl = std::make_shared<Impl>();
@@ -313,16 +304,16 @@ CadModel CadModel::read(const fs::path& file) {
   std::vector<std::pair<TopoDS_Shape, glm::vec3>> colours;
   try {
     if (ext == ".step" || ext == ".stp") {
-      XdeResult r = read_step(file);
+      XdeResult r = read_step(file, policy);
       impl->shape = r.shape;
       colours = std::move(r.colours);
     } else if (ext == ".iges" || ext == ".igs") {
-      XdeResult r = read_iges(file);
+      XdeResult r = read_iges(file, policy);
       impl->shape = r.shape;
       colours = std::move(r.colours);
       sew(impl->shape, colours);
     } else if (ext == ".brep" || ext == ".brp") {
-      impl->shape = read_brep(file);
+      impl->shape = read_brep(file, policy);
     } else {
       throw io::IoError(file, "not a CAD file (expected .step, .stp, .iges, .igs or .brep)");
     }

@@ -19,7 +19,9 @@ add_library(cs_io
   field_file.cpp
   volume_file.cpp
   transfer_function_file.cpp
-  read_policy.cpp)
+  ply_check.cpp
+  read_policy.cpp
+  isolated_read.cpp)
 add_library(cs::io ALIAS cs_io)
 target_include_directories(cs_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cs_io PUBLIC cs::core cs::geom cs::flow

@@ -38,9 +38,35 @@ flow::GridField grid_vector_field(const GridData& g, const fs::path& file) {
 
 namespace {
 
-std::shared_ptr<const flow::VectorField> read_step(const fs::path& file) {
-  return std::make_shared<flow::GridField>(grid_vector_field(read_grid(file), file));
+// A grid read as a field, and what it holds (its vectors and mask).
+struct Step {
+  std::shared_ptr<const flow::VectorField> field;
+  double bytes = 0;
+};
+
+Step read_step(const fs::path& file, const ReadPolicy& policy) {
+  const GridData g = read_grid(file, policy);
+  // The field's vectors and mask beside the grid's floats.
+  const double points = static_cast<double>(g.points()), field = points * (sizeof(flow::Vec3) + 1);
+  double grid = 0;
+  for (const GridArray& a : g.arrays) grid += static_cast<double>(a.values.size()) * sizeof(float);
+  check_budget(file, "the field (" + std::to_string(g.points()) + " vectors)", grid + field, policy);
+  return {std::make_shared<flow::GridField>(grid_vector_field(g, file)), field};
 }
+
+// The series' steps share the budget: each is read with what the ones before it left.
+class SeriesBudget {
+ public:
+  explicit SeriesBudget(const ReadPolicy& policy) : left_(policy) {}
+  std::shared_ptr<const flow::VectorField> read(const fs::path& file) {
+    Step s = read_step(file, left_);
+    left_.memory_budget -= std::min(left_.memory_budget, static_cast<std::size_t>(s.bytes));
+    return std::move(s.field);
+  }
+
+ private:
+  ReadPolicy left_;
+};
 
 std::shared_ptr<const flow::VectorField> series(std::vector<flow::TimeSeriesField::Step> steps, const fs::path& file) {
   if (steps.size() < 2)
@@ -56,8 +82,8 @@ std::shared_ptr<const flow::VectorField> series(std::vector<flow::TimeSeriesFiel
   }
 }
 
-std::shared_ptr<const flow::VectorField> read_pvd(const fs::path& file) {
-  const std::string bytes = read_file_bytes(file);
+std::shared_ptr<const flow::VectorField> read_pvd(const fs::path& file, const ReadPolicy& policy) {
+  const std::string bytes = read_file_bytes(file, policy);
   pugi::xml_document doc;
   if (const auto r = doc.load_buffer(bytes.data(), bytes.size()); !r)
     throw IoError(file, std::string("is not valid XML: ") + r.description());
@@ -65,6 +91,7 @@ std::shared_ptr<const flow::VectorField> read_pvd(const fs::path& file) {
   if (!collection || std::string(doc.child("VTKFile").attribute("type").as_string()) != "Collection")
     throw IoError(file, "is not a ParaView collection (no <VTKFile type=\"Collection\">)");
   std::vector<flow::TimeSeriesField::Step> steps;
+  SeriesBudget budget(policy);
   for (const pugi::xml_node d : collection.children("DataSet")) {
     if (d.attribute("part").as_int(0) != 0) continue;  // parts of one time: the first is read
     const char* name = d.attribute("file").as_string(nullptr);
@@ -72,15 +99,15 @@ std::shared_ptr<const flow::VectorField> read_pvd(const fs::path& file) {
     if (!name || !t) throw IoError(file, "has a DataSet without a file or timestep");
     const double time = t.as_double(NAN);
     if (!std::isfinite(time)) throw IoError(file, std::string("has a DataSet with timestep '") + t.as_string() + "'");
-    const fs::path step = fs::path(name).is_absolute() ? fs::path(name) : file.parent_path() / name;
-    steps.push_back({time, read_step(step)});
+    steps.push_back({time, budget.read(resolve_reference(file, name, "member", policy))});
   }
   return series(std::move(steps), file);
 }
 
 bool is_pattern(const fs::path& file) { return file.filename().string().find('#') != std::string::npos; }
 
-std::shared_ptr<const flow::VectorField> read_pattern(const fs::path& pattern, const TimeSeriesOptions& o) {
+std::shared_ptr<const flow::VectorField> read_pattern(const fs::path& pattern, const TimeSeriesOptions& o,
+                                                      const ReadPolicy& policy) {
   if (!(o.time_step > 0) || !std::isfinite(o.time_step)) throw IoError(pattern, "the time step must be positive");
   const std::string name = pattern.filename().string();
   const auto first = name.find('#'), last = name.rfind('#');
@@ -100,7 +127,12 @@ std::shared_ptr<const flow::VectorField> read_pattern(const fs::path& pattern, c
   if (ec) throw IoError(pattern, "its folder cannot be listed: " + ec.message());
   if (numbered.empty()) throw IoError(pattern, "no file matches the pattern");
   std::vector<flow::TimeSeriesField::Step> steps;
-  for (const auto& [n, f] : numbered) steps.push_back({static_cast<double>(n) * o.time_step, read_step(f)});
+  SeriesBudget budget(policy);
+  for (const auto& [n, f] : numbered) {
+    // Matched names lie in the pattern's folder; a link among them may lead out of it.
+    const fs::path step = resolve_reference(pattern, f.filename().string(), "member", policy);
+    steps.push_back({static_cast<double>(n) * o.time_step, budget.read(step)});
+  }
   return series(std::move(steps), pattern);
 }
 
@@ -110,10 +142,11 @@ bool is_field_file(const fs::path& file) {
   return is_grid_file(file) || lower_extension(file) == ".pvd" || is_pattern(file);
 }
 
-std::shared_ptr<const flow::VectorField> read_vector_field(const fs::path& file, const TimeSeriesOptions& options) {
-  if (is_pattern(file)) return read_pattern(file, options);
-  if (lower_extension(file) == ".pvd") return read_pvd(file);
-  return read_step(file);
+std::shared_ptr<const flow::VectorField> read_vector_field(const fs::path& file, const TimeSeriesOptions& options,
+                                                         const ReadPolicy& policy) {
+  if (is_pattern(file)) return read_pattern(file, options, policy);
+  if (lower_extension(file) == ".pvd") return read_pvd(file, policy);
+  return read_step(file, policy).field;
 }
 
 }  // namespace cs::io

@@ -5,6 +5,7 @@
 
 #include "cs/io/file_extension.h"
 #include "cs/io/io_error.h"
+#include "grid_limits.h"
 
 namespace cs::io {
 
@@ -33,8 +34,8 @@ void check_grid(const GridData& g, const std::filesystem::path& file) {
   for (int a = 0; a < 3; ++a) {
     const auto& x = g.axes[static_cast<std::size_t>(a)];
     if (x.empty()) {
-      if (!(g.spacing[a] > 0) || !std::isfinite(g.spacing[a]) || !std::isfinite(g.origin[a]))
-        throw IoError(file, "spacing must be positive and the origin finite");
+      limits::check_spacing(file, a, g.spacing[a]);
+      if (!std::isfinite(g.origin[a])) throw IoError(file, "the origin on axis " + std::to_string(a) + " is not finite");
       continue;
     }
     if (x.size() != static_cast<std::size_t>(g.dims[a]))
@@ -59,12 +60,13 @@ void check_readable_file(const std::filesystem::path& file) {
   if (size == 0) throw IoError(file, "is empty");
 }
 
-std::string read_file_bytes(const std::filesystem::path& file) {
+std::string read_file_bytes(const std::filesystem::path& file, const ReadPolicy& policy) {
   check_readable_file(file);
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw IoError(file, "cannot be opened for reading");
   std::error_code ec;
   const auto size = std::filesystem::file_size(file, ec);
+  check_budget(file, "the whole file", static_cast<double>(size), policy);
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw IoError(file, "cannot be opened for reading");
   std::string bytes(size, '\0');
   if (!in.read(bytes.data(), static_cast<std::streamsize>(size))) throw IoError(file, "cannot be read");
   return bytes;
@@ -75,11 +77,11 @@ bool is_grid_file(const std::filesystem::path& file) {
   return e == ".vti" || e == ".vtk" || e == ".nrrd" || e == ".nhdr";
 }
 
-GridData read_grid(const std::filesystem::path& file) {
+GridData read_grid(const std::filesystem::path& file, const ReadPolicy& policy) {
   const std::string e = lower_extension(file);
-  if (e == ".vti") return read_vti(file);
-  if (e == ".vtk") return read_vtk_legacy_grid(file);
-  if (e == ".nrrd" || e == ".nhdr") return read_nrrd(file);
+  if (e == ".vti") return read_vti(file, policy);
+  if (e == ".vtk") return read_vtk_legacy_grid(file, policy);
+  if (e == ".nrrd" || e == ".nhdr") return read_nrrd(file, policy);
   throw IoError(file, "is not a grid format cycleshade reads (.vti, .vtk, .nrrd, .nhdr)");
 }
 

@@ -3,15 +3,16 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <assimp/DefaultIOSystem.h>
 #include <assimp/DefaultLogger.hpp>
 #include <assimp/Importer.hpp>
 #include <assimp/LogStream.hpp>
 #include <assimp/ProgressHandler.hpp>
 #include <cctype>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <limits>
-#include <mutex>
 #include <stdexcept>
 
 #include <glm/geometric.hpp>
@@ -19,23 +20,14 @@
 #include "cs/io/binary_stl.h"
 #include "cs/io/file_extension.h"
 #include "cs/io/io_error.h"
+#include "cs/io/isolated_read.h"
+#include "cs/io/ply_check.h"
 
 #include <cs/geom/smooth_normals.h>
 
 namespace cs::io {
 
 namespace {
-
-// assimp 5.2's PLY reader loops for ever on a header without "end_header"; refuse such a
-// file before it gets there.
-void check_ply_header(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::string head(64 * 1024, '\0');
-  in.read(head.data(), static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<std::size_t>(in.gcount()));
-  if (head.rfind("ply", 0) == 0 && head.find("end_header") == std::string::npos)
-    throw IoError(file, "PLY header has no end_header");
-}
 
 // What assimp's readers report as errors while they go on (an index out of range, NaNs):
 // collected, so that a failure names the cause and a recovery becomes a warning.
@@ -60,7 +52,43 @@ class AssimpErrors : public Assimp::LogStream {
   std::vector<std::string> messages;
 };
 
-std::mutex import_mutex;  // assimp's logger is global
+// assimp opens the files a model refers to (glTF buffers and images, OBJ mtllib, ...)
+// through this: those outside the model's folder are refused, and remembered for the message.
+class FolderIoSystem : public Assimp::DefaultIOSystem {
+ public:
+  FolderIoSystem(std::filesystem::path model, bool allow_external)
+      : model_(std::move(model)), folder_(model_.parent_path().empty() ? "." : model_.parent_path()),
+        allow_external_(allow_external) {}
+  bool Exists(const char* file) const override { return allowed(file) && Assimp::DefaultIOSystem::Exists(file); }
+  Assimp::IOStream* Open(const char* file, const char* mode) override {
+    if (std::strpbrk(mode, "wa+")) return nullptr;  // a reader has nothing to write
+    if (!allowed(file)) return nullptr;
+    return Assimp::DefaultIOSystem::Open(file, mode);
+  }
+  // The first reference that was refused, or empty.
+  [[nodiscard]] const std::string& refused() const { return refused_; }
+
+ private:
+  bool allowed(const char* file) const {
+    if (allow_external_ || std::filesystem::path(file) == model_ || inside_folder(folder_, file)) return true;
+    if (refused_.empty()) refused_ = file;
+    return false;
+  }
+  std::filesystem::path model_, folder_;
+  bool allow_external_;
+  mutable std::string refused_;
+};
+
+// assimp's own words for a failure, in the user's: what is wrong with the file.
+std::string user_terms(const std::string& assimp_error) {
+  const auto has = [&](const char* s) { return assimp_error.find(s) != std::string::npos; };
+  if (has("bad_alloc")) throw std::bad_alloc();  // the child's budget: read_isolated says so
+  if (has("No meshes remaining") || has("FindInvalidDataProcess") || has("invalid primitive type"))
+    return "holds no usable triangles: every mesh has invalid data (non-finite coordinates, indices past the end, "
+           "or faces that are not polygons)";
+  if (has("Unable to open file") || has("Failed to open file")) return "cannot be opened: " + assimp_error;
+  return "cannot be read: " + assimp_error;
+}
 
 }  // namespace
 
@@ -159,61 +187,181 @@ bool usable_normals(const geom::TriangleMesh& m) {
 
 }  // namespace
 
-std::vector<geom::TriangleMesh> import_meshes(const std::filesystem::path& file, const MeshImportOptions& options) {
-  std::error_code ec;
-  if (!std::filesystem::exists(file, ec)) throw IoError(file, "no such file");
-  if (std::filesystem::is_directory(file, ec)) throw IoError(file, "is a directory");
-  if (std::filesystem::file_size(file, ec) == 0 && !ec) throw IoError(file, "is empty");
-  check_ply_header(file);
-  if (lower_extension(file) == ".stl")
-    if (const auto triangles = binary_stl_triangles(file)) {
-      std::vector<geom::TriangleMesh> meshes;  // (a braced list would copy the mesh)
-      meshes.push_back(import_binary_stl(file, *triangles, options));
-      return meshes;
-    }
-  const std::lock_guard lock(import_mutex);
+namespace {
+
+// What the assimp read in the child sends back: the meshes and how many triangles it dropped.
+struct AssimpMeshes {
+  std::vector<geom::TriangleMesh> meshes;
+  std::size_t degenerate = 0;
+};
+
+// The meshes as bytes (native layout: the same program reads them back).
+template <class T>
+void put(std::string& out, const T& value) {
+  out.append(reinterpret_cast<const char*>(&value), sizeof value);
+}
+template <class T>
+void put_vector(std::string& out, const std::vector<T>& v) {
+  put<std::uint64_t>(out, v.size());
+  out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+}
+std::string encode(const AssimpMeshes& a) {
+  std::string out;
+  std::size_t bytes = 16;
+  for (const geom::TriangleMesh& m : a.meshes)
+    bytes += 64 + m.positions.size() * 24 + m.indices.size() * 4;
+  out.reserve(bytes);
+  put<std::uint64_t>(out, a.degenerate);
+  put<std::uint64_t>(out, a.meshes.size());
+  for (const geom::TriangleMesh& m : a.meshes) {
+    put_vector(out, m.positions);
+    put_vector(out, m.normals);
+    put_vector(out, m.indices);
+    put<std::uint8_t>(out, m.colour ? 1 : 0);
+    put(out, m.colour.value_or(glm::vec3(0)));
+  }
+  return out;
+}
+
+class Decoder {
+ public:
+  Decoder(const std::filesystem::path& file, const std::string& bytes) : file_(file), bytes_(bytes) {}
+  template <class T>
+  T get() {
+    T v;
+    std::memcpy(&v, take(sizeof v), sizeof v);
+    return v;
+  }
+  template <class T>
+  std::vector<T> get_vector() {
+    const auto n = get<std::uint64_t>();
+    if (n > (bytes_.size() - at_) / sizeof(T)) fail();
+    std::vector<T> v(n);
+    std::memcpy(v.data(), take(n * sizeof(T)), n * sizeof(T));
+    return v;
+  }
+
+ private:
+  const char* take(std::size_t n) {
+    if (n > bytes_.size() - at_) fail();
+    const char* p = bytes_.data() + at_;
+    at_ += n;
+    return p;
+  }
+  [[noreturn]] void fail() const { throw IoError(file_, "the reader's process sent back malformed meshes"); }
+  const std::filesystem::path& file_;
+  const std::string& bytes_;
+  std::size_t at_ = 0;
+};
+
+AssimpMeshes decode(const std::filesystem::path& file, const std::string& bytes) {
+  Decoder d(file, bytes);
+  AssimpMeshes a;
+  a.degenerate = d.get<std::uint64_t>();
+  const auto count = d.get<std::uint64_t>();
+  for (std::uint64_t i = 0; i < count; ++i) {
+    geom::TriangleMesh m;
+    m.positions = d.get_vector<glm::vec3>();
+    m.normals = d.get_vector<glm::vec3>();
+    m.indices = d.get_vector<std::uint32_t>();
+    const bool has_colour = d.get<std::uint8_t>() != 0;
+    const auto colour = d.get<glm::vec3>();
+    if (has_colour) m.colour = colour;
+    a.meshes.push_back(std::move(m));
+  }
+  return a;
+}
+
+// The assimp part of the import, run in the reader's child process: the file's meshes under
+// their nodes' transforms, triangulated, points and lines dropped. No welding or normals here
+// (they are ours, and cheaper done where the result is needed).
+AssimpMeshes read_with_assimp(const std::filesystem::path& file, const ReadPolicy& policy, ChildReport& report) {
   AssimpErrors& errors = AssimpErrors::instance();
   errors.messages.clear();
   Assimp::Importer importer;
+  auto* io_system = new FolderIoSystem(file, policy.allow_external_files);  // the importer owns it
+  importer.SetIOHandler(io_system);
   // Reading takes most of the time; welding and normals the last tenth.
   struct Progress : Assimp::ProgressHandler {
-    std::function<void(double)> report;
+    ChildReport* report = nullptr;
     bool Update(float fraction) override {
-      if (report && fraction >= 0) report(0.9 * std::min(fraction, 1.0f));
+      if (fraction >= 0) report->progress(0.9 * std::min(fraction, 1.0f));
       return true;  // never cancel
     }
   };
-  if (options.progress) {
-    auto* handler = new Progress;  // the importer owns and deletes it
-    handler->report = options.progress;
-    importer.SetProgressHandler(handler);
-  }
+  auto* handler = new Progress;  // the importer owns and deletes it
+  handler->report = &report;
+  importer.SetProgressHandler(handler);
   // Points and lines are removed rather than kept as degenerate triangles.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   // No aiProcess_JoinIdenticalVertices: it takes most of the load time of a large STL, and
   // geom::weld_vertices does the same in a fraction of it.
   const aiScene* scene =
       importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_FindInvalidData);
+  if (!io_system->refused().empty())
+    throw IoError(file, "refers to '" + io_system->refused() + "', outside the model's folder (give --allow-external-files to read it)");
   if (!scene || !scene->mRootNode) {
     for (const std::string& m : errors.messages)
       if (m.find("INF/NAN") != std::string::npos)
         throw IoError(file, "non-finite coordinates (NaN or infinity): " + m);
-    throw IoError(file, std::string("cannot import: ") + importer.GetErrorString());
+    throw IoError(file, user_terms(importer.GetErrorString()));
   }
   // Bad normals are not worth a warning: such meshes get computed normals anyway.
-  if (options.warning)
-    for (const std::string& m : errors.messages)
-      if (m.find("mesh normals") == std::string::npos) options.warning("the reader recovered from: " + m);
+  for (const std::string& m : errors.messages)
+    if (m.find("mesh normals") == std::string::npos) report.warning("the reader recovered from: " + m);
+  AssimpMeshes out;
+  collect(file, *scene, *scene->mRootNode, aiMatrix4x4(), out.meshes, out.degenerate);
+  return out;
+}
 
-  std::vector<geom::TriangleMesh> meshes;
-  std::size_t degenerate = 0;
-  collect(file, *scene, *scene->mRootNode, aiMatrix4x4(), meshes, degenerate);
+// A reader that loops on a small hostile file is stopped in half a minute; a large honest one
+// (ASCII at a few MB/s) gets its time. Its memory is the budget, but no more than a file of
+// its size can need: assimp's in-memory form of a mesh takes a few times the file's bytes
+// (a PLY's element tree, a zipped 3MF's inflated XML: at most about a hundred times), so a
+// small file whose counts lie fails at the first allocation past that, not after gigabytes.
+constexpr double kMaxMemoryPerFileByte = 100;
+constexpr std::size_t kMinReadMemory = std::size_t{512} << 20;
+IsolationLimits limits_of(const std::filesystem::path& file, const ReadPolicy& policy) {
+  IsolationLimits limits;
+  std::error_code ec;
+  const double bytes = static_cast<double>(std::filesystem::file_size(file, ec));
+  limits.seconds = std::min(3600.0, 30 + (ec ? 0 : bytes / (1 << 20)));
+  const double cap = std::max(static_cast<double>(kMinReadMemory), kMaxMemoryPerFileByte * bytes);
+  limits.memory_bytes = static_cast<std::size_t>(std::min(static_cast<double>(policy.memory_budget), cap));
+  if (limits.memory_bytes < policy.memory_budget)
+    limits.memory_limit_text = memory_size_text(limits.memory_bytes) + ", the most a mesh file of " +
+                               memory_size_text(static_cast<std::size_t>(bytes)) + " can need";
+  limits.output_bytes = policy.memory_budget;
+  return limits;
+}
+
+}  // namespace
+
+std::vector<geom::TriangleMesh> import_meshes(const std::filesystem::path& file, const MeshImportOptions& options) {
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) throw IoError(file, "no such file");
+  if (std::filesystem::is_directory(file, ec)) throw IoError(file, "is a directory");
+  if (std::filesystem::file_size(file, ec) == 0 && !ec) throw IoError(file, "is empty");
+  // assimp's PLY reader crashes on a file cut short and allocates what any header claims: a
+  // PLY is walked first and refused in the user's terms.
+  check_ply(file, options.policy);
+  if (lower_extension(file) == ".stl")
+    if (const auto triangles = binary_stl_triangles(file)) {
+      std::vector<geom::TriangleMesh> meshes;  // (a braced list would copy the mesh)
+      meshes.push_back(import_binary_stl(file, *triangles, options));
+      return meshes;
+    }
+  AssimpMeshes read = decode(
+      file, read_isolated(
+                file, "assimp", limits_of(file, options.policy),
+                [&](ChildReport& report) { return encode(read_with_assimp(file, options.policy, report)); },
+                {options.progress, options.warning}));
+  std::vector<geom::TriangleMesh>& meshes = read.meshes;
   std::erase_if(meshes, [](const geom::TriangleMesh& m) { return m.indices.empty(); });
   if (meshes.empty())
-    throw IoError(file, degenerate > 0 ? "no triangles (all " + std::to_string(degenerate) + " are degenerate)"
-                                       : std::string("has no triangles"));
-  if (degenerate > 0 && options.warning)
-    options.warning(degenerate_warning(degenerate));
+    throw IoError(file, read.degenerate > 0 ? "no triangles (all " + std::to_string(read.degenerate) + " are degenerate)"
+                                            : std::string("has no triangles"));
+  if (read.degenerate > 0 && options.warning) options.warning(degenerate_warning(read.degenerate));
   // An STL's normals are its facets' (every corner of a facet has the facet's normal):
   // they would keep every triangle apart. Smooth normals with creases are computed instead.
   const std::string ext = lower_extension(file);
@@ -226,7 +374,7 @@ std::vector<geom::TriangleMesh> import_meshes(const std::filesystem::path& file,
     finish_mesh(file, m, options.crease);
   }
   if (options.progress) options.progress(1.0);
-  return meshes;
+  return std::move(meshes);
 }
 
 }  // namespace cs::io

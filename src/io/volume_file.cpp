@@ -17,6 +17,7 @@
 #include "cs/io/file_extension.h"
 #include "cs/io/grid_data.h"
 #include "cs/io/io_error.h"
+#include "grid_limits.h"
 
 namespace cs::io {
 namespace fs = std::filesystem;
@@ -84,7 +85,8 @@ double voxel(int datatype, const unsigned char* p) {
   }
 }
 
-geom::ScalarVolume read_nifti(const fs::path& file, const std::function<void(const std::string&)>& note) {
+geom::ScalarVolume read_nifti(const fs::path& file, const std::function<void(const std::string&)>& note,
+                              const ReadPolicy& policy) {
   check_readable_file(file);  // missing or empty: the common messages, without reading it twice
   nifti_set_debug_level(0);
   std::unique_ptr<nifti_image, NiftiDeleter> header;
@@ -106,16 +108,25 @@ geom::ScalarVolume read_nifti(const fs::path& file, const std::function<void(con
   if (h.nx < 1 || h.ny < 1 || h.nz < 1)
     throw IoError(file, "has a dimension of " + std::to_string(std::min(h.nx, std::min(h.ny, h.nz))));
   if (h.nx < 2 || h.ny < 2 || h.nz < 2) throw IoError(file, "is not a 3D volume (a dimension of 1)");
-  if (h.nx > 100000 || h.ny > 100000 || h.nz > 100000) throw IoError(file, "has an absurd dimension");
+  limits::check_axis(file, 0, h.nx);
+  limits::check_axis(file, 1, h.ny);
+  limits::check_axis(file, 2, h.nz);
   // The data is read here, not by nifti_image_load: that one turns NaNs into zeros unseen.
   const std::size_t count = static_cast<std::size_t>(h.nx) * h.ny * h.nz;
-  // Data the file cannot hold fails before anything is allocated (gzip packs at most ~1032:1).
+  // Data the file cannot hold fails before anything is allocated (gzip packs at most ~1032:1),
+  // and so does data over the budget (the voxels as read, and as floats).
   const double bytes = static_cast<double>(count) * h.nbyper;
   std::error_code ec;
   const double on_disk = static_cast<double>(std::filesystem::file_size(h.iname, ec));
   const bool gz = nifti_is_gzfile(h.iname);
-  if (ec || bytes > (gz ? 1100 * on_disk : on_disk - static_cast<double>(h.iname_offset)) || bytes > 64e9)
-    throw IoError(file, "ends before its data does (truncated?)");
+  const std::string claim = limits::dims_text({h.nx, h.ny, h.nz}) + " voxels of " + std::to_string(h.nbyper) + " bytes";
+  limits::check_room(file, claim, bytes,
+                     ec ? 0.0 : gz ? limits::kMaxInflateRatio * on_disk : on_disk - static_cast<double>(h.iname_offset),
+                     "ends before its data does (truncated?): ",
+                     gz ? "the file, inflated " + std::to_string(static_cast<int>(limits::kMaxInflateRatio)) + " times, has"
+                        : "the file has");
+  limits::Budget budget(file, policy);
+  budget.take("the volume (" + claim + ")", bytes + static_cast<double>(count) * sizeof(float));
   std::vector<unsigned char> raw(count * static_cast<std::size_t>(h.nbyper));
   znzFile fp = znzopen(h.iname, "rb", gz);
   if (znz_isnull(fp)) throw IoError(file, std::string("its data file ") + h.iname + " cannot be opened");
@@ -157,8 +168,8 @@ geom::ScalarVolume read_nifti(const fs::path& file, const std::function<void(con
   }
 }
 
-geom::ScalarVolume from_grid(const fs::path& file) {
-  const GridData g = read_grid(file);
+geom::ScalarVolume from_grid(const fs::path& file, const ReadPolicy& policy) {
+  const GridData g = read_grid(file, policy);
   const GridArray* a = g.find(g.active_scalars);
   if (!a || a->components != 1)
     for (const GridArray& x : g.arrays)
@@ -182,23 +193,28 @@ geom::ScalarVolume from_grid(const fs::path& file) {
 
 }  // namespace
 
-geom::ScalarVolume read_raw_volume(const fs::path& file, const RawLayout& l) {
+geom::ScalarVolume read_raw_volume(const fs::path& file, const RawLayout& l, const ReadPolicy& policy) {
   const std::map<std::string, std::pair<int, std::size_t>> types{
       {"int8", {DT_INT8, 1}},     {"uint8", {DT_UINT8, 1}},   {"int16", {DT_INT16, 2}},     {"uint16", {DT_UINT16, 2}},
       {"int32", {DT_INT32, 4}},   {"uint32", {DT_UINT32, 4}}, {"float32", {DT_FLOAT32, 4}}, {"float64", {DT_FLOAT64, 8}}};
   const auto type = types.find(l.type);
   if (type == types.end()) throw IoError(file, "raw type '" + l.type + "' is not one of int8 ... float64");
   for (int a = 0; a < 3; ++a)
-    if (l.dims[a] < 2 || l.dims[a] > 100000) throw IoError(file, "raw dims must each be 2 to 100000");
+    if (l.dims[a] < 2 || l.dims[a] > limits::kMaxAxisSamples) throw IoError(file, "raw dims must each be 2 to 100000");
+  for (int a = 0; a < 3; ++a) limits::check_spacing(file, a, l.spacing[a]);
   const std::size_t count = static_cast<std::size_t>(l.dims.x) * l.dims.y * l.dims.z, size = type->second.second;
   std::error_code ec;
   const auto on_disk = fs::file_size(file, ec);
   if (ec) throw IoError(file, fs::exists(file) ? "cannot be read" : "no such file");
-  if (on_disk != l.offset + count * size)
+  if (on_disk < l.offset || on_disk - l.offset != count * size)
     throw IoError(file, "holds " + std::to_string(on_disk) + " bytes; " + std::to_string(l.dims.x) + "x" + std::to_string(l.dims.y) +
                             "x" + std::to_string(l.dims.z) + " " + l.type + " after " + std::to_string(l.offset) +
                             " header bytes need " + std::to_string(l.offset + count * size));
-  std::string bytes = read_file_bytes(file);
+  // The file's bytes and the floats made of them.
+  limits::Budget budget(file, policy);
+  budget.take("the volume (" + limits::dims_text({l.dims.x, l.dims.y, l.dims.z}) + " voxels of " + l.type + ")",
+              static_cast<double>(on_disk) + static_cast<double>(count) * sizeof(float));
+  std::string bytes = read_file_bytes(file, policy);
   auto* data = reinterpret_cast<unsigned char*>(bytes.data() + l.offset);
   if ((std::endian::native == std::endian::big) != l.big_endian && size > 1)
     nifti_swap_Nbytes(static_cast<int64_t>(count), static_cast<int>(size), data);
@@ -222,9 +238,10 @@ bool is_volume_file(const fs::path& file) {
   return is_nifti(file) || e == ".vti" || e == ".nrrd" || e == ".nhdr";
 }
 
-geom::ScalarVolume read_volume(const fs::path& file, const std::function<void(const std::string&)>& note) {
-  if (is_nifti(file)) return read_nifti(file, note);
-  return from_grid(file);
+geom::ScalarVolume read_volume(const fs::path& file, const std::function<void(const std::string&)>& note,
+                               const ReadPolicy& policy) {
+  if (is_nifti(file)) return read_nifti(file, note, policy);
+  return from_grid(file, policy);
 }
 
 }  // namespace cs::io

@@ -13,6 +13,7 @@
 
 #include "cs/io/grid_data.h"
 #include "cs/io/io_error.h"
+#include "grid_limits.h"
 
 namespace cs::io {
 namespace {
@@ -25,10 +26,13 @@ struct Layout {
 
 class VtiReader {
  public:
-  VtiReader(std::filesystem::path file, std::string bytes) : file_(std::move(file)), bytes_(std::move(bytes)) {}
+  VtiReader(std::filesystem::path file, std::string bytes, const ReadPolicy& policy)
+      : file_(std::move(file)), bytes_(std::move(bytes)), budget_(file_, policy) {}
 
   GridData read() {
     const std::size_t appended = bytes_.find("<AppendedData");
+    budget_.take("the whole file and its XML", static_cast<double>(bytes_.size()) +
+                                                  static_cast<double>(std::min(appended, bytes_.size())));
     std::string xml = bytes_.substr(0, appended);
     if (appended != std::string::npos) {
       xml += "</VTKFile>";
@@ -56,9 +60,10 @@ class VtiReader {
     const std::vector<double> extent = numbers(image.attribute("WholeExtent").as_string(""), 6, "WholeExtent");
     for (int a = 0; a < 3; ++a) {
       const double n = extent[2 * a + 1] - extent[2 * a] + 1;
-      if (!(n >= 1 && n <= 100000)) fail("WholeExtent gives " + std::to_string(n) + " samples on an axis");
+      if (!(n >= 1 && n <= limits::kMaxAxisSamples)) fail("WholeExtent gives " + std::to_string(n) + " samples on an axis");
       g.dims[a] = static_cast<int>(n);
     }
+    dims_ = g.dims;
     const std::vector<double> origin = numbers(image.attribute("Origin").as_string("0 0 0"), 3, "Origin");
     const std::vector<double> spacing = numbers(image.attribute("Spacing").as_string("1 1 1"), 3, "Spacing");
     for (int a = 0; a < 3; ++a) {
@@ -160,7 +165,7 @@ class VtiReader {
     return out;
   }
 
-  GridArray read_array(const pugi::xml_node& node, std::size_t points) const {
+  GridArray read_array(const pugi::xml_node& node, std::size_t points) {
     GridArray a;
     a.name = node.attribute("Name").as_string("");
     a.components = node.attribute("NumberOfComponents").as_int(1);
@@ -170,9 +175,36 @@ class VtiReader {
     if (size == 0) fail("array '" + a.name + "' has an unknown type '" + type + "'");
     const std::size_t count = points * static_cast<std::size_t>(a.components);
     const std::string format = node.attribute("format").as_string("ascii");
+    if (format != "ascii" && format != "binary" && format != "appended")
+      fail("array '" + a.name + "' has an unknown format '" + format + "'");
+    // What the extent claims against the room the file has for it, and the budget, before
+    // anything is allocated: an ASCII value takes 2 characters at least, base64 gives 3 bytes
+    // for 4, zlib inflates at most kMaxInflateRatio:1.
+    const double need = static_cast<double>(count) * static_cast<double>(size);
+    const std::string claim = limits::dims_text({dims_.x, dims_.y, dims_.z}) + " points of " +
+                              std::to_string(a.components) + " " + type + " in array '" + a.name + "'";
+    const char* text = node.text().as_string("");
+    long long offset = -1;
+    double room = 0;
+    if (format == "ascii") {
+      room = (static_cast<double>(std::strlen(text)) / 2 + 1) * static_cast<double>(size);
+    } else if (format == "binary") {
+      room = static_cast<double>(std::strlen(text)) * 0.75;
+    } else {
+      if (!appended_at_) fail("array '" + a.name + "' is appended but the file has no <AppendedData>");
+      offset = node.attribute("offset").as_llong(-1);
+      if (offset < 0) fail("array '" + a.name + "' has no offset");
+      const double at = static_cast<double>(appended_at_) + static_cast<double>(offset);
+      room = std::max(0.0, static_cast<double>(appended_end_) - at) * (appended_base64_ ? 0.75 : 1.0);
+    }
+    if (layout_.zlib && format != "ascii") room *= limits::kMaxInflateRatio;
+    limits::check_room(file_, claim, need, room, "array '" + a.name + "' is shorter than its extent: ");
+    // The floats are kept; the array's bytes (ASCII: none) live until they are converted.
+    budget_.take("array '" + a.name + "' (" + claim.substr(0, claim.find(" in array")) + ")",
+                 static_cast<double>(count) * sizeof(float), format == "ascii" ? 0.0 : need);
     if (format == "ascii") {
       // strtod, not a stream: it reads "nan" and "inf", which the field check then reports.
-      const char* p = node.text().as_string("");
+      const char* p = text;
       a.values.reserve(std::min<std::size_t>(count, std::strlen(p) / 2 + 1));
       while (a.values.size() < count) {
         char* end = nullptr;
@@ -185,16 +217,8 @@ class VtiReader {
       return a;
     }
     std::string raw;
-    if (format == "binary") {
-      raw = base64_stream(node.text().as_string(""), count * size);
-    } else if (format == "appended") {
-      if (!appended_at_) fail("array '" + a.name + "' is appended but the file has no <AppendedData>");
-      const long long offset = node.attribute("offset").as_llong(-1);
-      if (offset < 0) fail("array '" + a.name + "' has no offset");
-      raw = appended(static_cast<std::size_t>(offset), count * size);
-    } else {
-      fail("array '" + a.name + "' has an unknown format '" + format + "'");
-    }
+    if (format == "binary") raw = base64_stream(text, count * size);
+    else raw = appended(static_cast<std::size_t>(offset), count * size);
     a.values.resize(count);
     for (std::size_t i = 0; i < count; ++i) a.values[i] = static_cast<float>(value(type, raw.data() + i * size));
     return a;
@@ -305,6 +329,8 @@ class VtiReader {
 
   std::filesystem::path file_;
   std::string bytes_;
+  limits::Budget budget_;
+  glm::ivec3 dims_{0};
   Layout layout_;
   std::size_t appended_at_ = 0, appended_end_ = 0;
   bool appended_base64_ = false;
@@ -312,6 +338,8 @@ class VtiReader {
 
 }  // namespace
 
-GridData read_vti(const std::filesystem::path& file) { return VtiReader(file, read_file_bytes(file)).read(); }
+GridData read_vti(const std::filesystem::path& file, const ReadPolicy& policy) {
+  return VtiReader(file, read_file_bytes(file, policy), policy).read();
+}
 
 }  // namespace cs::io

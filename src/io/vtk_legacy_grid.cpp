@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "cs/io/io_error.h"
+#include "grid_limits.h"
 
 namespace cs::io {
 namespace {
@@ -68,6 +69,7 @@ class Reader {
     return at_ >= bytes_.size();
   }
   [[noreturn]] void fail(const std::string& what) const { throw IoError(file_, what); }
+  [[nodiscard]] const std::filesystem::path& file() const { return file_; }
 
  private:
   void skip_space() {
@@ -94,21 +96,36 @@ std::string upper(std::string s) {
   return s;
 }
 
+// What an array is, for the messages: `what` "VECTORS U", `shape` "100x100x10 points of 3".
+struct Claim {
+  std::string what, shape;
+};
+
 // `count` values of `type` (float, double, unsigned_char, ...), ASCII or big-endian binary.
-std::vector<double> values(Reader& r, bool binary, const std::string& type, std::size_t count) {
-  // Every value takes at least a byte (two in ASCII): a promise the file cannot keep fails
-  // before anything is allocated.
-  if (count > r.remaining() / (binary ? 1 : 2) + 1) r.fail("data shorter than its dimensions promise (truncated?)");
+// A promise the file cannot keep (binary: count x the type's size; ASCII: 2 characters a
+// value at least), or one over the budget, fails before anything is allocated. The doubles
+// returned are taken from `budget` as passing (`kept`: as held), with `also_kept` bytes more
+// that the caller holds from them (the floats of a point array).
+std::vector<double> values(Reader& r, limits::Budget& budget, bool binary, const std::string& type, std::size_t count,
+                           const Claim& claim, bool kept = false, double also_kept = 0) {
+  const std::string t = type;
+  std::size_t size = 1;
+  if (binary) {
+    r.to_next_line();
+    size = t == "double" ? 8 : t == "float" ? 4 : (t == "unsigned_char" || t == "char") ? 1 : (t == "int" || t == "unsigned_int") ? 4 : 0;
+    if (size == 0) r.fail("unsupported data type '" + type + "'");
+  }
+  const double need = static_cast<double>(count) * static_cast<double>(binary ? size : 2);
+  limits::check_room(r.file(), claim.shape + " " + type + (binary ? "" : " in ASCII, 2 characters a value") + " for " + claim.what,
+                     need, static_cast<double>(r.remaining()) + (binary ? 0 : 1),
+                     "data shorter than its dimensions promise (truncated?): ");
+  const double doubles = static_cast<double>(count) * sizeof(double);
+  budget.take(claim.what + " (" + claim.shape + " " + type + ")", also_kept + (kept ? doubles : 0.0), kept ? 0.0 : doubles);
   std::vector<double> out(count);
   if (!binary) {
     for (double& v : out) v = r.number();
     return out;
   }
-  r.to_next_line();
-  const std::string t = type;
-  std::size_t size = t == "double" ? 8 : t == "float" ? 4 : (t == "unsigned_char" || t == "char") ? 1 : (t == "int" || t == "unsigned_int") ? 4 : 0;
-  if (size == 0) r.fail("unsupported data type '" + type + "'");
-  if (count > (std::size_t{1} << 40) / size) r.fail("absurdly large array");
   const char* p = r.take(count * size);
   for (std::size_t i = 0; i < count; ++i, p += size) {
     if (t == "double") out[i] = big_endian<double>(p);
@@ -125,19 +142,25 @@ std::vector<double> values(Reader& r, bool binary, const std::string& type, std:
 
 namespace {
 
-GridArray read_array(Reader& r, bool binary, std::string name, const std::string& type, int components,
-                     std::size_t points) {
-  const std::vector<double> v = values(r, binary, type, points * static_cast<std::size_t>(components));
+// A point array: its floats are held, the doubles read pass.
+GridArray read_array(Reader& r, limits::Budget& budget, bool binary, std::string name, const std::string& type,
+                     int components, const glm::ivec3& dims, const std::string& keyword) {
+  const std::size_t count = static_cast<std::size_t>(dims.x) * static_cast<std::size_t>(dims.y) *
+                            static_cast<std::size_t>(dims.z) * static_cast<std::size_t>(components);
+  const Claim claim{keyword + " " + name,
+                    limits::dims_text({dims.x, dims.y, dims.z}) + " points of " + std::to_string(components)};
+  const std::vector<double> v = values(r, budget, binary, type, count, claim, false, static_cast<double>(count) * sizeof(float));
   GridArray a{std::move(name), components, {}};
   a.values.assign(v.begin(), v.end());
   return a;
 }
 
-std::vector<double> coordinates(Reader& r, bool binary, int expected, const std::string& axis) {
-  const long long n = r.integer(1, 100000, axis + "_COORDINATES");
+std::vector<double> coordinates(Reader& r, limits::Budget& budget, bool binary, int expected, const std::string& axis) {
+  const long long n = r.integer(1, limits::kMaxAxisSamples, axis + "_COORDINATES");
   if (n != expected) r.fail(axis + "_COORDINATES has " + std::to_string(n) + " values for DIMENSIONS " + std::to_string(expected));
   const std::string type = r.word();
-  return values(r, binary, type, static_cast<std::size_t>(n));
+  return values(r, budget, binary, type, static_cast<std::size_t>(n),
+                {axis + "_COORDINATES", std::to_string(n) + " coordinates of"}, true);
 }
 
 }  // namespace
@@ -156,8 +179,10 @@ std::string legacy_vtk_dataset(const std::filesystem::path& file) {
   return upper(dataset);
 }
 
-GridData read_vtk_legacy_grid(const std::filesystem::path& file) {
-  Reader r(file, read_file_bytes(file));
+GridData read_vtk_legacy_grid(const std::filesystem::path& file, const ReadPolicy& policy) {
+  Reader r(file, read_file_bytes(file, policy));
+  limits::Budget budget(file, policy);
+  budget.take("the whole file", static_cast<double>(r.remaining()));
   if (r.line().rfind("# vtk DataFile", 0) != 0) r.fail("not a VTK legacy file (no '# vtk DataFile' line)");
   (void)r.line();  // title
   const std::string format = upper(r.word());
@@ -174,7 +199,7 @@ GridData read_vtk_legacy_grid(const std::filesystem::path& file) {
   while (!r.done()) {
     const std::string key = upper(r.word());
     if (key == "DIMENSIONS") {
-      for (int a = 0; a < 3; ++a) g.dims[a] = static_cast<int>(r.integer(1, 100000, "DIMENSIONS"));
+      for (int a = 0; a < 3; ++a) g.dims[a] = static_cast<int>(r.integer(1, limits::kMaxAxisSamples, "DIMENSIONS"));
       have_dims = true;
     } else if (key == "ORIGIN" && !rectilinear) {
       g.origin = {r.number(), r.number(), r.number()};
@@ -183,7 +208,7 @@ GridData read_vtk_legacy_grid(const std::filesystem::path& file) {
     } else if (rectilinear && (key == "X_COORDINATES" || key == "Y_COORDINATES" || key == "Z_COORDINATES")) {
       if (!have_dims) r.fail(key + " before DIMENSIONS");
       const int a = key[0] - 'X';
-      g.axes[static_cast<std::size_t>(a)] = coordinates(r, binary, g.dims[a], key.substr(0, 1));
+      g.axes[static_cast<std::size_t>(a)] = coordinates(r, budget, binary, g.dims[a], key.substr(0, 1));
     } else if (key == "POINT_DATA") {
       points = static_cast<std::size_t>(r.integer(1, 1LL << 34, "POINT_DATA"));
       if (!have_dims) r.fail("POINT_DATA before DIMENSIONS");
@@ -204,10 +229,11 @@ GridData read_vtk_legacy_grid(const std::filesystem::path& file) {
         const long long tuples = r.integer(0, 1LL << 34, "FIELD tuples");
         const std::string type = r.word();
         if (static_cast<std::size_t>(tuples) != points) {  // not point data: read and dropped
-          (void)values(r, binary, type, static_cast<std::size_t>(tuples) * static_cast<std::size_t>(components));
+          (void)values(r, budget, binary, type, static_cast<std::size_t>(tuples) * static_cast<std::size_t>(components),
+                       {"FIELD " + name, std::to_string(tuples) + " tuples of " + std::to_string(components)});
           continue;
         }
-        g.arrays.push_back(read_array(r, binary, std::move(name), type, components, points));
+        g.arrays.push_back(read_array(r, budget, binary, std::move(name), type, components, g.dims, "FIELD"));
       }
     } else if (key == "CELL_DATA") {
       r.fail("CELL_DATA is not read (give the field as POINT_DATA)");
@@ -216,7 +242,7 @@ GridData read_vtk_legacy_grid(const std::filesystem::path& file) {
       std::string name = r.word();
       const std::string type = r.word();
       if (g.active_vectors.empty()) g.active_vectors = name;
-      g.arrays.push_back(read_array(r, binary, std::move(name), type, 3, points));
+      g.arrays.push_back(read_array(r, budget, binary, std::move(name), type, 3, g.dims, "VECTORS"));
     } else if (key == "SCALARS") {
       if (points == 0) r.fail("SCALARS before POINT_DATA");
       std::string name = r.word();
@@ -232,7 +258,7 @@ GridData read_vtk_legacy_grid(const std::filesystem::path& file) {
       if (upper(next) != "LOOKUP_TABLE") r.fail("SCALARS " + name + ": expected LOOKUP_TABLE");
       (void)r.word();  // table name
       if (g.active_scalars.empty()) g.active_scalars = name;
-      g.arrays.push_back(read_array(r, binary, std::move(name), type, components, points));
+      g.arrays.push_back(read_array(r, budget, binary, std::move(name), type, components, g.dims, "SCALARS"));
     } else {
       r.fail("unexpected '" + key.substr(0, 40) + "' (this reader knows DIMENSIONS, ORIGIN, SPACING, " +
              "X/Y/Z_COORDINATES, POINT_DATA, VECTORS, SCALARS)");

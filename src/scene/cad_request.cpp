@@ -67,10 +67,11 @@ std::string format(const char* f, auto... args) {
 
 }  // namespace
 
-geom::Scene load_cad_scene(const std::string& file, const CadRequest& o, bool edges, Reporter& reporter, bool labels) {
+geom::Scene load_cad_scene(const std::string& file, const CadRequest& o, bool edges, Reporter& reporter, bool labels,
+                           const io::ReadPolicy& policy) {
   const cad::TessellationOptions t = tessellation_options(o);
   const cad::ContinuityOptions c = continuity_options(o);
-  const cad::CadModel model = cad::CadModel::read(file);
+  const cad::CadModel model = cad::CadModel::read(file, policy);
   warn(reporter, file, model.warnings());
   reporter.message(Level::Status, format("tessellating %d faces of %s ...", model.face_count(), file.c_str()));
   if (reporter.cancelled()) throw Cancelled();
@@ -105,10 +106,10 @@ geom::Scene load_cad_scene(const std::string& file, const CadRequest& o, bool ed
 }
 
 ContinuityReport continuity_report(const std::string& file, const CadRequest& o, Reporter& reporter,
-                                   const AnalysisRequest& analysis) {
+                                   const AnalysisRequest& analysis, const io::ReadPolicy& policy) {
   const cad::ContinuityOptions options = continuity_options(o);
   if (identify(file).reader != Reader::Cad) throw io::IoError(file, "not a CAD file (continuity takes STEP, IGES or BREP parts)");
-  const cad::CadModel model = cad::CadModel::read(file);
+  const cad::CadModel model = cad::CadModel::read(file, policy);
   warn(reporter, file, model.warnings());
   ContinuityReport r;
   r.file = file;
@@ -144,8 +145,11 @@ namespace {
 }
 }  // namespace
 
-geom::Scene load_cad_scene(const std::string& file, const CadRequest&, bool, Reporter&, bool) { no_cad(file); }
-ContinuityReport continuity_report(const std::string& file, const CadRequest&, Reporter&, const AnalysisRequest&) {
+geom::Scene load_cad_scene(const std::string& file, const CadRequest&, bool, Reporter&, bool, const io::ReadPolicy&) {
+  no_cad(file);
+}
+ContinuityReport continuity_report(const std::string& file, const CadRequest&, Reporter&, const AnalysisRequest&,
+                                   const io::ReadPolicy&) {
   no_cad(file);
 }
 

@@ -74,7 +74,8 @@ flow::Direction parse_direction(const std::string& direction) {
 }
 }  // namespace
 
-std::shared_ptr<const flow::VectorField> FlowRequest::field(const std::string& name, Reporter& reporter) const {
+std::shared_ptr<const flow::VectorField> FlowRequest::field(const std::string& name, Reporter& reporter,
+                                                         const io::ReadPolicy& policy) const {
   if (auto f = flow::builtin_field(name)) return f;
   const std::filesystem::path path(name);
   const bool pattern = path.filename().string().find('#') != std::string::npos;
@@ -92,7 +93,7 @@ std::shared_ptr<const flow::VectorField> FlowRequest::field(const std::string& n
   const Reader reader = pattern ? Reader::Grid : field_reader(name);
   if (reader == Reader::Unstructured) return unstructured(name, *this, reporter);
   if (!resample.empty()) throw std::invalid_argument("--resample is for unstructured grids (.vtu), not " + name);
-  return io::read_vector_field(name, {time_step});
+  return io::read_vector_field(name, {time_step}, policy);
 }
 
 std::vector<flow::Vec3> FlowRequest::seeds(const flow::VectorField& field) const {

@@ -94,7 +94,7 @@ geom::Scene model_scene(const SceneRequest& o, Reader reader, Reporter& reporter
   }
   geom::Scene scene;
   if (reader == Reader::Cad) {
-    scene = load_cad_scene(o.model, o.cad, o.edges == "continuity", reporter, o.edge_labels);
+    scene = load_cad_scene(o.model, o.cad, o.edges == "continuity", reporter, o.edge_labels, read_policy(o));
   } else if (reader == Reader::VtkSurface) {
     scene.meshes = {read_vtk_surface(o.model, "").mesh};
   } else if (reader == Reader::Mesh) {
@@ -102,6 +102,7 @@ geom::Scene model_scene(const SceneRequest& o, Reader reader, Reporter& reporter
     import.crease = core::radians(o.crease);
     import.progress = progress_of(reporter, "reading");
     import.warning = [&](const std::string& w) { reporter.message(Level::Warning, o.model + ": " + w); };
+    import.policy = read_policy(o);
     scene.meshes = io::import_meshes(o.model, import);
   } else if (reader == Reader::Grid || reader == Reader::Nifti) {
     throw io::IoError(o.model, "is a volume, not a surface: give it as --volume " + o.model + " beside --field");
@@ -141,7 +142,7 @@ geom::Scene field_scene(const SceneRequest& o, Reporter& reporter) {
   FlowRequest flow = o.flow;
   if (o.seed >= 0) flow.seed = o.seed;
   if (!o.surface_vectors.empty()) return surface_vector_scene(o, flow, std::move(scene), reporter);
-  const auto field = flow.field(o.field, reporter);
+  const auto field = flow.field(o.field, reporter, read_policy(o));
   if (o.on_surface && scene.meshes.empty())
     throw std::invalid_argument("--on-surface traces lines on a MODEL's surface: give one");
   std::vector<flow::FieldLine> lines =
@@ -163,7 +164,7 @@ geom::Scene volume_scene(const SceneRequest& o, Reporter& reporter) {
   if (!o.scene.empty()) throw std::invalid_argument("give either a volume or --scene, not both");
   geom::Scene scene;
   scene.name = fs::path(o.model).stem().string();
-  o.volume.add_to_scene(scene, o.volume.load(o.model, reporter), reporter);
+  o.volume.add_to_scene(scene, o.volume.load(o.model, reporter, read_policy(o)), reporter);
   scene.camera = geom::model_camera(scene.bounds(), up_or(o, core::Vec3{0, 0, 1}));
   return scene;
 }
@@ -231,13 +232,26 @@ geom::Scene scene_without_volume(const SceneRequest& o, Reporter& reporter) {
 
 }  // namespace
 
+io::ReadPolicy read_policy(const SceneRequest& o) {
+  io::ReadPolicy policy;
+  if (!o.memory_budget.empty()) {
+    try {
+      policy.memory_budget = io::parse_memory_size(o.memory_budget);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("--memory-budget: ") + e.what());
+    }
+  }
+  policy.allow_external_files = o.allow_external_files;
+  return policy;
+}
+
 geom::Scene load_scene(const SceneRequest& o, Reporter& reporter) {
   geom::Scene scene = scene_without_volume(o, reporter);
   if (!o.volume_file.empty()) {
     const Reader reader = o.volume.raw_dims.empty() ? model_reader(o.volume_file) : Reader::Grid;
     if (reader != Reader::Grid && reader != Reader::Nifti)
       throw io::IoError(o.volume_file, "--volume takes a volume (.nii, .nii.gz, .vti, .nrrd, .nhdr, .vtk STRUCTURED_POINTS)");
-    o.volume.add_to_scene(scene, o.volume.load(o.volume_file, reporter), reporter);
+    o.volume.add_to_scene(scene, o.volume.load(o.volume_file, reporter, read_policy(o)), reporter);
   }
   return scene;
 }

@@ -107,6 +107,14 @@ std::vector<Option> make_table() {
       {"--flat", G::Render, "Meshes: flat (face) normals instead of interpolated ones", CS_FIELD(flat)},
       {"--crease", G::Scene, "Meshes without normals: crease angle of the computed smooth normals, degrees",
        CS_FIELD(crease)},
+      {"--memory-budget", G::Files,
+       "The most memory a file's data may take, e.g. 4G or 512M (default: half the machine's memory); a file whose "
+       "header claims more is refused before it is read",
+       CS_FIELD(memory_budget)},
+      {"--allow-external-files", G::Files,
+       "Let a model read the files it refers to outside its own folder (glTF buffers, OBJ mtllib, NRRD data files, "
+       ".pvd members); refused by default",
+       CS_FIELD(allow_external_files)},
       {"--exact-normals", G::Render,
        "CAD parts: shade every pixel with the exact surface normal at its hit, not interpolated vertex normals (cpu "
        "backend)",
@@ -253,7 +261,7 @@ T parse_number(const std::string& flag, const std::string& text) {
 
 const std::vector<Group>& all_groups() {
   using G = Group;
-  static const std::vector<G> groups{G::Scene, G::Camera,     G::Render, G::Output, G::Shading, G::Analysis,
+  static const std::vector<G> groups{G::Scene, G::Files, G::Camera,     G::Render, G::Output, G::Shading, G::Analysis,
                                      G::Cad,   G::Continuity, G::Curves, G::Flow,   G::Volume,  G::Study};
   return groups;
 }

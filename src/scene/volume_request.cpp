@@ -21,11 +21,12 @@ geom::GradientFilter VolumeRequest::gradient_filter() const {
   return *f;
 }
 
-std::shared_ptr<geom::ScalarVolume> VolumeRequest::load(const std::string& file, Reporter& reporter) const {
+std::shared_ptr<geom::ScalarVolume> VolumeRequest::load(const std::string& file, Reporter& reporter,
+                                                      const io::ReadPolicy& policy) const {
   if (raw_dims.empty())
     return std::make_shared<geom::ScalarVolume>(io::read_volume(file, [&](const std::string& n) {
       reporter.message(Level::Note, file + ": " + n);
-    }));
+    }, policy));
   io::RawLayout l;
   const auto d = parse_dims("--raw-dims", raw_dims);
   l.dims = {d[0], d[1], d[2]};
@@ -37,7 +38,7 @@ std::shared_ptr<geom::ScalarVolume> VolumeRequest::load(const std::string& file,
     throw std::invalid_argument("--raw-endian: expected little or big, got '" + raw_endian + "'");
   l.big_endian = raw_endian == "big";
   l.offset = raw_offset;
-  return std::make_shared<geom::ScalarVolume>(io::read_raw_volume(file, l));
+  return std::make_shared<geom::ScalarVolume>(io::read_raw_volume(file, l, policy));
 }
 
 void VolumeRequest::add_to_scene(geom::Scene& scene, std::shared_ptr<geom::ScalarVolume> volume,

@@ -12,6 +12,7 @@
 #include <cs/geom/exact_normals.h>
 #include <cs/geom/scene.h>
 #include <cs/geom/triangle_mesh.h>
+#include <cs/io/read_policy.h>
 
 namespace cs::cad {
 
@@ -98,8 +99,9 @@ struct FaceShapeOptions {
 class CadModel {
  public:
   // Reads a STEP, IGES or BREP file (by extension). Throws io::IoError naming the file and
-  // the problem (missing, unreadable, not the format its extension claims, no faces).
-  [[nodiscard]] static CadModel read(const std::filesystem::path& file);
+  // the problem (missing, unreadable, not the format its extension claims, no faces; the
+  // reader crashing, hanging or running past the policy's memory budget in its child).
+  [[nodiscard]] static CadModel read(const std::filesystem::path& file, const io::ReadPolicy& policy = {});
   ~CadModel();
   CadModel(CadModel&&) noexcept;
   CadModel& operator=(CadModel&&) noexcept;

@@ -20,8 +20,17 @@ struct TimeSeriesOptions {
 };
 
 // Any of the above by its name. Throws IoError naming the file and the problem.
+//
+// `policy` (read_policy.h; a parameter of its own, not in TimeSeriesOptions, so that
+// aggregate initialisations of the options stay complete): every grid is read under it as
+// read_grid says, and a series' steps share its memory budget (each step is read with what
+// the steps before it left). A .pvd member and a numbered file must lie in the series'
+// folder, a symbolic link leading out included, unless policy.allow_external_files:
+// "u.pvd: member '../x.vti' is outside the model's folder /data (give --allow-external-files
+// to read it)".
 [[nodiscard]] std::shared_ptr<const flow::VectorField> read_vector_field(const std::filesystem::path& file,
-                                                                         const TimeSeriesOptions& options = {});
+                                                                         const TimeSeriesOptions& options = {},
+                                                                         const ReadPolicy& policy = {});
 [[nodiscard]] bool is_field_file(const std::filesystem::path& file);
 
 }  // namespace cs::io

@@ -8,6 +8,8 @@
 #include <cs/core/math.h>
 #include <cs/geom/triangle_mesh.h>
 
+#include "cs/io/read_policy.h"
+
 namespace cs::io {
 
 struct MeshImportOptions {
@@ -19,13 +21,17 @@ struct MeshImportOptions {
   std::function<void(const std::string&)> warning;
   // Told the fraction done (0..1) while the file is read and its normals computed; may be empty.
   std::function<void(double)> progress;
+  // The memory budget of the read and whether the model may refer to files outside its folder.
+  ReadPolicy policy;
 };
 
 // Every mesh of the file as a separate object, with its node transforms applied (normals
 // by the inverse transpose), polygons triangulated, points and lines dropped, coincident
 // vertices welded, degenerate (zero-area) triangles dropped. The file's normals are kept where it has them. Throws IoError naming
 // the file and the problem (missing, unreadable, no triangles, more than 2^32 - 1 vertices
-// in a mesh, non-finite data).
+// in a mesh, non-finite data, a reference outside the model's folder). assimp runs in a child
+// process (io::read_isolated): a crash, a hang or an allocation past the budget in it is an
+// IoError here.
 [[nodiscard]] std::vector<geom::TriangleMesh> import_meshes(const std::filesystem::path& file,
                                                            const MeshImportOptions& options = {});
 

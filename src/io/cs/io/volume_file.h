@@ -13,13 +13,20 @@
 
 #include <cs/geom/scalar_volume.h>
 
+#include "cs/io/read_policy.h"
+
 namespace cs::io {
 
 // `note`: told about what was read in a way the user may not expect (may be empty). Throws
 // IoError naming the file and the problem (truncated, a dimension of 0, an unknown
 // datatype, data shorter than the dimensions, NaNs in the data, a singular transform).
+// `policy`: NIfTI's header is read alone first, and dims x bytes per voxel held against the
+// file's size (uncompressed; gzip: 1100 times it) and the memory budget before the data is
+// ("ends before its data does (truncated?): header claims 512x512x400 voxels of 2 bytes
+// (200.0 MiB); the file has room for 1.2 MiB"); the grid formats as read_grid says.
 [[nodiscard]] geom::ScalarVolume read_volume(const std::filesystem::path& file,
-                                             const std::function<void(const std::string&)>& note = {});
+                                             const std::function<void(const std::string&)>& note = {},
+                                             const ReadPolicy& policy = {});
 // Raw samples with their layout given by the caller (the command line's --raw).
 struct RawLayout {
   glm::ivec3 dims{0};
@@ -28,8 +35,11 @@ struct RawLayout {
   bool big_endian = false;
   std::size_t offset = 0;  // header bytes to skip
 };
-// Throws IoError naming the file for a file of another size than the layout needs.
-[[nodiscard]] geom::ScalarVolume read_raw_volume(const std::filesystem::path& file, const RawLayout& layout);
+// Throws IoError naming the file for a file of another size than the layout needs, for
+// spacing that is not positive, and for a layout over policy.memory_budget (the file's bytes
+// and the floats), all before the data is read.
+[[nodiscard]] geom::ScalarVolume read_raw_volume(const std::filesystem::path& file, const RawLayout& layout,
+                                                 const ReadPolicy& policy = {});
 
 // .nii, .nii.gz, .vti, .nrrd, .nhdr (and .vtk: check the dataset first).
 [[nodiscard]] bool is_volume_file(const std::filesystem::path& file);

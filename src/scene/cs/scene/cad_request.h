@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <cs/geom/scene.h>
+#include <cs/io/read_policy.h>
 
 #include "cs/scene/analysis_request.h"
 #include "cs/scene/reporter.h"
@@ -28,7 +29,8 @@ struct CadRequest {
 // tessellation's status go to `reporter`. Throws io::IoError (the file) or
 // std::invalid_argument (an option, named).
 [[nodiscard]] geom::Scene load_cad_scene(const std::string& file, const CadRequest& request, bool edges,
-                                         Reporter& reporter, bool labels = false);
+                                         Reporter& reporter, bool labels = false,
+                                         const io::ReadPolicy& policy = {});
 
 // One edge of a part, as `cycleshade continuity` lists it.
 struct EdgeRow {
@@ -82,6 +84,7 @@ struct ContinuityReport {
 // face's shape, its draft against analysis.pull (default z) and analysis.draft_angle.
 // Throws as load_cad_scene.
 [[nodiscard]] ContinuityReport continuity_report(const std::string& file, const CadRequest& request,
-                                                 Reporter& reporter, const AnalysisRequest& analysis = {});
+                                                 Reporter& reporter, const AnalysisRequest& analysis = {},
+                                                 const io::ReadPolicy& policy = {});
 
 }  // namespace cs::scene

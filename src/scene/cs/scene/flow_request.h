@@ -11,6 +11,7 @@
 #include <cs/flow/surface_flow.h>
 #include <cs/flow/vector_field.h>
 #include <cs/geom/triangle_mesh.h>
+#include <cs/io/read_policy.h>
 
 #include "cs/scene/reporter.h"
 
@@ -36,7 +37,8 @@ struct FlowRequest {
   [[nodiscard]] flow::IntegrationOptions integration(const flow::VectorField& field, Reporter& reporter) const;
   // The field of that name: built in, or a file (grids, time series, unstructured grids);
   // throws std::invalid_argument or io::IoError naming the problem.
-  [[nodiscard]] std::shared_ptr<const flow::VectorField> field(const std::string& name, Reporter& reporter) const;
+  [[nodiscard]] std::shared_ptr<const flow::VectorField> field(const std::string& name, Reporter& reporter,
+                                                               const io::ReadPolicy& policy = {}) const;
   // The lines these options ask for: streamlines, pathlines or streaklines.
   [[nodiscard]] std::vector<flow::FieldLine> trace(const flow::VectorField& field, Reporter& reporter) const;
   // Lines on the surface of `meshes` (merged into one), of `field` projected onto it:

@@ -15,7 +15,7 @@ namespace cs::scene {
 
 // Which command takes an option: `render` takes all, the viewer all but Output (--aov);
 // `streamlines` takes Flow, `continuity` Continuity, `plot` and `paraview-preset` Shading.
-enum class Group { Scene, Camera, Render, Output, Shading, Analysis, Cad, Continuity, Curves, Flow, Volume, Study };
+enum class Group { Scene, Files, Camera, Render, Output, Shading, Analysis, Cad, Continuity, Curves, Flow, Volume, Study };
 
 // Every group (what `render` takes), and every group but Output (the viewer, Python's load()).
 [[nodiscard]] const std::vector<Group>& all_groups();

@@ -8,6 +8,7 @@
 #include <string>
 
 #include <cs/geom/scene.h>
+#include <cs/io/read_policy.h>
 #include <cs/render/line_overlay.h>
 #include <cs/render/render_settings.h>
 
@@ -25,6 +26,8 @@ struct SceneRequest {
   std::string model, scene, aov_list, size = "800x600", aa = "on";
   double aa_spacing = 8.0;
   double crease = 40.0;
+  std::string memory_budget;          // --memory-budget: "4G"; empty: io::default_memory_budget()
+  bool allow_external_files = false;  // --allow-external-files: a model may refer to files outside its folder
   std::string camera_file;  // --camera: a camera saved as JSON (the viewer's "save camera")
   std::string eye, target, up, light, eval = "direct";
   std::string lock_eye, lock_target, lock_up;  // lock patterns: the camera they are shaded from
@@ -58,6 +61,9 @@ struct SceneRequest {
 // and progress go to `reporter`; throws std::invalid_argument (a bad option, named),
 // io::IoError (a file, named) or Cancelled.
 [[nodiscard]] geom::Scene load_scene(const SceneRequest& request, Reporter& reporter = silent());
+// What the readers may do for this request (--memory-budget, --allow-external-files); throws
+// std::invalid_argument naming the option.
+[[nodiscard]] io::ReadPolicy read_policy(const SceneRequest& request);
 // The render settings for `scene`; throws std::invalid_argument naming the option.
 [[nodiscard]] render::RenderSettings render_settings(const SceneRequest& request, const geom::Scene& scene);
 // --background: "r,g,b" (each 0..1), "#rrggbb", "white", "black" or "transparent" (the

@@ -6,6 +6,7 @@
 #include <string>
 
 #include <cs/geom/scene.h>
+#include <cs/io/read_policy.h>
 
 #include "cs/scene/reporter.h"
 
@@ -22,7 +23,8 @@ struct VolumeRequest {
   std::size_t raw_offset = 0;
 
   // The volume in `file` (raw with --raw-dims, else by its format).
-  [[nodiscard]] std::shared_ptr<geom::ScalarVolume> load(const std::string& file, Reporter& reporter) const;
+  [[nodiscard]] std::shared_ptr<geom::ScalarVolume> load(const std::string& file, Reporter& reporter,
+                                                         const io::ReadPolicy& policy = {}) const;
   // Samples an axis of the analytic volumes (and bench's): std::invalid_argument unless 2 to 1024.
   static void check_samples(int samples);
   // --gradient (std::invalid_argument naming it if unknown).

@@ -1,0 +1,245 @@
+#include "cs/io/isolated_read.h"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <new>
+#include <stdexcept>
+
+#include "cs/io/io_error.h"
+#include "cs/io/read_policy.h"
+
+#if defined(__SANITIZE_ADDRESS__)
+#define CS_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define CS_UNDER_ASAN 1
+#endif
+#endif
+
+namespace cs::io {
+namespace {
+
+// The pipe carries messages: one tag byte, an 8-byte length, the payload.
+enum Tag : char { kProgress = 'p', kWarning = 'w', kError = 'e', kOutOfMemory = 'm', kResult = 'r' };
+
+bool write_all(int fd, const char* data, std::size_t size) {
+  while (size > 0) {
+    const ssize_t n = ::write(fd, data, size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    data += n;
+    size -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+bool send(int fd, Tag tag, const std::string& payload) {
+  char head[9];
+  head[0] = tag;
+  const std::uint64_t size = payload.size();
+  std::memcpy(head + 1, &size, 8);
+  return write_all(fd, head, 9) && write_all(fd, payload.data(), payload.size());
+}
+
+class PipeReport : public ChildReport {
+ public:
+  explicit PipeReport(int fd) : fd_(fd) {}
+  void progress(double fraction) override {
+    if (fraction < last_ + 0.005 && fraction < 1) return;  // a message per half percent at most
+    last_ = fraction;
+    std::string p(sizeof fraction, '\0');
+    std::memcpy(p.data(), &fraction, sizeof fraction);
+    send(fd_, kProgress, p);
+  }
+  void warning(const std::string& text) override { send(fd_, kWarning, text); }
+
+ private:
+  int fd_;
+  double last_ = -1;
+};
+
+// The address space the child already has (its parent's libraries, heaps, thread stacks).
+std::size_t inherited_address_space() {
+  std::ifstream statm("/proc/self/statm");
+  std::size_t pages = 0;
+  statm >> pages;
+  return pages * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+}
+
+[[noreturn]] void run_child(int fd, const IsolationLimits& limits, const std::function<std::string(ChildReport&)>& read) {
+  // Readers print progress and complaints: to nowhere, not into our stdout.
+  const int null = ::open("/dev/null", O_WRONLY);
+  if (null >= 0) {
+    ::dup2(null, STDOUT_FILENO);
+    ::dup2(null, STDERR_FILENO);
+  }
+  std::cout.rdbuf(nullptr);
+  rlimit none{0, 0};
+  ::setrlimit(RLIMIT_CORE, &none);   // a crash leaves no core file
+  ::setrlimit(RLIMIT_FSIZE, &none);  // a reader writes no files (the pipe is not one)
+  ::signal(SIGXFSZ, SIG_IGN);
+  if (isolation_limits_memory()) {
+    const rlim_t as = inherited_address_space() + limits.memory_bytes;
+    rlimit r{as, as};
+    ::setrlimit(RLIMIT_AS, &r);
+  }
+  ::alarm(static_cast<unsigned>(limits.seconds) + 1);  // the parent kills it first; this in case it cannot
+  PipeReport report(fd);
+  int status = 0;
+  try {
+    const std::string result = read(report);
+    if (!send(fd, kResult, result)) status = 3;
+  } catch (const std::bad_alloc&) {
+    send(fd, kOutOfMemory, "");
+  } catch (const std::length_error&) {  // a vector asked for more than it can hold
+    send(fd, kOutOfMemory, "");
+  } catch (const std::exception& e) {
+    send(fd, kError, e.what());
+  } catch (...) {
+    send(fd, kError, "the reader failed with an unknown error");
+  }
+  ::_exit(status);
+}
+
+std::string signal_name(int sig) {
+  switch (sig) {
+    case SIGSEGV: return "a segmentation fault";
+    case SIGBUS: return "a bus error";
+    case SIGABRT: return "an abort";
+    case SIGFPE: return "an arithmetic exception";
+    case SIGILL: return "an illegal instruction";
+    default: return "signal " + std::to_string(sig);
+  }
+}
+
+// The message of the child's exception without the file's name it starts with.
+std::string problem_of(const std::filesystem::path& file, std::string what) {
+  const std::string prefix = file.string() + ": ";
+  if (what.rfind(prefix, 0) == 0) what.erase(0, prefix.size());
+  return what;
+}
+
+}  // namespace
+
+bool isolation_limits_memory() {
+#ifdef CS_UNDER_ASAN
+  return false;
+#else
+  return true;
+#endif
+}
+
+std::string read_isolated(const std::filesystem::path& file, const std::string& reader, const IsolationLimits& limits,
+                          const std::function<std::string(ChildReport&)>& read, const ReportCallbacks& callbacks) {
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) throw IoError(file, std::string("cannot start the reader: ") + std::strerror(errno));
+  std::cout.flush();
+  std::cerr.flush();
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    throw IoError(file, std::string("cannot start the reader's process: ") + std::strerror(errno));
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    run_child(fds[1], limits, read);
+  }
+  ::close(fds[1]);
+  const int fd = fds[0];
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(limits.seconds);
+  bool timed_out = false, over_output = false, out_of_memory = false, have_result = false;
+  std::string error, result;
+  // Reads exactly `size` bytes into `into`, waiting until the deadline; false at EOF or timeout.
+  auto read_exactly = [&](char* into, std::size_t size) {
+    while (size > 0) {
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+      if (left.count() <= 0) {
+        timed_out = true;
+        return false;
+      }
+      pollfd p{fd, POLLIN, 0};
+      const int ready = ::poll(&p, 1, static_cast<int>(std::min<long long>(left.count(), 1000)));
+      if (ready < 0 && errno == EINTR) continue;
+      if (ready <= 0) continue;
+      const ssize_t n = ::read(fd, into, size);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) return false;
+      into += n;
+      size -= static_cast<std::size_t>(n);
+    }
+    return true;
+  };
+  for (;;) {
+    char head[9];
+    if (!read_exactly(head, 9)) break;
+    std::uint64_t size = 0;
+    std::memcpy(&size, head + 1, 8);
+    if (size > limits.output_bytes) {
+      over_output = true;
+      break;
+    }
+    std::string payload(size, '\0');
+    if (!read_exactly(payload.data(), payload.size())) break;
+    switch (head[0]) {
+      case kProgress: {
+        double f = 0;
+        if (payload.size() == sizeof f) std::memcpy(&f, payload.data(), sizeof f);
+        if (callbacks.progress) callbacks.progress(f);
+        break;
+      }
+      case kWarning:
+        if (callbacks.warning) callbacks.warning(payload);
+        break;
+      case kError: error = std::move(payload); break;
+      case kOutOfMemory: out_of_memory = true; break;
+      case kResult:
+        result = std::move(payload);
+        have_result = true;
+        break;
+      default: over_output = true; break;  // not our protocol: the child is not to be believed
+    }
+    if (over_output) break;
+  }
+  ::close(fd);
+  if (timed_out || over_output) ::kill(pid, SIGKILL);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (timed_out)
+    throw IoError(file, "the " + reader + " reader did not finish in " + std::to_string(static_cast<long>(limits.seconds)) +
+                            " s (a corrupt file?); it was stopped");
+  if (over_output)
+    throw IoError(file, "the " + reader + " reader's output is over the limit of " + memory_size_text(limits.output_bytes));
+  if (out_of_memory)
+    throw IoError(file, "reading it needs more than " +
+                            (limits.memory_limit_text.empty()
+                                 ? "the memory budget of " + memory_size_text(limits.memory_bytes) + " (--memory-budget)"
+                                 : limits.memory_limit_text) +
+                            "; a corrupt file, or a count in it that lies?");
+  if (!error.empty()) throw IoError(file, problem_of(file, error));
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    if (sig == SIGALRM || sig == SIGXCPU)
+      throw IoError(file, "the " + reader + " reader did not finish in time (a corrupt file?); it was stopped");
+    if (sig == SIGKILL)
+      throw IoError(file, "the " + reader + " reader was killed (out of memory?) while reading it");
+    throw IoError(file, "corrupt file: the " + reader + " reader crashed on it (" + signal_name(sig) + ")");
+  }
+  if (!have_result || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw IoError(file, "the " + reader + " reader ended without a result");
+  return result;
+}
+
+}  // namespace cs::io
