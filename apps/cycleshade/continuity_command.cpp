@@ -134,7 +134,8 @@ void run_continuity(const ContinuityCommand& o) {
   TerminalReporter reporter("cycleshade", false);
   scene::CadRequest cad = o.request.cad;
   cad.faces = o.faces;
-  const scene::ContinuityReport r = scene::continuity_report(o.file, cad, reporter, o.request.analysis);
+  const scene::ContinuityReport r = scene::continuity_report(o.file, cad, reporter, o.request.analysis,
+                                                                  scene::read_policy(o.request));
   std::map<std::string, int> counts;
   for (const std::string& c : scene::continuity_classes()) counts[c] = 0;
   for (const auto& e : r.edges) ++counts[e.continuity];
@@ -162,7 +163,7 @@ void add_continuity_command(CLI::App& parent) {
                   "Only list edges of these classes (repeat it, or a comma list): " +
                       scene::join(scene::continuity_classes()) + " (any case); the counts stay the whole part's")
       ->delimiter(',');
-  add_options(*cmd, o->request, {scene::Group::Continuity});
+  add_options(*cmd, o->request, {scene::Group::Continuity, scene::Group::Files});
   add_options(*cmd, o->request, std::vector<std::string>{"--pull", "--draft-angle"});
   cmd->callback([o] {
     // The classes as the reports spell them (CLI11 leaves a vector option's validators to

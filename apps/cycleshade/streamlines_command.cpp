@@ -31,7 +31,7 @@ struct StreamlineOptions {
 void run_streamlines(const StreamlineOptions& o) {
   const scene::FlowRequest& flow = o.request.flow;
   TerminalReporter reporter("cycleshade", o.verbose);
-  const auto field = flow.field(o.field, reporter);
+  const auto field = flow.field(o.field, reporter, scene::read_policy(o.request));
   const fs::path output = o.output.empty() ? fs::path(o.field + ".vtp") : fs::path(o.output);
   const std::string ext = output.extension().string();
   if (ext != ".vtp" && ext != ".csv") throw std::invalid_argument("-o: " + output.string() + ": expected .vtp or .csv");
@@ -71,7 +71,7 @@ void add_streamlines_command(CLI::App& parent) {
   CLI::App* cmd = parent.add_subcommand("streamlines", "Integrate streamlines or pathlines of a vector field");
   cmd->add_option("FIELD", o->field, "A built-in field (abc, tornado, double-gyre, resolution-change) or a file: .vti, .vtk, .vtu, .nrrd, .nhdr, .pvd, U_###.vti")->required();
   cmd->add_option("-o,--output", o->output, "Lines out: .vtp (VTK PolyData, for ParaView) or .csv (default FIELD.vtp)");
-  add_options(*cmd, o->request, {scene::Group::Flow});
+  add_options(*cmd, o->request, {scene::Group::Flow, scene::Group::Files});
   cmd->add_option("--seed", o->request.flow.seed, "Random generator seed")->capture_default_str();
   cmd->add_option("--surface", o->surface, "Trace on this mesh's surface (the field projected onto it): a mesh file");
   cmd->add_flag("-v,--verbose", o->verbose, "Report lines, steps, time and why lines ended");

@@ -50,10 +50,10 @@ Field grid_field(const py::handle& array, const py::handle& spacing, const py::h
 
 Field named_field(const std::string& name, const py::dict& kwargs) {
   scene::SceneRequest r;
-  apply_keywords(r, kwargs, {}, "field", {scene::Group::Flow});
+  apply_keywords(r, kwargs, {}, "field", {scene::Group::Flow, scene::Group::Files});
   Field f;
   Worker worker;
-  run_watched(worker, py::none(), [&](scene::Reporter& reporter) { f.field = r.flow.field(name, reporter); });
+  run_watched(worker, py::none(), [&](scene::Reporter& reporter) { f.field = r.flow.field(name, reporter, scene::read_policy(r)); });
   return f;
 }
 
