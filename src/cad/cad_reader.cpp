@@ -62,9 +62,8 @@ void silence_open_cascade() {
 // thing: the price of not trusting the file.)
 template <class Read>
 void read_in_child_first(const fs::path& file, const io::ReadPolicy& policy, const Read& read) {
-  io::IsolationLimits limits;
-  limits.memory_bytes = policy.memory_budget;
-  std::error_code ec;
+  io::IsolationLimits limits = io::isolation_limits(file, policy);
+  std::error_code ec;  // STEP and IGES read at about 1 MB/s: twice the time of a mesh
   limits.seconds = std::min(3600.0, 60 + 2 * static_cast<double>(fs::file_size(file, ec)) / (1 << 20));
   (void)io::read_isolated(file, "Open CASCADE", limits, [&](io::ChildReport&) {
     try {

@@ -5,6 +5,8 @@
 
 #include "cs/io/file_extension.h"
 #include "cs/io/io_error.h"
+#include "byte_stream.h"
+#include "cs/io/isolated_read.h"
 #include "grid_limits.h"
 
 namespace cs::io {
@@ -77,11 +79,56 @@ bool is_grid_file(const std::filesystem::path& file) {
   return e == ".vti" || e == ".vtk" || e == ".nrrd" || e == ".nhdr";
 }
 
+namespace {
+
+// teem parses an NRRD in a child process (io::read_isolated); the grid comes back as bytes.
+// (Our own VTI and legacy VTK readers are fuzzed and run here.)
+GridData read_nrrd_isolated(const std::filesystem::path& file, const ReadPolicy& policy) {
+  check_readable_file(file);
+  const std::string sent = read_isolated(file, "teem (NRRD)", isolation_limits(file, policy), [&](ChildReport&) {
+    const GridData g = read_nrrd(file, policy);
+    std::string out;
+    bytes::put(out, g.dims);
+    bytes::put(out, g.origin);
+    bytes::put(out, g.spacing);
+    for (const std::vector<double>& axis : g.axes) bytes::put_vector(out, axis);
+    bytes::put_string(out, g.active_vectors);
+    bytes::put_string(out, g.active_scalars);
+    bytes::put<std::uint64_t>(out, g.arrays.size());
+    for (const GridArray& a : g.arrays) {
+      bytes::put_string(out, a.name);
+      bytes::put(out, a.components);
+      bytes::put_vector(out, a.values);
+    }
+    return out;
+  });
+  bytes::Reader in(file, sent);
+  GridData g;
+  g.dims = in.get<glm::ivec3>();
+  g.origin = in.get<core::Vec3>();
+  g.spacing = in.get<core::Vec3>();
+  for (std::vector<double>& axis : g.axes) axis = in.get_vector<double>();
+  g.active_vectors = in.get_string();
+  g.active_scalars = in.get_string();
+  const auto count = in.get<std::uint64_t>();
+  for (std::uint64_t i = 0; i < count; ++i) {
+    GridArray a;
+    a.name = in.get_string();
+    a.components = in.get<int>();
+    a.values = in.get_vector<float>();
+    g.arrays.push_back(std::move(a));
+  }
+  check_grid(g, file);  // what every reader promises, checked again on this side
+  return g;
+}
+
+}  // namespace
+
 GridData read_grid(const std::filesystem::path& file, const ReadPolicy& policy) {
   const std::string e = lower_extension(file);
   if (e == ".vti") return read_vti(file, policy);
   if (e == ".vtk") return read_vtk_legacy_grid(file, policy);
-  if (e == ".nrrd" || e == ".nhdr") return read_nrrd(file, policy);
+  if (e == ".nrrd" || e == ".nhdr") return read_nrrd_isolated(file, policy);
   throw IoError(file, "is not a grid format cycleshade reads (.vti, .vtk, .nrrd, .nhdr)");
 }
 

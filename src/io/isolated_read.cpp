@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <csignal>
@@ -132,6 +133,27 @@ std::string problem_of(const std::filesystem::path& file, std::string what) {
 
 }  // namespace
 
+IsolationLimits isolation_limits(const std::filesystem::path& file, const ReadPolicy& policy, double per_file_byte) {
+  IsolationLimits limits;
+  std::error_code ec;
+  const double size = static_cast<double>(std::filesystem::file_size(file, ec));
+  limits.seconds = std::min(3600.0, 30 + (ec ? 0 : size / (1 << 20)));
+  double data = static_cast<double>(policy.memory_budget);
+  if (per_file_byte > 0 && !ec) {
+    const double cap = std::max(static_cast<double>(std::size_t{512} << 20), per_file_byte * size);
+    if (cap < data) {
+      data = cap;
+      limits.memory_limit_text = memory_size_text(static_cast<std::size_t>(cap)) + ", the most a file of " +
+                                 memory_size_text(static_cast<std::size_t>(size)) + " can need";
+    }
+  }
+  limits.memory_bytes = static_cast<std::size_t>(2 * data) + (std::size_t{256} << 20);
+  if (limits.memory_limit_text.empty())
+    limits.memory_limit_text = "the memory budget of " + memory_size_text(policy.memory_budget) + " (--memory-budget)";
+  limits.output_bytes = policy.memory_budget;
+  return limits;
+}
+
 bool isolation_limits_memory() {
 #ifdef CS_UNDER_ASAN
   return false;
@@ -224,9 +246,8 @@ std::string read_isolated(const std::filesystem::path& file, const std::string& 
     throw IoError(file, "the " + reader + " reader's output is over the limit of " + memory_size_text(limits.output_bytes));
   if (out_of_memory)
     throw IoError(file, "reading it needs more than " +
-                            (limits.memory_limit_text.empty()
-                                 ? "the memory budget of " + memory_size_text(limits.memory_bytes) + " (--memory-budget)"
-                                 : limits.memory_limit_text) +
+                            (limits.memory_limit_text.empty() ? memory_size_text(limits.memory_bytes)
+                                                              : limits.memory_limit_text) +
                             "; a corrupt file, or a count in it that lies?");
   if (!error.empty()) throw IoError(file, problem_of(file, error));
   if (WIFSIGNALED(status)) {

@@ -21,6 +21,7 @@
 #include "cs/io/file_extension.h"
 #include "cs/io/io_error.h"
 #include "cs/io/isolated_read.h"
+#include "byte_stream.h"
 #include "cs/io/ply_check.h"
 
 #include <cs/geom/smooth_normals.h>
@@ -195,22 +196,14 @@ struct AssimpMeshes {
   std::size_t degenerate = 0;
 };
 
-// The meshes as bytes (native layout: the same program reads them back).
-template <class T>
-void put(std::string& out, const T& value) {
-  out.append(reinterpret_cast<const char*>(&value), sizeof value);
-}
-template <class T>
-void put_vector(std::string& out, const std::vector<T>& v) {
-  put<std::uint64_t>(out, v.size());
-  out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
-}
+// The meshes as the child sends them back.
 std::string encode(const AssimpMeshes& a) {
+  using bytes::put;
+  using bytes::put_vector;
   std::string out;
-  std::size_t bytes = 16;
-  for (const geom::TriangleMesh& m : a.meshes)
-    bytes += 64 + m.positions.size() * 24 + m.indices.size() * 4;
-  out.reserve(bytes);
+  std::size_t size = 16;
+  for (const geom::TriangleMesh& m : a.meshes) size += 64 + m.positions.size() * 24 + m.indices.size() * 4;
+  out.reserve(size);
   put<std::uint64_t>(out, a.degenerate);
   put<std::uint64_t>(out, a.meshes.size());
   for (const geom::TriangleMesh& m : a.meshes) {
@@ -223,39 +216,8 @@ std::string encode(const AssimpMeshes& a) {
   return out;
 }
 
-class Decoder {
- public:
-  Decoder(const std::filesystem::path& file, const std::string& bytes) : file_(file), bytes_(bytes) {}
-  template <class T>
-  T get() {
-    T v;
-    std::memcpy(&v, take(sizeof v), sizeof v);
-    return v;
-  }
-  template <class T>
-  std::vector<T> get_vector() {
-    const auto n = get<std::uint64_t>();
-    if (n > (bytes_.size() - at_) / sizeof(T)) fail();
-    std::vector<T> v(n);
-    std::memcpy(v.data(), take(n * sizeof(T)), n * sizeof(T));
-    return v;
-  }
-
- private:
-  const char* take(std::size_t n) {
-    if (n > bytes_.size() - at_) fail();
-    const char* p = bytes_.data() + at_;
-    at_ += n;
-    return p;
-  }
-  [[noreturn]] void fail() const { throw IoError(file_, "the reader's process sent back malformed meshes"); }
-  const std::filesystem::path& file_;
-  const std::string& bytes_;
-  std::size_t at_ = 0;
-};
-
 AssimpMeshes decode(const std::filesystem::path& file, const std::string& bytes) {
-  Decoder d(file, bytes);
+  bytes::Reader d(file, bytes);
   AssimpMeshes a;
   a.degenerate = d.get<std::uint64_t>();
   const auto count = d.get<std::uint64_t>();
@@ -314,26 +276,10 @@ AssimpMeshes read_with_assimp(const std::filesystem::path& file, const ReadPolic
   return out;
 }
 
-// A reader that loops on a small hostile file is stopped in half a minute; a large honest one
-// (ASCII at a few MB/s) gets its time. Its memory is the budget, but no more than a file of
-// its size can need: assimp's in-memory form of a mesh takes a few times the file's bytes
-// (a PLY's element tree, a zipped 3MF's inflated XML: at most about a hundred times), so a
-// small file whose counts lie fails at the first allocation past that, not after gigabytes.
+// assimp's in-memory form of a mesh takes a few times the file's bytes (a PLY's element
+// tree, a zipped 3MF's inflated XML: at most about a hundred times), so a small file whose
+// counts lie fails at the first allocation past that, not after gigabytes.
 constexpr double kMaxMemoryPerFileByte = 100;
-constexpr std::size_t kMinReadMemory = std::size_t{512} << 20;
-IsolationLimits limits_of(const std::filesystem::path& file, const ReadPolicy& policy) {
-  IsolationLimits limits;
-  std::error_code ec;
-  const double bytes = static_cast<double>(std::filesystem::file_size(file, ec));
-  limits.seconds = std::min(3600.0, 30 + (ec ? 0 : bytes / (1 << 20)));
-  const double cap = std::max(static_cast<double>(kMinReadMemory), kMaxMemoryPerFileByte * bytes);
-  limits.memory_bytes = static_cast<std::size_t>(std::min(static_cast<double>(policy.memory_budget), cap));
-  if (limits.memory_bytes < policy.memory_budget)
-    limits.memory_limit_text = memory_size_text(limits.memory_bytes) + ", the most a mesh file of " +
-                               memory_size_text(static_cast<std::size_t>(bytes)) + " can need";
-  limits.output_bytes = policy.memory_budget;
-  return limits;
-}
 
 }  // namespace
 
@@ -353,7 +299,7 @@ std::vector<geom::TriangleMesh> import_meshes(const std::filesystem::path& file,
     }
   AssimpMeshes read = decode(
       file, read_isolated(
-                file, "assimp", limits_of(file, options.policy),
+                file, "assimp", isolation_limits(file, options.policy, kMaxMemoryPerFileByte),
                 [&](ChildReport& report) { return encode(read_with_assimp(file, options.policy, report)); },
                 {options.progress, options.warning}));
   std::vector<geom::TriangleMesh>& meshes = read.meshes;

@@ -17,6 +17,8 @@
 #include "cs/io/file_extension.h"
 #include "cs/io/grid_data.h"
 #include "cs/io/io_error.h"
+#include "byte_stream.h"
+#include "cs/io/isolated_read.h"
 #include "grid_limits.h"
 
 namespace cs::io {
@@ -85,8 +87,16 @@ double voxel(int datatype, const unsigned char* p) {
   }
 }
 
-geom::ScalarVolume read_nifti(const fs::path& file, const std::function<void(const std::string&)>& note,
-                              const ReadPolicy& policy) {
+// A volume as the reader's child sends it back; the parent builds the ScalarVolume.
+struct VolumeParts {
+  glm::ivec3 dims{0};
+  std::vector<float> values;
+  glm::dmat4 to_world{1.0};
+  double value_step = 0;
+};
+
+VolumeParts read_nifti_parts(const fs::path& file, const std::function<void(const std::string&)>& note,
+                             const ReadPolicy& policy) {
   check_readable_file(file);  // missing or empty: the common messages, without reading it twice
   nifti_set_debug_level(0);
   std::unique_ptr<nifti_image, NiftiDeleter> header;
@@ -158,10 +168,40 @@ geom::ScalarVolume read_nifti(const fs::path& file, const std::function<void(con
     m[1][1] = h.dy > 0 ? h.dy : 1;
     m[2][2] = h.dz > 0 ? h.dz : 1;
   }
+  VolumeParts parts;
+  parts.dims = {static_cast<int>(h.nx), static_cast<int>(h.ny), static_cast<int>(h.nz)};
+  parts.values = std::move(v);
+  parts.to_world = m;
+  if (scaled) parts.value_step = std::abs(h.scl_slope);  // integers scaled: their codes for the GPU
+  return parts;
+}
+
+// libnifti parses the header in a child process (io::read_isolated), and the voxels are read
+// there too: a header that crashes it, or data that runs past the budget, is one line here.
+geom::ScalarVolume read_nifti(const fs::path& file, const std::function<void(const std::string&)>& note,
+                              const ReadPolicy& policy) {
+  check_readable_file(file);
+  const std::string sent = read_isolated(
+      file, "libnifti", isolation_limits(file, policy),
+      [&](ChildReport& report) {
+        const VolumeParts p = read_nifti_parts(file, [&](const std::string& n) { report.warning(n); }, policy);
+        std::string out;
+        out.reserve(p.values.size() * sizeof(float) + 256);
+        bytes::put(out, p.dims);
+        bytes::put_vector(out, p.values);
+        bytes::put(out, p.to_world);
+        bytes::put(out, p.value_step);
+        return out;
+      },
+      {nullptr, note});
+  bytes::Reader in(file, sent);
+  const auto dims = in.get<glm::ivec3>();
+  std::vector<float> values = in.get_vector<float>();
+  const auto to_world = in.get<glm::dmat4>();
+  const auto value_step = in.get<double>();
   try {
-    geom::ScalarVolume volume({static_cast<int>(h.nx), static_cast<int>(h.ny), static_cast<int>(h.nz)}, std::move(v), m,
-                              file.stem().string());
-    if (scaled) volume.set_value_step(std::abs(h.scl_slope));  // integers scaled: their codes for the GPU
+    geom::ScalarVolume volume(dims, std::move(values), to_world, file.stem().string());
+    if (value_step > 0) volume.set_value_step(value_step);
     return volume;
   } catch (const std::invalid_argument& e) {
     throw IoError(file, e.what());

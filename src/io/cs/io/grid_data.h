@@ -54,6 +54,7 @@ struct GridData {
 // Each reader on its own (read_grid dispatches to them); `policy` as for read_grid.
 [[nodiscard]] GridData read_vti(const std::filesystem::path& file, const ReadPolicy& policy = {});
 [[nodiscard]] GridData read_vtk_legacy_grid(const std::filesystem::path& file, const ReadPolicy& policy = {});
+// read_nrrd runs teem in this process; read_grid runs it in a child (io::read_isolated).
 [[nodiscard]] GridData read_nrrd(const std::filesystem::path& file, const ReadPolicy& policy = {});
 
 // The DATASET of a legacy VTK file ("STRUCTURED_POINTS", "UNSTRUCTURED_GRID", "POLYDATA",

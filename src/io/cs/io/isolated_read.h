@@ -10,14 +10,16 @@
 #include <functional>
 #include <string>
 
+#include "cs/io/read_policy.h"
+
 namespace cs::io {
 
 struct IsolationLimits {
   std::size_t memory_bytes = std::size_t{4} << 30;  // address space beyond what the child inherits
   double seconds = 600;                             // wall clock, then the child is killed
   std::size_t output_bytes = std::size_t{16} << 30; // the most the child may send back
-  // What memory_bytes is, for the message when the child runs out of it; empty: "the memory
-  // budget of 4.0 GiB (--memory-budget)".
+  // What the memory limit is, in the user's terms, for the message when the child runs out of
+  // it ("the memory budget of 4.0 GiB (--memory-budget)"); empty: memory_bytes.
   std::string memory_limit_text;
 };
 
@@ -45,6 +47,15 @@ struct ReportCallbacks {
                                         const IsolationLimits& limits,
                                         const std::function<std::string(ChildReport&)>& read,
                                         const ReportCallbacks& callbacks = {});
+
+// The limits for reading `file` under `policy`. Its data may take the memory budget, or, with
+// `per_file_byte` > 0, no more than that many times the file's size (at least 512 MiB) where
+// that is smaller: the most an honest file of its size can need. The child gets this twice
+// over (the data, and its copy on the way back) and 256 MiB for the reader itself; it may
+// send back the budget; it has 30 s and a second more a MiB of file (a loop on a small
+// hostile file stops soon, a large ASCII file at a few MB/s gets its time).
+[[nodiscard]] IsolationLimits isolation_limits(const std::filesystem::path& file, const ReadPolicy& policy,
+                                               double per_file_byte = 0);
 
 // Whether read_isolated limits the child's address space (not under AddressSanitizer, whose
 // shadow memory needs terabytes of it; the budgets before allocation still hold there).
