@@ -91,6 +91,7 @@ cs_test(io_test unit
   io/hostile_grids_test.cpp
   io/transfer_function_file_test.cpp
   io/ply_check_test.cpp
+  io/isolated_read_test.cpp
   LIBS cs::io assimp::assimp ZLIB::ZLIB nifti::nifti)
 
 cs_test(study_test unit

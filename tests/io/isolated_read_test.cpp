@@ -1,0 +1,133 @@
+// io::read_isolated: what a reader does in its child process comes back as bytes or as one
+// IoError naming the file, whatever the reader does (crash, hang, allocate without end,
+// throw, print), and the caller hears its progress and warnings.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <thread>
+#include <vector>
+
+#include <cs/io/io_error.h>
+#include <cs/io/isolated_read.h>
+#include <cs/io/read_policy.h>
+
+namespace cs::io {
+namespace {
+
+const std::filesystem::path kFile = "model.ply";
+
+// The message of the IoError `read` ends in, or "no error".
+std::string error_of(const std::function<std::string(ChildReport&)>& read, IsolationLimits limits = {}) {
+  try {
+    (void)read_isolated(kFile, "test", limits, read);
+  } catch (const IoError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(IsolatedRead, ReturnsTheChildsBytesAndForwardsProgressAndWarnings) {
+  std::vector<double> progress;
+  std::vector<std::string> warnings;
+  std::string big(5'000'000, 'x');  // more than a pipe holds: the parent reads while the child writes
+  big[4'999'999] = 'y';
+  const std::string got = read_isolated(
+      kFile, "test", {},
+      [&](ChildReport& r) {
+        r.progress(0.25);
+        r.warning("2 degenerate triangles skipped");
+        r.progress(1.0);
+        std::cout << "a reader printing to stdout" << std::endl;  // goes nowhere
+        return big;
+      },
+      {[&](double f) { progress.push_back(f); }, [&](const std::string& w) { warnings.push_back(w); }});
+  EXPECT_EQ(got, big);
+  EXPECT_EQ(progress, (std::vector<double>{0.25, 1.0}));
+  EXPECT_EQ(warnings, (std::vector<std::string>{"2 degenerate triangles skipped"}));
+}
+
+TEST(IsolatedRead, TheChildsExceptionIsOneLineNamingTheFileOnce) {
+  const std::string e = error_of([](ChildReport&) -> std::string { throw IoError(kFile, "face 1 names vertex 9"); });
+  EXPECT_EQ(e, "model.ply: face 1 names vertex 9");
+}
+
+TEST(IsolatedRead, ACrashIsReportedAndThisProcessLivesOn) {
+  const std::string e = error_of([](ChildReport&) -> std::string {
+    std::raise(SIGSEGV);
+    return "";
+  });
+  EXPECT_EQ(e, "model.ply: corrupt file: the test reader crashed on it (a segmentation fault)");
+}
+
+TEST(IsolatedRead, AHangIsStoppedAtTheTimeLimit) {
+  IsolationLimits limits;
+  limits.seconds = 1;
+  const std::string e = error_of(
+      [](ChildReport&) -> std::string {
+        for (;;) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      },
+      limits);
+  EXPECT_EQ(e, "model.ply: the test reader did not finish in 1 s (a corrupt file?); it was stopped");
+}
+
+TEST(IsolatedRead, AnAllocationPastTheLimitIsNamed) {
+  // Under AddressSanitizer (the sanitizer job) the child has no address-space limit (its shadow
+  // memory needs terabytes); the regular build runs this.
+  if (!isolation_limits_memory()) GTEST_SKIP() << "no address-space limit under AddressSanitizer";
+  IsolationLimits limits;
+  limits.memory_bytes = std::size_t{64} << 20;
+  limits.memory_limit_text = "the memory budget of 64.0 MiB (--memory-budget)";
+  const std::string e = error_of(
+      [](ChildReport&) {
+        std::vector<char> v(std::size_t{1} << 30, 'a');  // 1 GiB: past the limit
+        return std::string(v.data(), 1);
+      },
+      limits);
+  EXPECT_EQ(e,
+            "model.ply: reading it needs more than the memory budget of 64.0 MiB (--memory-budget); a corrupt file, or "
+            "a count in it that lies?");
+}
+
+TEST(IsolatedRead, OutputOverTheLimitIsRefused) {
+  IsolationLimits limits;
+  limits.output_bytes = 1000;
+  const std::string e = error_of([](ChildReport&) { return std::string(1001, 'x'); }, limits);
+  EXPECT_EQ(e, "model.ply: the test reader's output is over the limit of 1000 bytes");
+}
+
+TEST(IsolatedRead, TheChildWritesNoFiles) {
+  const std::filesystem::path out = std::filesystem::temp_directory_path() / "cycleshade-isolated-read-test.txt";
+  std::filesystem::remove(out);
+  const std::string got = read_isolated(kFile, "test", {}, [&](ChildReport&) {
+    std::FILE* f = std::fopen(out.c_str(), "w");
+    const bool wrote = f && std::fputs("written", f) >= 0 && std::fflush(f) == 0;
+    if (f) std::fclose(f);
+    return std::string(wrote ? "wrote" : "refused");
+  });
+  EXPECT_EQ(got, "refused");
+  EXPECT_EQ(std::filesystem::exists(out) ? std::filesystem::file_size(out) : 0u, 0u);
+  std::filesystem::remove(out);
+}
+
+TEST(IsolatedRead, LimitsFollowTheBudgetAndASmallFilesSize) {
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "cycleshade-limits-test.off";
+  { std::ofstream(file) << "OFF\n1000000000 1 0\n"; }
+  ReadPolicy policy;
+  policy.memory_budget = std::size_t{8} << 30;
+  const IsolationLimits mesh = isolation_limits(file, policy, 100);
+  EXPECT_EQ(mesh.memory_bytes, 2 * (std::size_t{512} << 20) + (std::size_t{256} << 20));  // the floor, twice, and the reader's
+  EXPECT_EQ(mesh.memory_limit_text, "512.0 MiB, the most a file of 19 bytes can need");
+  EXPECT_EQ(mesh.output_bytes, policy.memory_budget);
+  EXPECT_DOUBLE_EQ(mesh.seconds, 30 + 19.0 / (1 << 20));
+  const IsolationLimits grid = isolation_limits(file, policy);  // no cap by size
+  EXPECT_EQ(grid.memory_bytes, 2 * policy.memory_budget + (std::size_t{256} << 20));
+  EXPECT_EQ(grid.memory_limit_text, "the memory budget of 8.0 GiB (--memory-budget)");
+  std::filesystem::remove(file);
+}
+
+}  // namespace
+}  // namespace cs::io
