@@ -53,3 +53,7 @@ target_compile_definitions(field_lines_benchmark PRIVATE CS_SOURCE_DIR="${PROJEC
 # Loading a big STL and its peak RSS, on its own and in a render on each backend (docs/benchmarks.md).
 cs_bench_program(mesh_load_benchmark)
 target_link_libraries(mesh_load_benchmark PRIVATE cs::io assimp::assimp)
+
+# What reading a mesh in a child process costs, against reading it in process (docs/benchmarks.md).
+cs_bench_program(isolation_benchmark)
+target_link_libraries(isolation_benchmark PRIVATE cs::io)

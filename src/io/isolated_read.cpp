@@ -50,6 +50,11 @@ bool send(int fd, Tag tag, const std::string& payload) {
   head[0] = tag;
   const std::uint64_t size = payload.size();
   std::memcpy(head + 1, &size, 8);
+  if (payload.size() <= 4096) {  // one write: the parent wakes once
+    std::string message(head, 9);
+    message += payload;
+    return write_all(fd, message.data(), message.size());
+  }
   return write_all(fd, head, 9) && write_all(fd, payload.data(), payload.size());
 }
 
@@ -57,8 +62,11 @@ class PipeReport : public ChildReport {
  public:
   explicit PipeReport(int fd) : fd_(fd) {}
   void progress(double fraction) override {
-    if (fraction < last_ + 0.005 && fraction < 1) return;  // a message per half percent at most
-    last_ = fraction;
+    // Ten messages a second at most: each wakes the parent, and a small file's read would
+    // spend more time in those switches than in reading.
+    const auto now = std::chrono::steady_clock::now();
+    if (fraction < 1 && now - last_sent_ < std::chrono::milliseconds(100)) return;
+    last_sent_ = now;
     std::string p(sizeof fraction, '\0');
     std::memcpy(p.data(), &fraction, sizeof fraction);
     send(fd_, kProgress, p);
@@ -67,7 +75,7 @@ class PipeReport : public ChildReport {
 
  private:
   int fd_;
-  double last_ = -1;
+  std::chrono::steady_clock::time_point last_sent_{};
 };
 
 // The address space the child already has (its parent's libraries, heaps, thread stacks).
@@ -151,6 +159,7 @@ IsolationLimits isolation_limits(const std::filesystem::path& file, const ReadPo
   if (limits.memory_limit_text.empty())
     limits.memory_limit_text = "the memory budget of " + memory_size_text(policy.memory_budget) + " (--memory-budget)";
   limits.output_bytes = policy.memory_budget;
+  limits.in_process = policy.in_process;
   return limits;
 }
 
@@ -164,6 +173,19 @@ bool isolation_limits_memory() {
 
 std::string read_isolated(const std::filesystem::path& file, const std::string& reader, const IsolationLimits& limits,
                           const std::function<std::string(ChildReport&)>& read, const ReportCallbacks& callbacks) {
+  if (limits.in_process) {
+    struct Here : ChildReport {
+      const ReportCallbacks* to = nullptr;
+      void progress(double f) override {
+        if (to->progress) to->progress(f);
+      }
+      void warning(const std::string& w) override {
+        if (to->warning) to->warning(w);
+      }
+    } here;
+    here.to = &callbacks;
+    return read(here);
+  }
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0) throw IoError(file, std::string("cannot start the reader: ") + std::strerror(errno));
   std::cout.flush();

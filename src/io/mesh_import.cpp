@@ -276,6 +276,17 @@ AssimpMeshes read_with_assimp(const std::filesystem::path& file, const ReadPolic
   return out;
 }
 
+// assimp's first use in a process sets up its logger and its readers' tables (about 20 ms):
+// done once here, every child starts with them ready instead of repeating it.
+void warm_up_assimp() {
+  static const bool done = [] {
+    (void)AssimpErrors::instance();
+    const Assimp::Importer importer;
+    return true;
+  }();
+  (void)done;
+}
+
 // assimp's in-memory form of a mesh takes a few times the file's bytes (a PLY's element
 // tree, a zipped 3MF's inflated XML: at most about a hundred times), so a small file whose
 // counts lie fails at the first allocation past that, not after gigabytes.
@@ -297,6 +308,7 @@ std::vector<geom::TriangleMesh> import_meshes(const std::filesystem::path& file,
       meshes.push_back(import_binary_stl(file, *triangles, options));
       return meshes;
     }
+  warm_up_assimp();
   AssimpMeshes read = decode(
       file, read_isolated(
                 file, "assimp", isolation_limits(file, options.policy, kMaxMemoryPerFileByte),

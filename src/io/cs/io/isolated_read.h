@@ -21,6 +21,7 @@ struct IsolationLimits {
   // What the memory limit is, in the user's terms, for the message when the child runs out of
   // it ("the memory budget of 4.0 GiB (--memory-budget)"); empty: memory_bytes.
   std::string memory_limit_text;
+  bool in_process = false;  // ReadPolicy::in_process: run `read` here, without a child or limits
 };
 
 // What the reader, running in the child, may tell the caller while it works.

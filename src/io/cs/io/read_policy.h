@@ -15,6 +15,10 @@ namespace cs::io {
 struct ReadPolicy {
   std::size_t memory_budget = default_memory_budget();  // bytes
   bool allow_external_files = false;                    // --allow-external-files
+  // Third-party readers run in this process instead of a child (io::read_isolated): for a
+  // debugger, and to measure what the isolation costs (bench/isolation_benchmark). A hostile
+  // file can then crash or exhaust this process.
+  bool in_process = false;
 };
 
 // "4G", "512M", "64k", "1.5G" or a plain number of bytes (binary units: G = 2^30). Throws
