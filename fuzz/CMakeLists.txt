@@ -24,6 +24,10 @@ cs_fuzz_target(npy_fuzz npy_fuzz.cpp 4000 cs::io)
 cs_fuzz_target(grid_fuzz grid_fuzz.cpp 6000 cs::io)
 cs_fuzz_target(stl_fuzz stl_fuzz.cpp 3000 cs::io)
 cs_fuzz_target(volume_fuzz volume_fuzz.cpp 3000 cs::io nifti::nifti)
+cs_fuzz_target(ply_fuzz ply_fuzz.cpp 4000 cs::io)
+# Each input that reaches assimp forks a reader (about 25 ms): fewer of them.
+cs_fuzz_target(mesh_fuzz mesh_fuzz.cpp 200 cs::io)
+cs_fuzz_target(text_inputs_fuzz text_inputs_fuzz.cpp 4000 cs::io cs::study)
 if(TARGET cs::cad)
   # Each input is read, tessellated and measured: fewer of them. A hang fails by timeout.
   cs_fuzz_target(brep_fuzz brep_fuzz.cpp 400 cs::cad)
