@@ -12,6 +12,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <fstream>
 #include <iostream>
 #include <new>
@@ -204,6 +205,7 @@ std::string read_isolated(const std::filesystem::path& file, const std::string& 
   const int fd = fds[0];
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(limits.seconds);
   bool timed_out = false, over_output = false, out_of_memory = false, have_result = false;
+  std::exception_ptr cancelled;  // what a callback threw
   std::string error, result;
   // Reads exactly `size` bytes into `into`, waiting until the deadline; false at EOF or timeout.
   auto read_exactly = [&](char* into, std::size_t size) {
@@ -240,11 +242,19 @@ std::string read_isolated(const std::filesystem::path& file, const std::string& 
       case kProgress: {
         double f = 0;
         if (payload.size() == sizeof f) std::memcpy(&f, payload.data(), sizeof f);
-        if (callbacks.progress) callbacks.progress(f);
+        try {
+          if (callbacks.progress) callbacks.progress(f);
+        } catch (...) {  // the caller cancels: the child is stopped, the exception goes on
+          cancelled = std::current_exception();
+        }
         break;
       }
       case kWarning:
-        if (callbacks.warning) callbacks.warning(payload);
+        try {
+          if (callbacks.warning) callbacks.warning(payload);
+        } catch (...) {
+          cancelled = std::current_exception();
+        }
         break;
       case kError: error = std::move(payload); break;
       case kOutOfMemory: out_of_memory = true; break;
@@ -254,13 +264,14 @@ std::string read_isolated(const std::filesystem::path& file, const std::string& 
         break;
       default: over_output = true; break;  // not our protocol: the child is not to be believed
     }
-    if (over_output) break;
+    if (over_output || cancelled) break;
   }
   ::close(fd);
-  if (timed_out || over_output) ::kill(pid, SIGKILL);
+  if (timed_out || over_output || cancelled) ::kill(pid, SIGKILL);
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
+  if (cancelled) std::rethrow_exception(cancelled);
   if (timed_out)
     throw IoError(file, "the " + reader + " reader did not finish in " + std::to_string(static_cast<long>(limits.seconds)) +
                             " s (a corrupt file?); it was stopped");

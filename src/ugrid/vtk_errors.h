@@ -6,13 +6,19 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <type_traits>
 
 #include <cs/io/grid_data.h>
 #include <cs/io/io_error.h>
+#include <cs/io/isolated_read.h>
 
 #include <vtkAlgorithm.h>
 #include <vtkCommand.h>
 #include <vtkExecutive.h>
+#include <vtkPolyData.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLPolyDataWriter.h>
+#include <vtkXMLUnstructuredGridWriter.h>
 #include <vtkNew.h>
 #include <vtkLogger.h>
 #include <vtkObject.h>
@@ -99,34 +105,61 @@ class ProgressForwarder {
 // Reads `file` with VTK: the XML reader where `xml`, else the legacy one; every error
 // either raises (itself, its parsers, its pipeline) becomes one IoError naming the file.
 // Also the common checks before: missing, a directory, empty. `progress` (may be empty)
-// hears the reader's progress and may throw to cancel.
+// hears the reader's progress. VTK's readers crash on some corrupt files, so the file is
+// read in a child process (io::read_isolated, under the default memory budget's limits) and
+// the dataset comes back as VTK XML with raw arrays, read here from memory.
 template <class XmlReader, class LegacyReader, class Output>
 vtkSmartPointer<Output> read_with_vtk(const std::filesystem::path& file, bool xml,
                                       const std::function<void(double)>& progress = {}) {
   io::check_readable_file(file);
-  ErrorCatcher errors;
-  ProgressForwarder forward(progress);
-  vtkSmartPointer<Output> out;
-  const auto run = [&](auto& reader) {
-    errors.watch(reader);
-    errors.watch(reader->GetExecutive());
-    forward.watch(reader);
-    reader->SetFileName(file.c_str());
-    reader->Update();
-    out = reader->GetOutput();
+  const auto read_here = [&](io::ChildReport& report) {
+    ErrorCatcher errors;
+    ProgressForwarder forward([&](double f) { report.progress(0.9 * f); });
+    vtkSmartPointer<Output> out;
+    const auto run = [&](auto& reader) {
+      errors.watch(reader);
+      errors.watch(reader->GetExecutive());
+      forward.watch(reader);
+      reader->SetFileName(file.c_str());
+      reader->Update();
+      out = reader->GetOutput();
+    };
+    if (xml) {
+      vtkNew<XmlReader> r;
+      r->SetReaderErrorObserver(errors.observer());  // the XML and data parsers' own errors
+      r->SetParserErrorObserver(errors.observer());
+      run(r);
+    } else {
+      vtkNew<LegacyReader> r;
+      run(r);
+    }
+    if (errors.failed()) throw io::IoError(file, "VTK could not read it: " + errors.first());
+    if (!out) throw io::IoError(file, "VTK could not read it: no dataset");
+    // Sent back as VTK XML with raw appended arrays, uncompressed: read back here by
+    // copying them, not by parsing.
+    using Writer = std::conditional_t<std::is_same_v<Output, vtkPolyData>, vtkXMLPolyDataWriter, vtkXMLUnstructuredGridWriter>;
+    vtkNew<Writer> writer;
+    writer->SetInputData(out);
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();
+    writer->SetCompressorTypeToNone();
+    writer->SetHeaderTypeToUInt64();
+    writer->WriteToOutputStringOn();
+    if (!writer->Write()) throw io::IoError(file, "the data VTK read could not be sent back");
+    return writer->GetOutputString();
   };
-  if (xml) {
-    vtkNew<XmlReader> r;
-    r->SetReaderErrorObserver(errors.observer());  // the XML and data parsers' own errors
-    r->SetParserErrorObserver(errors.observer());
-    run(r);
-  } else {
-    vtkNew<LegacyReader> r;
-    run(r);
-  }
-  forward.rethrow();  // a cancel first: the stopped reader may have complained as well
-  if (errors.failed()) throw io::IoError(file, "VTK could not read it: " + errors.first());
-  forward.finished();
+  const std::string bytes = io::read_isolated(file, "VTK", io::isolation_limits(file, io::ReadPolicy{}), read_here,
+                                              {progress, nullptr});
+  ErrorCatcher errors;
+  vtkNew<XmlReader> reader;
+  errors.watch(reader);
+  reader->SetReaderErrorObserver(errors.observer());
+  reader->ReadFromInputStringOn();
+  reader->SetInputString(bytes);
+  reader->Update();
+  vtkSmartPointer<Output> out = Output::SafeDownCast(reader->GetOutput());
+  if (errors.failed() || !out) throw io::IoError(file, "the data VTK read came back malformed: " + errors.first());
+  if (progress) progress(1.0);
   return out;
 }
 

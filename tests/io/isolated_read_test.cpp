@@ -113,6 +113,22 @@ TEST(IsolatedRead, TheChildWritesNoFiles) {
   std::filesystem::remove(out);
 }
 
+TEST(IsolatedRead, AProgressCallbackThatThrowsCancelsTheChild) {
+  struct Cancelled {};
+  IsolationLimits limits;
+  limits.seconds = 20;  // without the cancel: an IoError at the time limit, and the test fails
+  EXPECT_THROW((void)read_isolated(
+                   kFile, "test", limits,
+                   [](ChildReport& r) -> std::string {
+                     for (;;) {  // a long read that reports as it goes
+                       r.progress(0.5);
+                       std::this_thread::sleep_for(std::chrono::milliseconds(20));
+                     }
+                   },
+                   {[](double) { throw Cancelled{}; }, nullptr}),
+               Cancelled);
+}
+
 TEST(IsolatedRead, LimitsFollowTheBudgetAndASmallFilesSize) {
   const std::filesystem::path file = std::filesystem::temp_directory_path() / "cycleshade-limits-test.off";
   { std::ofstream(file) << "OFF\n1000000000 1 0\n"; }

@@ -42,7 +42,8 @@ struct ReportCallbacks {
 // stdout and stderr go nowhere (readers print), it may not write files, and it is killed
 // past the time limit. An exception in the child comes back as an IoError with its message
 // (the file's name is not repeated); a crash, a timeout, running out of the budget or an
-// output over the limit are IoErrors naming `reader` ("assimp") and the limit. `read` must
+// output over the limit are IoErrors naming `reader` ("assimp") and the limit. A callback
+// may throw to cancel: the child is killed and the exception comes out here. `read` must
 // not use threads that the child lacks (TBB's workers are not forked).
 [[nodiscard]] std::string read_isolated(const std::filesystem::path& file, const std::string& reader,
                                         const IsolationLimits& limits,
