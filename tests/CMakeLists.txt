@@ -3,8 +3,9 @@ include(GoogleTest)
 # cs_test(NAME LABEL SOURCES... LIBS ...): one GoogleTest executable, its cases registered
 # with CTest under LABEL (unit: CPU only; integration: runs the cycleshade program).
 function(cs_test name label)
-  # LOCK: a resource the tests take one at a time (ctest's RESOURCE_LOCK).
-  cmake_parse_arguments(T "" "LOCK" "LIBS;ENVIRONMENT" ${ARGN})
+  # LOCK: a resource the tests take one at a time (ctest's RESOURCE_LOCK); TIMEOUT: seconds
+  # each case may take (ctest's own default, 1500, where not given).
+  cmake_parse_arguments(T "" "LOCK;TIMEOUT" "LIBS;ENVIRONMENT" ${ARGN})
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -41,6 +42,9 @@ function(cs_test name label)
   endif()
   if(T_LOCK)
     list(APPEND properties RESOURCE_LOCK ${T_LOCK})
+  endif()
+  if(T_TIMEOUT)
+    list(APPEND properties TIMEOUT ${T_TIMEOUT})
   endif()
   gtest_discover_tests(${name} PROPERTIES ${properties} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -142,6 +146,7 @@ endif()
 # registration of it, cs::cli); the programs' TerminalReporter.
 cs_test(scene_test unit
   scene/formats_test.cpp
+  scene/hostile_corpus_load_test.cpp
   scene/load_scene_test.cpp
   scene/option_table_test.cpp
   scene/terminal_reporter_test.cpp
@@ -165,6 +170,12 @@ if(TARGET cs::cad)
   add_dependencies(cli_cad_test cycleshade)
 endif()
 add_dependencies(cli_test cycleshade)
+
+# The hostile corpus (tests/data/make-bad-inputs) through render, continuity and streamlines:
+# each case a second or less (the zip bomb five), about a minute a test on 2 cores; the
+# timeout catches a reader that hangs.
+cs_test(hostile_corpus_test integration integration/hostile_corpus_test.cpp integration/cli_run.cpp TIMEOUT 600)
+add_dependencies(hostile_corpus_test cycleshade)
 
 if(TARGET cs::ugrid)
   # VTK's vtkCellSizeFilter: the reference for our cell volumes.

@@ -21,7 +21,8 @@ add_library(cs_io
   transfer_function_file.cpp
   ply_check.cpp
   read_policy.cpp
-  isolated_read.cpp)
+  isolated_read.cpp
+  mesh_header_check.cpp)
 add_library(cs::io ALIAS cs_io)
 target_include_directories(cs_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cs_io PUBLIC cs::core cs::geom cs::flow

@@ -54,17 +54,28 @@ Step read_step(const fs::path& file, const ReadPolicy& policy) {
   return {std::make_shared<flow::GridField>(grid_vector_field(g, file)), field};
 }
 
-// The series' steps share the budget: each is read with what the ones before it left.
+// The series' steps share the budget: each is read with what the ones before it left. A
+// member that cannot be read is named within the series the user gave ("run.pvd: member
+// 'U_3.vti': no such file").
 class SeriesBudget {
  public:
-  explicit SeriesBudget(const ReadPolicy& policy) : left_(policy) {}
+  SeriesBudget(const fs::path& series, const ReadPolicy& policy) : series_(series), left_(policy) {}
   std::shared_ptr<const flow::VectorField> read(const fs::path& file) {
-    Step s = read_step(file, left_);
+    Step s;
+    try {
+      s = read_step(file, left_);
+    } catch (const IoError& e) {
+      std::string problem = e.what();
+      if (const std::string prefix = file.string() + ": "; problem.rfind(prefix, 0) == 0) problem.erase(0, prefix.size());
+      const fs::path folder = series_.parent_path().empty() ? fs::path(".") : series_.parent_path();
+      throw IoError(series_, "member '" + file.lexically_relative(folder).string() + "': " + problem);
+    }
     left_.memory_budget -= std::min(left_.memory_budget, static_cast<std::size_t>(s.bytes));
     return std::move(s.field);
   }
 
  private:
+  fs::path series_;
   ReadPolicy left_;
 };
 
@@ -91,7 +102,7 @@ std::shared_ptr<const flow::VectorField> read_pvd(const fs::path& file, const Re
   if (!collection || std::string(doc.child("VTKFile").attribute("type").as_string()) != "Collection")
     throw IoError(file, "is not a ParaView collection (no <VTKFile type=\"Collection\">)");
   std::vector<flow::TimeSeriesField::Step> steps;
-  SeriesBudget budget(policy);
+  SeriesBudget budget(file, policy);
   for (const pugi::xml_node d : collection.children("DataSet")) {
     if (d.attribute("part").as_int(0) != 0) continue;  // parts of one time: the first is read
     const char* name = d.attribute("file").as_string(nullptr);
@@ -127,7 +138,7 @@ std::shared_ptr<const flow::VectorField> read_pattern(const fs::path& pattern, c
   if (ec) throw IoError(pattern, "its folder cannot be listed: " + ec.message());
   if (numbered.empty()) throw IoError(pattern, "no file matches the pattern");
   std::vector<flow::TimeSeriesField::Step> steps;
-  SeriesBudget budget(policy);
+  SeriesBudget budget(pattern, policy);
   for (const auto& [n, f] : numbered) {
     // Matched names lie in the pattern's folder; a link among them may lead out of it.
     const fs::path step = resolve_reference(pattern, f.filename().string(), "member", policy);

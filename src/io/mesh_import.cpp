@@ -21,6 +21,7 @@
 #include "cs/io/file_extension.h"
 #include "cs/io/io_error.h"
 #include "cs/io/isolated_read.h"
+#include "cs/io/mesh_header_check.h"
 #include "byte_stream.h"
 #include "cs/io/ply_check.h"
 
@@ -66,28 +67,52 @@ class FolderIoSystem : public Assimp::DefaultIOSystem {
     if (!allowed(file)) return nullptr;
     return Assimp::DefaultIOSystem::Open(file, mode);
   }
-  // The first reference that was refused, or empty.
+  // The first reference that was refused (as the file writes it), or empty, and where it leads.
   [[nodiscard]] const std::string& refused() const { return refused_; }
+  [[nodiscard]] const std::filesystem::path& refused_path() const { return refused_path_; }
 
  private:
+  // assimp names a reference as the model's folder joined with the file's text ("dir/" +
+  // "/etc/passwd" for an absolute one): the text is taken back out, so that an absolute path
+  // is seen as one and the message quotes what the file says.
   bool allowed(const char* file) const {
-    if (allow_external_ || std::filesystem::path(file) == model_ || inside_folder(folder_, file)) return true;
-    if (refused_.empty()) refused_ = file;
+    if (allow_external_ || std::filesystem::path(file) == model_) return true;
+    std::string reference = file;
+    const std::string prefix = model_.parent_path().empty() ? "" : model_.parent_path().string() + "/";
+    if (!prefix.empty() && reference.rfind(prefix, 0) == 0) reference.erase(0, prefix.size());
+    const std::filesystem::path target =
+        std::filesystem::path(reference).is_absolute() ? std::filesystem::path(reference) : folder_ / reference;
+    if (inside_folder(folder_, target)) return true;
+    if (refused_.empty()) {
+      refused_ = reference;
+      refused_path_ = target;
+    }
     return false;
   }
   std::filesystem::path model_, folder_;
   bool allow_external_;
   mutable std::string refused_;
+  mutable std::filesystem::path refused_path_;
 };
 
 // assimp's own words for a failure, in the user's: what is wrong with the file.
-std::string user_terms(const std::string& assimp_error) {
+std::string user_terms(const std::filesystem::path& file, const std::string& assimp_error) {
+  const std::string ext = lower_extension(file);
   const auto has = [&](const char* s) { return assimp_error.find(s) != std::string::npos; };
   if (has("bad_alloc")) throw std::bad_alloc();  // the child's budget: read_isolated says so
   if (has("No meshes remaining") || has("FindInvalidDataProcess") || has("invalid primitive type"))
     return "holds no usable triangles: every mesh has invalid data (non-finite coordinates, indices past the end, "
            "or faces that are not polygons)";
+  if (has("No suitable reader found"))
+    return ext == ".gltf" ? "its content is not glTF's JSON (cut short or corrupt?)"
+                          : "no reader accepts its content: it is cut short, corrupt, or not the format its extension says";
+  if (ext == ".3mf" && has("Failed to open file")) return "is not a readable 3MF archive (truncated or corrupt zip)";
+  if (ext == ".3mf" && assimp_error.find_first_not_of(" \t\r\n") == std::string::npos)
+    return "is a 3MF archive with no 3D model the reader can use";
+  if (has("has no faces"))
+    return "holds no usable faces: their vertex indices are out of range, or it has none (" + assimp_error + ")";
   if (has("Unable to open file") || has("Failed to open file")) return "cannot be opened: " + assimp_error;
+  if (assimp_error.find_first_not_of(" \t\r\n") == std::string::npos) return "cannot be read (the reader gave no reason)";
   return "cannot be read: " + assimp_error;
 }
 
@@ -261,12 +286,13 @@ AssimpMeshes read_with_assimp(const std::filesystem::path& file, const ReadPolic
   const aiScene* scene =
       importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_FindInvalidData);
   if (!io_system->refused().empty())
-    throw IoError(file, "refers to '" + io_system->refused() + "', outside the model's folder (give --allow-external-files to read it)");
+    throw IoError(file, "refers to '" + io_system->refused() + "', outside the model's folder (" +
+                            link_note(io_system->refused_path()) + "give --allow-external-files to read it)");
   if (!scene || !scene->mRootNode) {
     for (const std::string& m : errors.messages)
       if (m.find("INF/NAN") != std::string::npos)
         throw IoError(file, "non-finite coordinates (NaN or infinity): " + m);
-    throw IoError(file, user_terms(importer.GetErrorString()));
+    throw IoError(file, user_terms(file, importer.GetErrorString()));
   }
   // Bad normals are not worth a warning: such meshes get computed normals anyway.
   for (const std::string& m : errors.messages)
@@ -308,6 +334,7 @@ std::vector<geom::TriangleMesh> import_meshes(const std::filesystem::path& file,
       meshes.push_back(import_binary_stl(file, *triangles, options));
       return meshes;
     }
+  check_mesh_header(file, options.policy);
   warm_up_assimp();
   AssimpMeshes read = decode(
       file, read_isolated(

@@ -80,6 +80,14 @@ bool inside_folder(const fs::path& folder, const fs::path& path) {
   return true;
 }
 
+std::string link_note(const fs::path& path) {
+  std::error_code ec;
+  const fs::path plain = fs::absolute(path, ec).lexically_normal();
+  const fs::path resolved = fs::weakly_canonical(plain, ec);
+  if (ec || resolved == plain) return "";
+  return "it leads to " + resolved.string() + "; ";
+}
+
 fs::path resolve_reference(const fs::path& file, const std::string& reference, const std::string& what,
                            const ReadPolicy& policy) {
   const fs::path folder = file.parent_path().empty() ? fs::path(".") : file.parent_path();
@@ -87,8 +95,8 @@ fs::path resolve_reference(const fs::path& file, const std::string& reference, c
   if (!policy.allow_external_files && !inside_folder(folder, target)) {
     std::error_code ec;
     const fs::path shown = fs::weakly_canonical(fs::absolute(folder, ec), ec);
-    throw IoError(file, what + " '" + reference + "' is outside the model's folder " + shown.string() +
-                            " (give --allow-external-files to read it)");
+    throw IoError(file, what + " '" + reference + "' is outside the model's folder " + shown.string() + " (" +
+                            link_note(target) + "give --allow-external-files to read it)");
   }
   return target;
 }

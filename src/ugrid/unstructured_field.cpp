@@ -21,6 +21,8 @@
 #include <vtkSmartPointer.h>
 #include <vtkStaticCellLocator.h>
 #include <vtkUnstructuredGrid.h>
+#include <vtkCellArray.h>
+#include <vtkIdList.h>
 #include <vtkUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
@@ -86,11 +88,23 @@ std::shared_ptr<const UnstructuredField> UnstructuredField::read(const fs::path&
     if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
       throw io::IoError(file, "vector '" + s.vectors + "' is not finite at point " + std::to_string(i));
   }
+  if (m.vectors->GetNumberOfTuples() != m.grid->GetNumberOfPoints())
+    throw io::IoError(file, "vector '" + s.vectors + "' has " + std::to_string(m.vectors->GetNumberOfTuples()) +
+                                " values for " + std::to_string(s.points) + " points");
   say(report, "checking " + std::to_string(s.cells) + " cells ...");
   std::array<std::size_t, 256> by_type{};  // counted by type id (VTK stores them as bytes), named once
+  vtkCellArray* cells = m.grid->GetCells();
+  const vtkIdType points = m.grid->GetNumberOfPoints();
+  vtkNew<vtkIdList> corners;
   for (vtkIdType c = 0; c < m.grid->GetNumberOfCells(); ++c) {
     ++by_type[static_cast<unsigned char>(m.grid->GetCellType(c))];
-    m.max_cell_points = std::max(m.max_cell_points, static_cast<int>(m.grid->GetCells()->GetCellSize(c)));
+    m.max_cell_points = std::max(m.max_cell_points, static_cast<int>(cells->GetCellSize(c)));
+    // A corner past the end would be read out of bounds by every later step (VTK checks none).
+    cells->GetCellAtId(c, corners);
+    for (vtkIdType k = 0; k < corners->GetNumberOfIds(); ++k)
+      if (const vtkIdType id = corners->GetId(k); id < 0 || id >= points)
+        throw io::IoError(file, "cell " + std::to_string(c) + " names point " + std::to_string(id) + ", the file has " +
+                                    std::to_string(points));
   }
   for (std::size_t t = 0; t < by_type.size(); ++t)
     if (by_type[t] > 0) s.cells_by_type[vtkCellTypes::GetClassNameFromTypeId(static_cast<int>(t))] = by_type[t];

@@ -15,6 +15,7 @@
 
 #include "cad/test_parts.h"
 #include "integration/cli_run.h"
+#include "support/bad_input_corpus.h"
 #include "support/temp_dir.h"
 #include "support/require.h"
 
@@ -54,32 +55,26 @@ TEST(CliCad, EveryPartOfTheOcctCorpusRenders) {
 
 TEST(CliCad, BadInputCorpusFailsInOneLineOrWarns) {
   const fs::path dir = temp_dir();
-  const fs::path corpus = dir / "corpus";
-  ASSERT_EQ(std::system(("bash " CS_SOURCE_DIR "/tests/data/make-bad-inputs " + corpus.string()).c_str()), 0);
-  std::ifstream manifest(corpus / "manifest.tsv");
   int cases = 0;
-  for (std::string line; std::getline(manifest, line);) {
-    std::istringstream fields(line);
-    std::string file, kind, text;
-    std::getline(fields, file, '\t');
-    std::getline(fields, kind, '\t');
-    std::getline(fields, text, '\t');
-    const fs::path input = fs::path(file).is_absolute() ? fs::path(file) : corpus / file;
+  for (const BadInput& c : make_bad_inputs(dir / "corpus")) {
     const fs::path out = dir / "out.png";
-    const auto before = fs::last_write_time(input);
-    const CliResult r = run_cycleshade({"render", input.string(), "-o", out.string(), "--size", "24x24"});
-    SCOPED_TRACE(file + ": " + r.err);
+    const auto before = folder_mtimes(c.file);
+    std::vector<std::string> args = {"render"};
+    if (c.field) args.push_back("--field");
+    args.insert(args.end(), {c.file.string(), "-o", out.string(), "--size", "24x24"});
+    const CliResult r = run_cycleshade(args);
+    SCOPED_TRACE(c.file.string() + ": " + r.err);
     EXPECT_LT(r.exit_code, 128) << "crashed";
-    EXPECT_NE(r.err.find(text), std::string::npos);
-    EXPECT_NE(r.err.find(input.filename().string()), std::string::npos) << "the message must name the file";
-    EXPECT_EQ(fs::last_write_time(input), before) << "the input was touched";
-    if (kind == "error") {
+    EXPECT_NE(without_path(r.err, c.file).find(c.text), std::string::npos) << "expected: " << c.text;
+    EXPECT_NE(r.err.find(c.file.filename().string()), std::string::npos) << "the message must name the file";
+    EXPECT_TRUE(folder_mtimes(c.file) == before) << "the input, or a file beside it, was touched";
+    if (c.kind == "error") {
       EXPECT_NE(r.exit_code, 0);
       EXPECT_EQ(count_lines(r.err), 1);
       EXPECT_EQ(r.err.rfind("cycleshade: error: ", 0), 0u);
       EXPECT_FALSE(fs::exists(out));
     } else {
-      EXPECT_EQ(kind, "warning");
+      EXPECT_EQ(c.kind, "warning");
       EXPECT_EQ(r.exit_code, 0);
       EXPECT_NE(r.err.find("cycleshade: warning: "), std::string::npos);
       EXPECT_TRUE(fs::exists(out));
@@ -87,8 +82,8 @@ TEST(CliCad, BadInputCorpusFailsInOneLineOrWarns) {
     fs::remove(out);
     ++cases;
   }
-  // tests/data/make-bad-inputs writes 22 cases, and 5 more from occt-misc's parts.
-  EXPECT_EQ(cases, fs::is_directory(kOcctData) ? 27 : 22);
+  // tests/data/make-bad-inputs writes 142 cases, and 5 more from occt-misc's parts.
+  EXPECT_EQ(cases, fs::is_directory(kOcctData) ? 147 : 142);
   if (!fs::is_directory(kOcctData)) CS_SKIP_OR_FAIL_IN_CI(kOcctData << " missing: 5 cases left out");
 }
 

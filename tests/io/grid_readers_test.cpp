@@ -262,7 +262,7 @@ TEST(GridReaders, TimeSeriesAreLinearInTime) {
   EXPECT_NE(error_of(dir / "V_##.vti").find("no file matches"), std::string::npos);
   const std::string missing = error_of(write(dir, "gap.pvd", R"(<VTKFile type="Collection"><Collection>
 <DataSet timestep="0" file="s0.vti"/><DataSet timestep="1" file="nothere.vti"/></Collection></VTKFile>)"));
-  EXPECT_NE(missing.find("nothere.vti: no such file"), std::string::npos);
+  EXPECT_NE(missing.find("gap.pvd: member 'nothere.vti': no such file"), std::string::npos);
 }
 
 TEST(GridReaders, TheMotorbikeVtiMatchesItsLegacyTwinAndReadme) {

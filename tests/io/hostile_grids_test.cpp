@@ -153,26 +153,29 @@ const std::string kDetached = kNrrdHead + "sizes: 2 2 2\nencoding: raw\nendian: 
 TEST(HostileGrids, NrrdDataFilesStayInTheHeadersFolder) {
   const Folders f(test::temp_dir());
   fs::create_symlink(f.outside / "x.raw", f.model / "link.raw");
-  const std::string outside = "is outside the model's folder " + fs::weakly_canonical(f.model).string() +
-                              " (give --allow-external-files to read it)";
+  const auto outside = [&](const std::string& note) {
+    return "is outside the model's folder " + fs::weakly_canonical(f.model).string() + " (" + note +
+           "give --allow-external-files to read it)";
+  };
   const std::string abs = (f.outside / "x.raw").string();
   struct Case {
-    std::string name, field, reference;
+    std::string name, field, reference, note = "";
   };
   for (const Case& c : {Case{"etc.nhdr", "data file: /etc/hostname", "data file '/etc/hostname'"},
                         Case{"abs.nhdr", "data file: " + abs, "data file '" + abs + "'"},
                         Case{"up.nhdr", "data file: ../outside/x.raw", "data file '../outside/x.raw'"},
                         Case{"nospace.nhdr", "datafile: ../outside/x.raw", "data file '../outside/x.raw'"},
-                        Case{"link.nhdr", "data file: link.raw", "data file 'link.raw'"},
+                        Case{"link.nhdr", "data file: link.raw", "data file 'link.raw'",
+                             "it leads to " + fs::weakly_canonical(f.outside / "x.raw").string() + "; "},
                         Case{"list.nhdr", "data file: LIST\nok.raw\n../outside/x.raw", "data file '../outside/x.raw'"},
                         Case{"pattern.nhdr", "data file: ../outside/x%d.raw 1 2 1", "data file pattern '../outside/x%d.raw'"}}) {
     SCOPED_TRACE(c.name);
     const fs::path file = write(f.model / c.name, kDetached + c.field + "\n");
-    EXPECT_HAS(grid_error(file), (f.model / c.name).string() + ": " + c.reference + " " + outside);
+    EXPECT_HAS(grid_error(file), (f.model / c.name).string() + ": " + c.reference + " " + outside(c.note));
   }
   // Refused before teem reads the header: teem stops at the field after it, unread.
   EXPECT_HAS(grid_error(write(f.model / "before.nhdr", kDetached + "data file: ../outside/x.raw\nno such field: 1\n")),
-             "before.nhdr: data file '../outside/x.raw' " + outside);
+             "before.nhdr: data file '../outside/x.raw' " + outside(""));
   // Allowed: read, from where the header says.
   for (const std::string name : {"abs.nhdr", "up.nhdr", "link.nhdr"}) {
     SCOPED_TRACE(name);

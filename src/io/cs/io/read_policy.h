@@ -42,5 +42,8 @@ void check_budget(const std::filesystem::path& file, const std::string& what, do
 // Whether `path` (existing or not) lies inside `folder` once both are resolved (symlinks,
 // "..", "."): the test resolve_reference makes.
 [[nodiscard]] bool inside_folder(const std::filesystem::path& folder, const std::filesystem::path& path);
+// "it leads to /etc/hostname; " where `path` resolves elsewhere than it reads (a symbolic
+// link on the way), else empty: for the messages of a refused reference.
+[[nodiscard]] std::string link_note(const std::filesystem::path& path);
 
 }  // namespace cs::io
