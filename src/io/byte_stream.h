@@ -19,7 +19,7 @@ void put(std::string& out, const T& value) {
 template <class T>
 void put_vector(std::string& out, const std::vector<T>& v) {
   put<std::uint64_t>(out, v.size());
-  out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  if (!v.empty()) out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
 }
 inline void put_string(std::string& out, const std::string& s) {
   put<std::uint64_t>(out, s.size());
@@ -40,7 +40,7 @@ class Reader {
     const auto n = get<std::uint64_t>();
     if (n > (bytes_.size() - at_) / sizeof(T)) fail();
     std::vector<T> v(n);
-    std::memcpy(v.data(), take(n * sizeof(T)), n * sizeof(T));
+    if (n > 0) std::memcpy(v.data(), take(n * sizeof(T)), n * sizeof(T));  // (an empty vector's data() may be null)
     return v;
   }
   std::string get_string() {
