@@ -149,6 +149,7 @@ cs_test(scene_test unit
   scene/hostile_corpus_load_test.cpp
   scene/load_scene_test.cpp
   scene/option_table_test.cpp
+  scene/option_ranges_test.cpp
   scene/terminal_reporter_test.cpp
   scene/up_axis_test.cpp
   LIBS cs::scene cs::cli)

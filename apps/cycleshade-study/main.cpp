@@ -1,6 +1,7 @@
 // cycleshade-study: the paper's user study (docs/study.md), runnable by anyone.
 #include <CLI/CLI.hpp>
 
+#include <charconv>
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -18,8 +19,18 @@ int main(int argc, char** argv) {
   app.add_option("--results", results, "Directory of the results files, one PARTICIPANT.csv each")->capture_default_str();
   app.add_option("--participant", o.participant, "The participant's ID (else asked in the window)");
   app.add_option("--script", script_file, "Scripted mode: run the protocol from a file of timed events");
+  // Not CLI::Range: it lets NaN through, and its "[0 - 100]" names no unit.
+  const CLI::Validator pace_range(
+      [](std::string& text) -> std::string {
+        double v = 0;
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+        if (ec != std::errc() || end != text.data() + text.size()) return "expected a number, got '" + text + "'";
+        if (0 <= v && v <= 100) return {};
+        return "must be between 0 and 100 real seconds a script second, inclusive (0: as fast as it goes), got " + text;
+      },
+      "0..100");
   app.add_option("--pace", o.pace, "Scripted mode: real seconds per script second (0: as fast as it goes)")
-      ->check(CLI::Range(0.0, 100.0));
+      ->check(pace_range);
   std::string shots;
   app.add_option("--shots", shots, "Scripted mode: where the script's shot events write PNGs");
   app.add_flag("--windowed", windowed, "A window instead of full screen");
@@ -40,7 +51,8 @@ int main(int argc, char** argv) {
       int w = 0, h = 0;
       char x = 0, rest = 0;
       if (std::sscanf(size.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || x != 'x' || w < 64 || h < 64 || w > 16384 || h > 16384)
-        throw std::invalid_argument("--size: expected WxH between 64 and 16384, got '" + size + "'");
+        throw std::invalid_argument("--size: expected WxH, width and height each from 64 to 16384 pixels, got '" + size +
+                                    "'");
       o.width = w, o.height = h;
     }
     const int code = cs::study::run_study_window(o);

@@ -22,7 +22,9 @@ struct PlotOptions {
 
 void run_plot(const PlotOptions& o) {
   const auto [w, h] = scene::parse_size("--size", o.size);
-  if (w < 64 || h < 96) throw std::invalid_argument("--size: a plot needs at least 64x96 pixels");
+  if (w < 64 || h < 96)
+    throw std::invalid_argument("--size: a plot needs at least 64x96 pixels (width at least 64, height at least 96), got " +
+                                o.size);
   if (o.shading().preset_is_file()) io::ensure_not_same_file(o.output, o.shading().preset);
   const core::ShadingParams params = o.shading().resolve();
   const render::PlotImage img = render::plot_mapping_functions(params, w, h);

@@ -38,7 +38,9 @@ void run_analyze(const AnalyzeOptions& o) {
       o.plot.empty() ? std::filesystem::path(report).replace_extension(".png") : std::filesystem::path(o.plot);
   for (const auto& f : files) io::ensure_not_same_file(report, f), io::ensure_not_same_file(plot, f);
   const auto [w, h] = scene::parse_size("--size", o.size);
-  if (w < 320 || h < 240) throw std::invalid_argument("--size: a box plot needs at least 320x240 pixels");
+  if (w < 320 || h < 240)
+    throw std::invalid_argument(
+        "--size: a box plot needs at least 320x240 pixels (width at least 320, height at least 240), got " + o.size);
 
   const study::StudyAnalysis a = study::analyse_study(study::read_study_results(files));
   const report::BoxPlotImage img = report::draw_box_plot(a, w, h);

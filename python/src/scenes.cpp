@@ -60,7 +60,8 @@ Scene mesh(const py::handle& vertices, const py::handle& triangles, const py::ha
     for (py::ssize_t i = 0; i < nn.shape(0); ++i) m.normals.emplace_back(nn(i, 0), nn(i, 1), nn(i, 2));
   }
   if (auto e = geom::validate(m); !e.empty()) throw py::value_error("mesh: " + e);
-  if (!(crease >= 0 && crease <= 180)) throw py::value_error("crease: must be between 0 and 180 degrees");
+  if (!scene::inclusive(0, 180).contains(crease))
+    throw py::value_error("crease: must be between 0 and 180 degrees, inclusive, got " + scene::exact_number(crease));
   // As a mesh file is read (io::import_meshes): welded, smooth normals where none are given.
   geom::weld_vertices(m);
   if (m.normals.empty()) geom::smooth_normals(m, core::radians(crease));

@@ -25,7 +25,7 @@ core::AnalysisParams AnalysisRequest::params(const std::string& mode) const {
   if (auto e = core::validate(p); !e.empty()) {
     // The value as given, after core's reason.
     const std::string given = e.starts_with("--pull")          ? pull
-                              : e.starts_with("--draft-angle") ? format_number(draft_angle)
+                              : e.starts_with("--draft-angle") ? exact_number(draft_angle)
                               : e.starts_with("--range")       ? range
                                                                : percentiles;
     throw std::invalid_argument(e + ", got " + given);

@@ -153,12 +153,12 @@ const std::vector<std::string>& benchmark_scenarios() {
 std::vector<io::BenchRecord> run_benchmark(const BenchRequest& o, render::Renderer& renderer, Reporter& reporter) {
   const int width = o.width, height = o.height;
   if (width < 1 || height < 1 || width > 16384 || height > 16384)
-    throw std::invalid_argument("--size: 1 to 16384 pixels a side");
-  if (o.frames < 0 || o.frames > 100000) throw std::invalid_argument("--frames: must be 0 (automatic) to 100000");
-  if (o.warmup < 0 || o.warmup > 1000) throw std::invalid_argument("--warmup: must be 0 to 1000");
+    throw std::invalid_argument("--size: width and height must be from 1 to 16384 pixels, got " +
+                                std::to_string(width) + "x" + std::to_string(height));
+  check_count("--frames", o.frames, 0, 100000, "frames", "", " (0: about 2 seconds' worth)");
+  check_count("--warmup", o.warmup, 0, 1000, "frames");
   VolumeRequest::check_samples(o.volume_samples);
-  if (o.big_triangles < 2 || o.big_triangles > 200'000'000)
-    throw std::invalid_argument("--big-triangles: must be between 2 and 200000000");
+  check_count("--big-triangles", o.big_triangles, 2, 200'000'000, "triangles");
   const auto& known = benchmark_scenarios();
   for (const std::string& s : o.scenarios)
     if (std::find(known.begin(), known.end(), s) == known.end())

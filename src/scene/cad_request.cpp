@@ -11,6 +11,7 @@
 #include <cs/io/io_error.h>
 
 #include "cs/scene/formats.h"
+#include "cs/scene/values.h"
 #if CS_HAVE_CAD
 #include <cs/cad/cad_model.h>
 #endif
@@ -39,19 +40,18 @@ namespace {
 cad::TessellationOptions tessellation_options(const CadRequest& o) {
   cad::TessellationOptions t;
   if (o.deflection) {
-    if (!(*o.deflection > 0 && *o.deflection < 1e12)) throw std::invalid_argument("--deflection: must be positive");
+    check_number("--deflection", *o.deflection, exclusive(0, 1e12, "model units"));
     t.deflection = *o.deflection;
   }
-  if (!(o.angular_deflection >= 0.1 && o.angular_deflection <= 90))
-    throw std::invalid_argument("--angular-deflection: must be between 0.1 and 90 degrees");
+  check_number("--angular-deflection", o.angular_deflection, inclusive(0.1, 90, "degrees"));
   t.angular_deflection = core::radians(o.angular_deflection);
   return t;
 }
 
 cad::ContinuityOptions continuity_options(const CadRequest& o) {
-  if (!(o.g1_angle > 0 && o.g1_angle < 90)) throw std::invalid_argument("--g1-angle: must be between 0 and 90 degrees");
-  if (!(o.g2_curvature > 0 && o.g2_curvature <= 1000)) throw std::invalid_argument("--g2-curvature: must be between 0 and 1000 percent");
-  if (o.samples < 1 || o.samples > 10000) throw std::invalid_argument("--samples: must be between 1 and 10000");
+  check_number("--g1-angle", o.g1_angle, exclusive(0, 90, "degrees"));
+  check_number("--g2-curvature", o.g2_curvature, above_at_most(0, 1000, "percent"));
+  check_count("--samples", o.samples, 1, 10000, "points an edge");
   return {core::radians(o.g1_angle), o.g2_curvature / 100, o.samples};
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include <glm/geometric.hpp>
 
@@ -13,6 +14,12 @@
 namespace cs::scene {
 
 void CurveRequest::apply(render::RenderSettings& s) const {
+  check_number("--curve-width", width, inclusive(0.5, 100, "pixels"), "curve width");
+  check_number("--halo", halo, inclusive(0, 50, "pixels"), "curve halo width", " (0: none)");
+  // "0 or positive": at least 0, as the help's default says.
+  if (!(halo_gap >= 0 && std::isfinite(halo_gap)))
+    throw std::invalid_argument("--halo-gap: curve halo gap must be 0 or positive, in world units (0: 2% of the "
+                                "scene), got " + exact_number(halo_gap));
   s.curve_width_px = width;
   s.curve_halo_px = halo;
   s.curve_halo_gap = halo_gap;

@@ -72,6 +72,21 @@ flow::Direction parse_direction(const std::string& direction) {
   if (direction == "both") return flow::Direction::Both;
   throw std::invalid_argument("--direction: expected forward, backward or both, got '" + direction + "'");
 }
+// --random: a count, or -1 (unset) for the default.
+void check_random(int random) {
+  if (random != -1) check_count("--random", random, 0, 10'000'000, "seeds", "", ", or -1 for the default");
+}
+
+// --streaklines: releases per seed, or 0 for none.
+void check_streaklines(int streaklines) {
+  if (streaklines != 0) check_count("--streaklines", streaklines, 2, 1'000'000, "releases a seed", "", ", or 0 for none");
+}
+
+void check_steps(const FlowRequest& f) {
+  check_number("--step", f.step, at_least(0, "time units"), "", " (0: the default)");
+  check_number("--max-length", f.max_length, at_least(0, "world units"), "", " (0: the default)");
+}
+
 }  // namespace
 
 std::shared_ptr<const flow::VectorField> FlowRequest::field(const std::string& name, Reporter& reporter,
@@ -93,14 +108,15 @@ std::shared_ptr<const flow::VectorField> FlowRequest::field(const std::string& n
   const Reader reader = pattern ? Reader::Grid : field_reader(name);
   if (reader == Reader::Unstructured) return unstructured(name, *this, reporter);
   if (!resample.empty()) throw std::invalid_argument("--resample is for unstructured grids (.vtu), not " + name);
+  if (pattern) check_number("--time-step", time_step, above(0, "time units"), "", " (between step numbers)");
   return io::read_vector_field(name, {time_step}, policy);
 }
 
 std::vector<flow::Vec3> FlowRequest::seeds(const flow::VectorField& field) const {
   std::vector<flow::Vec3> out = given_seeds();
   // No seeds given: random ones in the domain, for a picture of any field without options.
+  check_random(random);
   const int n = random >= 0 ? random : (out.empty() ? 100 : 0);
-  if (n > 10'000'000) throw std::invalid_argument("--random: at most 10^7 seeds");
   const auto r = flow::random_in_box(field.domain(), n, static_cast<std::uint64_t>(seed));
   out.insert(out.end(), r.begin(), r.end());
   if (out.empty()) throw std::invalid_argument("no seeds (--seeds, --rake, --plane or --random)");
@@ -123,7 +139,7 @@ std::vector<flow::Vec3> FlowRequest::given_seeds() const {
     } catch (const std::exception&) {
       throw std::invalid_argument("--rake: the seed count after the last ':' is not a number");
     }
-    if (n < 1 || n > 10'000'000) throw std::invalid_argument("--rake: between 1 and 10^7 seeds");
+    check_count("--rake", n, 1, 10'000'000, "", "the seed count after the last ':'");
     const auto r = flow::rake(from, to, n);
     out.insert(out.end(), r.begin(), r.end());
   }
@@ -147,6 +163,11 @@ flow::IntegrationOptions FlowRequest::integration(const flow::VectorField& field
   else if (integrator == "rk45") i.integrator = flow::Integrator::Rk45;
   else throw std::invalid_argument("--integrator: expected rk4 or rk45, got '" + integrator + "'");
   i.direction = parse_direction(direction);
+  check_steps(*this);
+  check_number("--tolerance", tolerance, at_least(0, "world units"), "", " (0: the default)");
+  check_count("--max-steps", max_steps, 1, 100'000'000, "", "max steps");
+  if (!std::isnan(t0)) check_number("--t0", t0, any_finite("time units"));  // NaN: the default
+  if (!std::isnan(t1)) check_number("--t1", t1, any_finite("time units"));
   i.step = step;
   i.tolerance = tolerance;
   i.max_length = max_length;
@@ -169,8 +190,8 @@ flow::IntegrationOptions FlowRequest::integration(const flow::VectorField& field
 flow::EvenSpacing FlowRequest::even_spacing(double diagonal, const char* of) const {
   if (!seed_points.empty() || !seeds_file.empty() || !rake.empty() || !plane.empty() || random >= 0)
     throw std::invalid_argument("--even seeds the lines itself: not with --seeds, --rake, --plane or --random");
-  if (!(even > diagonal * 1e-4 && even < diagonal))
-    throw std::invalid_argument(std::string("--even: between 1e-4 of the ") + of + "'s diagonal and the diagonal");
+  check_number("--even", even, exclusive(diagonal * 1e-4, diagonal, "world units"), "",
+               std::string(" (1e-4 of the ") + of + "'s diagonal and the diagonal), or 0 for none");
   flow::EvenSpacing e;
   e.separation = even;
   e.seed = static_cast<std::uint64_t>(seed);
@@ -178,6 +199,7 @@ flow::EvenSpacing FlowRequest::even_spacing(double diagonal, const char* of) con
 }
 
 std::vector<flow::FieldLine> FlowRequest::trace(const flow::VectorField& field, Reporter& reporter) const {
+  check_streaklines(streaklines);
   if (even != 0) {
     if (streaklines > 0 || pathlines) throw std::invalid_argument("--even draws streamlines: not with --streaklines or --pathlines");
     return flow::evenly_spaced_lines(field, integration(field, reporter), even_spacing(2 * field.domain().radius(), "domain"));
@@ -185,7 +207,6 @@ std::vector<flow::FieldLine> FlowRequest::trace(const flow::VectorField& field, 
   const std::vector<flow::Vec3> s = seeds(field);
   if (streaklines > 0) {
     if (pathlines) throw std::invalid_argument("--streaklines and --pathlines exclude each other");
-    if (streaklines < 2 || streaklines > 1'000'000) throw std::invalid_argument("--streaklines: 2 to 10^6 releases");
     FlowRequest p = *this;
     p.pathlines = true;  // validated as pathlines: an end time after the start
     flow::IntegrationOptions i = p.integration(field, reporter);
@@ -216,14 +237,15 @@ std::vector<flow::FieldLine> FlowRequest::trace_on_surface(const flow::VectorFie
 
 std::vector<flow::FieldLine> FlowRequest::trace_on(const flow::SurfaceField& surface, const std::string& name,
                                                    Reporter& reporter) const {
+  check_streaklines(streaklines);
   if (pathlines || streaklines > 0) throw std::invalid_argument("lines on a surface are streamlines: not with --pathlines or --streaklines");
   if (integrator != "rk45") throw std::invalid_argument("lines on a surface take fixed steps (--step): --integrator does not apply");
   flow::SurfaceTraceOptions o;
   o.step = step;
   o.max_length = max_length;
   o.max_steps = max_steps;
-  if (!(step >= 0) || !(max_length >= 0) || max_steps < 1)
-    throw std::invalid_argument("--step and --max-length must be 0 (default) or positive, --max-steps at least 1");
+  check_steps(*this);
+  check_number("--max-steps", max_steps, at_least(1), "max steps");
   o.direction = parse_direction(direction);
   std::vector<flow::FieldLine> lines;
   if (even != 0) {
@@ -233,8 +255,8 @@ std::vector<flow::FieldLine> FlowRequest::trace_on(const flow::SurfaceField& sur
                        name + ": no line could start: the field is zero on the surface wherever seeds were tried");
   } else {
     std::vector<flow::Vec3> s = given_seeds();  // put onto the surface by the tracer
+    check_random(random);
     const int n = random >= 0 ? random : (s.empty() ? 200 : 0);
-    if (n > 10'000'000) throw std::invalid_argument("--random: at most 10^7 seeds");
     const auto r = flow::random_on_surface(surface.mesh(), n, static_cast<std::uint64_t>(seed));
     s.insert(s.end(), r.begin(), r.end());
     o.progress = tracing_progress(reporter, s.size());

@@ -84,7 +84,7 @@ core::Vec3 default_up(const SceneRequest& o, Reader reader) {
 // A model file (a mesh, a CAD part, a VTK surface), with --up as its up axis, else default_up.
 geom::Scene model_scene(const SceneRequest& o, Reader reader, Reporter& reporter) {
   if (!o.scene.empty()) throw std::invalid_argument("give either MODEL or --scene, not both");
-  if (!(o.crease >= 0 && o.crease <= 180)) throw std::invalid_argument("--crease: must be between 0 and 180 degrees");
+  check_number("--crease", o.crease, inclusive(0, 180, "degrees"));
   if (o.edges != "none" && o.edges != "continuity")
     throw std::invalid_argument("--edges: expected none or continuity, got '" + o.edges + "'");
   if (o.edge_labels && o.edges != "continuity") throw std::invalid_argument("--edge-labels: goes with --edges continuity");
@@ -189,8 +189,8 @@ geom::Scene builtin(const SceneRequest& o) {
   if (o.study_type == "line") type = geom::Imperfection::Line;
   else if (o.study_type == "triangle") type = geom::Imperfection::Triangle;
   else throw std::invalid_argument("--study-type: expected line or triangle, got '" + o.study_type + "'");
-  if (!(o.study_tilt > 0 && o.study_tilt < 90))
-    throw std::invalid_argument("--study-tilt: must be between 0 and 90 degrees");
+  check_number("--study-tilt", o.study_tilt, exclusive(0, 90, "degrees"));
+  if (o.study_orient) check_number("--study-orient", *o.study_orient, any_finite("degrees"));
   if (o.seed >= 0) {
     so.study = geom::random_study_patch(type, core::radians(o.study_tilt), static_cast<std::uint64_t>(o.seed));
   } else {
@@ -203,6 +203,7 @@ geom::Scene builtin(const SceneRequest& o) {
     so.study.longitude = core::radians(lon);
   }
   if (o.study_orient) so.study.orientation = core::radians(*o.study_orient);
+  if (o.volume.iso) check_number("--iso", *o.volume.iso, any_finite());
   so.iso = o.volume.iso;
   VolumeRequest::check_samples(o.volume.samples);
   so.volume_samples = o.volume.samples;
@@ -273,6 +274,7 @@ render::RenderSettings render_settings(const SceneRequest& o, const geom::Scene&
     throw std::invalid_argument("--quality: expected draft or final, got '" + o.quality + "'");
   // A final picture: enough samples that silhouettes, lines and fine stripes are smooth
   // (render_settings' users need not know --spp).
+  check_count("--spp", o.spp, 1, render::kMaxSpp, "", "samples per pixel");
   s.spp = o.quality == "final" ? std::max(o.spp, 16) : o.spp;
   s.camera = scene.camera;
   if (!o.view.empty()) {
@@ -292,16 +294,18 @@ render::RenderSettings render_settings(const SceneRequest& o, const geom::Scene&
   // With --view, --up was the axis the view was taken about (above).
   if (!o.up.empty() && o.view.empty()) s.camera.up = parse_vec3("--up", o.up);
   if (o.fov && o.ortho) throw std::invalid_argument("--fov and --ortho exclude each other");
-  if (o.fov) s.camera.fov_y = core::radians(*o.fov);
+  if (o.fov) {
+    check_number("--fov", *o.fov, exclusive(0.1, 179, "degrees"), "field of view");
+    s.camera.fov_y = core::radians(*o.fov);
+  }
   if (o.ortho) {
+    check_number("--ortho", *o.ortho, above(0, "world units"), "orthographic view height");
     s.camera.projection = geom::Projection::Orthographic;
     s.camera.view_height = *o.ortho;
   }
   if (fits_first_view(o, scene)) s.camera = geom::fitted_camera(s.camera, scene, static_cast<double>(s.width) / s.height);
   if (o.zoom) {
-    if (!(std::isfinite(*o.zoom) && *o.zoom >= 1e-3 && *o.zoom <= 1e3))
-      throw std::invalid_argument("--zoom: must be between 0.001 and 1000 (2: the model twice as large), got " +
-                                  format_number(*o.zoom));
+    check_number("--zoom", *o.zoom, inclusive(1e-3, 1e3), "", " (a factor: 2 shows the model twice as large)");
     s.camera.eye = s.camera.target + (s.camera.eye - s.camera.target) / *o.zoom;
     s.camera.view_height /= *o.zoom;
   }
@@ -327,6 +331,7 @@ render::RenderSettings render_settings(const SceneRequest& o, const geom::Scene&
     throw std::invalid_argument("--exact-normals: only CAD parts (STEP, IGES, BREP) have exact normals");
   if (o.aa != "on" && o.aa != "off") throw std::invalid_argument("--aa: expected on or off, got '" + o.aa + "'");
   s.aa = o.aa == "on";
+  check_number("--aa-spacing", o.aa_spacing, inclusive(1, 1000, "pixels"), "anti-aliasing spacing");
   s.aa_min_spacing_px = o.aa_spacing;
   if (o.eval == "direct") s.eval = core::Eval::Direct;
   else if (o.eval == "lut") s.eval = core::Eval::Lut;

@@ -29,9 +29,18 @@ core::ProfileKind profile_kind(const std::string& option, const std::string& v) 
   throw std::invalid_argument(option + ": unknown profile '" + v + "' (gauss, hat, box, ramp)");
 }
 
-void set_angle(double& target, const std::optional<double>& degrees) {
-  // Out-of-range values are kept so that core::validate names them.
-  if (degrees) target = core::radians(*degrees);
+// An angle option, in degrees as given: named and checked here (core::validate checks the
+// preset's own, in radians, with the same bounds).
+void set_angle(double& target, const std::optional<double>& degrees, const char* option, const char* what) {
+  if (!degrees) return;
+  check_number(option, *degrees, inclusive(0.01, 180, "degrees"), what);
+  target = core::radians(*degrees);
+}
+
+void set_weight(double& target, const std::optional<double>& weight, const char* option, const char* what) {
+  if (!weight) return;
+  check_number(option, *weight, inclusive(0, 10), what);
+  target = *weight;
 }
 
 }  // namespace
@@ -73,12 +82,12 @@ core::ShadingParams ShadingRequest::applied_to(core::ShadingParams p) const {
     if (!c) throw std::invalid_argument("--combine: expected modulate or add, got '" + combine + "'");
     p.hatch.combine = *c;
   }
-  set_angle(p.cycle.g.spacing, spacing);
-  set_angle(p.cycle.g.profile.width, width);
-  set_angle(p.hatch.g.spacing, hspacing);
-  set_angle(p.hatch.g.profile.width, hwidth);
-  if (strength) p.cycle.strength = *strength;
-  if (hstrength) p.hatch.strength = *hstrength;
+  set_angle(p.cycle.g.spacing, spacing, "--spacing", "cycle spacing");
+  set_angle(p.cycle.g.profile.width, width, "--width", "cycle width");
+  set_angle(p.hatch.g.spacing, hspacing, "--hspacing", "hatch spacing");
+  set_angle(p.hatch.g.profile.width, hwidth, "--hwidth", "hatch width");
+  set_weight(p.cycle.strength, strength, "--strength", "cycle strength");
+  set_weight(p.hatch.strength, hstrength, "--hstrength", "hatch strength");
   if (silhouettes) p.silhouette.enabled = true;
   if (auto e = core::validate(p); !e.empty()) throw std::invalid_argument(e);
   return p;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace cs::scene {
@@ -47,7 +48,7 @@ std::pair<int, int> parse_size(const std::string& option, const std::string& tex
   const auto v = numbers(option, text, 'x', 2, "WIDTHxHEIGHT such as 800x600");
   for (double d : v)
     if (d != std::floor(d) || d < 1 || d > kMaxSide)
-      throw std::invalid_argument(option + ": width and height must be whole numbers from 1 to " +
+      throw std::invalid_argument(option + ": width and height must be whole numbers of pixels from 1 to " +
                                   std::to_string(kMaxSide) + ", got '" + text + "'");
   return {static_cast<int>(v[0]), static_cast<int>(v[1])};
 }
@@ -80,5 +81,52 @@ std::string exact_number(double x) {
   char b[32];
   const auto [end, ec] = std::to_chars(b, b + sizeof b, x);  // the shortest that reads back exactly
   return ec == std::errc() ? std::string(b, end) : format_number(x);
+}
+
+bool Range::contains(double v) const {
+  return std::isfinite(v) && (lo_in ? lo <= v : lo < v) && (hi_in ? v <= hi : v < hi);
+}
+
+std::string Range::text() const {
+  const std::string u = unit.empty() ? "" : " " + unit;
+  const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
+  if (has_lo && has_hi) {
+    if (lo_in == hi_in)
+      return "between " + exact_number(lo) + " and " + exact_number(hi) + u + (lo_in ? ", inclusive" : ", exclusive");
+    return (lo_in ? "at least " : "above ") + exact_number(lo) + (hi_in ? " and at most " : " and below ") +
+           exact_number(hi) + u;
+  }
+  if (has_lo) return (lo_in ? "at least " : "above ") + exact_number(lo) + u;
+  if (has_hi) return (hi_in ? "at most " : "below ") + exact_number(hi) + u;
+  return "a finite number" + (unit.empty() ? "" : " of" + u);
+}
+
+Range inclusive(double lo, double hi, std::string unit) { return {lo, hi, true, true, std::move(unit)}; }
+Range exclusive(double lo, double hi, std::string unit) { return {lo, hi, false, false, std::move(unit)}; }
+Range above_at_most(double lo, double hi, std::string unit) { return {lo, hi, false, true, std::move(unit)}; }
+Range at_least(double lo, std::string unit) {
+  return {lo, std::numeric_limits<double>::infinity(), true, false, std::move(unit)};
+}
+Range above(double lo, std::string unit) {
+  return {lo, std::numeric_limits<double>::infinity(), false, false, std::move(unit)};
+}
+Range any_finite(std::string unit) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  return {-kInf, kInf, false, false, std::move(unit)};
+}
+
+void check_number(const std::string& option, double v, const Range& range, const std::string& what,
+                  const std::string& note) {
+  if (range.contains(v)) return;
+  throw std::invalid_argument(option + ": " + (what.empty() ? "" : what + " ") + "must be " + range.text() + note +
+                              ", got " + exact_number(v));
+}
+
+void check_count(const std::string& option, long long v, long long lo, long long hi, const std::string& unit,
+                 const std::string& what, const std::string& note) {
+  if (lo <= v && v <= hi) return;
+  throw std::invalid_argument(option + ": " + (what.empty() ? "" : what + " ") + "must be from " + std::to_string(lo) +
+                              " to " + std::to_string(hi) + (unit.empty() ? "" : " " + unit) + note + ", got " +
+                              std::to_string(v));
 }
 }  // namespace cs::scene

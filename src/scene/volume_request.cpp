@@ -12,7 +12,9 @@
 namespace cs::scene {
 
 void VolumeRequest::check_samples(int samples) {
-  if (samples < 2 || samples > 1024) throw std::invalid_argument("--volume-samples: 2 to 1024");
+  // "2 to 1024" as before (scripts match it), both accepted.
+  if (samples < 2 || samples > 1024)
+    throw std::invalid_argument("--volume-samples: 2 to 1024 samples an axis, got " + std::to_string(samples));
 }
 
 geom::GradientFilter VolumeRequest::gradient_filter() const {
@@ -32,7 +34,7 @@ std::shared_ptr<geom::ScalarVolume> VolumeRequest::load(const std::string& file,
   l.dims = {d[0], d[1], d[2]};
   l.type = raw_type;
   if (!raw_spacing.empty()) l.spacing = parse_vec3("--raw-spacing", raw_spacing);
-  if (!(l.spacing.x > 0 && l.spacing.y > 0 && l.spacing.z > 0)) throw std::invalid_argument("--raw-spacing: must be positive");
+  if (!(l.spacing.x > 0 && l.spacing.y > 0 && l.spacing.z > 0)) throw std::invalid_argument("--raw-spacing: each of x,y,z must be above 0 (model units), got '" + raw_spacing + "'");
   if (!raw_origin.empty()) l.origin = parse_vec3("--raw-origin", raw_origin);
   if (raw_endian != "little" && raw_endian != "big")
     throw std::invalid_argument("--raw-endian: expected little or big, got '" + raw_endian + "'");
@@ -53,9 +55,11 @@ void VolumeRequest::add_to_scene(geom::Scene& scene, std::shared_ptr<geom::Scala
     double value = 0.5 * (lo + hi);
     if (iso) {
       value = *iso;
-      if (!(value > lo && value < hi))
-        throw std::invalid_argument("--iso " + format_number(value) + ": outside the volume's range " + format_number(lo) +
-                                    " to " + format_number(hi) + ", so there is no surface");
+      // The value first, as before (scripts match "--iso 5: outside the volume's range").
+      if (!exclusive(lo, hi).contains(value))
+        throw std::invalid_argument("--iso " + exact_number(value) + ": outside the volume's range " + format_number(lo) +
+                                    " to " + format_number(hi) + ", so there is no surface: it must be " +
+                                    exclusive(lo, hi).text());
     } else {
       reporter.message(Level::Note, name + ": isosurface at " + format_number(value) + ", the middle of its range " +
                                         format_number(lo) + " to " + format_number(hi) + " (--iso)");
@@ -72,7 +76,7 @@ void VolumeRequest::add_to_scene(geom::Scene& scene, std::shared_ptr<geom::Scala
   if (!transfer)
     throw std::invalid_argument("--tf: expected " + join(geom::TransferFunction::preset_names()) + " or a .json file, got '" +
                                 tf + "'");
-  if (!(step >= 0.05 && step <= 4)) throw std::invalid_argument("--volume-step: 0.05 to 4 voxels");
+  check_number("--volume-step", step, inclusive(0.05, 4, "voxels"));
   geom::VolumeObject v;
   v.volume = std::move(volume);
   v.mode = mode == "mip" ? geom::VolumeMode::Mip : geom::VolumeMode::Dvr;

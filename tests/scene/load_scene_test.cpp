@@ -14,6 +14,7 @@
 #include <cs/flow/integrate.h>
 #include <cs/io/io_error.h>
 #include <cs/scene/scene_request.h>
+#include <cs/scene/values.h>
 
 #include "support/temp_dir.h"
 
@@ -278,8 +279,9 @@ TEST(RenderSettings, ViewAndZoomSayWhatIsAccepted) {
   r.eye.clear();
   for (double z : {0.0, -2.0, 1e4, std::nan("")}) {
     r.zoom = z;
-    EXPECT_EQ(error(r).rfind("--zoom: must be between 0.001 and 1000 (2: the model twice as large), got ", 0), 0u)
-        << z << ": " << error(r);
+    EXPECT_EQ(error(r), "--zoom: must be between 0.001 and 1000, inclusive (a factor: 2 shows the model twice as large), "
+                        "got " + exact_number(z))
+        << z;
   }
 }
 

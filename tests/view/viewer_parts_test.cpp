@@ -101,7 +101,7 @@ TEST(SceneLoader, ReportsAMeshFilesProgressAndErrorsNamingTheFile) {
   o.shading.spacing = -3;  // an option's error stays the option's, without a file in front
   ASSERT_TRUE(loader.start(o));
   r = wait(loader);
-  EXPECT_EQ(r.error.find("cycle spacing"), 0u) << r.error;
+  EXPECT_EQ(r.error, "--spacing: cycle spacing must be between 0.01 and 180 degrees, inclusive, got -3");
 }
 
 TEST(SceneLoader, ALoaderDestroyedMidLoadCancelsIt) {
