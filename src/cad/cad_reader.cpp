@@ -34,6 +34,7 @@
 #include <cs/io/file_extension.h>
 #include <cs/io/io_error.h>
 #include <cs/io/isolated_read.h>
+#include <cs/io/text_file.h>
 
 #include "cad_impl.h"
 
@@ -176,16 +177,7 @@ XdeResult read_step_unguarded(const fs::path& file) {
 // An IGES file ends with its Terminate record ('T' in column 73); the reader accepts a
 // file cut short and returns what it got, which would show a part with pieces missing.
 void check_iges_complete(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  in.seekg(std::max<std::streamoff>(0, size - 400));
-  std::string tail(400, '\0');
-  in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
-  tail.resize(static_cast<std::size_t>(in.gcount()));
-  while (!tail.empty() && (tail.back() == '\n' || tail.back() == '\r' || tail.back() == ' ')) tail.pop_back();
-  const std::size_t line_start = tail.find_last_of('\n') + 1;  // npos + 1 == 0
-  const std::string last = tail.substr(line_start);
+  const std::string last = io::last_line(file, 400);
   if (last.size() < 73 || last[72] != 'T')
     throw io::IoError(file, "truncated or not an IGES file (it does not end with a Terminate record)");
 }

@@ -12,6 +12,7 @@
 
 #include "cs/io/file_extension.h"
 #include "cs/io/io_error.h"
+#include "cs/io/text_file.h"
 
 namespace cs::io {
 namespace fs = std::filesystem;
@@ -127,17 +128,8 @@ void check_glb(const fs::path& file) {
 
 // An ASCII STL (not binary: that has its own reader) ends with "endsolid".
 void check_ascii_stl(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  in.seekg(std::max<std::streamoff>(0, size - 512));
-  std::string tail(512, '\0');
-  in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
-  tail.resize(static_cast<std::size_t>(in.gcount()));
-  for (char& ch : tail) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  while (!tail.empty() && std::isspace(static_cast<unsigned char>(tail.back()))) tail.pop_back();
-  const std::size_t line_start = tail.find_last_of('\n') + 1;  // npos + 1 == 0
-  const std::string last = tail.substr(line_start);
+  std::string last = last_line(file);
+  for (char& ch : last) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   if (last.find("endsolid") == std::string::npos)
     throw IoError(file, "truncated ASCII STL (it does not end with 'endsolid')");
 }
