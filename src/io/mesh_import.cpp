@@ -355,6 +355,11 @@ std::vector<geom::TriangleMesh> import_meshes(const std::filesystem::path& file,
     if (options.progress) options.progress(0.9 + 0.1 * static_cast<double>(i) / static_cast<double>(meshes.size()));
     if (ext == ".stl") m.normals.clear();
     if (!usable_normals(m)) m.normals.clear();
+    // assimp keeps faces whose corners lie past a mesh's vertices: named before anything reads them.
+    for (std::size_t k = 0; k < m.indices.size(); ++k)
+      if (m.indices[k] >= m.positions.size())
+        throw IoError(file, "face " + std::to_string(k / 3) + " names vertex " + std::to_string(m.indices[k]) +
+                                ", the mesh has " + std::to_string(m.positions.size()));
     geom::weld_vertices(m);
     finish_mesh(file, m, options.crease);
   }

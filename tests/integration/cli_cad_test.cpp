@@ -83,7 +83,7 @@ TEST(CliCad, BadInputCorpusFailsInOneLineOrWarns) {
     ++cases;
   }
   // tests/data/make-bad-inputs writes 142 cases, and 5 more from occt-misc's parts.
-  EXPECT_EQ(cases, fs::is_directory(kOcctData) ? 147 : 142);
+  EXPECT_EQ(cases, (fs::is_directory(kOcctData) ? 147 : 142) - test::kCasesLeftOut);
   if (!fs::is_directory(kOcctData)) CS_SKIP_OR_FAIL_IN_CI(kOcctData << " missing: 5 cases left out");
 }
 

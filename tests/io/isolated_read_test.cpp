@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -56,11 +57,10 @@ TEST(IsolatedRead, TheChildsExceptionIsOneLineNamingTheFileOnce) {
 }
 
 TEST(IsolatedRead, ACrashIsReportedAndThisProcessLivesOn) {
-  const std::string e = error_of([](ChildReport&) -> std::string {
-    std::raise(SIGSEGV);
-    return "";
-  });
-  EXPECT_EQ(e, "model.ply: corrupt file: the test reader crashed on it (a segmentation fault)");
+  // An abort: what a reader's failed assertion does, and what a segmentation fault becomes
+  // under AddressSanitizer (which catches it and aborts), so both builds see the same.
+  const std::string e = error_of([](ChildReport&) -> std::string { std::abort(); });
+  EXPECT_EQ(e, "model.ply: corrupt file: the test reader crashed on it (an abort)");
 }
 
 TEST(IsolatedRead, AHangIsStoppedAtTheTimeLimit) {

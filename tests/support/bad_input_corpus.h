@@ -21,8 +21,23 @@ struct BadInput {
   bool field = false;          // given as a field (render --field, streamlines), not a model
 };
 
+#if defined(__SANITIZE_ADDRESS__)
+// Under AddressSanitizer the readers' child process has no address-space limit (the
+// sanitizer's shadow memory needs terabytes of it), so the files that only that limit stops
+// (a 3MF entry that claims 4 GiB, a zip bomb) are read there, or abort in the sanitizer's
+// allocator. They are left to the regular build, whose tests CI runs first.
+constexpr bool kReadersHaveMemoryLimit = false;
+#else
+constexpr bool kReadersHaveMemoryLimit = true;
+#endif
+// The cases only the readers' memory limit stops: their message says the limit.
+inline bool needs_memory_limit(const std::string& text) { return text.find("can need") != std::string::npos; }
+// How many cases of the manifest make_bad_inputs leaves out in this build.
+constexpr int kCasesLeftOut = kReadersHaveMemoryLimit ? 0 : 2;
+
 // Writes the corpus into `dir` and returns its cases, in the manifest's order (a gtest
-// failure, and no cases, where the script fails).
+// failure, and no cases, where the script fails), less those this build cannot check
+// (kCasesLeftOut).
 inline std::vector<BadInput> make_bad_inputs(const std::filesystem::path& dir) {
   const std::string command = "bash " CS_SOURCE_DIR "/tests/data/make-bad-inputs '" + dir.string() + "'";
   if (std::system(command.c_str()) != 0) {
@@ -40,6 +55,7 @@ inline std::vector<BadInput> make_bad_inputs(const std::filesystem::path& dir) {
     std::getline(fields, form, '\t');
     EXPECT_TRUE(form.empty() || form == "model" || form == "field") << line;
     const std::filesystem::path path(file);
+    if (!kReadersHaveMemoryLimit && needs_memory_limit(text)) continue;
     cases.push_back({path.is_absolute() ? path : dir / path, kind, text, form == "field"});
   }
   return cases;
