@@ -39,7 +39,8 @@ struct ReportCallbacks {
 };
 
 // Runs `read` in a forked child under `limits` and returns what it returned. The child's
-// stdout and stderr go nowhere (readers print), it may not write files, and it is killed
+// stdout and stderr go nowhere (readers print), it can write no data to a file (RLIMIT_FSIZE 0;
+// it could still create, truncate or remove one), and it is killed
 // past the time limit. An exception in the child comes back as an IoError with its message
 // (the file's name is not repeated); a crash, a timeout, running out of the budget or an
 // output over the limit are IoErrors naming `reader` ("assimp") and the limit. A callback
