@@ -14,6 +14,10 @@ endif()
 option(CS_BUILD_TESTS "Build the test suite" ON)
 option(CS_WERROR "Treat warnings as errors (CI turns this on)" OFF)
 option(CS_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+# With CS_SANITIZE under clang (the sanitizer build in CI): everything is instrumented for
+# coverage, and the fuzz targets are also libFuzzer programs, which CTest runs for a bounded
+# time (fuzz/CMakeLists.txt) and scripts/fuzz for long campaigns.
+option(CS_LIBFUZZER "Build libFuzzer programs (clang, with CS_SANITIZE)" OFF)
 option(CS_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
 # CI turns this on (scripts/build): a dependency that scripts/install-deps installs but
 # CMake does not find fails the configure, instead of leaving out the code and its tests.

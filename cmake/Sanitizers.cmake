@@ -9,6 +9,14 @@ if(CS_SANITIZE)
     add_compile_options(-Wno-maybe-uninitialized)
   endif()
 endif()
+if(CS_LIBFUZZER)
+  if(NOT CS_SANITIZE OR NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CS_LIBFUZZER needs clang and CS_SANITIZE=ON (CC=clang CXX=clang++)")
+  endif()
+  # Coverage feedback for libFuzzer from every library a target reaches; the programs that
+  # are not fuzz targets link the sanitizer runtime's empty callbacks.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # cs_light_optimisation(target OPT): compiles a target whose own code does little work (the
 # programs' option parsing, the tests' checks) at OPT under the sanitizers, where -O2

@@ -96,6 +96,7 @@ cs_test(io_test unit
   io/transfer_function_file_test.cpp
   io/ply_check_test.cpp
   io/isolated_read_test.cpp
+  io/read_policy_test.cpp
   LIBS cs::io assimp::assimp ZLIB::ZLIB nifti::nifti)
 
 cs_test(study_test unit
@@ -175,7 +176,8 @@ add_dependencies(cli_test cycleshade)
 # The hostile corpus (tests/data/make-bad-inputs) through render, continuity and streamlines:
 # each case a second or less (the zip bomb five), about a minute a test on 2 cores; the
 # timeout catches a reader that hangs.
-cs_test(hostile_corpus_test integration integration/hostile_corpus_test.cpp integration/cli_run.cpp TIMEOUT 600)
+cs_test(hostile_corpus_test integration integration/hostile_corpus_test.cpp integration/cli_run.cpp TIMEOUT 600
+  LIBS cs::core)
 add_dependencies(hostile_corpus_test cycleshade)
 
 if(TARGET cs::ugrid)

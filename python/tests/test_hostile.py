@@ -74,5 +74,15 @@ def test_error_case_raises_one_line_naming_the_file(path, text, field):
 
 
 def test_the_corpus_has_every_error_case():
-    # make-bad-inputs writes 138 error cases, and 4 more from occt-misc's parts.
+    # make-bad-inputs writes 143 error cases, and 4 more from occt-misc's parts.
     assert len(CASES) >= 138
+
+
+def test_messages_name_the_keywords_that_change_them():
+    """A reference out of the folder names the keyword that allows it, not the CLI flag."""
+    path = next(p for p, _, _ in CASES if p.name == "buffer-up.gltf")
+    kind, message = outcome(cs.load, path)
+    assert kind.startswith("OSError"), message
+    assert "give allow_external_files=True to read it" in message, message
+    assert "--allow-external-files" not in message, message
+    cs.load(path, allow_external_files=True)  # and it does

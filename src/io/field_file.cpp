@@ -59,7 +59,8 @@ Step read_step(const fs::path& file, const ReadPolicy& policy) {
 // 'U_3.vti': no such file").
 class SeriesBudget {
  public:
-  SeriesBudget(const fs::path& series, const ReadPolicy& policy) : series_(series), left_(policy) {}
+  SeriesBudget(const fs::path& series, const ReadPolicy& policy)
+      : series_(series), left_(policy), budget_(policy.memory_budget) {}
   std::shared_ptr<const flow::VectorField> read(const fs::path& file) {
     Step s;
     try {
@@ -67,16 +68,25 @@ class SeriesBudget {
     } catch (const IoError& e) {
       std::string problem = e.what();
       if (const std::string prefix = file.string() + ": "; problem.rfind(prefix, 0) == 0) problem.erase(0, prefix.size());
+      // Over what the steps before it left: the budget the user gave is named, and what is left of it.
+      const std::string over = "over the memory budget of " + memory_size_text(left_.memory_budget);
+      if (const std::size_t at = problem.find(over); at != std::string::npos && steps_ > 0)
+        problem.replace(at, over.size(), "over the " + memory_size_text(left_.memory_budget) + " that the " +
+                                             std::to_string(steps_) + " step(s) before it left of the memory budget of " +
+                                             memory_size_text(budget_));
       const fs::path folder = series_.parent_path().empty() ? fs::path(".") : series_.parent_path();
       throw IoError(series_, "member '" + file.lexically_relative(folder).string() + "': " + problem);
     }
     left_.memory_budget -= std::min(left_.memory_budget, static_cast<std::size_t>(s.bytes));
+    ++steps_;
     return std::move(s.field);
   }
 
  private:
   fs::path series_;
   ReadPolicy left_;
+  std::size_t budget_;
+  int steps_ = 0;
 };
 
 std::shared_ptr<const flow::VectorField> series(std::vector<flow::TimeSeriesField::Step> steps, const fs::path& file) {

@@ -85,7 +85,9 @@ namespace {
 // (Our own VTI and legacy VTK readers are fuzzed and run here.)
 GridData read_nrrd_isolated(const std::filesystem::path& file, const ReadPolicy& policy) {
   check_readable_file(file);
-  const std::string sent = read_isolated(file, "teem (NRRD)", isolation_limits(file, policy), [&](ChildReport&) {
+  IsolationLimits limits = isolation_limits(file, policy);
+  limits.seconds = reading_seconds(nrrd_bytes_to_read(file, policy));  // a .nhdr's data is in other files
+  const std::string sent = read_isolated(file, "teem (NRRD)", limits, [&](ChildReport&) {
     const GridData g = read_nrrd(file, policy);
     std::string out;
     bytes::put(out, g.dims);

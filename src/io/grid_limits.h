@@ -27,8 +27,10 @@ inline std::string dims_text(const std::vector<long long>& dims) {
   return s;
 }
 
-// The byte count the checks print: "1.2 MiB", exact below 1 KiB.
+// The byte count the checks print: "1.2 MiB", exact below 1 KiB (a NaN, from a NaN in the
+// file, as "a size that is not a number": casting it would be undefined).
 inline std::string bytes_text(double bytes) {
+  if (std::isnan(bytes)) return "a size that is not a number";
   return memory_size_text(static_cast<std::size_t>(std::min(std::max(bytes, 0.0), 1.8e19)));
 }
 

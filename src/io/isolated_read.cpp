@@ -15,19 +15,14 @@
 #include <exception>
 #include <fstream>
 #include <iostream>
+#include <mutex>
 #include <new>
 #include <stdexcept>
 
+#include <cs/core/sanitizers.h>
+
 #include "cs/io/io_error.h"
 #include "cs/io/read_policy.h"
-
-#if defined(__SANITIZE_ADDRESS__)
-#define CS_UNDER_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define CS_UNDER_ASAN 1
-#endif
-#endif
 
 namespace cs::io {
 namespace {
@@ -87,7 +82,13 @@ std::size_t inherited_address_space() {
   return pages * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
 }
 
+// Set in a reader's child: a read there (one reader calling another) runs in that process,
+// already limited, instead of forking again (and the fork mutex is held there by a thread
+// the child does not have).
+bool in_reader_child = false;
+
 [[noreturn]] void run_child(int fd, const IsolationLimits& limits, const std::function<std::string(ChildReport&)>& read) {
+  in_reader_child = true;
   // Readers print progress and complaints: to nowhere, not into our stdout.
   const int null = ::open("/dev/null", O_WRONLY);
   if (null >= 0) {
@@ -99,6 +100,10 @@ std::size_t inherited_address_space() {
   ::setrlimit(RLIMIT_CORE, &none);   // a crash leaves no core file
   ::setrlimit(RLIMIT_FSIZE, &none);  // a reader writes no files (the pipe is not one)
   ::signal(SIGXFSZ, SIG_IGN);
+  // A crash or the alarm ends the child by its signal, which the parent names: not through
+  // handlers the host installed (libFuzzer's would write a finding for a crash this read
+  // handles; an application's crash reporter might hang).
+  for (const int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGALRM}) ::signal(sig, SIG_DFL);
   if (isolation_limits_memory()) {
     const rlim_t as = inherited_address_space() + limits.memory_bytes;
     rlimit r{as, as};
@@ -133,6 +138,43 @@ std::string signal_name(int sig) {
   }
 }
 
+// A started reader: its end of the pipe and its process. Whatever leaves read_isolated (an
+// answer, an exception of ours or of a callback) closes the pipe and reaps the child,
+// killing it first unless it has ended.
+class ReaderProcess {
+ public:
+  ReaderProcess(pid_t pid, int fd) : pid_(pid), fd_(fd) {}
+  ReaderProcess(const ReaderProcess&) = delete;
+  ReaderProcess& operator=(const ReaderProcess&) = delete;
+  ~ReaderProcess() {
+    if (pid_ > 0) wait(true);
+  }
+  [[nodiscard]] int fd() const { return fd_; }
+  // Closes the pipe, kills the child where `kill`, and returns its wait status.
+  int wait(bool kill) {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+    if (kill) ::kill(pid_, SIGKILL);
+    int status = 0;
+    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+    }
+    pid_ = -1;
+    return status;
+  }
+
+ private:
+  pid_t pid_;
+  int fd_;
+};
+
+// Held from a pipe's creation until the parent has closed the pipe's writing end: a thread
+// that forks meanwhile would give its child a copy of that end (O_CLOEXEC acts on exec, not
+// on fork), and this read would not see its end of file until that other child ended.
+std::mutex& fork_mutex() {
+  static std::mutex m;
+  return m;
+}
+
 // The message of the child's exception without the file's name it starts with.
 std::string problem_of(const std::filesystem::path& file, std::string what) {
   const std::string prefix = file.string() + ": ";
@@ -146,7 +188,7 @@ IsolationLimits isolation_limits(const std::filesystem::path& file, const ReadPo
   IsolationLimits limits;
   std::error_code ec;
   const double size = static_cast<double>(std::filesystem::file_size(file, ec));
-  limits.seconds = std::min(3600.0, 30 + (ec ? 0 : size / (1 << 20)));
+  limits.seconds = reading_seconds(ec ? 0 : size);
   double data = static_cast<double>(policy.memory_budget);
   if (per_file_byte > 0 && !ec) {
     const double cap = std::max(static_cast<double>(std::size_t{512} << 20), per_file_byte * size);
@@ -156,7 +198,12 @@ IsolationLimits isolation_limits(const std::filesystem::path& file, const ReadPo
                                  memory_size_text(static_cast<std::size_t>(size)) + " can need";
     }
   }
-  limits.memory_bytes = static_cast<std::size_t>(2 * data) + (std::size_t{256} << 20);
+  // Twice the data: a reader holds its own structures beside the arrays it sends back. But
+  // not past three quarters of the machine (twice the default budget is all of it), unless
+  // the budget the user gave needs more.
+  const double slack = static_cast<double>(std::size_t{256} << 20);
+  const double machine = 0.75 * static_cast<double>(physical_memory());
+  limits.memory_bytes = static_cast<std::size_t>(std::min(2 * data + slack, std::max(data + slack, machine)));
   if (limits.memory_limit_text.empty())
     limits.memory_limit_text = "the memory budget of " + memory_size_text(policy.memory_budget) + " (--memory-budget)";
   limits.output_bytes = policy.memory_budget;
@@ -164,17 +211,13 @@ IsolationLimits isolation_limits(const std::filesystem::path& file, const ReadPo
   return limits;
 }
 
-bool isolation_limits_memory() {
-#ifdef CS_UNDER_ASAN
-  return false;
-#else
-  return true;
-#endif
-}
+double reading_seconds(double bytes) { return std::min(3600.0, 30 + bytes / (1 << 20)); }
+
+bool isolation_limits_memory() { return !kAddressSanitizer; }
 
 std::string read_isolated(const std::filesystem::path& file, const std::string& reader, const IsolationLimits& limits,
                           const std::function<std::string(ChildReport&)>& read, const ReportCallbacks& callbacks) {
-  if (limits.in_process) {
+  if (limits.in_process || in_reader_child) {
     struct Here : ChildReport {
       const ReportCallbacks* to = nullptr;
       void progress(double f) override {
@@ -187,6 +230,7 @@ std::string read_isolated(const std::filesystem::path& file, const std::string& 
     here.to = &callbacks;
     return read(here);
   }
+  std::unique_lock<std::mutex> forking(fork_mutex());
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0) throw IoError(file, std::string("cannot start the reader: ") + std::strerror(errno));
   std::cout.flush();
@@ -202,9 +246,11 @@ std::string read_isolated(const std::filesystem::path& file, const std::string& 
     run_child(fds[1], limits, read);
   }
   ::close(fds[1]);
-  const int fd = fds[0];
+  forking.unlock();
+  ReaderProcess child(pid, fds[0]);
+  const int fd = child.fd();
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(limits.seconds);
-  bool timed_out = false, over_output = false, out_of_memory = false, have_result = false;
+  bool timed_out = false, over_output = false, out_of_memory = false, have_result = false, too_big_here = false;
   std::exception_ptr cancelled;  // what a callback threw
   std::string error, result;
   // Reads exactly `size` bytes into `into`, waiting until the deadline; false at EOF or timeout.
@@ -236,7 +282,13 @@ std::string read_isolated(const std::filesystem::path& file, const std::string& 
       over_output = true;
       break;
     }
-    std::string payload(size, '\0');
+    std::string payload;
+    try {
+      payload.resize(size);
+    } catch (const std::bad_alloc&) {  // within the budget, but more than this process can have
+      too_big_here = true;
+      break;
+    }
     if (!read_exactly(payload.data(), payload.size())) break;
     switch (head[0]) {
       case kProgress: {
@@ -266,12 +318,10 @@ std::string read_isolated(const std::filesystem::path& file, const std::string& 
     }
     if (over_output || cancelled) break;
   }
-  ::close(fd);
-  if (timed_out || over_output || cancelled) ::kill(pid, SIGKILL);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
+  const int status = child.wait(timed_out || over_output || too_big_here || cancelled);
   if (cancelled) std::rethrow_exception(cancelled);
+  if (too_big_here)
+    throw IoError(file, "the " + reader + " reader's output is more than this process can hold in memory");
   if (timed_out)
     throw IoError(file, "the " + reader + " reader did not finish in " + std::to_string(static_cast<long>(limits.seconds)) +
                             " s (a corrupt file?); it was stopped");

@@ -29,7 +29,10 @@ class OffWalk {
     std::istringstream first(magic);
     std::string word;
     first >> word;
-    if (word.size() < 3 || word.substr(word.size() - 3) != "OFF") return;  // assimp names what it is
+    // assimp also reads an OFF without its keyword, the counts first: walked the same way.
+    const bool headerless = !word.empty() && (std::isdigit(static_cast<unsigned char>(word[0])) || word[0] == '-');
+    if (headerless) first = std::istringstream(magic);
+    else if (word.size() < 3 || word.substr(word.size() - 3) != "OFF") return;  // assimp names what it is
     long long counts[3] = {-1, -1, 0};
     int have = 0;
     for (long long v = 0; have < 3 && first >> v;) counts[have++] = v;  // the counts may follow on the same line
@@ -52,7 +55,10 @@ class OffWalk {
       for (int c = 0; c < 3; ++c) {
         std::string token;
         if (!(l >> token)) fail("OFF vertex " + std::to_string(v) + " has fewer than 3 coordinates");
-        const double x = std::strtod(token.c_str(), nullptr);
+        char* end = nullptr;
+        const double x = std::strtod(token.c_str(), &end);
+        if (end != token.c_str() + token.size())
+          fail("OFF vertex " + std::to_string(v) + ": '" + line.substr(0, 80) + "' is not three numbers");
         if (!std::isfinite(x)) fail("OFF vertex " + std::to_string(v) + " has a non-finite coordinate (" + token + ")");
       }
     }
@@ -79,15 +85,33 @@ class OffWalk {
  private:
   // The next line with something on it before any '#', or empty at the end of the file.
   std::string next_tokens_line() {
-    for (std::string line; std::getline(in_, line);) {
+    for (std::string line; read_line(line);) {
       if (const auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
       if (line.find_first_not_of(" \t\r") != std::string::npos) return line;
     }
     return "";
   }
+  // The next line, at most kMaxLine bytes: a file without line breaks must not be read
+  // into one string. False at the end of the file.
+  bool read_line(std::string& line) {
+    in_.getline(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
+    std::streamsize n = in_.gcount();
+    if (in_.fail()) {
+      if (!in_.eof()) fail("line " + std::to_string(lines_ + 1) + " is over " + std::to_string(kMaxLine / 1024) +
+                           " KiB long (not an OFF file?)");
+      if (n == 0) return false;
+    }
+    if (!in_.eof()) --n;  // the line break, counted but not stored
+    line.assign(buffer_.data(), static_cast<std::size_t>(n));
+    ++lines_;
+    return true;
+  }
   [[noreturn]] void fail(const std::string& problem) const { throw IoError(file_, problem); }
+  static constexpr std::size_t kMaxLine = 64 * 1024;
   const fs::path& file_;
   std::ifstream in_;
+  std::string buffer_ = std::string(kMaxLine, '\0');
+  long long lines_ = 0;
 };
 
 std::uint32_t le32(const unsigned char* p) {

@@ -73,19 +73,24 @@ class FolderIoSystem : public Assimp::DefaultIOSystem {
 
  private:
   // assimp names a reference as the model's folder joined with the file's text ("dir/" +
-  // "/etc/passwd" for an absolute one): the text is taken back out, so that an absolute path
-  // is seen as one and the message quotes what the file says.
+  // "/etc/passwd" for an absolute one), or as the text alone: the text is taken back out, so
+  // that an absolute path is seen as one and the message quotes what the file says. Both
+  // what the text means (from the model's folder) and what would be opened (the name as
+  // given, from the working directory) must lie inside the folder.
   bool allowed(const char* file) const {
     if (allow_external_ || std::filesystem::path(file) == model_) return true;
     std::string reference = file;
     const std::string prefix = model_.parent_path().empty() ? "" : model_.parent_path().string() + "/";
     if (!prefix.empty() && reference.rfind(prefix, 0) == 0) reference.erase(0, prefix.size());
-    const std::filesystem::path target =
+    const std::filesystem::path meant =
         std::filesystem::path(reference).is_absolute() ? std::filesystem::path(reference) : folder_ / reference;
-    if (inside_folder(folder_, target)) return true;
+    std::error_code ec;
+    const std::filesystem::path opened = std::filesystem::absolute(file, ec);
+    const bool meant_inside = inside_folder(folder_, meant);
+    if (meant_inside && !ec && inside_folder(folder_, opened)) return true;
     if (refused_.empty()) {
       refused_ = reference;
-      refused_path_ = target;
+      refused_path_ = meant_inside ? opened : meant;
     }
     return false;
   }
@@ -302,17 +307,6 @@ AssimpMeshes read_with_assimp(const std::filesystem::path& file, const ReadPolic
   return out;
 }
 
-// assimp's first use in a process sets up its logger and its readers' tables (about 20 ms):
-// done once here, every child starts with them ready instead of repeating it.
-void warm_up_assimp() {
-  static const bool done = [] {
-    (void)AssimpErrors::instance();
-    const Assimp::Importer importer;
-    return true;
-  }();
-  (void)done;
-}
-
 // assimp's in-memory form of a mesh takes a few times the file's bytes (a PLY's element
 // tree, a zipped 3MF's inflated XML: at most about a hundred times), so a small file whose
 // counts lie fails at the first allocation past that, not after gigabytes.
@@ -335,7 +329,6 @@ std::vector<geom::TriangleMesh> import_meshes(const std::filesystem::path& file,
       return meshes;
     }
   check_mesh_header(file, options.policy);
-  warm_up_assimp();
   AssimpMeshes read = decode(
       file, read_isolated(
                 file, "assimp", isolation_limits(file, options.policy, kMaxMemoryPerFileByte),

@@ -200,6 +200,16 @@ std::vector<std::string> teem_data_files(const fs::path& file, const NrrdIoState
 
 }  // namespace
 
+double nrrd_bytes_to_read(const std::filesystem::path& file, const ReadPolicy& policy) {
+  std::error_code ec;
+  double bytes = static_cast<double>(fs::file_size(file, ec));
+  for (const std::string& name : read_header_text(file, policy).data_files) {
+    const auto size = fs::file_size(resolve_reference(file, name, "data file", policy), ec);
+    if (!ec) bytes += static_cast<double>(size);
+  }
+  return bytes;
+}
+
 GridData read_nrrd(const std::filesystem::path& file, const ReadPolicy& policy) {
   check_readable_file(file);  // the same errors as every reader for missing or empty files
   const HeaderText text = read_header_text(file, policy);  // throws for a data file outside

@@ -12,12 +12,13 @@
 namespace cs::io {
 namespace fs = std::filesystem;
 
-std::size_t default_memory_budget() {
+std::size_t physical_memory() {
   const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
-  const std::size_t floor = std::size_t{256} << 20;
   if (pages <= 0 || page <= 0) return std::size_t{4} << 30;
-  return std::max(floor, static_cast<std::size_t>(pages) * static_cast<std::size_t>(page) / 2);
+  return static_cast<std::size_t>(pages) * static_cast<std::size_t>(page);
 }
+
+std::size_t default_memory_budget() { return std::max(std::size_t{256} << 20, physical_memory() / 2); }
 
 std::size_t parse_memory_size(const std::string& text) {
   const std::string accepted = "expected a size such as 4G, 512M, 64k or a number of bytes, got '" + text + "'";
@@ -39,8 +40,9 @@ std::size_t parse_memory_size(const std::string& text) {
   else if (unit == "t" || unit == "T") scale = 1024.0 * 1024 * 1024 * 1024;
   else throw std::invalid_argument(accepted);
   const double bytes = value * scale;
-  if (!std::isfinite(bytes) || bytes < 1024 * 1024 || bytes > 1e18)
-    throw std::invalid_argument("must be between 1M and 1000000T, got '" + text + "'");
+  const double most = 1e6 * 1024.0 * 1024 * 1024 * 1024;  // 1000000T: far past any machine, within size_t
+  if (!std::isfinite(bytes) || bytes < 1024 * 1024 || bytes > most)
+    throw std::invalid_argument("must be between 1M and 1000000T, inclusive, got '" + text + "'");
   return static_cast<std::size_t>(bytes);
 }
 
@@ -60,7 +62,9 @@ std::string memory_size_text(std::size_t bytes) {
 
 void check_budget(const fs::path& file, const std::string& what, double bytes, const ReadPolicy& policy) {
   if (!(bytes <= static_cast<double>(policy.memory_budget)))
-    throw IoError(file, what + " needs " + memory_size_text(static_cast<std::size_t>(std::min(bytes, 1.8e19))) +
+    throw IoError(file, what + " needs " +
+                            (bytes >= 0 ? memory_size_text(static_cast<std::size_t>(std::min(bytes, 1.8e19)))
+                                        : std::string("a size that is not a number")) +
                             ", over the memory budget of " + memory_size_text(policy.memory_budget) +
                             " (--memory-budget)");
 }

@@ -25,7 +25,8 @@
 
 namespace cs::scene {
 namespace {
-std::shared_ptr<const flow::VectorField> unstructured(const std::string& name, const FlowRequest& o, Reporter& reporter) {
+std::shared_ptr<const flow::VectorField> unstructured(const std::string& name, const FlowRequest& o, Reporter& reporter,
+                                                      const io::ReadPolicy& policy) {
 #if CS_HAVE_UGRID
   // A solver's grid takes seconds: each step is said as it begins, and the read's own progress
   // is shown; a cancel between steps ends the read.
@@ -35,7 +36,7 @@ std::shared_ptr<const flow::VectorField> unstructured(const std::string& name, c
     reporter.message(Level::Status, line);
   };
   report.progress = progress_of(reporter, "reading");
-  const auto f = ugrid::UnstructuredField::read(name, o.array, report);
+  const auto f = ugrid::UnstructuredField::read(name, o.array, report, policy);
   const ugrid::GridSummary& s = f->summary();
   if (s.degenerate > 0)
     reporter.message(Level::Warning, name + ": " + std::to_string(s.degenerate) + " of " + std::to_string(s.cells) +
@@ -106,7 +107,7 @@ std::shared_ptr<const flow::VectorField> FlowRequest::field(const std::string& n
     throw std::invalid_argument(name + ": not a field format cycleshade reads (.vti, .vtk, .vtu, .nrrd, .nhdr, .pvd, "
                                 "or a numbered pattern like U_###.vti)");
   const Reader reader = pattern ? Reader::Grid : field_reader(name);
-  if (reader == Reader::Unstructured) return unstructured(name, *this, reporter);
+  if (reader == Reader::Unstructured) return unstructured(name, *this, reporter, policy);
   if (!resample.empty()) throw std::invalid_argument("--resample is for unstructured grids (.vtu), not " + name);
   if (pattern) check_number("--time-step", time_step, above(0, "time units"), "", " (between step numbers)");
   return io::read_vector_field(name, {time_step}, policy);

@@ -53,15 +53,15 @@ Reader model_reader(const std::string& file) {
 }
 
 #if CS_HAVE_UGRID
-ugrid::SurfaceWithVectors read_vtk_surface(const std::string& file, const std::string& array) {
-  return ugrid::read_surface_with_vectors(file, array);
+ugrid::SurfaceWithVectors read_vtk_surface(const std::string& file, const std::string& array, const io::ReadPolicy& policy) {
+  return ugrid::read_surface_with_vectors(file, array, policy);
 }
 #else
 struct NoSurface {
   geom::TriangleMesh mesh;
   std::string array;
 };
-NoSurface read_vtk_surface(const std::string& file, const std::string&) {
+NoSurface read_vtk_surface(const std::string& file, const std::string&, const io::ReadPolicy&) {
   throw std::invalid_argument(file + ": VTK surfaces need VTK, and this cycleshade was built without it");
 }
 #endif
@@ -96,7 +96,7 @@ geom::Scene model_scene(const SceneRequest& o, Reader reader, Reporter& reporter
   if (reader == Reader::Cad) {
     scene = load_cad_scene(o.model, o.cad, o.edges == "continuity", reporter, o.edge_labels, read_policy(o));
   } else if (reader == Reader::VtkSurface) {
-    scene.meshes = {read_vtk_surface(o.model, "").mesh};
+    scene.meshes = {read_vtk_surface(o.model, "", read_policy(o)).mesh};
   } else if (reader == Reader::Mesh) {
     io::MeshImportOptions import;
     import.crease = core::radians(o.crease);
@@ -121,7 +121,7 @@ geom::Scene surface_vector_scene(const SceneRequest& o, const FlowRequest& flow,
   if (o.model.empty() || model_reader(o.model) != Reader::VtkSurface)
     throw std::invalid_argument("--surface-vectors: the MODEL must be a VTK surface with point vectors (.vtp, or .vtk POLYDATA)");
 #if CS_HAVE_UGRID
-  auto surface = ugrid::read_surface_with_vectors(o.model, o.surface_vectors);
+  auto surface = ugrid::read_surface_with_vectors(o.model, o.surface_vectors, read_policy(o));
   auto mesh = std::make_shared<geom::TriangleMesh>(surface.mesh);
   const flow::SurfaceField field(mesh, std::move(surface.vectors));
   std::vector<flow::FieldLine> lines = flow.trace_on(field, fs::path(o.model).stem().string() + ":" + surface.array, reporter);

@@ -27,8 +27,9 @@ bool is_polydata_file(const fs::path& file) {
   return e == ".vtk" && io::legacy_vtk_dataset(file) == "POLYDATA";
 }
 
-SurfaceWithVectors read_surface_with_vectors(const fs::path& file, const std::string& array) {
-  const auto poly = read_with_vtk<vtkXMLPolyDataReader, vtkPolyDataReader, vtkPolyData>(file, io::lower_extension(file) == ".vtp");
+SurfaceWithVectors read_surface_with_vectors(const fs::path& file, const std::string& array, const io::ReadPolicy& policy) {
+  const auto poly =
+      read_with_vtk<vtkXMLPolyDataReader, vtkPolyDataReader, vtkPolyData>(file, io::lower_extension(file) == ".vtp", policy);
   if (!poly || poly->GetNumberOfPolys() == 0) throw io::IoError(file, "holds no polygons");
   vtkNew<vtkTriangleFilter> triangles;
   triangles->SetInputData(poly);

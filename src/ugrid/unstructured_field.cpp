@@ -46,9 +46,11 @@ UnstructuredField::~UnstructuredField() = default;
 
 namespace {
 
-vtkSmartPointer<vtkUnstructuredGrid> read_grid(const fs::path& file, const std::function<void(double)>& progress) {
+vtkSmartPointer<vtkUnstructuredGrid> read_grid(const fs::path& file, const std::function<void(double)>& progress,
+                                               const io::ReadPolicy& policy) {
   const bool xml = io::lower_extension(file) == ".vtu";
-  auto grid = read_with_vtk<vtkXMLUnstructuredGridReader, vtkUnstructuredGridReader, vtkUnstructuredGrid>(file, xml, progress);
+  auto grid =
+      read_with_vtk<vtkXMLUnstructuredGridReader, vtkUnstructuredGridReader, vtkUnstructuredGrid>(file, xml, policy, progress);
   if (!xml && !is_unstructured_file(file)) throw io::IoError(file, "is not a VTK unstructured grid");
   if (!grid || grid->GetNumberOfCells() == 0) throw io::IoError(file, "holds no cells");
   return grid;
@@ -61,14 +63,14 @@ void say(const ReadReport& report, const std::string& line) {
 }  // namespace
 
 std::shared_ptr<const UnstructuredField> UnstructuredField::read(const fs::path& file, const std::string& array,
-                                                                const ReadReport& report) {
+                                                                const ReadReport& report, const io::ReadPolicy& policy) {
   std::shared_ptr<UnstructuredField> f(new UnstructuredField());
   f->impl_ = std::make_unique<Impl>();
   Impl& m = *f->impl_;
   static std::atomic<std::uint64_t> next_id{1};
   m.id = next_id++;
   say(report, "reading " + file.filename().string() + " ...");
-  m.grid = read_grid(file, report.progress);
+  m.grid = read_grid(file, report.progress, policy);
   vtkPointData* pd = m.grid->GetPointData();
   m.vectors = array.empty() ? pd->GetVectors() : pd->GetArray(array.c_str());
   if (!m.vectors && array.empty())

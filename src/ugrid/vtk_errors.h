@@ -5,17 +5,15 @@
 #include <exception>
 #include <filesystem>
 #include <functional>
-#include <cstdlib>
-#include <cstring>
-#include <fstream>
 #include <string>
-#include <tuple>
 #include <type_traits>
 
 #include <cs/io/grid_data.h>
 #include <cs/io/io_error.h>
 #include <cs/io/isolated_read.h>
 #include <cs/io/read_policy.h>
+
+#include "vtk_xml_counts.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCommand.h>
@@ -107,42 +105,17 @@ class ProgressForwarder {
   vtkSmartPointer<Observer> observer_;
 };
 
-// VTK's XML readers allocate what a piece's NumberOfPoints and NumberOfCells say before
-// reading its arrays (and abort past what they can): counts the file cannot hold are refused
-// first. A point is at least three 4-byte coordinates, a cell a byte of type and one of
-// connectivity; compressed arrays (zlib) inflate at most about 1032 times.
-inline void check_vtk_xml_counts(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::string head(64 * 1024, '\0');
-  in.read(head.data(), static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<std::size_t>(in.gcount()));
-  std::error_code ec;
-  const double size = static_cast<double>(std::filesystem::file_size(file, ec));
-  const double room = size * (head.find("compressor=") != std::string::npos ? 1032.0 : 1.0);
-  for (const auto& [attribute, bytes, what] : {std::tuple<const char*, double, const char*>{"NumberOfPoints=\"", 12.0, "points"},
-                                              {"NumberOfCells=\"", 2.0, "cells"}}) {
-    for (std::size_t at = head.find(attribute); at != std::string::npos; at = head.find(attribute, at + 1)) {
-      const double count = std::strtod(head.c_str() + at + std::strlen(attribute), nullptr);
-      if (!(count >= 0) || count * bytes > room)
-        throw io::IoError(file, "header claims " + std::string(head, at + std::strlen(attribute),
-                                                              head.find('"', at + std::strlen(attribute)) - at - std::strlen(attribute)) +
-                                    " " + what + " (" + io::memory_size_text(static_cast<std::size_t>(std::min(count * bytes, 1.8e19))) +
-                                    "); the file has room for " + io::memory_size_text(static_cast<std::size_t>(room)));
-    }
-  }
-}
-
 // Reads `file` with VTK: the XML reader where `xml`, else the legacy one; every error
 // either raises (itself, its parsers, its pipeline) becomes one IoError naming the file.
 // Also the common checks before: missing, a directory, empty. `progress` (may be empty)
 // hears the reader's progress. VTK's readers crash on some corrupt files, so the file is
-// read in a child process (io::read_isolated, under the default memory budget's limits) and
-// the dataset comes back as VTK XML with raw arrays, read here from memory.
+// read in a child process (io::read_isolated, under `policy`'s memory budget) and the dataset
+// comes back as VTK XML with raw arrays, read here from memory.
 template <class XmlReader, class LegacyReader, class Output>
-vtkSmartPointer<Output> read_with_vtk(const std::filesystem::path& file, bool xml,
+vtkSmartPointer<Output> read_with_vtk(const std::filesystem::path& file, bool xml, const io::ReadPolicy& policy,
                                       const std::function<void(double)>& progress = {}) {
   io::check_readable_file(file);
-  if (xml) check_vtk_xml_counts(file);
+  if (xml) check_vtk_xml_counts(file, policy);
   const auto read_here = [&](io::ChildReport& report) {
     ErrorCatcher errors;
     ProgressForwarder forward([&](double f) { report.progress(0.9 * f); });
@@ -179,7 +152,7 @@ vtkSmartPointer<Output> read_with_vtk(const std::filesystem::path& file, bool xm
     if (!writer->Write()) throw io::IoError(file, "the data VTK read could not be sent back");
     return writer->GetOutputString();
   };
-  const std::string bytes = io::read_isolated(file, "VTK", io::isolation_limits(file, io::ReadPolicy{}), read_here,
+  const std::string bytes = io::read_isolated(file, "VTK", io::isolation_limits(file, policy), read_here,
                                               {progress, nullptr});
   ErrorCatcher errors;
   vtkNew<XmlReader> reader;

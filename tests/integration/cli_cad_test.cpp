@@ -1,5 +1,5 @@
-// CAD parts and bad files through the program: Debian's occt-misc corpus renders, the
-// bad-input corpus (tests/data/make-bad-inputs) fails cleanly, continuity and edges work.
+// CAD parts through the program: Debian's occt-misc corpus renders, continuity and edges
+// work (the bad-input corpus is tests/integration/hostile_corpus_test.cpp's).
 #include <cs/io/image_writers.h>
 #include <gtest/gtest.h>
 
@@ -15,7 +15,6 @@
 
 #include "cad/test_parts.h"
 #include "integration/cli_run.h"
-#include "support/bad_input_corpus.h"
 #include "support/temp_dir.h"
 #include "support/require.h"
 
@@ -40,7 +39,7 @@ TEST(CliCad, EveryPartOfTheOcctCorpusRenders) {
       const fs::path f = entry.path();
       const std::string ext = f.extension().string();
       if (ext != ".step" && ext != ".iges" && ext != ".stl" && ext != ".brep") continue;
-      // Left out: two files of curves only (they fail by name; BadInputCorpus checks edge.brep) and
+      // Left out: two files of curves only (they fail by name; the hostile corpus checks edge.brep) and
       // a terrain whose one noisy face takes BRepMesh a minute (docs/benchmarks.md).
       const std::string name = f.filename().string();
       if (name == "edge.brep" || name == "asahi.brep" || name == "terrain.brep") continue;
@@ -51,40 +50,6 @@ TEST(CliCad, EveryPartOfTheOcctCorpusRenders) {
       ++rendered;
     }
   EXPECT_GE(rendered, 2 + 2 + 10 + 30);
-}
-
-TEST(CliCad, BadInputCorpusFailsInOneLineOrWarns) {
-  const fs::path dir = temp_dir();
-  int cases = 0;
-  for (const BadInput& c : make_bad_inputs(dir / "corpus")) {
-    const fs::path out = dir / "out.png";
-    const auto before = folder_mtimes(c.file);
-    std::vector<std::string> args = {"render"};
-    if (c.field) args.push_back("--field");
-    args.insert(args.end(), {c.file.string(), "-o", out.string(), "--size", "24x24"});
-    const CliResult r = run_cycleshade(args);
-    SCOPED_TRACE(c.file.string() + ": " + r.err);
-    EXPECT_LT(r.exit_code, 128) << "crashed";
-    EXPECT_NE(without_path(r.err, c.file).find(c.text), std::string::npos) << "expected: " << c.text;
-    EXPECT_NE(r.err.find(c.file.filename().string()), std::string::npos) << "the message must name the file";
-    EXPECT_TRUE(folder_mtimes(c.file) == before) << "the input, or a file beside it, was touched";
-    if (c.kind == "error") {
-      EXPECT_NE(r.exit_code, 0);
-      EXPECT_EQ(count_lines(r.err), 1);
-      EXPECT_EQ(r.err.rfind("cycleshade: error: ", 0), 0u);
-      EXPECT_FALSE(fs::exists(out));
-    } else {
-      EXPECT_EQ(c.kind, "warning");
-      EXPECT_EQ(r.exit_code, 0);
-      EXPECT_NE(r.err.find("cycleshade: warning: "), std::string::npos);
-      EXPECT_TRUE(fs::exists(out));
-    }
-    fs::remove(out);
-    ++cases;
-  }
-  // tests/data/make-bad-inputs writes 142 cases, and 5 more from occt-misc's parts.
-  EXPECT_EQ(cases, (fs::is_directory(kOcctData) ? 147 : 142) - test::kCasesLeftOut);
-  if (!fs::is_directory(kOcctData)) CS_SKIP_OR_FAIL_IN_CI(kOcctData << " missing: 5 cases left out");
 }
 
 TEST(CliCad, ContinuityOfTheBottleAsJson) {

@@ -1,22 +1,27 @@
-// Every error case of the hostile corpus (tests/data/make-bad-inputs) through every entry
-// point of the program that reads it: `render` (a model, or `render --field` a field),
-// `continuity` (every model: a CAD part fails with its own message, any other model with
-// one line too), `streamlines` (a field). Each must fail with an exit code (not a signal),
-// in one line on stderr that names the file, write no output, leave the input as it was,
-// finish in its time, and keep every process it starts within its memory limit.
+// Every case of the hostile corpus (tests/data/make-bad-inputs) through every entry point of
+// the program that reads it: `render` (a model, or `render --field` a field; every case),
+// `continuity` (every CAD part, and one model of each other format: those are refused by
+// format before they are read), `streamlines` (a field). Each error must fail with an exit
+// code (not a signal), in one line on stderr that names the file, write no output, leave the
+// input as it was, finish in its time, and keep every process it starts within its memory
+// limit; each warning case renders, with the warning named.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <filesystem>
+#include <set>
 #include <string>
 #include <vector>
 
 #include <sys/resource.h>
 
+#include <cs/core/sanitizers.h>
+
 #include "integration/cli_run.h"
 #include "support/bad_input_corpus.h"
+#include "support/require.h"
 #include "support/temp_dir.h"
 
 namespace cs::test {
@@ -39,11 +44,7 @@ long long children_max_rss() {
 constexpr long long kMaxRss = 3LL << 29;  // 1.5 GiB
 // Under AddressSanitizer the reader child has no address-space limit (io::isolation_limits_memory)
 // and the sanitizer's shadow memory adds to every process: the bound is not checked there.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kCheckRss = false;
-#else
-constexpr bool kCheckRss = true;
-#endif
+constexpr bool kCheckRss = !kAddressSanitizer;
 
 // Why 40 s: the reader child is killed after 30 s + 1 s per MiB of file (every file here is
 // under 1 MiB); the slowest case (the zip bomb) takes about 5 s on 2 cores.
@@ -68,6 +69,9 @@ void expect_clean_failure(const BadInput& c, const std::vector<std::string>& arg
   EXPECT_NE(r.exit_code, 0);
   EXPECT_LT(r.exit_code, 128) << "killed by a signal";
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line on stderr";
+  EXPECT_TRUE(std::none_of(r.err.begin(), r.err.end() - (r.err.empty() ? 0 : 1),
+                           [](char ch) { return static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f; }))
+      << "a control character (a carriage return, a tab) in the line";
   EXPECT_EQ(r.err.rfind("cycleshade: error: ", 0), 0u);
   EXPECT_NE(r.err.find(c.file.filename().string()), std::string::npos) << "the message must name the file";
   if (text) {
@@ -86,44 +90,71 @@ void expect_clean_failure(const BadInput& c, const std::vector<std::string>& arg
 }
 
 // The corpus's error cases given as models (field == false) or as fields.
-std::vector<BadInput> error_cases(const fs::path& dir, bool field) {
+std::vector<BadInput> error_cases(const std::vector<BadInput>& corpus, bool field) {
   std::vector<BadInput> out;
-  for (const BadInput& c : make_bad_inputs(dir))
+  for (const BadInput& c : corpus)
     if (c.kind == "error" && c.field == field) out.push_back(c);
   return out;
 }
 
-TEST(HostileCorpus, RenderFailsInOneLine) {
+// A warning case renders, and says the warning.
+void expect_warning(const BadInput& c, const std::vector<std::string>& args, const fs::path& output) {
+  const auto before = folder_mtimes(c.file);
+  const CliResult r = run_cycleshade(args);
+  SCOPED_TRACE(c.file.string() + ": " + r.err);
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.err.find("cycleshade: warning: "), std::string::npos);
+  EXPECT_NE(without_path(r.err, c.file).find(c.text), std::string::npos) << "expected: " << c.text;
+  EXPECT_NE(r.err.find(c.file.filename().string()), std::string::npos) << "the message must name the file";
+  EXPECT_TRUE(fs::exists(output));
+  EXPECT_TRUE(folder_mtimes(c.file) == before) << "the input, or a file beside it, was touched";
+  fs::remove(output);
+}
+
+TEST(HostileCorpus, RenderFailsInOneLineOrWarns) {
   const fs::path dir = temp_dir();
   const fs::path out = dir / "out.png";
-  int n = 0;
-  for (const bool field : {false, true})
-    for (const BadInput& c : error_cases(dir / "corpus", field)) {
-      std::vector<std::string> args = {"render"};
-      if (c.field) args.push_back("--field");
-      args.insert(args.end(), {c.file.string(), "-o", out.string(), "--size", "24x24"});
+  int cases = 0;
+  for (const BadInput& c : make_bad_inputs(dir / "corpus")) {
+    std::vector<std::string> args = {"render"};
+    if (c.field) args.push_back("--field");
+    args.insert(args.end(), {c.file.string(), "-o", out.string(), "--size", "24x24"});
+    if (c.kind == "error") {
       expect_clean_failure(c, args, out, true);
-      ++n;
+    } else {
+      EXPECT_EQ(c.kind, "warning");
+      expect_warning(c, args, out);
     }
-  EXPECT_GE(n, 130);  // make-bad-inputs writes 138 error cases, 4 more from occt-misc
+    ++cases;
+  }
+  // tests/data/make-bad-inputs writes 147 cases, and 5 more from occt-misc's parts.
+  const bool occt_data = fs::is_directory("/usr/share/opencascade/data");
+  EXPECT_EQ(cases, (occt_data ? 152 : 147) - kCasesLeftOut);
+  if (!occt_data) CS_SKIP_OR_FAIL_IN_CI("occt-misc missing: 5 cases left out");
 }
 
 TEST(HostileCorpus, ContinuityFailsInOneLineForEveryModel) {
   const fs::path dir = temp_dir();
-  int n = 0;
-  for (const BadInput& c : error_cases(dir / "corpus", false)) {
-    // A CAD part fails as render does; any other model is refused as not CAD, in one line.
+  int cad = 0, other = 0;
+  std::set<std::string> other_formats;
+  for (const BadInput& c : error_cases(make_bad_inputs(dir / "corpus"), false)) {
+    // A CAD part fails as render does. Any other model is refused by its format before it
+    // is read (the empty ones as empty), in one line: one file of each format (and each
+    // empty one) shows it, the rest would repeat the same check.
+    const std::string format = c.file.extension().string() + (fs::file_size(c.file) == 0 ? " empty" : "");
+    if (!is_cad(c.file) && !other_formats.insert(format).second) continue;
     expect_clean_failure(c, {"continuity", c.file.string()}, "", is_cad(c.file));
-    ++n;
+    ++(is_cad(c.file) ? cad : other);
   }
-  EXPECT_GE(n, 100);
+  EXPECT_GE(cad, 9);     // make-bad-inputs writes 9 broken CAD parts, occt-misc gives 1 more
+  EXPECT_GE(other, 25);  // 28 other formats, empty or not
 }
 
 TEST(HostileCorpus, StreamlinesFailInOneLine) {
   const fs::path dir = temp_dir();
   const fs::path out = dir / "out.vtp";
   int n = 0;
-  for (const BadInput& c : error_cases(dir / "corpus", true)) {
+  for (const BadInput& c : error_cases(make_bad_inputs(dir / "corpus"), true)) {
     expect_clean_failure(c, {"streamlines", c.file.string(), "-o", out.string()}, out, true);
     ++n;
   }

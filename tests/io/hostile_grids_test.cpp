@@ -6,6 +6,7 @@
 #include <cs/io/field_file.h>
 #include <cs/io/grid_data.h>
 #include <cs/io/io_error.h>
+#include <cs/io/isolated_read.h>
 #include <cs/io/read_policy.h>
 #include <cs/io/volume_file.h>
 #include <gtest/gtest.h>
@@ -187,6 +188,24 @@ TEST(HostileGrids, NrrdDataFilesStayInTheHeadersFolder) {
   EXPECT_EQ(read_grid(write(f.model / "in.nhdr", kDetached + "data file: ok.raw\n")).arrays[0].values, std::vector<float>(8, 3));
 }
 
+TEST(HostileGrids, AnNhdrsReaderHasTheTimeOfItsDataFiles) {
+  // The reader's time follows the bytes it reads: a small header of large data files gets
+  // the data's time, not the header's.
+  const Folders f(test::temp_dir());
+  write(f.model / "s01.raw", std::string(3 * kMiB, '\0'));
+  write(f.model / "s02.raw", std::string(5 * kMiB, '\0'));
+  const fs::path header = write(f.model / "p.nhdr", kDetached + "data file: s%02d.raw 1 2 1\n");
+  const double bytes = nrrd_bytes_to_read(header);
+  EXPECT_DOUBLE_EQ(bytes, static_cast<double>(fs::file_size(header) + 8 * kMiB));
+  EXPECT_DOUBLE_EQ(reading_seconds(bytes), 30 + bytes / kMiB);
+  EXPECT_DOUBLE_EQ(reading_seconds(1e15), 3600);
+  // Attached data: the file itself.
+  const fs::path attached = write(f.model / "a.nrrd", kNrrdHead + "sizes: 2 2 2\nencoding: raw\nendian: little\n\n" + floats(8));
+  EXPECT_DOUBLE_EQ(nrrd_bytes_to_read(attached), static_cast<double>(fs::file_size(attached)));
+  // A data file out of the folder is refused here too.
+  EXPECT_THROW((void)nrrd_bytes_to_read(write(f.model / "up.nhdr", kDetached + "data file: ../outside/x.raw\n")), IoError);
+}
+
 TEST(HostileGrids, NrrdDataFilePatternsAndListsAreCheckedNameByName) {
   const Folders f(test::temp_dir());
   // Two slices of 2x2, by a pattern and by a list: read, every value where it belongs.
@@ -350,6 +369,23 @@ TEST(HostileGrids, PvdMembersStayInTheCollectionsFolder) {
   EXPECT_HAS(field_error(pvd("abs.pvd", abs)), "abs.pvd: member '" + abs + "' is outside the model's folder");
   EXPECT_FALSE(read_vector_field(dir / "model" / "up.pvd", {}, kExternalAllowed)->steady());
   EXPECT_FALSE(read_vector_field(dir / "model" / "abs.pvd", {}, kExternalAllowed)->steady());
+}
+
+TEST(HostileGrids, ASeriesStepOverWhatTheStepsBeforeItLeftNamesTheWholeBudget) {
+  const fs::path dir = test::temp_dir();
+  for (const char* step : {"s0.vti", "s1.vti", "s2.vti"}) write(dir / step, vector_vti());
+  const fs::path pvd = write(dir / "run.pvd", R"(<VTKFile type="Collection"><Collection>
+<DataSet timestep="0" file="s0.vti"/><DataSet timestep="1" file="s1.vti"/><DataSet timestep="2" file="s2.vti"/>
+</Collection></VTKFile>)");
+  // Reading a step needs at once its file, XML and array (950 bytes); each keeps 200 (its
+  // 24 floats, 8 vectors and their masks): the third finds 800 of the 1200 left.
+  ReadPolicy policy;
+  policy.memory_budget = 1200;
+  const std::string error = field_error(pvd, policy);
+  EXPECT_HAS(error, "run.pvd: member 's2.vti': ");
+  EXPECT_HAS(error, "over the 800 bytes that the 2 step(s) before it left of the memory budget of 1.2 KiB (--memory-budget)");
+  policy.memory_budget = 1400;
+  EXPECT_FALSE(read_vector_field(pvd, {}, policy)->steady());
 }
 
 TEST(HostileGrids, NumberedSeriesRefuseALinkOutOfTheirFolder) {

@@ -7,6 +7,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <thread>
@@ -129,6 +130,37 @@ TEST(IsolatedRead, AProgressCallbackThatThrowsCancelsTheChild) {
                Cancelled);
 }
 
+// The pipes this process holds open for writing, other than stdout and stderr.
+int write_pipes() {
+  int n = 0;
+  for (const auto& fd : std::filesystem::directory_iterator("/proc/self/fd")) {
+    const int number = std::atoi(fd.path().filename().c_str());
+    std::error_code ec;
+    const std::string target = std::filesystem::read_symlink(fd.path(), ec).string();
+    if (ec || number <= 2 || target.rfind("pipe:", 0) != 0) continue;
+    std::ifstream info("/proc/self/fdinfo/" + std::to_string(number));
+    for (std::string key, value; info >> key >> value;)
+      if (key == "flags:" && (std::stoi(value, nullptr, 8) & 3) == 1) ++n;  // O_WRONLY
+  }
+  return n;
+}
+
+TEST(IsolatedRead, ReadsOnManyThreadsGiveNoChildAnotherReadsPipe) {
+  // A child that held a copy of another read's pipe would keep that read from seeing its
+  // end until the child ended. Each child counts the pipes it can write to: its own only.
+  const auto count = [](ChildReport&) { return std::to_string(write_pipes()); };
+  const std::string alone = read_isolated(kFile, "test", {}, count);
+  std::vector<std::thread> threads;
+  std::vector<std::vector<std::string>> seen(4);
+  for (auto& s : seen)
+    threads.emplace_back([&s, &count] {
+      for (int i = 0; i < 60; ++i) s.push_back(read_isolated(kFile, "test", {}, count));
+    });
+  for (std::thread& t : threads) t.join();
+  for (const auto& s : seen)
+    for (const std::string& n : s) ASSERT_EQ(n, alone) << "a child held another read's pipe";
+}
+
 TEST(IsolatedRead, LimitsFollowTheBudgetAndASmallFilesSize) {
   const std::filesystem::path file = std::filesystem::temp_directory_path() / "cycleshade-limits-test.off";
   { std::ofstream(file) << "OFF\n1000000000 1 0\n"; }
@@ -140,8 +172,15 @@ TEST(IsolatedRead, LimitsFollowTheBudgetAndASmallFilesSize) {
   EXPECT_EQ(mesh.output_bytes, policy.memory_budget);
   EXPECT_DOUBLE_EQ(mesh.seconds, 30 + 19.0 / (1 << 20));
   const IsolationLimits grid = isolation_limits(file, policy);  // no cap by size
-  EXPECT_EQ(grid.memory_bytes, 2 * policy.memory_budget + (std::size_t{256} << 20));
   EXPECT_EQ(grid.memory_limit_text, "the memory budget of 8.0 GiB (--memory-budget)");
+  const std::size_t slack = std::size_t{256} << 20;
+  policy.memory_budget = std::size_t{256} << 20;  // small: twice the budget
+  EXPECT_EQ(isolation_limits(file, policy).memory_bytes, 2 * policy.memory_budget + slack);
+  // The default budget, half the machine: twice that would be all of it; three quarters.
+  const auto machine = static_cast<double>(physical_memory());
+  EXPECT_NEAR(static_cast<double>(isolation_limits(file, ReadPolicy{}).memory_bytes), 0.75 * machine, 1.0);
+  policy.memory_budget = physical_memory();  // a budget the user gave over three quarters: it and the slack
+  EXPECT_EQ(isolation_limits(file, policy).memory_bytes, policy.memory_budget + slack);
   std::filesystem::remove(file);
 }
 

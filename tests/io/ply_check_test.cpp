@@ -130,6 +130,10 @@ TEST(PlyCheck, OtherFilesAreLeftAlone) {
   EXPECT_EQ(error_of(write_file(dir / "mesh.obj", "v 0 0 0\n")), "no error");
   EXPECT_EQ(error_of(write_file(dir / "empty.ply", "")), "no error");
   expect_refused(dir / "missing.ply", "cannot open it");
+  // assimp reads an upper-case magic too: such a file is refused, not passed on unchecked.
+  expect_refused(write_file(dir / "upper.ply", "PLY\nformat ascii 1.0\nelement vertex 0\nend_header\n"),
+                 "the first line begins 'PLY', not 'ply' (lower case)");
+  expect_refused(write_file(dir / "mixed.ply", "Ply\nformat ascii 1.0\nelement vertex 0\nend_header\n"), "begins 'Ply'");
 }
 
 TEST(PlyCheck, HeaderFaultsAreNamed) {

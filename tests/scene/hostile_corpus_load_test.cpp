@@ -84,7 +84,7 @@ TEST(HostileCorpusLoad, EveryErrorCaseThrowsOneLineNamingTheFileAndTheProblem) {
     EXPECT_NE(test::without_path(o.what, c.file).find(c.text), std::string::npos) << "expected: " << c.text;
     ++n;
   }
-  EXPECT_GE(n, 130);  // make-bad-inputs writes 138 error cases, 4 more from occt-misc
+  EXPECT_GE(n, 130);  // make-bad-inputs writes 143 error cases, 4 more from occt-misc
 }
 
 }  // namespace

@@ -256,7 +256,7 @@ void check_option(const Option& o) {
   EXPECT_FALSE(nan_accepted && !nan_is_unset(o)) << "NaN passes a check that states a range";
   EXPECT_FALSE(inf_accepted) << "an infinity passes a check that states a range";
   const double step = is_integer(o) ? 1 : 0;  // just outside: the next number (or whole number) out
-  const auto outward = [&](double v, double to) { return step ? v + (to > v ? 1 : -1) : std::nextafter(v, to); };
+  const auto outward = [&](double v, double to) { return step != 0 ? v + (to > v ? 1 : -1) : std::nextafter(v, to); };
   for (const StatedRange& r : ranges) {
     for (double a : r.also) {
       const Outcome out = attempt(o, text_of(o, a));

@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cs/core/sanitizers.h>
+
 namespace cs::test {
 
 struct BadInput {
@@ -21,15 +23,11 @@ struct BadInput {
   bool field = false;          // given as a field (render --field, streamlines), not a model
 };
 
-#if defined(__SANITIZE_ADDRESS__)
 // Under AddressSanitizer the readers' child process has no address-space limit (the
 // sanitizer's shadow memory needs terabytes of it), so the files that only that limit stops
 // (a 3MF entry that claims 4 GiB, a zip bomb) are read there, or abort in the sanitizer's
 // allocator. They are left to the regular build, whose tests CI runs first.
-constexpr bool kReadersHaveMemoryLimit = false;
-#else
-constexpr bool kReadersHaveMemoryLimit = true;
-#endif
+constexpr bool kReadersHaveMemoryLimit = !kAddressSanitizer;
 // The cases only the readers' memory limit stops: their message says the limit.
 inline bool needs_memory_limit(const std::string& text) { return text.find("can need") != std::string::npos; }
 // How many cases of the manifest make_bad_inputs leaves out in this build.

@@ -56,6 +56,9 @@ struct GridData {
 [[nodiscard]] GridData read_vtk_legacy_grid(const std::filesystem::path& file, const ReadPolicy& policy = {});
 // read_nrrd runs teem in this process; read_grid runs it in a child (io::read_isolated).
 [[nodiscard]] GridData read_nrrd(const std::filesystem::path& file, const ReadPolicy& policy = {});
+// The bytes reading an NRRD reads: its header's file and the data files it names (the time
+// its reader is given). Throws IoError for a data file outside the folder, as read_nrrd.
+[[nodiscard]] double nrrd_bytes_to_read(const std::filesystem::path& file, const ReadPolicy& policy = {});
 
 // The DATASET of a legacy VTK file ("STRUCTURED_POINTS", "UNSTRUCTURED_GRID", "POLYDATA",
 // ...) from its header, or empty when it is not one: which reader a .vtk goes to.

@@ -54,11 +54,14 @@ struct ReportCallbacks {
 // The limits for reading `file` under `policy`. Its data may take the memory budget, or, with
 // `per_file_byte` > 0, no more than that many times the file's size (at least 512 MiB) where
 // that is smaller: the most an honest file of its size can need. The child gets this twice
-// over (the data, and its copy on the way back) and 256 MiB for the reader itself; it may
-// send back the budget; it has 30 s and a second more a MiB of file (a loop on a small
-// hostile file stops soon, a large ASCII file at a few MB/s gets its time).
+// over (the data, and its copy on the way back) and 256 MiB for the reader itself, but no
+// more than three quarters of the machine's memory unless the budget alone needs it; it may
+// send back the budget; it has reading_seconds(the file's size).
 [[nodiscard]] IsolationLimits isolation_limits(const std::filesystem::path& file, const ReadPolicy& policy,
                                                double per_file_byte = 0);
+// The time a reader has for `bytes` of files: 30 s and a second more a MiB (a loop on a small
+// hostile file stops soon, a large ASCII file at a few MB/s gets its time), an hour at most.
+[[nodiscard]] double reading_seconds(double bytes);
 
 // Whether read_isolated limits the child's address space (not under AddressSanitizer, whose
 // shadow memory needs terabytes of it; the budgets before allocation still hold there).

@@ -9,6 +9,8 @@
 
 namespace cs::io {
 
+// The machine's physical memory in bytes (4 GiB where the system does not say).
+[[nodiscard]] std::size_t physical_memory();
 // Half of the machine's physical memory (at least 256 MiB): what a read may take by default.
 [[nodiscard]] std::size_t default_memory_budget();
 

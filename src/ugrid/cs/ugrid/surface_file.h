@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <cs/geom/triangle_mesh.h>
+#include <cs/io/read_policy.h>
 
 namespace cs::ugrid {
 
@@ -19,8 +20,9 @@ struct SurfaceWithVectors {
 
 // `array`: a point-data array of 3 components (empty: the active vectors, else the first
 // such, else none). Throws io::IoError naming the file and the problem (a named array that
-// is missing among them).
-[[nodiscard]] SurfaceWithVectors read_surface_with_vectors(const std::filesystem::path& file, const std::string& array);
+// is missing among them). VTK parses it in a child process under `policy`'s memory budget.
+[[nodiscard]] SurfaceWithVectors read_surface_with_vectors(const std::filesystem::path& file, const std::string& array,
+                                                           const io::ReadPolicy& policy = {});
 // .vtp, or a legacy .vtk whose DATASET is POLYDATA.
 [[nodiscard]] bool is_polydata_file(const std::filesystem::path& file);
 

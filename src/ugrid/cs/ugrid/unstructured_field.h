@@ -13,6 +13,7 @@
 #include <string>
 
 #include <cs/flow/analytic_fields.h>
+#include <cs/io/read_policy.h>
 
 namespace cs::ugrid {
 
@@ -36,9 +37,10 @@ struct ReadReport {
 class UnstructuredField final : public flow::VectorField {
  public:
   // Reads `file`; `array`: the point-data vector array, or empty for the active vectors or
-  // else the first 3-component array. Throws io::IoError naming the file and the problem.
+  // else the first 3-component array. VTK parses it in a child process under `policy`'s
+  // memory budget (io::read_isolated). Throws io::IoError naming the file and the problem.
   static std::shared_ptr<const UnstructuredField> read(const std::filesystem::path& file, const std::string& array = "",
-                                                       const ReadReport& report = {});
+                                                       const ReadReport& report = {}, const io::ReadPolicy& policy = {});
   ~UnstructuredField() override;
 
   [[nodiscard]] std::optional<flow::Vec3> at(const flow::Vec3& p, double t) const override;
