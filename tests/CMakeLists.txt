@@ -120,6 +120,7 @@ cs_test(render_test unit
   render/volume_render_test.cpp
   render/surface_analysis_test.cpp
   render/transparent_background_test.cpp
+  render/sample_offsets_test.cpp
   LIBS cs::render)
 
 if(CS_WITH_GL)

@@ -26,6 +26,7 @@ add_library(cs_render
   mapping_plot.cpp
   render_settings.cpp
   renderer_registry.cpp
+  sample_offsets.cpp
   cpu/cpu_renderer.cpp
   cpu/curve_pass.cpp
   cpu/volume_pass.cpp

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <ctime>
 #include <fstream>
 #include <iterator>
@@ -12,6 +13,7 @@
 #include <tbb/version.h>
 
 #include <cs/core/presets.h>
+#include <cs/core/sanitizers.h>
 #include <cs/geom/benchmark_scenes.h>
 
 #include "cs/scene/build_info.h"  // generated at build time (src/scene/build_info.cmake): CS_GIT_COMMIT
@@ -89,9 +91,7 @@ std::string own_command_line() {
 
 std::string build_type() {
   std::string type = or_unknown(CS_BUILD_TYPE);
-#if defined(__SANITIZE_ADDRESS__)
-  type += " (AddressSanitizer)";
-#endif
+  if (kAddressSanitizer) type += " (AddressSanitizer)";
   return type;
 }
 
@@ -163,14 +163,27 @@ std::vector<io::BenchRecord> run_benchmark(const BenchRequest& o, render::Render
   for (const std::string& s : o.scenarios)
     if (std::find(known.begin(), known.end(), s) == known.end())
       throw std::invalid_argument("--scenario: unknown scenario '" + s + "' (" + join(known) + ")");
-  if (o.scenarios.empty()) throw std::invalid_argument("--scenario: no scenario given");
+  if (o.scenarios.empty() && o.model.empty()) throw std::invalid_argument("--scenario: no scenario given");
+  std::vector<std::string> scenarios = o.scenarios;
+  if (!o.model.empty()) scenarios.push_back("model");
 
   const io::BenchRecord run = provenance(o);  // the run's start: its date
   std::vector<io::BenchRecord> records;
-  for (const std::string& scenario : o.scenarios) {
+  for (const std::string& scenario : scenarios) {
     geom::Scene scene;
     std::vector<Mode> modes;
-    if (scenario == "quad") {
+    std::string name = scenario;  // as recorded
+    if (scenario == "model") {
+      SceneRequest load = o.model_request;
+      load.model = o.model;
+      load.size = std::to_string(width) + "x" + std::to_string(height);
+      reporter.message(Level::Status, "loading " + o.model + " ...");
+      scene = load_scene(load, reporter);
+      scene.camera = render_settings(load, scene).camera;  // the first view render would show
+      modes = {{"phong", "lut", false}, {"cycle", "lut", false}, {"cycle", "direct", false},
+               {"hatched", "lut", false}, {"cycle", "lut", true}};
+      name = "model:" + std::filesystem::path(o.model).filename().string();
+    } else if (scenario == "quad") {
       scene = geom::quad_scene(static_cast<double>(width) / height);
       modes = {{"phong", "direct", false}, {"cycle", "lut", false}, {"cycle", "direct", false},
                {"hatched", "lut", false}, {"cycle", "lut", true}, {"zebra", "lut", false}};
@@ -205,7 +218,7 @@ std::vector<io::BenchRecord> run_benchmark(const BenchRequest& o, render::Render
       for (const double t : each) sum += t;
       const double seconds = sum / static_cast<double>(each.size());
       io::BenchRecord r = run;
-      r.scenario = scenario, r.mode = mode.name, r.eval = mode.eval, r.aa = mode.aa;
+      r.scenario = name, r.mode = mode.name, r.eval = mode.eval, r.aa = mode.aa;
       r.backend = renderer.backend(), r.renderer = renderer.device();
       r.width = width, r.height = height, r.triangles = triangles, r.frames = frames;
       r.ms_per_frame = 1000 * seconds, r.fps = 1 / seconds;
@@ -215,8 +228,8 @@ std::vector<io::BenchRecord> run_benchmark(const BenchRequest& o, render::Render
       r.ms_min = 1000 * *std::min_element(each.begin(), each.end());
       r.ms_median = 1000 * median(each);
       r.ms_max = 1000 * *std::max_element(each.begin(), each.end());
-      char line[128];
-      std::snprintf(line, sizeof line, "%-5s %-8s %-6s aa=%-3s %9.2f ms/frame", scenario.c_str(), mode.name.c_str(),
+      char line[512];
+      std::snprintf(line, sizeof line, "%-5s %-8s %-6s aa=%-3s %9.2f ms/frame", name.c_str(), mode.name.c_str(),
                     mode.eval.c_str(), mode.aa ? "on" : "off", r.ms_per_frame);
       reporter.message(Level::Status, line);
       records.push_back(r);

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include <cs/io/image_writers.h>
+#include <nlohmann/json.hpp>
 
 #include "integration/cli_run.h"
 #include "support/temp_dir.h"
@@ -214,6 +215,41 @@ TEST(CliBench, WritesRecordsForEveryRow) {
   const std::string vjson((std::istreambuf_iterator<char>(vin)), {});
   EXPECT_EQ(std::count(vjson.begin(), vjson.end(), '{'), 6);
   EXPECT_NE(vjson.find("\"dvr\""), std::string::npos);
+}
+
+TEST(CliBench, TimesAModelFileAsRenderLoadsIt) {
+  const fs::path dir = temp_dir();
+  const fs::path model = dir / "tet.obj";  // a tetrahedron: 4 triangles
+  std::ofstream(model) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+  const auto records = [&](const std::vector<std::string>& extra, const std::string& json) {
+    std::vector<std::string> args{"bench", "--backend", "cpu", "--model", model.string(), "--size", "48x32",
+                                  "--frames", "1", "--warmup", "0", "--json", (dir / json).string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const CliResult r = run_cycleshade(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return nlohmann::json::parse(std::ifstream(dir / json));
+  };
+  // Alone: phong, cycle lut and direct, hatched, cycle with AA, on the model's 4 triangles.
+  const nlohmann::json alone = records({}, "m.json");
+  ASSERT_EQ(alone.size(), 5u) << alone.dump();
+  for (const auto& r : alone) {
+    EXPECT_EQ(r["scenario"], "model:tet.obj");
+    EXPECT_EQ(r["triangles"], 4);
+    EXPECT_EQ(r["width"], 48);
+  }
+  // With --scenario: the scenarios, then the model.
+  const nlohmann::json both = records({"--scenario", "quad"}, "q.json");
+  ASSERT_EQ(both.size(), 6u + 5u);
+  EXPECT_EQ(both.front()["scenario"], "quad");
+  EXPECT_EQ(both.back()["scenario"], "model:tet.obj");
+  // A file that is not there: one error line naming it, after bench's status line for the load.
+  const CliResult missing = run_cycleshade({"bench", "--backend", "cpu", "--model", (dir / "none.stl").string()});
+  EXPECT_NE(missing.exit_code, 0);
+  const std::size_t error = missing.err.find("cycleshade: error: ");
+  ASSERT_NE(error, std::string::npos) << missing.err;
+  const std::string line = missing.err.substr(error);
+  EXPECT_EQ(std::count(line.begin(), line.end(), '\n'), 1) << "the error is the last line, and one: " << missing.err;
+  EXPECT_NE(line.find("none.stl: no such file"), std::string::npos) << missing.err;
 }
 
 TEST(CliBench, BadValuesAreNamed) {

@@ -14,8 +14,4 @@ class CpuRenderer : public Renderer {
                                          int frames) override;
 };
 
-// Sub-pixel offset of sample s in [0, 1)^2: the centre for s = 0, then the R2
-// low-discrepancy sequence, which covers the pixel evenly for any sample count.
-[[nodiscard]] std::pair<double, double> sample_offset(int s);
-
 }  // namespace cs::render

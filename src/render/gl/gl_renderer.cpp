@@ -17,8 +17,9 @@
 #include <cs/geom/iso_surface.h>
 #include <cs/geom/polyline_tangents.h>
 
+#include <cs/render/sample_offsets.h>
+
 #include "../analysis_map.h"
-#include "../cpu/cpu_renderer.h"
 #include "gl_context.h"
 #include "gl_program.h"
 #include "gpu_params.h"

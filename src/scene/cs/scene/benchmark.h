@@ -8,11 +8,17 @@
 #include <cs/render/renderer.h>
 
 #include "cs/scene/reporter.h"
+#include "cs/scene/scene_request.h"
 
 namespace cs::scene {
 
 struct BenchRequest {
   std::vector<std::string> scenarios{"quad", "car"};  // of benchmark_scenarios()
+  // A model file to time (`bench --model FILE`), loaded as `render` loads it (its first view
+  // fitted to the size; its options, e.g. --memory-budget, from `model_request`): the
+  // scenario "model", recorded as "model:FILE's name". Timed after `scenarios`.
+  std::string model;
+  SceneRequest model_request;
   int width = 1400, height = 1100;
   int frames = 0;  // timed frames a row; 0: about two seconds' worth, at least 3
   int warmup = 2;  // untimed frames first
@@ -23,7 +29,7 @@ struct BenchRequest {
   std::string command_line;
 };
 
-// quad, car, big, iso, dvr.
+// quad, car, big, iso, dvr (and "model", given by BenchRequest::model).
 [[nodiscard]] const std::vector<std::string>& benchmark_scenarios();
 
 // One record a scenario and mode, in order; each row's line and what is being built go to
