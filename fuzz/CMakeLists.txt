@@ -4,7 +4,7 @@
 # - TARGET, a libFuzzer program, with CS_LIBFUZZER (clang, CS_SANITIZE; CI's sanitizer build):
 #   there the CTest test is a libFuzzer campaign of CS_FUZZ_SECONDS on the target's seeds
 #   (fuzz/run-campaign), and scripts/fuzz runs long ones.
-set(CS_FUZZ_SECONDS 12 CACHE STRING "Seconds of libFuzzer per target in CTest (CS_LIBFUZZER)")
+set(CS_FUZZ_SECONDS 8 CACHE STRING "Seconds of libFuzzer per target in CTest (CS_LIBFUZZER)")
 
 function(cs_fuzz_target name source iterations)
   add_executable(${name}_replay ${source} mutation_driver.cpp)

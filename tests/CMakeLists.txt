@@ -41,7 +41,9 @@ function(cs_test name label)
     list(APPEND properties ENVIRONMENT "${T_ENVIRONMENT}")
   endif()
   if(T_LOCK)
-    list(APPEND properties RESOURCE_LOCK ${T_LOCK})
+    # Tests sharing a lock run one after another: started first (a high COST), that chain
+    # runs beside the others instead of alone after them (minutes of CI on 2 cores).
+    list(APPEND properties RESOURCE_LOCK ${T_LOCK} COST 1000)
   endif()
   if(T_TIMEOUT)
     list(APPEND properties TIMEOUT ${T_TIMEOUT})

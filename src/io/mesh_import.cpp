@@ -208,12 +208,12 @@ geom::TriangleMesh import_binary_stl(const std::filesystem::path& file, std::uin
   return std::move(stl.mesh);
 }
 
-bool usable_normals(const geom::TriangleMesh& m) {
-  if (m.normals.size() != m.positions.size()) return false;
+// How many of the mesh's normals are zero-length or not finite: none can be shaded with.
+std::size_t unusable_normals(const geom::TriangleMesh& m) {
+  std::size_t bad = 0;
   for (const glm::vec3& n : m.normals)
-    if (!std::isfinite(n.x) || !std::isfinite(n.y) || !std::isfinite(n.z) || (n.x == 0 && n.y == 0 && n.z == 0))
-      return false;
-  return true;
+    if (!std::isfinite(n.x) || !std::isfinite(n.y) || !std::isfinite(n.z) || (n.x == 0 && n.y == 0 && n.z == 0)) ++bad;
+  return bad;
 }
 
 }  // namespace
@@ -299,9 +299,17 @@ AssimpMeshes read_with_assimp(const std::filesystem::path& file, const ReadPolic
         throw IoError(file, "non-finite coordinates (NaN or infinity): " + m);
     throw IoError(file, user_terms(file, importer.GetErrorString()));
   }
-  // Bad normals are not worth a warning: such meshes get computed normals anyway.
-  for (const std::string& m : errors.messages)
-    if (m.find("mesh normals") == std::string::npos) report.warning("the reader recovered from: " + m);
+  // assimp drops a mesh's normals when one is zero-length or not finite: said in our words
+  // (once), the normals being computed from the faces instead.
+  bool normals_said = false;
+  for (const std::string& m : errors.messages) {
+    if (m.find("mesh normals") == std::string::npos) {
+      report.warning("the reader recovered from: " + m);
+    } else if (!normals_said) {
+      report.warning("some of its normals are zero-length or not finite: normals computed from the faces instead");
+      normals_said = true;
+    }
+  }
   AssimpMeshes out;
   collect(file, *scene, *scene->mRootNode, aiMatrix4x4(), out.meshes, out.degenerate);
   return out;
@@ -347,7 +355,14 @@ std::vector<geom::TriangleMesh> import_meshes(const std::filesystem::path& file,
     geom::TriangleMesh& m = meshes[i];
     if (options.progress) options.progress(0.9 + 0.1 * static_cast<double>(i) / static_cast<double>(meshes.size()));
     if (ext == ".stl") m.normals.clear();
-    if (!usable_normals(m)) m.normals.clear();
+    if (m.normals.size() != m.positions.size()) {
+      m.normals.clear();
+    } else if (const std::size_t bad = unusable_normals(m); bad > 0) {  // said, then computed from the faces
+      if (options.warning)
+        options.warning(std::to_string(bad) + " of its " + std::to_string(m.normals.size()) +
+                        " normals are zero-length or not finite: normals computed from the faces instead");
+      m.normals.clear();
+    }
     // assimp keeps faces whose corners lie past a mesh's vertices: named before anything reads them.
     for (std::size_t k = 0; k < m.indices.size(); ++k)
       if (m.indices[k] >= m.positions.size())

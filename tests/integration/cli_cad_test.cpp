@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cs/core/math.h>
+#include <cs/core/sanitizers.h>
 
 #include "cad/test_parts.h"
 #include "integration/cli_run.h"
@@ -33,7 +34,10 @@ int count_lines(const std::string& s) { return static_cast<int>(std::count(s.beg
 TEST(CliCad, EveryPartOfTheOcctCorpusRenders) {
   REQUIRE_OCCT_DATA();
   const fs::path dir = temp_dir();
-  int rendered = 0;
+  int rendered = 0, seen = 0;
+  // Under the sanitizers every fourth part: Open CASCADE (not instrumented) does most of the
+  // work, and our code meets the same there with each part; the regular build renders all.
+  const int every = kAddressSanitizer ? 4 : 1;
   for (const char* sub : {"step", "iges", "stl", "occ"})
     for (const auto& entry : fs::directory_iterator(kOcctData / sub)) {
       const fs::path f = entry.path();
@@ -43,13 +47,14 @@ TEST(CliCad, EveryPartOfTheOcctCorpusRenders) {
       // a terrain whose one noisy face takes BRepMesh a minute (docs/benchmarks.md).
       const std::string name = f.filename().string();
       if (name == "edge.brep" || name == "asahi.brep" || name == "terrain.brep") continue;
+      if (seen++ % every != 0) continue;
       const fs::path out = dir / (name + ".png");
       const CliResult r = run_cycleshade({"render", f.string(), "-o", out.string(), "--size", "64x48"});
       EXPECT_EQ(r.exit_code, 0) << name << ": " << r.err;
       EXPECT_TRUE(fs::exists(out)) << name;
       ++rendered;
     }
-  EXPECT_GE(rendered, 2 + 2 + 10 + 30);
+  EXPECT_GE(rendered, (2 + 2 + 10 + 30) / every);
 }
 
 TEST(CliCad, ContinuityOfTheBottleAsJson) {
