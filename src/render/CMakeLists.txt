@@ -3,14 +3,27 @@
 # built always, and position independent for the ParaView plugin (src/paraview).
 set(shader_dir ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders)
 file(GLOB shader_files CONFIGURE_DEPENDS ${shader_dir}/*.glsl ${shader_dir}/*.vert ${shader_dir}/*.frag)
+# The parameter blocks' one description (glsl/gpu_layout.txt) becomes their GLSL structs and
+# enums (gpu_layout.glsl, embedded with the others) and their C++ twins (gpu_layout.h).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(layout_glsl ${CMAKE_CURRENT_BINARY_DIR}/gpu_layout.glsl)
+set(layout_header ${CMAKE_CURRENT_BINARY_DIR}/gpu_layout.h)
+add_custom_command(
+  OUTPUT ${layout_glsl} ${layout_header}
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/glsl/gen_gpu_layout.py
+          ${CMAKE_CURRENT_SOURCE_DIR}/glsl/gpu_layout.txt ${layout_glsl} ${layout_header}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/glsl/gen_gpu_layout.py ${CMAKE_CURRENT_SOURCE_DIR}/glsl/gpu_layout.txt
+  COMMENT "Generating the GPU parameter layout"
+  VERBATIM)
 include(EmbedShaders)
-cs_embed_shaders(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp FILES ${shader_files})
+cs_embed_shaders(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp FILES ${shader_files} ${layout_glsl})
 add_library(cs_render_glsl
   gl/gpu_shading_params.cpp
   gl/paraview_shaders.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp
+  ${layout_header})
 add_library(cs::render_glsl ALIAS cs_render_glsl)
-target_include_directories(cs_render_glsl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(cs_render_glsl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(cs_render_glsl PUBLIC cs::core)
 set_target_properties(cs_render_glsl PROPERTIES POSITION_INDEPENDENT_CODE ON)
 cs_set_warnings(cs_render_glsl)

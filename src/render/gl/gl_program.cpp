@@ -106,4 +106,13 @@ GlProgram::~GlProgram() {
 
 int GlProgram::uniform(const char* name) const { return glGetUniformLocation(id_, name); }
 
+long GlProgram::block_offset(const char* name) const {
+  const GLuint index = glGetProgramResourceIndex(id_, GL_UNIFORM, name);
+  if (index == GL_INVALID_INDEX) return -1;
+  const GLenum property = GL_OFFSET;
+  GLint offset = -1;
+  glGetProgramResourceiv(id_, GL_UNIFORM, index, 1, &property, 1, nullptr, &offset);
+  return offset;
+}
+
 }  // namespace cs::render::gl

@@ -20,6 +20,9 @@ class GlProgram {
   GlProgram& operator=(const GlProgram&) = delete;
   [[nodiscard]] unsigned id() const { return id_; }
   [[nodiscard]] int uniform(const char* name) const;
+  // The byte offset of uniform block member `name` ("P.g_c.width") as the driver laid it
+  // out, or -1 where the program has no such active uniform.
+  [[nodiscard]] long block_offset(const char* name) const;
 
  private:
   unsigned id_ = 0;

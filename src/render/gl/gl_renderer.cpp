@@ -31,7 +31,7 @@ namespace {
 // colour+mask, terms, normal, depth, and the analyses' (allocated only for them; see outputs.glsl)
 constexpr int kAttachments = 5;
 constexpr int kAnalysisAttachment = 4;
-const std::vector<std::string> kFragmentCommon{"shading_params.glsl", "frame_params.glsl", "mapping.glsl",
+const std::vector<std::string> kFragmentCommon{"gpu_layout.glsl", "shading_params.glsl", "frame_params.glsl", "mapping.glsl",
                                                 "shading.glsl", "outputs.glsl", "curvature.glsl"};
 
 // Whether the analyses' channels are drawn: a curvature or draft map, or their AOVs.
@@ -146,7 +146,7 @@ struct GlRenderer::State {
       p.mesh = std::make_unique<GlProgram>("mesh", std::vector<std::string>{"mesh.vert"}, mesh, d);
       auto curve = kFragmentCommon;
       curve.push_back("curve.frag");
-      p.curve = std::make_unique<GlProgram>("curve", std::vector<std::string>{"frame_params.glsl", "curve.vert"},
+      p.curve = std::make_unique<GlProgram>("curve", std::vector<std::string>{"gpu_layout.glsl", "frame_params.glsl", "curve.vert"},
                                             curve, d);
       auto volume = kFragmentCommon;
       volume.insert(volume.end(), {"volume_sampling.glsl", "volume.frag"});

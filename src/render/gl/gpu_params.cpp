@@ -3,24 +3,38 @@
 #include <cmath>
 
 namespace cs::render::gl {
+namespace {
+
+static_assert(static_cast<int>(PatternFrame::Lock::None) == static_cast<int>(GpuPatternLock::none) &&
+              static_cast<int>(PatternFrame::Lock::Perspective) == static_cast<int>(GpuPatternLock::perspective) &&
+              static_cast<int>(PatternFrame::Lock::Orthographic) == static_cast<int>(GpuPatternLock::orthographic));
+
+}  // namespace
+
 GpuFrameParams pack_frame(const geom::Camera& c, const geom::CameraFrame& f, const PatternFrame& pattern, int width,
                           int height, double sample_x, double sample_y, double near, double far,
                           double aa_min_spacing_px) {
   GpuFrameParams g;
-  g.eye = v4(c.eye);
-  g.right = v4(f.right);
-  g.up = v4(f.up);
-  g.back = v4(f.back);
   const bool ortho = c.projection == geom::Projection::Orthographic;
-  g.projection = v4(ortho ? 1 : 0, ortho ? 0.5 * c.view_height : std::tan(0.5 * c.fov_y),
-                    static_cast<double>(width) / height);
+  g.eye = v3(c.eye);
+  g.orthographic = ortho ? 1 : 0;
+  g.right = v3(f.right);
+  g.view_scale = static_cast<float>(ortho ? 0.5 * c.view_height : std::tan(0.5 * c.fov_y));
+  g.up = v3(f.up);
+  g.aspect = static_cast<float>(static_cast<double>(width) / height);
+  g.back = v3(f.back);
+  g.aa_spacing_px = static_cast<float>(aa_min_spacing_px);
+  g.size = {static_cast<float>(width), static_cast<float>(height)};
   // Sample offsets from the pixel centre; the CPU's y runs down, the window's up.
-  g.viewport = v4(width, height, sample_x - 0.5, 0.5 - sample_y);
-  g.light = v4(pattern.light);
-  g.pattern_eye = v4(pattern.eye.x, pattern.eye.y, pattern.eye.z, static_cast<int>(pattern.lock));
-  g.pattern_back = v4(pattern.back);
-  g.pattern_up = v4(pattern.up.x, pattern.up.y, pattern.up.z, pattern.silhouette_threshold);
-  g.depth_range = v4(near, far, aa_min_spacing_px);
+  g.sample_offset = {static_cast<float>(sample_x - 0.5), static_cast<float>(0.5 - sample_y)};
+  g.light = v3(pattern.light);
+  g.near = static_cast<float>(near);
+  g.pattern_eye = v3(pattern.eye);
+  g.pattern_lock = static_cast<std::int32_t>(pattern.lock);
+  g.pattern_back = v3(pattern.back);
+  g.far = static_cast<float>(far);
+  g.pattern_up = v3(pattern.up);
+  g.locked_silhouette = static_cast<float>(pattern.silhouette_threshold);
   return g;
 }
 

@@ -49,7 +49,7 @@ uniform vec3 pull;
 void write_analysis(vec3 outward, vec3 dir, bool has_curvature, vec2 k, vec3 d1) {
 #if CS_ANALYSIS
   vec3 n = facing(outward, dir);
-  float shade = 0.55 + 0.45 * max(0.0, dot(n, F.light.xyz));
+  float shade = 0.55 + 0.45 * max(0.0, dot(n, F.light));
   float draft = clamp(dot(normalize(outward), pull), -1.0, 1.0);
   out_analysis = has_curvature ? vec4(k, draft, shade) : vec4(0.0, 0.0, draft, -shade);
   out_depth.yzw = has_curvature ? d1 : vec3(0.0);

@@ -9,8 +9,8 @@ uniform mat4 view_projection;
 
 // Window depth of `point` moved `extra` further along the view direction.
 float window_depth(vec3 point, float depth, float extra) {
-  vec3 moved = F.eye.xyz + (F.projection.x > 0.5 ? point - F.eye.xyz + extra * -F.back.xyz
-                                                  : (point - F.eye.xyz) * ((depth + extra) / depth));
+  vec3 moved = F.eye + (F.orthographic == 1 ? point - F.eye + extra * -F.back
+                                                  : (point - F.eye) * ((depth + extra) / depth));
   vec4 clip = view_projection * vec4(moved, 1.0);
   return 0.5 * clip.z / clip.w + 0.5;
 }
@@ -18,14 +18,14 @@ float window_depth(vec3 point, float depth, float extra) {
 // Anti-aliasing levels of the segment, as cpu/curve_pass.cpp's segment_levels: the rate of
 // the pattern arguments per pixel along its image, from their values at the two ends.
 vec2 segment_levels() {
-  if (F.depth_range.z <= 0.0) return vec2(0.0);
-  vec3 da = F.projection.x > 0.5 ? -F.back.xyz : normalize(end_a - F.eye.xyz);
-  vec3 db = F.projection.x > 0.5 ? -F.back.xyz : normalize(end_b - F.eye.xyz);
-  vec4 pa = curve_pattern_arguments(tangent_a, F.light.xyz, pattern_view(end_a, da), F.pattern_up.xyz);
-  vec4 pb = curve_pattern_arguments(tangent_b, F.light.xyz, pattern_view(end_b, db), F.pattern_up.xyz);
+  if (F.aa_spacing_px <= 0.0) return vec2(0.0);
+  vec3 da = F.orthographic == 1 ? -F.back : normalize(end_a - F.eye);
+  vec3 db = F.orthographic == 1 ? -F.back : normalize(end_b - F.eye);
+  vec4 pa = curve_pattern_arguments(tangent_a, F.light, pattern_view(end_a, da), F.pattern_up);
+  vec4 pb = curve_pattern_arguments(tangent_b, F.light, pattern_view(end_b, db), F.pattern_up);
   float pixels = max(length(pixel_b - pixel_a), 1e-6);
-  float hatch = pa.w > 0.5 && pb.w > 0.5 ? level_from_rate(P.g_h, abs(pb.z - pa.z) / pixels, F.depth_range.z) : 0.0;
-  return vec2(level_from_rate(P.g_c, abs(pb.y - pa.y) / pixels, F.depth_range.z), hatch);
+  float hatch = pa.w > 0.5 && pb.w > 0.5 ? level_from_rate(P.g_h, abs(pb.z - pa.z) / pixels, F.aa_spacing_px) : 0.0;
+  return vec2(level_from_rate(P.g_c, abs(pb.y - pa.y) / pixels, F.aa_spacing_px), hatch);
 }
 
 void main() {
@@ -36,9 +36,9 @@ void main() {
   float offset = length(p - u * d);
   vec3 point = mix(end_a, end_b, u);
   // Depth linear along the segment's image (as the cpu pass).
-  float depth_a = dot(end_a - F.eye.xyz, -F.back.xyz), depth_b = dot(end_b - F.eye.xyz, -F.back.xyz);
+  float depth_a = dot(end_a - F.eye, -F.back), depth_b = dot(end_b - F.eye, -F.back);
   float depth = mix(depth_a, depth_b, u);
-  float pixel = 2.0 * F.projection.y / F.viewport.y * (F.projection.x > 0.5 ? 1.0 : depth);
+  float pixel = 2.0 * F.view_scale / F.size.y * (F.orthographic == 1 ? 1.0 : depth);
   float bias = depth_bias * pixel;
   if (halo_pass == 1) {
     // The band around the curve, `halo_gap` behind it: hides what lies further back.
@@ -53,11 +53,11 @@ void main() {
   vec3 t3 = mix(tangent_a, tangent_b, u);
   if (!(length(t3) > 0.0)) discard;
   vec3 tangent = normalize(t3);
-  vec3 dir = F.projection.x > 0.5 ? -F.back.xyz : normalize(point - F.eye.xyz);
+  vec3 dir = F.orthographic == 1 ? -F.back : normalize(point - F.eye);
   // Ranked as a tube: deeper by the cross-section off the centre line.
   float q = min(1.0, offset / half_width);
   gl_FragDepth = window_depth(point, depth, half_width * pixel * (1.0 - sqrt(1.0 - q * q)) - bias);
-  Terms s = shade_curve(tangent, F.light.xyz, pattern_view(point, dir), F.pattern_up.xyz, segment_levels(),
+  Terms s = shade_curve(tangent, F.light, pattern_view(point, dir), F.pattern_up, segment_levels(),
                         mix(tint_a, tint_b, u));
   out_colour = vec4(s.colour, coverage);  // blended by coverage (attachment 0 only)
 #if CS_AOVS

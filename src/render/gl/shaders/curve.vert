@@ -17,7 +17,7 @@ flat out vec3 end_a, end_b, tangent_a, tangent_b, tint_a, tint_b;
 flat out vec2 pixel_a, pixel_b;  // window coordinates of the ends
 void main() {
   vec4 p = view_projection * vec4(position, 1.0), q = view_projection * vec4(other, 1.0);
-  vec2 here = (p.xy / p.w * 0.5 + 0.5) * F.viewport.xy, there = (q.xy / q.w * 0.5 + 0.5) * F.viewport.xy;
+  vec2 here = (p.xy / p.w * 0.5 + 0.5) * F.size, there = (q.xy / q.w * 0.5 + 0.5) * F.size;
   bool first = side.y > 0.0;
   end_a = first ? position : other;
   end_b = first ? other : position;
@@ -31,5 +31,5 @@ void main() {
   d = length(d) > 1e-6 ? normalize(d) : vec2(1.0, 0.0);
   float reach = half_width + (halo_pass == 1 ? halo_width : 0.0) + 1.0;
   vec2 out_px = here + (vec2(-d.y, d.x) * side.x - d * side.y) * reach;
-  gl_Position = vec4((out_px / F.viewport.xy * 2.0 - 1.0) * p.w, p.z, p.w);
+  gl_Position = vec4((out_px / F.size * 2.0 - 1.0) * p.w, p.z, p.w);
 }

@@ -1,6 +1,6 @@
 // GLSL twin of core/mapping_function.cpp and mapping_table.cpp.
 #ifndef CS_CONSTANT_PARAMS
-uniform sampler2D lists;      // per-index weights (r) and colours (rgb), rows per Mapping.lists.z
+uniform sampler2D lists;      // per-index weights (r) and colours (rgb), rows per Mapping.first_list_row
 uniform sampler2D cycle_lut;  // row 0: 1D table of g_c; then the anti-aliasing table (x: alpha, y: level)
 uniform sampler2D hatch_lut;
 #endif
@@ -25,9 +25,9 @@ float accurate_acos(float x) {
 }
 
 float prototype(int kind, float width, float x) {
-  if (kind == 0) return max(0.0, 1.0 - abs(x) / width);
-  if (kind == 1) return abs(x) < width ? 1.0 : 0.0;
-  if (kind == 2) return exp(-x * x / (2.0 * width * width));
+  if (kind == PROFILE_HAT) return max(0.0, 1.0 - abs(x) / width);
+  if (kind == PROFILE_BOX) return abs(x) < width ? 1.0 : 0.0;
+  if (kind == PROFILE_GAUSS) return exp(-x * x / (2.0 * width * width));
   return (x >= 0.0 && x < width) ? 1.0 - x / width : 0.0;
 }
 
@@ -35,45 +35,45 @@ float prototype(int kind, float width, float x) {
 // The lists as constant arrays (CS_WEIGHTS_C, CS_COLOURS_C, CS_WEIGHTS_H, CS_COLOURS_H, each
 // of one element at least); rows 0 and 1 are g_c's, 2 and 3 g_h's, as in the list texture.
 float list_weight(Mapping g, int i) {
-  if (g.lists.x == 0) return 1.0;
-  return g.lists.z == 0 ? CS_WEIGHTS_C[i % g.lists.x] : CS_WEIGHTS_H[i % g.lists.x];
+  if (g.weight_count == 0) return 1.0;
+  return g.first_list_row == 0 ? CS_WEIGHTS_C[i % g.weight_count] : CS_WEIGHTS_H[i % g.weight_count];
 }
 vec3 list_colour(Mapping g, int i) {
-  if (g.lists.y == 0) return vec3(1.0);
-  return g.lists.z == 0 ? CS_COLOURS_C[i % g.lists.y] : CS_COLOURS_H[i % g.lists.y];
+  if (g.colour_count == 0) return vec3(1.0);
+  return g.first_list_row == 0 ? CS_COLOURS_C[i % g.colour_count] : CS_COLOURS_H[i % g.colour_count];
 }
 #else
 float list_weight(Mapping g, int i) {
-  return g.lists.x == 0 ? 1.0 : texelFetch(lists, ivec2(i % g.lists.x, g.lists.z), 0).r;
+  return g.weight_count == 0 ? 1.0 : texelFetch(lists, ivec2(i % g.weight_count, g.first_list_row), 0).r;
 }
 vec3 list_colour(Mapping g, int i) {
-  return g.lists.y == 0 ? vec3(1.0) : texelFetch(lists, ivec2(i % g.lists.y, g.lists.z + 1), 0).rgb;
+  return g.colour_count == 0 ? vec3(1.0) : texelFetch(lists, ivec2(i % g.colour_count, g.first_list_row + 1), 0).rgb;
 }
 #endif
 
 // x: raw sum, yzw: pattern colour (core's MappingValue), at hierarchy stride and width.
 vec4 evaluate_strided(Mapping g, float alpha, int stride, float width) {
-  float spacing = g.shape.z * float(stride);
-  float reach = g.shape.x == 2.0 ? g.gap.w * width / g.shape.y : width;
-  int last = int(g.shape.w) / stride;
+  float spacing = g.spacing * float(stride);
+  float reach = g.profile == PROFILE_GAUSS ? g.support * width / g.width : width;
+  int last = int(g.last_index) / stride;
   int first = max(0, int(floor((alpha - reach) / spacing)));
   int stop = min(last, int(ceil((alpha + reach) / spacing)));
   float sum = 0.0;
   vec3 colour = vec3(0.0);
   for (int i = first; i <= stop; ++i) {
-    float w = list_weight(g, i * stride) * prototype(int(g.shape.x), width, alpha - float(i) * spacing);
+    float w = list_weight(g, i * stride) * prototype(g.profile, width, alpha - float(i) * spacing);
     sum += w;
-    colour += w * (list_colour(g, i * stride) - g.gap.rgb);
+    colour += w * (list_colour(g, i * stride) - g.gap_colour);
   }
-  return vec4(sum, g.gap.rgb + colour);
+  return vec4(sum, g.gap_colour + colour);
 }
 
 // The explicit non-integer level lambda (core::evaluate_at_level).
 vec4 evaluate_at_level(Mapping g, float alpha, float lambda) {
-  lambda = clamp(lambda, 0.0, float(g.lists.w));
+  lambda = clamp(lambda, 0.0, float(g.max_level));
   int l = int(floor(lambda));
   float t = lambda - float(l);
-  float width = g.shape.y * exp2(lambda);
+  float width = g.width * exp2(lambda);
   vec4 lo = evaluate_strided(g, alpha, 1 << l, width);
   if (t == 0.0) return lo;
   return mix(lo, evaluate_strided(g, alpha, 1 << (l + 1), width), t);
@@ -95,19 +95,19 @@ vec4 lookup(sampler2D table, float alpha, float lambda, int max_level) {
 // `spacing_px` pixels apart (core::level_from_rate).
 float level_from_rate(Mapping g, float rate, float spacing_px) {
   if (!(rate > 0.0)) return 0.0;
-  return clamp(log2(rate * spacing_px / g.shape.z), 0.0, float(g.lists.w));
+  return clamp(log2(rate * spacing_px / g.spacing), 0.0, float(g.max_level));
 }
 
 // With constant parameters (ParaView) the functions are always evaluated directly.
 vec4 cycle_value(float alpha, float lambda) {
 #ifndef CS_CONSTANT_PARAMS
-  if (P.flags.z == 1) return lookup(cycle_lut, alpha, lambda, P.g_c.lists.w);
+  if (P.eval == EVAL_LUT) return lookup(cycle_lut, alpha, lambda, P.g_c.max_level);
 #endif
-  return lambda > 0.0 ? evaluate_at_level(P.g_c, alpha, lambda) : evaluate_strided(P.g_c, alpha, 1, P.g_c.shape.y);
+  return lambda > 0.0 ? evaluate_at_level(P.g_c, alpha, lambda) : evaluate_strided(P.g_c, alpha, 1, P.g_c.width);
 }
 vec4 hatch_value(float alpha, float lambda) {
 #ifndef CS_CONSTANT_PARAMS
-  if (P.flags.z == 1) return lookup(hatch_lut, alpha, lambda, P.g_h.lists.w);
+  if (P.eval == EVAL_LUT) return lookup(hatch_lut, alpha, lambda, P.g_h.max_level);
 #endif
-  return lambda > 0.0 ? evaluate_at_level(P.g_h, alpha, lambda) : evaluate_strided(P.g_h, alpha, 1, P.g_h.shape.y);
+  return lambda > 0.0 ? evaluate_at_level(P.g_h, alpha, lambda) : evaluate_strided(P.g_h, alpha, 1, P.g_h.width);
 }

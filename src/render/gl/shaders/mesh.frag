@@ -5,8 +5,8 @@ uniform int flat_normals;
 uniform int has_tensors;  // the mesh carries curvature tensors (a NaN component: none at a vertex)
 void main() {
   // The ray from the eye (or the orthographic image plane) through this fragment.
-  vec3 d = F.projection.x > 0.5 ? -F.back.xyz : normalize(world_position - F.eye.xyz);
-  float t = F.projection.x > 0.5 ? dot(world_position - F.eye.xyz, d) : length(world_position - F.eye.xyz);
+  vec3 d = F.orthographic == 1 ? -F.back : normalize(world_position - F.eye);
+  float t = F.orthographic == 1 ? dot(world_position - F.eye, d) : length(world_position - F.eye);
   vec3 n = flat_normals == 1 ? cross(dFdx(world_position), dFdy(world_position)) : world_normal;
   n = normalize(n);
   write_hit(n, d, world_position, t, aa_levels(n, d, world_position, true));

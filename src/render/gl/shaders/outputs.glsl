@@ -17,23 +17,23 @@ vec2 aa_levels(vec3 n, vec3 dir, vec3 point, bool hit) {
 #if !CS_NEEDS_CYCLE
   return vec2(0.0);
 #endif
-  if (F.depth_range.z <= 0.0) return vec2(0.0);
-  vec2 a = hit ? pattern_arguments(facing(n, dir), F.light.xyz, pattern_view(point, dir), F.pattern_up.xyz).yz
+  if (F.aa_spacing_px <= 0.0) return vec2(0.0);
+  vec2 a = hit ? pattern_arguments(facing(n, dir), F.light, pattern_view(point, dir), F.pattern_up).yz
               : vec2(0.0);
   vec2 dx = dFdxFine(a), dy = dFdyFine(a);
   vec2 rate = sqrt(dx * dx + dy * dy);  // gradient length per argument, as pattern_levels.cpp
-  return vec2(level_from_rate(P.g_c, rate.x, F.depth_range.z), level_from_rate(P.g_h, rate.y, F.depth_range.z));
+  return vec2(level_from_rate(P.g_c, rate.x, F.aa_spacing_px), level_from_rate(P.g_h, rate.y, F.aa_spacing_px));
 }
 
 // Shades a hit at `point` with normal `n` (any orientation) seen along `dir` at parameter t.
 void write_hit(vec3 n, vec3 dir, vec3 point, float t, vec2 levels) {
   n = facing(n, dir);
-  Terms s = shade(n, F.light.xyz, pattern_view(point, dir), F.pattern_up.xyz, levels);
-  if (dot(n, -dir) < F.pattern_up.w) s.colour = P.silhouette.rgb;  // locked: the camera's silhouettes
+  Terms s = shade(n, F.light, pattern_view(point, dir), F.pattern_up, levels);
+  if (dot(n, -dir) < F.locked_silhouette) s.colour = P.silhouette_colour;  // locked: the camera's silhouettes
   out_colour = vec4(s.colour, 1.0);
 #if CS_AOVS
   out_terms = vec4(s.s_c, s.s_h, s.fade, s.alpha);
   out_normal = vec4(s.n_dot_l, n);
-  out_depth = vec4(t * dot(dir, -F.back.xyz), 0.0, 0.0, 0.0);
+  out_depth = vec4(t * dot(dir, -F.back), 0.0, 0.0, 0.0);
 #endif
 }

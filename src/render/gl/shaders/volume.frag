@@ -47,7 +47,7 @@ void main() {
   float t_limit = 1e30;
   float depth = texelFetch(scene_depth, ivec2(gl_FragCoord.xy), 0).r;
   if (depth < 1.0) {
-    vec4 p = inverse_view_projection * vec4(2.0 * gl_FragCoord.xy / F.viewport.xy - 1.0, 2.0 * depth - 1.0, 1.0);
+    vec4 p = inverse_view_projection * vec4(2.0 * gl_FragCoord.xy / F.size - 1.0, 2.0 * depth - 1.0, 1.0);
     t_limit = dot(p.xyz / p.w - wo, wd);
   }
   vec3 o = index_point(wo, 1.0), d = index_point(wd, 0.0);
@@ -67,7 +67,7 @@ void main() {
     out_colour = vec4(transfer_at(best).rgb, 0.0);  // blended by maximum; the mask keeps its value
     return;
   }
-  int y_from_top = int(F.viewport.y) - 1 - int(gl_FragCoord.y);
+  int y_from_top = int(F.size.y) - 1 - int(gl_FragCoord.y);
   float jitter = volume_jitter(int(gl_FragCoord.x), y_from_top, sample_index);
   float window = transfer_window.y - transfer_window.x;
   vec3 colour = vec3(0.0);
@@ -92,7 +92,7 @@ void main() {
       vec3 n = normalize(volume_world_gradient(gi, volume_to_index[0], volume_to_index[1], volume_to_index[2]));
       if (dot(n, wd) > 0.0) n = -n;  // towards the viewer
       vec3 v = pattern_view(wo + t * wd, wd);
-      shaded = (1.0 - w) * c.rgb + w * shade_tinted(n, F.light.xyz, v, F.pattern_up.xyz, vec2(0.0), c.rgb).colour;
+      shaded = (1.0 - w) * c.rgb + w * shade_tinted(n, F.light, v, F.pattern_up, vec2(0.0), c.rgb).colour;
     }
     colour += (1.0 - alpha) * a * shaded;
     alpha += (1.0 - alpha) * a;

@@ -1,0 +1,42 @@
+// The parameter blocks' one description (src/render/glsl/gpu_layout.txt) against the GL
+// driver: every field's offset as the generator computed it by std140's rules (and the C++
+// structs' static_asserts checked at compile time) is where the driver put it.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "gl/gl_context.h"
+#include "gl/gl_program.h"
+#include "gl/gpu_params.h"
+
+namespace cs::render::gl {
+namespace {
+
+TEST(GpuLayout, EveryFieldIsWhereTheDriverPutsIt) {
+  const auto context = create_headless_context();
+  const GlProgram probe("layout probe", {"fullscreen.vert"},
+                        {"gpu_layout.glsl", "shading_params.glsl", "frame_params.glsl", "layout_probe.frag"}, "");
+  int checked = 0;
+  for (const auto& [prefix, fields] : {std::pair<std::string, const GpuField*>{"P.", kShadingParamsFields},
+                                      {"F.", kFrameParamsFields}}) {
+    const std::size_t count = prefix == "P." ? std::size(kShadingParamsFields) : std::size(kFrameParamsFields);
+    for (std::size_t i = 0; i < count; ++i) {
+      const std::string name = prefix + fields[i].name;
+      EXPECT_EQ(probe.block_offset(name.c_str()), static_cast<long>(fields[i].offset)) << name;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 43 + 18);  // ShadingParams' scalars (its two mappings' included) and FrameParams'
+  EXPECT_EQ(probe.block_offset("P.no_such_field"), -1);  // the query can fail
+}
+
+TEST(GpuLayout, TheCppStructsAreTheBlocksSizes) {
+  // std140: a struct's size is its last field's end, rounded up to 16 bytes.
+  EXPECT_EQ(sizeof(GpuMapping), 48u);
+  EXPECT_EQ(sizeof(GpuShadingParams), 144u + 2 * 48u);
+  EXPECT_EQ(sizeof(GpuFrameParams), 144u);
+  EXPECT_EQ(offsetof(GpuShadingParams, g_c), 144u);
+}
+
+}  // namespace
+}  // namespace cs::render::gl
