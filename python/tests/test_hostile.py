@@ -75,7 +75,7 @@ def test_error_case_raises_one_line_naming_the_file(path, text, field):
 
 def test_the_corpus_has_every_error_case():
     # make-bad-inputs writes 143 error cases, and 4 more from occt-misc's parts.
-    assert len(CASES) >= 138
+    assert len(CASES) >= 143
 
 
 def test_messages_name_the_keywords_that_change_them():

@@ -83,8 +83,8 @@ std::size_t inherited_address_space() {
 }
 
 // Set in a reader's child: a read there (one reader calling another) runs in that process,
-// already limited, instead of forking again (and the fork mutex is held there by a thread
-// the child does not have).
+// already limited, instead of forking again (the child's copy of the fork mutex is still
+// locked: taking it again would deadlock).
 bool in_reader_child = false;
 
 [[noreturn]] void run_child(int fd, const IsolationLimits& limits, const std::function<std::string(ChildReport&)>& read) {

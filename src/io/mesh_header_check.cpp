@@ -29,10 +29,12 @@ class OffWalk {
     std::istringstream first(magic);
     std::string word;
     first >> word;
-    // assimp also reads an OFF without its keyword, the counts first: walked the same way.
-    const bool headerless = !word.empty() && (std::isdigit(static_cast<unsigned char>(word[0])) || word[0] == '-');
+    // The keyword ([ST][C][N][4][n]OFF: "4OFF" begins with a digit) first; assimp also reads
+    // an OFF without it, the counts first: walked the same way.
+    const bool keyword = word.size() >= 3 && word.substr(word.size() - 3) == "OFF";
+    const bool headerless = !keyword && !word.empty() && (std::isdigit(static_cast<unsigned char>(word[0])) || word[0] == '-');
     if (headerless) first = std::istringstream(magic);
-    else if (word.size() < 3 || word.substr(word.size() - 3) != "OFF") return;  // assimp names what it is
+    else if (!keyword) return;  // assimp names what it is
     long long counts[3] = {-1, -1, 0};
     int have = 0;
     for (long long v = 0; have < 3 && first >> v;) counts[have++] = v;  // the counts may follow on the same line
@@ -41,7 +43,7 @@ class OffWalk {
       if (line.empty() && in_.eof()) fail("OFF ends before its counts");
       std::istringstream l(line);
       for (long long v = 0; have < 3 && l >> v;) counts[have++] = v;
-      if (have < 2 && !l.eof()) fail("OFF header: the counts line '" + line + "' is not 'vertices faces edges'");
+      if (have < 2 && !l.eof()) fail("OFF header: the counts line '" + line.substr(0, 80) + "' is not 'vertices faces edges'");
     }
     const long long vertices = counts[0], faces = counts[1];
     if (vertices < 0 || faces < 0)

@@ -133,7 +133,7 @@ TEST(HostileCorpus, RenderFailsInOneLineOrWarns) {
   if (!occt_data) CS_SKIP_OR_FAIL_IN_CI("occt-misc missing: 5 cases left out");
 }
 
-TEST(HostileCorpus, ContinuityFailsInOneLineForEveryModel) {
+TEST(HostileCorpus, ContinuityFailsInOneLineForEachCadPartAndEachFormat) {
   const fs::path dir = temp_dir();
   int cad = 0, other = 0;
   std::set<std::string> other_formats;

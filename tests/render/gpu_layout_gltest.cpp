@@ -1,6 +1,6 @@
 // The parameter blocks' one description (src/render/glsl/gpu_layout.txt) against the GL
-// driver: every field's offset as the generator computed it by std140's rules (and the C++
-// structs' static_asserts checked at compile time) is where the driver put it.
+// driver: every field's offset as the generator computed it by std140's rules is where the
+// driver put it. (The C++ structs' sizes and offsets are the generated static_asserts'.)
 #include <gtest/gtest.h>
 
 #include <string>
@@ -28,14 +28,6 @@ TEST(GpuLayout, EveryFieldIsWhereTheDriverPutsIt) {
   }
   EXPECT_EQ(checked, 43 + 18);  // ShadingParams' scalars (its two mappings' included) and FrameParams'
   EXPECT_EQ(probe.block_offset("P.no_such_field"), -1);  // the query can fail
-}
-
-TEST(GpuLayout, TheCppStructsAreTheBlocksSizes) {
-  // std140: a struct's size is its last field's end, rounded up to 16 bytes.
-  EXPECT_EQ(sizeof(GpuMapping), 48u);
-  EXPECT_EQ(sizeof(GpuShadingParams), 144u + 2 * 48u);
-  EXPECT_EQ(sizeof(GpuFrameParams), 144u);
-  EXPECT_EQ(offsetof(GpuShadingParams, g_c), 144u);
 }
 
 }  // namespace

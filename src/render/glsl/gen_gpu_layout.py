@@ -75,7 +75,7 @@ def layout(structs, name, cache):
 
 
 def flat(structs, name, cache, prefix="", base=0):
-    """Every scalar field with its full offset: ("g_c.width", 164)."""
+    """Every scalar field with its full offset: ("g_c.width", 148)."""
     out = []
     for kind, field, _, offset in layout(structs, name, cache)[0]:
         if kind in SCALARS:
