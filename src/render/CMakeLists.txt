@@ -1,7 +1,7 @@
-# cs::render_glsl: our GLSL (gl/shaders, embedded into the binary), the shading parameters
+# cs::render_glsl: our GLSL (glsl/shaders, embedded into the binary), the shading parameters
 # packed for it, and ParaView's shader replacements made from it. No GL calls, so it is
 # built always, and position independent for the ParaView plugin (src/paraview).
-set(shader_dir ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders)
+set(shader_dir ${CMAKE_CURRENT_SOURCE_DIR}/glsl/shaders)
 file(GLOB shader_files CONFIGURE_DEPENDS ${shader_dir}/*.glsl ${shader_dir}/*.vert ${shader_dir}/*.frag)
 # The parameter blocks' one description (glsl/gpu_layout.txt) becomes their GLSL structs and
 # enums (gpu_layout.glsl, embedded with the others) and their C++ twins (gpu_layout.h).
@@ -18,8 +18,9 @@ add_custom_command(
 include(EmbedShaders)
 cs_embed_shaders(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp FILES ${shader_files} ${layout_glsl})
 add_library(cs_render_glsl
-  gl/gpu_shading_params.cpp
-  gl/paraview_shaders.cpp
+  glsl/gpu_shading_params.cpp
+  glsl/paraview_shaders.cpp
+  glsl/shader_variant.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp
   ${layout_header})
 add_library(cs::render_glsl ALIAS cs_render_glsl)
@@ -66,6 +67,7 @@ if(CS_WITH_GL)
     gl/gl_program.cpp
     gl/gpu_params.cpp
     gl/scene_buffers.cpp
+    gl/program_cache.cpp
     gl/gl_renderer.cpp)
   target_link_libraries(cs_render PRIVATE PkgConfig::EPOXY)
   target_compile_definitions(cs_render PRIVATE CS_HAVE_GL=1)

@@ -4,7 +4,7 @@
 #include <string_view>
 #include <vector>
 
-#include "shader_sources.h"
+#include "../glsl/shader_sources.h"
 
 namespace cs::render::gl {
 

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <map>
 #include <tuple>
 #include <cmath>
 #include <stdexcept>
@@ -23,6 +22,7 @@
 #include "gl_context.h"
 #include "gl_program.h"
 #include "gpu_params.h"
+#include "program_cache.h"
 #include "scene_buffers.h"
 
 namespace cs::render::gl {
@@ -31,15 +31,19 @@ namespace {
 // colour+mask, terms, normal, depth, and the analyses' (allocated only for them; see outputs.glsl)
 constexpr int kAttachments = 5;
 constexpr int kAnalysisAttachment = 4;
-const std::vector<std::string> kFragmentCommon{"gpu_layout.glsl", "shading_params.glsl", "frame_params.glsl", "mapping.glsl",
-                                                "shading.glsl", "outputs.glsl", "curvature.glsl"};
 
 // Whether the analyses' channels are drawn: a curvature or draft map, or their AOVs.
 bool wants_analysis(const RenderSettings& s) {
   return s.analysis.kind != core::AnalysisKind::None || std::any_of(s.aovs.begin(), s.aovs.end(), is_analysis);
 }
 
-std::string defines() { return "#define ROWS_PER_LEVEL " + std::to_string(core::kTableRowsPerLevel) + "\n"; }
+// The program variant that draws `s`: its pattern, base, evaluation, ... (see shading.glsl).
+ShaderVariant variant_of(const RenderSettings& s) {
+  const bool aa = s.aa && s.aa_min_spacing_px > 0;
+  const bool locked_silhouettes = s.pattern_camera && s.shading.silhouette.enabled;
+  return shader_variant(pattern_shading(s), s.eval == core::Eval::Lut, aa, locked_silhouettes, !s.aovs.empty(),
+                        wants_analysis(s));
+}
 
 // Row 0 the 1D table, then the rows of the 2D table (as mapping.glsl's lookup expects).
 GLuint make_lut(const core::MappingFunction& g, int max_width) {
@@ -118,54 +122,28 @@ void bind_volume_samplers(const GlProgram& p) {
 
 }  // namespace
 
-// Programs by variant (see shading.glsl), compiled on first use.
+// The programs by variant (compiled when first drawn) and what stays between frames.
 struct GlRenderer::State {
-  struct Programs {
-    std::unique_ptr<GlProgram> raycast, mesh, curve, volume;
-  };
-  std::map<std::tuple<int, bool, bool>, Programs> variants;
+  ProgramCache programs;
   GLuint empty_vao = 0;
   const geom::Scene* kept_scene = nullptr;  // keep_uploaded's scene and, once drawn, its buffers
   std::unique_ptr<SceneBuffers> kept;
   std::size_t uploads = 0;
   State() { glCreateVertexArrays(1, &empty_vao); }
   ~State() { glDeleteVertexArrays(1, &empty_vao); }
-
-  // `analysis`: the analyses' channels too (they need the AOVs' attachments).
-  Programs& programs(core::Pattern pattern, bool aovs, bool analysis = false) {
-    aovs = aovs || analysis;
-    Programs& p = variants[{static_cast<int>(pattern), aovs, analysis}];
-    if (!p.raycast) {
-      const std::string d = defines() + "#define CS_PATTERN " + std::to_string(static_cast<int>(pattern)) +
-                            "\n#define CS_AOVS " + (aovs ? "1" : "0") + "\n#define CS_ANALYSIS " +
-                            (analysis ? "1" : "0") + "\n";
-      auto raycast = kFragmentCommon, mesh = kFragmentCommon;
-      raycast.insert(raycast.end(), {"surfaces.glsl", "volume_sampling.glsl", "iso_volume.glsl", "raycast.frag"});
-      mesh.push_back("mesh.frag");
-      p.raycast = std::make_unique<GlProgram>("raycast", std::vector<std::string>{"fullscreen.vert"}, raycast, d);
-      p.mesh = std::make_unique<GlProgram>("mesh", std::vector<std::string>{"mesh.vert"}, mesh, d);
-      auto curve = kFragmentCommon;
-      curve.push_back("curve.frag");
-      p.curve = std::make_unique<GlProgram>("curve", std::vector<std::string>{"gpu_layout.glsl", "frame_params.glsl", "curve.vert"},
-                                            curve, d);
-      auto volume = kFragmentCommon;
-      volume.insert(volume.end(), {"volume_sampling.glsl", "volume.frag"});
-      p.volume = std::make_unique<GlProgram>("volume", std::vector<std::string>{"fullscreen.vert"}, volume, d);
-    }
-    return p;
-  }
 };
 
 GlRenderer::GlRenderer() : owned_(create_headless_context()), context_(owned_.get()) {
   state_ = std::make_unique<State>();
-  (void)state_->programs(core::Pattern::Cycle, true);  // shader errors show at start-up
 }
 
 GlRenderer::GlRenderer(GlContext& context) : context_(&context) {
   context_->make_current();
   state_ = std::make_unique<State>();
-  (void)state_->programs(core::Pattern::Cycle, true);
 }
+
+std::size_t GlRenderer::programs_built() const { return state_->programs.built(); }
+
 void GlRenderer::keep_uploaded(const geom::Scene* scene) {
   context_->make_current();
   state_->kept.reset();
@@ -187,7 +165,8 @@ std::string GlRenderer::device() const { return context_->renderer(); }
 class GlRenderer::Prepared {
  public:
   Prepared(State& state, const geom::Scene& scene, const RenderSettings& s)
-      : programs_(state.programs(s.shading.pattern, !s.aovs.empty(), wants_analysis(s))),
+      : programs_(state.programs),
+        variant_(variant_of(s)),
         empty_vao_(state.empty_vao),
         s_(s),
         analysis_(wants_analysis(s)) {
@@ -298,30 +277,32 @@ class GlRenderer::Prepared {
 
     const glm::mat4 vp = view_projection(s_.camera, cf_, s_.width, s_.height, ox, oy, near_, far_);
     if (!buffers_->forms.empty()) {
-      bind_samplers(*programs_.raycast);
-      glUniformMatrix4fv(programs_.raycast->uniform("view_projection"), 1, GL_FALSE, &vp[0][0]);
-      set_pull(*programs_.raycast);
+      const GlProgram& raycast = program(ProgramKind::Raycast);
+      bind_samplers(raycast);
+      glUniformMatrix4fv(raycast.uniform("view_projection"), 1, GL_FALSE, &vp[0][0]);
+      set_pull(raycast);
       glBindVertexArray(empty_vao_);
-      bind_volume_samplers(*programs_.raycast);
+      bind_volume_samplers(raycast);
       for (std::size_t fi = 0; fi < buffers_->forms.size(); ++fi) {
         const geom::ShaderForm& f = buffers_->forms[fi];
-        bind_volume(*programs_.raycast, buffers_->surface_volumes[fi]);
-        glUniform1i(programs_.raycast->uniform("surface_kind"), static_cast<int>(f.kind));
+        bind_volume(raycast, buffers_->surface_volumes[fi]);
+        glUniform1i(raycast.uniform("surface_kind"), static_cast<int>(f.kind));
         float params[24];
         for (int i = 0; i < 6; ++i)
           for (int c = 0; c < 4; ++c) params[4 * i + c] = static_cast<float>(f.params[i][c]);
-        glUniform4fv(programs_.raycast->uniform("surface_params"), 6, params);
+        glUniform4fv(raycast.uniform("surface_params"), 6, params);
         glDrawArrays(GL_TRIANGLES, 0, 3);
       }
     }
     if (!buffers_->meshes.empty()) {
-      bind_samplers(*programs_.mesh);
-      glUniformMatrix4fv(programs_.mesh->uniform("view_projection"), 1, GL_FALSE, &vp[0][0]);
-      set_pull(*programs_.mesh);
+      const GlProgram& mesh = program(ProgramKind::Mesh);
+      bind_samplers(mesh);
+      glUniformMatrix4fv(mesh.uniform("view_projection"), 1, GL_FALSE, &vp[0][0]);
+      set_pull(mesh);
       for (std::size_t mi = 0; mi < buffers_->meshes.size(); ++mi) {
         const MeshBuffers& b = buffers_->meshes[mi];
-        glUniform1i(programs_.mesh->uniform("has_tensors"), b.tensors ? 1 : 0);
-        glUniform1i(programs_.mesh->uniform("flat_normals"), s_.flat_normals || !b.has_normals ? 1 : 0);
+        glUniform1i(mesh.uniform("has_tensors"), b.tensors ? 1 : 0);
+        glUniform1i(mesh.uniform("flat_normals"), s_.flat_normals || !b.has_normals ? 1 : 0);
         glBindBufferBase(GL_UNIFORM_BUFFER, 0, mesh_shading_[mi] ? mesh_shading_[mi] : ubo_[0]);
         glBindVertexArray(b.vao);
         glDrawElements(GL_TRIANGLES, b.count, GL_UNSIGNED_INT, nullptr);
@@ -337,13 +318,14 @@ class GlRenderer::Prepared {
       // Ribbons after the surfaces, depth-tested; their soft edges blend into the colour
       // only (the AOV attachments take the fragment as it is).
       glBindBufferBase(GL_UNIFORM_BUFFER, 0, ubo_[0]);
-      bind_samplers(*programs_.curve);
-      glUniformMatrix4fv(programs_.curve->uniform("view_projection"), 1, GL_FALSE, &vp[0][0]);
-      glUniform1f(programs_.curve->uniform("half_width"), static_cast<float>(0.5 * s_.curve_width_px));
-      glUniform1f(programs_.curve->uniform("halo_width"), static_cast<float>(s_.curve_halo_px));
-      glUniform1f(programs_.curve->uniform("halo_gap"), static_cast<float>(halo_gap_));
-      glUniform1f(programs_.curve->uniform("depth_bias"), static_cast<float>(s_.curve_depth_bias_px));
-      glUniform3f(programs_.curve->uniform("halo_colour"), static_cast<float>(s_.background.r),
+      const GlProgram& curve = program(ProgramKind::Curve);
+      bind_samplers(curve);
+      glUniformMatrix4fv(curve.uniform("view_projection"), 1, GL_FALSE, &vp[0][0]);
+      glUniform1f(curve.uniform("half_width"), static_cast<float>(0.5 * s_.curve_width_px));
+      glUniform1f(curve.uniform("halo_width"), static_cast<float>(s_.curve_halo_px));
+      glUniform1f(curve.uniform("halo_gap"), static_cast<float>(halo_gap_));
+      glUniform1f(curve.uniform("depth_bias"), static_cast<float>(s_.curve_depth_bias_px));
+      glUniform3f(curve.uniform("halo_colour"), static_cast<float>(s_.background.r),
                   static_cast<float>(s_.background.g), static_cast<float>(s_.background.b));
       glEnablei(GL_BLEND, 0);
       glBlendFuncSeparatei(0, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
@@ -351,13 +333,13 @@ class GlRenderer::Prepared {
       if (s_.curve_halo_px > 0) {
         // Halos first, into the colour and depth only (the mask and AOVs keep what lies
         // below): curves drawn next pass where they lie within the gap behind a halo.
-        glUniform1i(programs_.curve->uniform("halo_pass"), 1);
+        glUniform1i(curve.uniform("halo_pass"), 1);
         glColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
         for (GLuint i = 1; i < GLuint{kAttachments}; ++i) glColorMaski(i, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
         glDrawElements(GL_TRIANGLES, buffers_->curves.count, GL_UNSIGNED_INT, nullptr);
         for (GLuint i = 0; i < GLuint{kAttachments}; ++i) glColorMaski(i, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
       }
-      glUniform1i(programs_.curve->uniform("halo_pass"), 0);
+      glUniform1i(curve.uniform("halo_pass"), 0);
       glDrawElements(GL_TRIANGLES, buffers_->curves.count, GL_UNSIGNED_INT, nullptr);
       glDisablei(GL_BLEND, 0);
     }
@@ -369,7 +351,7 @@ class GlRenderer::Prepared {
   void draw_volumes(int k, const glm::mat4& vp) {
     glBlitNamedFramebuffer(fbo_, depth_fbo_, 0, 0, s_.width, s_.height, 0, 0, s_.width, s_.height, GL_DEPTH_BUFFER_BIT,
                            GL_NEAREST);
-    const GlProgram& p = *programs_.volume;
+    const GlProgram& p = program(ProgramKind::Volume);
     bind_samplers(p);
     bind_volume_samplers(p);
     glUniform1i(p.uniform("transfer"), 6);
@@ -437,7 +419,10 @@ class GlRenderer::Prepared {
     glUniform3f(p.uniform("pull"), pull.x, pull.y, pull.z);
   }
 
-  State::Programs& programs_;
+  const GlProgram& program(ProgramKind kind) { return programs_.get(variant_, kind); }
+
+  ProgramCache& programs_;
+  ShaderVariant variant_;
   GLuint empty_vao_;
   const RenderSettings& s_;
   bool analysis_ = false;

@@ -6,7 +6,7 @@
 
 #include <cs/render/render_settings.h>
 
-#include "gpu_shading_params.h"
+#include "../glsl/gpu_shading_params.h"
 
 namespace cs::render::gl {
 

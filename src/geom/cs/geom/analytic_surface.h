@@ -13,7 +13,7 @@
 namespace cs::geom {
 
 // The numbers a shader needs to intersect the surface itself (the GL backend's ray-cast
-// impostors); the layout per kind is documented in render/gl/shaders/surfaces.glsl.
+// impostors); the layout per kind is documented in render/glsl/shaders/surfaces.glsl.
 struct ShaderForm {
   enum class Kind { Sphere = 0, Torus = 1, DecayingSinusoid = 2, Blend = 3, StudySphere = 4, IsoVolume = 5 };
   Kind kind = Kind::Sphere;

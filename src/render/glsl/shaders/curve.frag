@@ -18,7 +18,9 @@ float window_depth(vec3 point, float depth, float extra) {
 // Anti-aliasing levels of the segment, as cpu/curve_pass.cpp's segment_levels: the rate of
 // the pattern arguments per pixel along its image, from their values at the two ends.
 vec2 segment_levels() {
-  if (F.aa_spacing_px <= 0.0) return vec2(0.0);
+#if !CS_AA
+  return vec2(0.0);
+#else
   vec3 da = F.orthographic == 1 ? -F.back : normalize(end_a - F.eye);
   vec3 db = F.orthographic == 1 ? -F.back : normalize(end_b - F.eye);
   vec4 pa = curve_pattern_arguments(tangent_a, F.light, pattern_view(end_a, da), F.pattern_up);
@@ -26,6 +28,7 @@ vec2 segment_levels() {
   float pixels = max(length(pixel_b - pixel_a), 1e-6);
   float hatch = pa.w > 0.5 && pb.w > 0.5 ? level_from_rate(P.g_h, abs(pb.z - pa.z) / pixels, F.aa_spacing_px) : 0.0;
   return vec2(level_from_rate(P.g_c, abs(pb.y - pa.y) / pixels, F.aa_spacing_px), hatch);
+#endif
 }
 
 void main() {

@@ -1,6 +1,9 @@
 // GLSL twin of core/shading_model.cpp, hatching.cpp and illumination.cpp.
-// Variants (set by gl_renderer.cpp): CS_PATTERN is the pattern (0 none, 1 cycle,
-// 2 hatched, 3 zebra, 4 isophotes, 5 highlight lines: core::Pattern); with CS_AOVS 0 the terms nobody reads are not evaluated.
+// Compiled per variant (glsl/shader_variant.h: CS_PATTERN, CS_BASE, CS_HIGHLIGHTS,
+// CS_SILHOUETTES, CS_ARCCOS, CS_HATCH_COMBINE, ...): every test on them is a constant, so
+// what a variant does not use is not in its program. CS_PATTERN is core::Pattern (0 none,
+// 1 cycle, 2 hatched, 3 zebra, 4 isophotes, 5 highlight lines); with CS_AOVS 0 the terms
+// nobody reads are not evaluated.
 #define CS_NEEDS_CYCLE (CS_PATTERN != 0 || CS_AOVS)
 #define CS_NEEDS_HATCH (CS_PATTERN == 2 || CS_AOVS)
 struct Terms {
@@ -35,7 +38,7 @@ float reflection_line_cosine(vec3 n, vec3 v, vec3 u) { return tube_angle_cosine(
 vec4 pattern_arguments(vec3 n, vec3 l, vec3 v, vec3 u) {
   vec3 r = 2.0 * dot(n, l) * n - l;
   float rv = clamp(dot(r, v), -1.0, 1.0);
-  bool use_arccos = P.arccos == 1;
+  const bool use_arccos = CS_ARCCOS == 1;
 #if CS_PATTERN == 3
   return vec4(rv, pattern_argument(reflection_line_cosine(n, v, u), use_arccos), 0.0, 0.0);
 #elif CS_PATTERN == 4
@@ -59,7 +62,7 @@ vec4 pattern_arguments(vec3 n, vec3 l, vec3 v, vec3 u) {
 vec4 curve_pattern_arguments(vec3 t, vec3 l, vec3 v, vec3 u) {
   float lt = clamp(dot(l, t), -1.0, 1.0), vt = clamp(dot(v, t), -1.0, 1.0);
   float rv = clamp(sqrt(max(0.0, 1.0 - lt * lt)) * sqrt(max(0.0, 1.0 - vt * vt)) - lt * vt, -1.0, 1.0);
-  bool use_arccos = P.arccos == 1;
+  const bool use_arccos = CS_ARCCOS == 1;
 #if CS_PATTERN == 3 || CS_PATTERN == 5
   // The normal in the plane of V and T (core::curve_reflection_line_cosine, curve_normal_tube_cosine).
   vec3 nv = v - dot(v, t) * t;
@@ -92,7 +95,7 @@ Terms shade_terms(vec4 a, float diffuse_cosine, vec2 levels, vec3 tint) {
   // alpha is arccos(R.V) in every mode (core's); with arccos on, Phong's, cycle's and the
   // hatched pattern's cycle argument is that already.
 #if CS_PATTERN <= 2
-  t.alpha = P.arccos == 1 ? a.y : accurate_acos(rv);
+  t.alpha = CS_ARCCOS == 1 ? a.y : accurate_acos(rv);
 #else
   t.alpha = accurate_acos(rv);
 #endif
@@ -110,30 +113,32 @@ Terms shade_terms(vec4 a, float diffuse_cosine, vec2 levels, vec3 tint) {
   t.s_h = h.x;
   t.fade = 0.0;
 #if CS_NEEDS_HATCH
-  float ends = prototype(P.g_c.profile, P.g_c.width, a.y) +
-               prototype(P.g_c.profile, P.g_c.width, a.y - P.g_c.last_index * P.g_c.spacing);
+  float ends = prototype(CS_PROFILE_C, P.g_c.width, a.y) +
+               prototype(CS_PROFILE_C, P.g_c.width, a.y - P.g_c.last_index * P.g_c.spacing);
   if (a.w > 0.5) t.fade = 1.0 - clamp(ends, 0.0, 1.0);
 #endif
 
   float d = max(0.0, t.n_dot_l);
   vec3 colour = vec3(0.0);
-  if (P.base == BASE_PHONG) colour += (P.ka + P.kd * d) * P.phong_colour * tint;
-  if (P.base == BASE_COOL_WARM) {
+  if (CS_BASE == BASE_PHONG) colour += (P.ka + P.kd * d) * P.phong_colour * tint;
+  if (CS_BASE == BASE_COOL_WARM) {
     vec3 k_cool = P.cool + P.cool_warm_a * P.object * tint;
     vec3 k_warm = P.warm + P.cool_warm_b * P.object * tint;
     float s = 0.5 * (1.0 + clamp(t.n_dot_l, -1.0, 1.0));
     colour += s * k_warm + (1.0 - s) * k_cool;
   }
-  if (P.highlights == 1 && t.n_dot_l > 0.0 && rv > 0.0) colour += vec3(P.ks * pow(rv, P.ns));
-  if (P.pattern != PATTERN_NONE) {
+  if (CS_HIGHLIGHTS == 1 && t.n_dot_l > 0.0 && rv > 0.0) colour += vec3(P.ks * pow(rv, P.ns));
+#if CS_PATTERN != 0
+  {
     vec3 pattern = c.yzw;
-    if (P.pattern == PATTERN_HATCHED) {  // hatched
+    if (CS_PATTERN == PATTERN_HATCHED) {  // hatched
       float k = P.hatch_strength * t.fade;
-      pattern = P.hatch_combine == HATCH_COMBINE_MODULATE ? c.yzw * (vec3(1.0) + k * (h.yzw - vec3(1.0))) : c.yzw + k * (h.yzw - P.g_h.gap_colour);
+      pattern = CS_HATCH_COMBINE == HATCH_COMBINE_MODULATE ? c.yzw * (vec3(1.0) + k * (h.yzw - vec3(1.0))) : c.yzw + k * (h.yzw - P.g_h.gap_colour);
     }
     float w = P.lambert_weight * d + (1.0 - P.lambert_weight);
     colour += P.cycle_strength * w * pattern;
   }
+#endif
   t.colour = clamp(colour, 0.0, 1.0);
   return t;
 }
@@ -142,7 +147,7 @@ Terms shade_terms(vec4 a, float diffuse_cosine, vec2 levels, vec3 tint) {
 // core's shade with a tint.
 Terms shade_tinted(vec3 n, vec3 l, vec3 v, vec3 u, vec2 levels, vec3 tint) {
   Terms t = shade_terms(pattern_arguments(n, l, v, u), dot(n, l), levels, tint);
-  if (P.silhouettes == 1 && dot(n, v) < P.silhouette_threshold) t.colour = P.silhouette_colour;
+  if (CS_SILHOUETTES == 1 && dot(n, v) < P.silhouette_threshold) t.colour = P.silhouette_colour;
   return t;
 }
 

@@ -1,4 +1,5 @@
-// GLSL twin of core/mapping_function.cpp and mapping_table.cpp.
+// GLSL twin of core/mapping_function.cpp and mapping_table.cpp. The profile kinds
+// (CS_PROFILE_C, CS_PROFILE_H) and the evaluation (CS_EVAL) are the variant's constants.
 #ifndef CS_CONSTANT_PARAMS
 uniform sampler2D lists;      // per-index weights (r) and colours (rgb), rows per Mapping.first_list_row
 uniform sampler2D cycle_lut;  // row 0: 1D table of g_c; then the anti-aliasing table (x: alpha, y: level)
@@ -52,16 +53,16 @@ vec3 list_colour(Mapping g, int i) {
 #endif
 
 // x: raw sum, yzw: pattern colour (core's MappingValue), at hierarchy stride and width.
-vec4 evaluate_strided(Mapping g, float alpha, int stride, float width) {
+vec4 evaluate_strided(Mapping g, int profile, float alpha, int stride, float width) {
   float spacing = g.spacing * float(stride);
-  float reach = g.profile == PROFILE_GAUSS ? g.support * width / g.width : width;
+  float reach = profile == PROFILE_GAUSS ? g.support * width / g.width : width;
   int last = int(g.last_index) / stride;
   int first = max(0, int(floor((alpha - reach) / spacing)));
   int stop = min(last, int(ceil((alpha + reach) / spacing)));
   float sum = 0.0;
   vec3 colour = vec3(0.0);
   for (int i = first; i <= stop; ++i) {
-    float w = list_weight(g, i * stride) * prototype(g.profile, width, alpha - float(i) * spacing);
+    float w = list_weight(g, i * stride) * prototype(profile, width, alpha - float(i) * spacing);
     sum += w;
     colour += w * (list_colour(g, i * stride) - g.gap_colour);
   }
@@ -69,14 +70,14 @@ vec4 evaluate_strided(Mapping g, float alpha, int stride, float width) {
 }
 
 // The explicit non-integer level lambda (core::evaluate_at_level).
-vec4 evaluate_at_level(Mapping g, float alpha, float lambda) {
+vec4 evaluate_at_level(Mapping g, int profile, float alpha, float lambda) {
   lambda = clamp(lambda, 0.0, float(g.max_level));
   int l = int(floor(lambda));
   float t = lambda - float(l);
   float width = g.width * exp2(lambda);
-  vec4 lo = evaluate_strided(g, alpha, 1 << l, width);
+  vec4 lo = evaluate_strided(g, profile, alpha, 1 << l, width);
   if (t == 0.0) return lo;
-  return mix(lo, evaluate_strided(g, alpha, 1 << (l + 1), width), t);
+  return mix(lo, evaluate_strided(g, profile, alpha, 1 << (l + 1), width), t);
 }
 
 #ifndef CS_CONSTANT_PARAMS
@@ -101,13 +102,19 @@ float level_from_rate(Mapping g, float rate, float spacing_px) {
 // With constant parameters (ParaView) the functions are always evaluated directly.
 vec4 cycle_value(float alpha, float lambda) {
 #ifndef CS_CONSTANT_PARAMS
-  if (P.eval == EVAL_LUT) return lookup(cycle_lut, alpha, lambda, P.g_c.max_level);
+  if (CS_EVAL == EVAL_LUT) return lookup(cycle_lut, alpha, lambda, P.g_c.max_level);
 #endif
-  return lambda > 0.0 ? evaluate_at_level(P.g_c, alpha, lambda) : evaluate_strided(P.g_c, alpha, 1, P.g_c.width);
+#if CS_AA
+  if (lambda > 0.0) return evaluate_at_level(P.g_c, CS_PROFILE_C, alpha, lambda);
+#endif
+  return evaluate_strided(P.g_c, CS_PROFILE_C, alpha, 1, P.g_c.width);
 }
 vec4 hatch_value(float alpha, float lambda) {
 #ifndef CS_CONSTANT_PARAMS
-  if (P.eval == EVAL_LUT) return lookup(hatch_lut, alpha, lambda, P.g_h.max_level);
+  if (CS_EVAL == EVAL_LUT) return lookup(hatch_lut, alpha, lambda, P.g_h.max_level);
 #endif
-  return lambda > 0.0 ? evaluate_at_level(P.g_h, alpha, lambda) : evaluate_strided(P.g_h, alpha, 1, P.g_h.width);
+#if CS_AA
+  if (lambda > 0.0) return evaluate_at_level(P.g_h, CS_PROFILE_H, alpha, lambda);
+#endif
+  return evaluate_strided(P.g_h, CS_PROFILE_H, alpha, 1, P.g_h.width);
 }

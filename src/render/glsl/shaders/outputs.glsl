@@ -14,22 +14,24 @@ vec3 facing(vec3 n, vec3 dir) { return dot(n, dir) > 0.0 ? -n : n; }
 // (core::level_from_rate; the CPU renderer takes the same fine differences). Must be
 // called in uniform control flow: before any discard.
 vec2 aa_levels(vec3 n, vec3 dir, vec3 point, bool hit) {
-#if !CS_NEEDS_CYCLE
+#if !CS_AA
   return vec2(0.0);
-#endif
-  if (F.aa_spacing_px <= 0.0) return vec2(0.0);
+#else
   vec2 a = hit ? pattern_arguments(facing(n, dir), F.light, pattern_view(point, dir), F.pattern_up).yz
               : vec2(0.0);
   vec2 dx = dFdxFine(a), dy = dFdyFine(a);
   vec2 rate = sqrt(dx * dx + dy * dy);  // gradient length per argument, as pattern_levels.cpp
   return vec2(level_from_rate(P.g_c, rate.x, F.aa_spacing_px), level_from_rate(P.g_h, rate.y, F.aa_spacing_px));
+#endif
 }
 
 // Shades a hit at `point` with normal `n` (any orientation) seen along `dir` at parameter t.
 void write_hit(vec3 n, vec3 dir, vec3 point, float t, vec2 levels) {
   n = facing(n, dir);
   Terms s = shade(n, F.light, pattern_view(point, dir), F.pattern_up, levels);
+#if CS_LOCKED_SILHOUETTES
   if (dot(n, -dir) < F.locked_silhouette) s.colour = P.silhouette_colour;  // locked: the camera's silhouettes
+#endif
   out_colour = vec4(s.colour, 1.0);
 #if CS_AOVS
   out_terms = vec4(s.s_c, s.s_h, s.fade, s.alpha);
