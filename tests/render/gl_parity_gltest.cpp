@@ -175,10 +175,16 @@ class GlParity : public ::testing::Test {
   // differ at grazing view.
   static void check(const std::string& name, const geom::Scene& scene, RenderSettings s, bool facets = false,
                     double min_share = 0.25, double grazing_share = 0.0, double crease_share = 0.0,
-                    double hatch_level_share = 0.0) {
+                    double hatch_level_share = 0.0, double mean_bound = 2e-4) {
     s.aovs = {Aov::SC, Aov::SH, Aov::Mask, Aov::Alpha, Aov::Fade, Aov::NX, Aov::NY, Aov::NZ};
     const Frame cpu = make_renderer("cpu")->render(scene, s);
     const Frame gpu = gl_->render(scene, s);
+    // Asked for no AOVs the gl backend draws with another program (glsl/shader_variant.h):
+    // its colour is the one users see, compared here on the same pixels.
+    RenderSettings colour_only = s;
+    colour_only.aovs.clear();
+    Frame plain = gpu;
+    plain.rgb = gl_->render(scene, colour_only).rgb;
     // s_h is compared where the hatching shows (fade >= 0.5): next to perfect reflection its
     // angle is ill-conditioned, and so is its anti-aliasing level.
     const bool creases = crease_share > 0;
@@ -186,9 +192,12 @@ class GlParity : public ::testing::Test {
                 sh = compare(cpu, gpu, s, static_cast<int>(kSh), facets, creases, 0.5f);
     const Stats rgb[3] = {compare(cpu, gpu, s, -1, facets, creases), compare(cpu, gpu, s, -2, facets, creases),
                           compare(cpu, gpu, s, -3, facets, creases)};
+    const Stats plain_rgb[3] = {compare(cpu, plain, s, -1, facets, creases), compare(cpu, plain, s, -2, facets, creases),
+                                compare(cpu, plain, s, -3, facets, creases)};
     // Means over the pixels outside the stated causes: float against double; measured at
-    // most 3.3e-5 (s_h, mesh-flat) on every channel of the scenes that pass, so 2e-4.
-    const double mean = 2e-4;
+    // most 3.3e-5 (s_h, mesh-flat) on every channel of the scenes that pass, so 2e-4 by
+    // default (`mean_bound`: see the callers that change it).
+    const double mean = mean_bound;
     // Facet edges: measured 34 of 3931 compared pixels (0.9%) on mesh-flat's s_c; the share
     // is that of the pixels along the 24 x 48 facets' edges whose hit the backends break
     // differently, so at most 2%. Grazing view: no pixel measured (0).
@@ -201,7 +210,7 @@ class GlParity : public ::testing::Test {
                 sh.mean, sh.at_facet_edges, sh.at_creases, sh.grazing, sh.unexplained, rgb[1].mean,
                 rgb[1].at_facet_edges, rgb[1].at_creases, rgb[1].grazing, rgb[1].unexplained);
     bool ok = true;
-    for (const Stats* t : {&sc, &sh, &rgb[0], &rgb[1], &rgb[2]}) {
+    for (const Stats* t : {&sc, &sh, &rgb[0], &rgb[1], &rgb[2], &plain_rgb[0], &plain_rgb[1], &plain_rgb[2]}) {
       // `hatch_level_share`: s_h pixels with anti-aliasing on whose level differs (see callers).
       const double allowed = t == &sh ? hatch_level_share * t->pixels : 0.0;
       ok = ok && t->unexplained <= allowed && t->grazing <= grazing_share * t->pixels && t->mean < mean;
@@ -213,7 +222,9 @@ class GlParity : public ::testing::Test {
                     << sc.worst_y << " unexplained " << sc.unexplained << " grazing " << sc.grazing << "; s_h mean "
                     << sh.mean << " max " << sh.max << " at " << sh.worst_x << "," << sh.worst_y << " unexplained " << sh.unexplained << " grazing " << sh.grazing << "; rgb mean "
                     << rgb[1].mean << " max " << rgb[1].max << " at " << rgb[1].worst_x << "," << rgb[1].worst_y
-                    << " unexplained " << rgb[1].unexplained << " grazing " << rgb[1].grazing << " of " << sc.pixels;
+                    << " unexplained " << rgb[1].unexplained << " grazing " << rgb[1].grazing << "; without AOVs rgb mean "
+                    << plain_rgb[1].mean << " max " << plain_rgb[1].max << " unexplained " << plain_rgb[1].unexplained
+                    << " of " << sc.pixels;
     // The object masks agree except on the rim.
     int mask_diff = 0;
     for (int y = 0; y < s.height; ++y)
@@ -222,6 +233,7 @@ class GlParity : public ::testing::Test {
     if (!ok) {
       const auto file = std::filesystem::path(CS_TEST_OUTPUT_DIR) / ("gl-parity-" + name + ".ppm");
       write_diff(file, cpu, gpu);
+      write_diff(std::filesystem::path(CS_TEST_OUTPUT_DIR) / ("gl-parity-" + name + "-without-aovs.ppm"), cpu, plain);
       std::printf("cpu | gl | 10 x difference written to %s\n", file.c_str());
     }
   }
@@ -241,6 +253,37 @@ TEST_F(GlParity, AnalyticScenesInEveryPreset) {
     for (const char* preset : {"default", "hatched", "fig8d", "assessment", "kinks", "zebra", "inspect"}) {
       const geom::Scene scene = *geom::builtin_scene(scene_name);
       check(scene_name + "-" + preset, scene, settings(scene, preset));
+    }
+}
+
+// Each preset is its own program variant (pattern, base, highlights, silhouettes, ...), with
+// anti-aliasing and without (another variant each).
+TEST_F(GlParity, EveryPresetWithAndWithoutAntialiasing) {
+  const geom::Scene scene = *geom::builtin_scene("torus");
+  for (const std::string& preset : core::preset_names())
+    for (const bool aa : {false, true}) {
+      RenderSettings s = settings(scene, preset);
+      s.aa = aa;
+      // inspect's hat stripes (1 degree wide) are as steep (57/rad) at every pixel as a
+      // Gaussian is on its flanks only, and unfiltered they stay that narrow: float's error in
+      // the angles (~6e-6 rad on average) moves them by 3.5e-4 on average (measured: 3.8e-4
+      // s_c, 4.1e-4 s_h), so 1e-3 there. Filtered, they widen: the default bound.
+      const double mean_bound = preset == "inspect" && !aa ? 1e-3 : 2e-4;
+      check("torus-" + preset + (aa ? "-aa" : "-no-aa"), scene, s, false, 0.25, 0.0, 0.0, 0.0, mean_bound);
+    }
+}
+
+// The profile kinds are compiled in (each its own variant), summed directly or looked up.
+TEST_F(GlParity, EveryProfileSummedAndLookedUp) {
+  const geom::Scene scene = *geom::builtin_scene("torus");
+  for (const core::ProfileKind kind :
+       {core::ProfileKind::Hat, core::ProfileKind::Box, core::ProfileKind::Gauss, core::ProfileKind::Ramp})
+    for (const core::Eval eval : {core::Eval::Direct, core::Eval::Lut}) {
+      RenderSettings s = settings(scene, "hatched");
+      s.shading.cycle.g.profile.kind = s.shading.hatch.g.profile.kind = kind;
+      s.eval = eval;
+      check("torus-hatched-" + std::string(core::to_string(kind)) + (eval == core::Eval::Lut ? "-lut" : "-direct"),
+            scene, s);
     }
 }
 

@@ -116,3 +116,13 @@ long GlProgram::block_offset(const char* name) const {
 }
 
 }  // namespace cs::render::gl
+
+namespace cs::render::gl {
+
+long GlProgram::stored_bytes() const {
+  GLint length = 0;
+  glGetProgramiv(id_, GL_PROGRAM_BINARY_LENGTH, &length);
+  return length;
+}
+
+}  // namespace cs::render::gl

@@ -23,6 +23,9 @@ class GlProgram {
   // The byte offset of uniform block member `name` ("P.g_c.width") as the driver laid it
   // out, or -1 where the program has no such active uniform.
   [[nodiscard]] long block_offset(const char* name) const;
+  // The size of the program as the driver would store it (GL_PROGRAM_BINARY_LENGTH; Mesa's
+  // is its optimised shaders): 0 where the driver stores none.
+  [[nodiscard]] long stored_bytes() const;
 
  private:
   unsigned id_ = 0;
