@@ -71,11 +71,12 @@ void add_bench_command(CLI::App& parent) {
   auto o = std::make_shared<BenchOptions>();
   CLI::App* cmd = parent.add_subcommand(
       "bench",
-      "Time the paper's scenarios: quad (viewport-filling quadrilateral), car (1,143,796 triangles, "
+      "Time the paper's scenarios: floor (gl: the quad's formulas in a minimal program, the speed of light), "
+      "quad (viewport-filling quadrilateral), car (1,143,796 triangles, "
       "3,431,388 vertices), big (10 million triangles), iso and dvr (a 256^3 Marschner-Lobb volume: its isosurface "
       "at 0.5, or direct volume rendering through the hot transfer function)");
   cmd->add_option("--backend", o->backend, "Renderer: cpu, gl or auto")->capture_default_str();
-  cmd->add_option("--scenario", o->scenarios, "Comma-separated: quad, car, big, iso, dvr")->capture_default_str();
+  cmd->add_option("--scenario", o->scenarios, "Comma-separated: floor, quad, car, big, iso, dvr")->capture_default_str();
   cmd->add_option("--model", o->model,
                   "Also time this model (any format render reads, its first view fitted to --size): alone unless "
                   "--scenario is given; recorded as scenario model:NAME");

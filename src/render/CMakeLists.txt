@@ -68,6 +68,7 @@ if(CS_WITH_GL)
     gl/gpu_params.cpp
     gl/scene_buffers.cpp
     gl/program_cache.cpp
+    gl/floor_frames.cpp
     gl/gl_renderer.cpp)
   target_link_libraries(cs_render PRIVATE PkgConfig::EPOXY)
   target_compile_definitions(cs_render PRIVATE CS_HAVE_GL=1)

@@ -146,7 +146,7 @@ core::ShadingParams mode_params(const std::string& name) {
 }  // namespace
 
 const std::vector<std::string>& benchmark_scenarios() {
-  static const std::vector<std::string> names{"quad", "car", "big", "iso", "dvr"};
+  static const std::vector<std::string> names{"floor", "quad", "car", "big", "iso", "dvr"};
   return names;
 }
 
@@ -183,6 +183,9 @@ std::vector<io::BenchRecord> run_benchmark(const BenchRequest& o, render::Render
       modes = {{"phong", "lut", false}, {"cycle", "lut", false}, {"cycle", "direct", false},
                {"hatched", "lut", false}, {"cycle", "lut", true}};
       name = "model:" + std::filesystem::path(o.model).filename().string();
+    } else if (scenario == "floor") {  // the speed of light: the quad's formulas in a minimal program
+      scene = geom::quad_scene(static_cast<double>(width) / height);
+      modes = {{"phong", "direct", false}, {"cycle", "direct", false}, {"hatched", "direct", false}};
     } else if (scenario == "quad") {
       scene = geom::quad_scene(static_cast<double>(width) / height);
       modes = {{"phong", "direct", false}, {"cycle", "lut", false}, {"cycle", "direct", false},
@@ -199,6 +202,7 @@ std::vector<io::BenchRecord> run_benchmark(const BenchRequest& o, render::Render
     }
     long long triangles = 0;
     for (const auto& m : scene.meshes) triangles += static_cast<long long>(m.triangle_count());
+    if (scenario == "floor") triangles = 1;  // one full-screen triangle
     const KeptUpload kept(renderer, scene);
     for (const Mode& mode : modes) {
       render::RenderSettings s;
@@ -208,12 +212,20 @@ std::vector<io::BenchRecord> run_benchmark(const BenchRequest& o, render::Render
       s.eval = mode.eval == "lut" ? core::Eval::Lut : core::Eval::Direct;
       s.aa = mode.aa;
       if (auto e = render::validate(s); !e.empty()) throw std::invalid_argument(e);
+      const auto time = [&](int count) {
+        if (scenario != "floor") return renderer.frame_seconds(scene, s, o.warmup, count);
+        std::vector<double> t = renderer.floor_frame_seconds(s, o.warmup, count);
+        if (t.empty())
+          throw std::invalid_argument("--scenario floor: the " + renderer.backend() +
+                                      " backend has no minimal program to time (the floor is gl's: --backend gl)");
+        return t;
+      };
       int frames = o.frames;
       if (frames == 0) {  // automatic: about two seconds of frames, at least 3
-        const double one = renderer.frame_seconds(scene, s, o.warmup, 1).front();
+        const double one = time(1).front();
         frames = static_cast<int>(std::clamp(2.0 / std::max(one, 1e-6), 3.0, 500.0));
       }
-      const std::vector<double> each = renderer.frame_seconds(scene, s, o.warmup, frames);
+      const std::vector<double> each = time(frames);
       double sum = 0;
       for (const double t : each) sum += t;
       const double seconds = sum / static_cast<double>(each.size());

@@ -252,13 +252,34 @@ TEST(CliBench, TimesAModelFileAsRenderLoadsIt) {
   EXPECT_NE(line.find("none.stl: no such file"), std::string::npos) << missing.err;
 }
 
+// The floor: the quad's formulas in a minimal gl program, Phong, cycle and hatched, each
+// row's x Phong taken from the floor's own Phong.
+TEST(CliBench, TheFloorTimesAMinimalProgramOnGl) {
+  const fs::path dir = temp_dir();
+  const CliResult r = run_cycleshade({"bench", "--backend", "gl", "--scenario", "floor", "--size", "64x48", "--frames",
+                                      "2", "--warmup", "0", "--json", (dir / "f.json").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json rows = nlohmann::json::parse(std::ifstream(dir / "f.json"));
+  ASSERT_EQ(rows.size(), 3u) << rows.dump();
+  for (const auto& row : rows) {
+    EXPECT_EQ(row["scenario"], "floor");
+    EXPECT_EQ(row["backend"], "gl");
+    EXPECT_EQ(row["frames"], 2);
+    EXPECT_GT(row["ms_per_frame"].get<double>(), 0.0);
+  }
+  EXPECT_EQ(rows[0]["mode"], "phong");
+  EXPECT_EQ(rows[1]["mode"], "cycle");
+  EXPECT_EQ(rows[2]["mode"], "hatched");
+}
+
 TEST(CliBench, BadValuesAreNamed) {
   for (const auto& [args, expected] : std::vector<std::pair<std::vector<std::string>, std::string>>{
            {{"--scenario", "teapot"}, "unknown scenario 'teapot'"},
            {{"--frames", "-1"}, "--frames"},
            {{"--size", "0x0"}, "--size"},
            {{"--big-triangles", "1"}, "--big-triangles"},
-           {{"--volume-samples", "1"}, "--volume-samples: 2 to 1024"}}) {
+           {{"--volume-samples", "1"}, "--volume-samples: 2 to 1024"},
+           {{"--scenario", "floor"}, "--scenario floor: the cpu backend has no minimal program to time"}}) {
     std::vector<std::string> full{"bench", "--backend", "cpu"};
     full.insert(full.end(), args.begin(), args.end());
     const CliResult r = run_cycleshade(full);

@@ -31,12 +31,17 @@ TEST(ProgramVariants, AnUnusedFeatureHasNoCodeInTheProgram) {
   EXPECT_FALSE(reads(phong, "lists"));
   EXPECT_FALSE(reads(phong, "cycle_lut"));
   EXPECT_FALSE(reads(phong, "hatch_lut"));
-  // Cycle shading summed directly: the lists, no table; looked up: the table, no lists.
+  // Cycle shading summed directly: no table, and the lists only where g has some (the
+  // default's maxima are all white and of weight 1; fig8b's are coloured).
   const GlProgram& direct = cache.get(variant("default", false), ProgramKind::Mesh);
-  EXPECT_TRUE(reads(direct, "lists"));
+  EXPECT_FALSE(reads(direct, "lists"));
   EXPECT_FALSE(reads(direct, "cycle_lut"));
   EXPECT_FALSE(reads(direct, "hatch_lut"));
-  const GlProgram& lut = cache.get(variant("default", true), ProgramKind::Mesh);
+  const GlProgram& coloured = cache.get(variant("fig8b", false), ProgramKind::Mesh);
+  EXPECT_TRUE(reads(coloured, "lists"));
+  EXPECT_FALSE(reads(coloured, "cycle_lut"));
+  // Looked up: the table, no lists.
+  const GlProgram& lut = cache.get(variant("fig8b", true), ProgramKind::Mesh);
   EXPECT_FALSE(reads(lut, "lists"));
   EXPECT_TRUE(reads(lut, "cycle_lut"));
   EXPECT_FALSE(reads(lut, "hatch_lut"));
@@ -53,7 +58,7 @@ TEST(ProgramVariants, AnUnusedFeatureHasNoCodeInTheProgram) {
     EXPECT_LT(sizes[0], sizes[1]);
     EXPECT_LT(sizes[1], sizes[2]);
   }
-  EXPECT_EQ(cache.built(), 5u);
+  EXPECT_EQ(cache.built(), 6u);
 }
 
 TEST(ProgramVariants, SettingsThatAProgramDoesNotReadShareIt) {

@@ -24,6 +24,9 @@ class GlRenderer : public Renderer {
   // destroy the scene meanwhile without calling this first.
   void keep_uploaded(const geom::Scene* scene) override;
   [[nodiscard]] std::size_t scene_uploads() const override;
+  // The minimal program of glsl/shaders/floor.frag (floor_frames.cpp).
+  [[nodiscard]] std::vector<double> floor_frame_seconds(const RenderSettings& settings, int warmup,
+                                                        int frames) override;
   // How many programs were compiled so far: one per shader variant and kind drawn
   // (glsl/shader_variant.h), kept for the renderer's life.
   [[nodiscard]] std::size_t programs_built() const;

@@ -50,8 +50,12 @@ ShaderVariant shader_variant(const core::ShadingParams& p, bool lut, bool aa, bo
     v.arccos = p.cycle.arccos;
     // g_c's prototype is summed directly, and ends the hatching's fade (shading.glsl).
     if (!lut || v.needs_hatch()) v.profile_c = p.cycle.g.profile.kind;
+    if (!lut) v.weights_c = !p.cycle.g.weights.empty(), v.colours_c = !p.cycle.g.colours.empty();
   }
-  if (v.needs_hatch() && !lut) v.profile_h = p.hatch.g.profile.kind;
+  if (v.needs_hatch() && !lut) {
+    v.profile_h = p.hatch.g.profile.kind;
+    v.weights_h = !p.hatch.g.weights.empty(), v.colours_h = !p.hatch.g.colours.empty();
+  }
   if (v.pattern == core::Pattern::Hatched) v.hatch_combine = p.hatch.combine;
   return v;
 }
@@ -62,6 +66,8 @@ std::string variant_defines(const ShaderVariant& v) {
          define("CS_ARCCOS", as_int(v.arccos)) +
          define("CS_HATCH_COMBINE", v.hatch_combine == core::HatchCombine::Modulate ? 0 : 1) +
          define("CS_PROFILE_C", as_int(v.profile_c)) + define("CS_PROFILE_H", as_int(v.profile_h)) +
+         define("CS_HAS_WEIGHTS_C", as_int(v.weights_c)) + define("CS_HAS_COLOURS_C", as_int(v.colours_c)) +
+         define("CS_HAS_WEIGHTS_H", as_int(v.weights_h)) + define("CS_HAS_COLOURS_H", as_int(v.colours_h)) +
          define("CS_EVAL", as_int(v.lut)) + define("CS_AA", as_int(v.aa)) +
          define("CS_LOCKED_SILHOUETTES", as_int(v.locked_silhouettes)) + define("CS_AOVS", as_int(v.aovs)) +
          define("CS_ANALYSIS", as_int(v.analysis));
@@ -77,6 +83,8 @@ std::string variant_name(const ShaderVariant& v) {
     if (v.arccos) s += " arccos";
     s += std::string(" ") + profile_name(v.profile_c);
     if (v.needs_hatch()) s += std::string("/") + profile_name(v.profile_h);
+    if (v.weights_c || v.weights_h) s += " weights";
+    if (v.colours_c || v.colours_h) s += " colours";
   }
   if (v.pattern == core::Pattern::Hatched) s += v.hatch_combine == core::HatchCombine::Modulate ? " modulate" : " add";
   if (v.aa) s += " aa";

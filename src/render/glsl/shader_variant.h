@@ -19,6 +19,8 @@ struct ShaderVariant {
   bool arccos = false;  // the cycle argument by arccos (Eq. 3) or its cheap form
   core::HatchCombine hatch_combine = core::HatchCombine::Modulate;
   core::ProfileKind profile_c = core::ProfileKind::Hat, profile_h = core::ProfileKind::Hat;
+  // Whether g_c and g_h have weight and colour lists (summed directly; else all 1 and white).
+  bool weights_c = false, colours_c = false, weights_h = false, colours_h = false;
   bool lut = false;                 // g looked up in its table (else summed directly)
   bool aa = false;                  // pattern anti-aliasing
   bool locked_silhouettes = false;  // patterns locked: the camera's silhouettes drawn apart

@@ -34,6 +34,16 @@ class Renderer {
   // frame, so that no frame gains from work the driver would skip or overlap).
   [[nodiscard]] virtual std::vector<double> frame_seconds(const geom::Scene& scene, const RenderSettings& settings,
                                                           int warmup, int frames) = 0;
+  // The speed of light on this backend's device (bench's floor scenario): seconds of each of
+  // `frames` frames, after `warmup`, of a minimal program that shades a full-screen triangle
+  // with the quad scenario's formulas (settings.shading's pattern: none, cycle or hatched;
+  // a Gaussian g summed directly) into an 8-bit target, each timed to its completion. Empty
+  // where the backend has no such program (cpu).
+  [[nodiscard]] virtual std::vector<double> floor_frame_seconds(const RenderSettings& settings, int warmup,
+                                                                int frames) {
+    (void)settings, (void)warmup, (void)frames;
+    return {};
+  }
 };
 
 // "cpu", "gl" (OpenGL 4.5, headless through EGL) or "auto" (gl where a context can be made,

@@ -1,5 +1,6 @@
 // GLSL twin of core/mapping_function.cpp and mapping_table.cpp. The profile kinds
-// (CS_PROFILE_C, CS_PROFILE_H) and the evaluation (CS_EVAL) are the variant's constants.
+// (CS_PROFILE_C, CS_PROFILE_H), whether weight and colour lists exist (CS_HAS_WEIGHTS_C, ...)
+// and the evaluation (CS_EVAL) are the variant's constants.
 #ifndef CS_CONSTANT_PARAMS
 uniform sampler2D lists;      // per-index weights (r) and colours (rgb), rows per Mapping.first_list_row
 uniform sampler2D cycle_lut;  // row 0: 1D table of g_c; then the anti-aliasing table (x: alpha, y: level)
@@ -35,25 +36,29 @@ float prototype(int kind, float width, float x) {
 #ifdef CS_CONSTANT_PARAMS
 // The lists as constant arrays (CS_WEIGHTS_C, CS_COLOURS_C, CS_WEIGHTS_H, CS_COLOURS_H, each
 // of one element at least); rows 0 and 1 are g_c's, 2 and 3 g_h's, as in the list texture.
-float list_weight(Mapping g, int i) {
-  if (g.weight_count == 0) return 1.0;
+float list_weight(Mapping g, bool listed, int i) {
+  if (!listed) return 1.0;
   return g.first_list_row == 0 ? CS_WEIGHTS_C[i % g.weight_count] : CS_WEIGHTS_H[i % g.weight_count];
 }
-vec3 list_colour(Mapping g, int i) {
-  if (g.colour_count == 0) return vec3(1.0);
+vec3 list_colour(Mapping g, bool listed, int i) {
+  if (!listed) return vec3(1.0);
   return g.first_list_row == 0 ? CS_COLOURS_C[i % g.colour_count] : CS_COLOURS_H[i % g.colour_count];
 }
 #else
-float list_weight(Mapping g, int i) {
-  return g.weight_count == 0 ? 1.0 : texelFetch(lists, ivec2(i % g.weight_count, g.first_list_row), 0).r;
+float list_weight(Mapping g, bool listed, int i) {
+  return !listed ? 1.0 : texelFetch(lists, ivec2(i % g.weight_count, g.first_list_row), 0).r;
 }
-vec3 list_colour(Mapping g, int i) {
-  return g.colour_count == 0 ? vec3(1.0) : texelFetch(lists, ivec2(i % g.colour_count, g.first_list_row + 1), 0).rgb;
+vec3 list_colour(Mapping g, bool listed, int i) {
+  return !listed ? vec3(1.0) : texelFetch(lists, ivec2(i % g.colour_count, g.first_list_row + 1), 0).rgb;
 }
 #endif
 
-// x: raw sum, yzw: pattern colour (core's MappingValue), at hierarchy stride and width.
-vec4 evaluate_strided(Mapping g, int profile, float alpha, int stride, float width) {
+// x: raw sum, yzw: pattern colour (core's MappingValue), at hierarchy stride and width;
+// `which`: 0 for g_c, 1 for g_h (a constant at every call: what it selects is folded).
+vec4 evaluate_strided(Mapping g, int which, float alpha, int stride, float width) {
+  int profile = which == 0 ? CS_PROFILE_C : CS_PROFILE_H;
+  bool weights = (which == 0 ? CS_HAS_WEIGHTS_C : CS_HAS_WEIGHTS_H) == 1;
+  bool colours = (which == 0 ? CS_HAS_COLOURS_C : CS_HAS_COLOURS_H) == 1;
   float spacing = g.spacing * float(stride);
   float reach = profile == PROFILE_GAUSS ? g.support * width / g.width : width;
   int last = int(g.last_index) / stride;
@@ -62,22 +67,22 @@ vec4 evaluate_strided(Mapping g, int profile, float alpha, int stride, float wid
   float sum = 0.0;
   vec3 colour = vec3(0.0);
   for (int i = first; i <= stop; ++i) {
-    float w = list_weight(g, i * stride) * prototype(profile, width, alpha - float(i) * spacing);
+    float w = list_weight(g, weights, i * stride) * prototype(profile, width, alpha - float(i) * spacing);
     sum += w;
-    colour += w * (list_colour(g, i * stride) - g.gap_colour);
+    colour += w * (list_colour(g, colours, i * stride) - g.gap_colour);
   }
   return vec4(sum, g.gap_colour + colour);
 }
 
 // The explicit non-integer level lambda (core::evaluate_at_level).
-vec4 evaluate_at_level(Mapping g, int profile, float alpha, float lambda) {
+vec4 evaluate_at_level(Mapping g, int which, float alpha, float lambda) {
   lambda = clamp(lambda, 0.0, float(g.max_level));
   int l = int(floor(lambda));
   float t = lambda - float(l);
   float width = g.width * exp2(lambda);
-  vec4 lo = evaluate_strided(g, profile, alpha, 1 << l, width);
+  vec4 lo = evaluate_strided(g, which, alpha, 1 << l, width);
   if (t == 0.0) return lo;
-  return mix(lo, evaluate_strided(g, profile, alpha, 1 << (l + 1), width), t);
+  return mix(lo, evaluate_strided(g, which, alpha, 1 << (l + 1), width), t);
 }
 
 #ifndef CS_CONSTANT_PARAMS
@@ -105,16 +110,16 @@ vec4 cycle_value(float alpha, float lambda) {
   if (CS_EVAL == EVAL_LUT) return lookup(cycle_lut, alpha, lambda, P.g_c.max_level);
 #endif
 #if CS_AA
-  if (lambda > 0.0) return evaluate_at_level(P.g_c, CS_PROFILE_C, alpha, lambda);
+  if (lambda > 0.0) return evaluate_at_level(P.g_c, 0, alpha, lambda);
 #endif
-  return evaluate_strided(P.g_c, CS_PROFILE_C, alpha, 1, P.g_c.width);
+  return evaluate_strided(P.g_c, 0, alpha, 1, P.g_c.width);
 }
 vec4 hatch_value(float alpha, float lambda) {
 #ifndef CS_CONSTANT_PARAMS
   if (CS_EVAL == EVAL_LUT) return lookup(hatch_lut, alpha, lambda, P.g_h.max_level);
 #endif
 #if CS_AA
-  if (lambda > 0.0) return evaluate_at_level(P.g_h, CS_PROFILE_H, alpha, lambda);
+  if (lambda > 0.0) return evaluate_at_level(P.g_h, 1, alpha, lambda);
 #endif
-  return evaluate_strided(P.g_h, CS_PROFILE_H, alpha, 1, P.g_h.width);
+  return evaluate_strided(P.g_h, 1, alpha, 1, P.g_h.width);
 }

@@ -29,7 +29,8 @@ struct BenchRequest {
   std::string command_line;
 };
 
-// quad, car, big, iso, dvr (and "model", given by BenchRequest::model).
+// floor (the quad's formulas in a minimal program: Renderer::floor_frame_seconds), quad,
+// car, big, iso, dvr (and "model", given by BenchRequest::model).
 [[nodiscard]] const std::vector<std::string>& benchmark_scenarios();
 
 // One record a scenario and mode, in order; each row's line and what is being built go to
