@@ -1,7 +1,8 @@
-// What one frame of cycleshade-view costs on the paper's car (1,143,796 triangles): the gl
-// backend's render() with its read-back, as the viewer calls it, at the window's size when
-// still and at half of it while dragging; with the model kept on the GPU (as the viewer
-// does) and uploaded again each frame (as before). docs/benchmarks.md quotes the figures.
+// What one frame of cycleshade-view costs on the paper's car (1,143,796 triangles): drawn
+// into the window's texture on the GPU (render_to_texture, as the viewer draws a frame with
+// nothing over it), and the gl backend's render() with its read-back (as the viewer draws a
+// map, lines or labels), at the window's size when still and at half of it while dragging;
+// render() with the model kept on the GPU (as the viewer does) and uploaded each frame. docs/benchmarks.md quotes the figures.
 #include <benchmark/benchmark.h>
 
 #include "bench_context.h"
@@ -10,6 +11,7 @@
 #include <cs/geom/benchmark_scenes.h>
 #include <cs/geom/camera.h>
 
+#include "gl/frame_texture.h"
 #include "gl/gl_renderer.h"
 
 namespace {
@@ -43,6 +45,52 @@ BENCHMARK(BM_ViewerFrame)
     ->ArgsProduct({{800, 1400}, {1, 2}, {1, 0}})
     ->ArgNames({"window", "divisor", "kept"})
     ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
+
+// The frame as the viewer draws it now: into the texture the window shows, no read-back
+// (GlRenderer::render_to_texture), the model kept on the GPU, timed to its completion.
+void BM_ViewerFrameOnTheGpu(benchmark::State& state) {
+  const geom::Scene& scene = car();
+  render::RenderSettings s;
+  s.width = static_cast<int>(state.range(0) / state.range(1));
+  s.height = s.width * 3 / 4;
+  s.camera = scene.camera;
+  s.shading = *core::preset("default");
+  renderer().keep_uploaded(&scene);
+  render::gl::FrameTexture shown;
+  for (auto _ : state) {
+    renderer().render_to_texture(scene, s, shown);
+    renderer().finish();
+  }
+  state.SetLabel(std::to_string(s.width) + "x" + std::to_string(s.height) + " kept, on the GPU");
+  shown.clear();
+  renderer().keep_uploaded(nullptr);
+}
+BENCHMARK(BM_ViewerFrameOnTheGpu)
+    ->ArgsProduct({{800, 1400}, {1, 2}})
+    ->ArgNames({"window", "divisor"})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
+
+// The same frame as `cycleshade bench` times it (Renderer::frame_seconds: the draw alone,
+// its set-up outside), for the ratio of the viewer's frame to bench's in one run.
+void BM_BenchFrame(benchmark::State& state) {
+  const geom::Scene& scene = car();
+  render::RenderSettings s;
+  s.width = static_cast<int>(state.range(0) / state.range(1));
+  s.height = s.width * 3 / 4;
+  s.camera = scene.camera;
+  s.shading = *core::preset("default");
+  renderer().keep_uploaded(&scene);
+  for (auto _ : state) state.SetIterationTime(renderer().frame_seconds(scene, s, 0, 1).front());
+  state.SetLabel(std::to_string(s.width) + "x" + std::to_string(s.height) + " as bench times it");
+  renderer().keep_uploaded(nullptr);
+}
+BENCHMARK(BM_BenchFrame)
+    ->ArgsProduct({{800, 1400}, {1, 2}})
+    ->ArgNames({"window", "divisor"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime()
     ->MinTime(2.0);
 
 }  // namespace

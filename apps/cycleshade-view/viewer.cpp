@@ -201,8 +201,11 @@ ViewState state_of(const Viewer& v, int width, int height) {
   return s;
 }
 
-// Renders the scene at width x height (the window's size, or less while moving).
-render::Frame render_frame(render::Renderer& r, Viewer& v, int width, int height) {
+bool edge_labels_shown(const Viewer& v) { return v.view.edge_labels && !v.scene.labels.empty(); }
+
+// What a frame of the view at width x height is rendered with (the window's size, or less
+// while moving).
+render::RenderSettings frame_settings(const Viewer& v, int width, int height) {
   render::RenderSettings s = v.settings;
   s.width = width, s.height = height;
   s.camera = v.camera.camera();
@@ -211,9 +214,22 @@ render::Frame render_frame(render::Renderer& r, Viewer& v, int width, int height
   s.analysis = v.view.analysis.params(v.shading.mode);
   const bool map = s.analysis.kind != core::AnalysisKind::None;
   s.aovs = map ? readout_channels() : std::vector<render::Aov>{};
-  const bool labels = v.view.edge_labels && !v.scene.labels.empty();
-  if (labels) s.aovs.push_back(render::Aov::Depth);  // labels behind the part are left out
+  if (edge_labels_shown(v)) s.aovs.push_back(render::Aov::Depth);  // labels behind the part are left out
   if (auto e = render::validate(s); !e.empty()) throw std::invalid_argument(e);
+  return s;
+}
+
+// Whether the frame stays on the GPU: nothing drawn over it on the CPU (the lines, edge
+// labels and legends are) and no map, whose colours and readout need its channels.
+bool drawn_on_the_gpu(const Viewer& v, const render::RenderSettings& s) {
+  return render::gl::GlRenderer::renders_to_texture(s) && v.scene.lines.empty() && !edge_labels_shown(v) &&
+         report::scene_legends(v.scene, s.analysis, std::nullopt).empty();
+}
+
+// Renders the scene at width x height, read back for what is drawn over it on the CPU.
+render::Frame render_frame(render::Renderer& r, Viewer& v, int width, int height) {
+  const render::RenderSettings s = frame_settings(v, width, height);
+  const bool labels = edge_labels_shown(v);
   render::Frame f = render::render_with_lines(r, v.scene, s, v.lines);
   if (labels) {  // the edges' numbers as `render --edge-labels` draws them (the depth dropped again)
     scene::SceneRequest numbers = v.view;
@@ -813,11 +829,17 @@ void run_viewer(const ViewerOptions& o) {
       const int scale = v.moving ? 2 : 1;
       try {
         const auto start = std::chrono::steady_clock::now();
-        render::Frame f =
-            render_frame(renderer, v, std::max(v.area.width / scale, 1), std::max(v.area.height / scale, 1));
-        v.texture.upload(f);
-        f.rgb.clear();  // the readout keeps the channels only
-        v.probe = std::move(f);
+        const int w = std::max(v.area.width / scale, 1), h = std::max(v.area.height / scale, 1);
+        if (const render::RenderSettings s = frame_settings(v, w, h); drawn_on_the_gpu(v, s)) {
+          renderer.render_to_texture(v.scene, s, v.texture);  // no read-back
+          renderer.finish();  // so that the ms shown are the frame's, not its submission's
+          v.probe = render::Frame();
+        } else {
+          render::Frame f = render_frame(renderer, v, w, h);
+          v.texture.upload(f);
+          f.rgb.clear();  // the readout keeps the channels only
+          v.probe = std::move(f);
+        }
         v.frame_ms = 1000 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       } catch (const std::exception& e) {
         v.error = e.what();
@@ -825,9 +847,11 @@ void run_viewer(const ViewerOptions& o) {
       v.dirty = false;
     }
     const ViewRect& a = v.area;
+    const bool flip = v.texture.bottom_up();  // drawn on the GPU: row 0 at the bottom
     ImGui::GetBackgroundDrawList()->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(v.texture.id())),
                                              ImVec2(static_cast<float>(a.x), static_cast<float>(a.y)),
-                                             ImVec2(static_cast<float>(a.x + a.width), static_cast<float>(a.y + a.height)));
+                                             ImVec2(static_cast<float>(a.x + a.width), static_cast<float>(a.y + a.height)),
+                                             ImVec2(0, flip ? 1 : 0), ImVec2(1, flip ? 0 : 1));
     ImGui::Render();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, width, height);

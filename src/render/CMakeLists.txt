@@ -69,13 +69,15 @@ if(CS_WITH_GL)
     gl/scene_buffers.cpp
     gl/program_cache.cpp
     gl/floor_frames.cpp
+    gl/frame_targets.cpp
+    gl/frame_texture.cpp
     gl/gl_renderer.cpp)
   target_link_libraries(cs_render PRIVATE PkgConfig::EPOXY)
   target_compile_definitions(cs_render PRIVATE CS_HAVE_GL=1)
   # The windowed context (for the viewer) needs GLFW; headless rendering does not.
   pkg_check_modules(GLFW3 IMPORTED_TARGET glfw3)
   if(GLFW3_FOUND)
-    target_sources(cs_render PRIVATE gl/glfw_context.cpp gl/frame_texture.cpp)
+    target_sources(cs_render PRIVATE gl/glfw_context.cpp)
     target_link_libraries(cs_render PUBLIC PkgConfig::GLFW3)
     set(CS_WITH_GLFW ON PARENT_SCOPE)
   else()

@@ -20,6 +20,8 @@
 
 #include "../analysis_map.h"
 #include "gl_context.h"
+#include "frame_targets.h"
+#include "frame_texture.h"
 #include "gl_program.h"
 #include "gpu_params.h"
 #include "program_cache.h"
@@ -29,8 +31,11 @@ namespace cs::render::gl {
 namespace {
 
 // colour+mask, terms, normal, depth, and the analyses' (allocated only for them; see outputs.glsl)
-constexpr int kAttachments = 5;
+constexpr int kAttachments = FrameTargets::kMaxAttachments;
 constexpr int kAnalysisAttachment = 4;
+// Frame attachments up to this size stay for the next frame (the viewer's: 1400x1050 with
+// every attachment is 118 MB).
+constexpr double kKeptTargetBytes = 256.0 * 1024 * 1024;
 
 // Whether the analyses' channels are drawn: a curvature or draft map, or their AOVs.
 bool wants_analysis(const RenderSettings& s) {
@@ -125,6 +130,8 @@ void bind_volume_samplers(const GlProgram& p) {
 // The programs by variant (compiled when first drawn) and what stays between frames.
 struct GlRenderer::State {
   ProgramCache programs;
+  FrameTargets targets;  // the last frame's attachments, kept while size and kind stay
+  std::unique_ptr<GlProgram> resolve;  // render_to_texture's (resolve.frag), made when first used
   GLuint empty_vao = 0;
   const geom::Scene* kept_scene = nullptr;  // keep_uploaded's scene and, once drawn, its buffers
   std::unique_ptr<SceneBuffers> kept;
@@ -200,30 +207,12 @@ class GlRenderer::Prepared {
     // Only the attachments that are written: without AOVs that is the colour alone (each
     // RGBA32F target of 1400x1100 is 25 MB of host memory on llvmpipe, cleared every frame).
     attachments_ = analysis_ ? kAttachments : s.aovs.empty() ? 1 : kAnalysisAttachment;
-    glCreateTextures(GL_TEXTURE_2D, attachments_, targets_);
-    glCreateFramebuffers(1, &fbo_);
-    GLenum draw_buffers[kAttachments];
-    for (int i = 0; i < attachments_; ++i) {
-      glTextureStorage2D(targets_[i], 1, GL_RGBA32F, s.width, s.height);
-      glNamedFramebufferTexture(fbo_, GL_COLOR_ATTACHMENT0 + i, targets_[i], 0);
-      draw_buffers[i] = GL_COLOR_ATTACHMENT0 + i;
-    }
-    glCreateRenderbuffers(1, &depth_);
-    glNamedRenderbufferStorage(depth_, GL_DEPTH_COMPONENT32F, s.width, s.height);
-    glNamedFramebufferRenderbuffer(fbo_, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
-    if (!buffers_->volumes.empty()) {  // the depth copied into a texture for the volume pass to read
-      glCreateTextures(GL_TEXTURE_2D, 1, &depth_copy_);
-      glTextureStorage2D(depth_copy_, 1, GL_DEPTH_COMPONENT32F, s.width, s.height);
-      glTextureParameteri(depth_copy_, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-      glTextureParameteri(depth_copy_, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-      glCreateFramebuffers(1, &depth_fbo_);
-      glNamedFramebufferTexture(depth_fbo_, GL_DEPTH_ATTACHMENT, depth_copy_, 0);
-    }
-    // Without AOVs only the colour is written (the shader variant writes nothing else).
-    glNamedFramebufferDrawBuffers(fbo_, s.aovs.empty() && !analysis_ ? 1 : attachments_, draw_buffers);
-    if (glGetError() == GL_OUT_OF_MEMORY || glCheckNamedFramebufferStatus(fbo_, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw std::runtime_error("cannot allocate a " + std::to_string(s.width) + "x" + std::to_string(s.height) +
-                               " frame on the GPU");
+    state.targets.ensure(s.width, s.height, attachments_, !buffers_->volumes.empty());
+    // Kept for the next frame unless big (a poster-sized render need not hold its memory).
+    if (static_cast<double>(s.width) * s.height * 16.0 * attachments_ > kKeptTargetBytes) release_targets_ = &state.targets;
+    fbo_ = state.targets.fbo();
+    for (int i = 0; i < attachments_; ++i) targets_[i] = state.targets.colour(i);
+    depth_copy_ = state.targets.depth_copy(), depth_fbo_ = state.targets.depth_copy_fbo();
     if (!scene.curves.empty()) halo_gap_ = curve_halo_gap(s_, scene);
     for (const auto& m : scene.meshes) {
       GLuint own = 0;
@@ -239,12 +228,8 @@ class GlRenderer::Prepared {
   ~Prepared() {
     glDeleteBuffers(static_cast<GLsizei>(mesh_shading_.size()), mesh_shading_.data());
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glDeleteFramebuffers(1, &fbo_);
-    glDeleteRenderbuffers(1, &depth_);
-    glDeleteTextures(attachments_, targets_);
     glDeleteTextures(3, textures_);
-    glDeleteFramebuffers(1, &depth_fbo_);
-    glDeleteTextures(1, &depth_copy_);
+    if (release_targets_) release_targets_->release();
     glDeleteBuffers(2, ubo_);
   }
   Prepared(const Prepared&) = delete;
@@ -397,6 +382,7 @@ class GlRenderer::Prepared {
   }
 
   [[nodiscard]] bool analysis() const { return analysis_; }
+  [[nodiscard]] GLuint colour_texture() const { return targets_[0]; }
 
   // Replaces the colour attachment (RGBA floats, rows bottom-up): a map's colours go in
   // before the curves and volumes are drawn over them.
@@ -430,11 +416,13 @@ class GlRenderer::Prepared {
   geom::CameraFrame cf_;
   PatternFrame pattern_;
   double near_ = 0, far_ = 1;
-  GLuint ubo_[2]{}, textures_[3]{}, targets_[kAttachments]{}, depth_ = 0, fbo_ = 0;
+  GLuint ubo_[2]{}, textures_[3]{};
+  GLuint targets_[kAttachments]{}, fbo_ = 0;  // the renderer's FrameTargets, kept between frames
   std::unique_ptr<SceneBuffers> own_;  // the scene's buffers, unless kept between frames
   SceneBuffers* buffers_ = nullptr;
   std::vector<GLuint> mesh_shading_;  // per mesh: its own (tinted) parameter block, or 0
-  GLuint depth_copy_ = 0, depth_fbo_ = 0;
+  GLuint depth_copy_ = 0, depth_fbo_ = 0;  // FrameTargets' too
+  FrameTargets* release_targets_ = nullptr;  // set where they are too big to keep
   double halo_gap_ = 0;
   std::vector<float> pixels_;
 };
@@ -589,6 +577,54 @@ Frame GlRenderer::render(const geom::Scene& scene, const RenderSettings& s) {
   if (const GLenum e = glGetError(); e != GL_NO_ERROR)
     throw std::runtime_error("OpenGL error " + std::to_string(e) + " while rendering");
   return frame;
+}
+
+void GlRenderer::finish() {
+  context_->make_current();
+  glFinish();
+}
+
+bool GlRenderer::renders_to_texture(const RenderSettings& s) {
+  return s.aovs.empty() && s.analysis.kind == core::AnalysisKind::None;
+}
+
+void GlRenderer::render_to_texture(const geom::Scene& scene, const RenderSettings& s, FrameTexture& target) {
+  check_supported(s);
+  if (!renders_to_texture(s))
+    throw std::invalid_argument("AOVs and analysis maps are read back: render() them, not render_to_texture()");
+  context_->make_current();
+  Prepared prepared(*state_, scene, s);
+  if (!state_->resolve)
+    state_->resolve = std::make_unique<GlProgram>("resolve", std::vector<std::string>{"fullscreen.vert"},
+                                                  std::vector<std::string>{"resolve.frag"}, "");
+  target.reserve_drawn(s.width, s.height);
+  GLuint shown = 0;
+  glCreateFramebuffers(1, &shown);
+  glNamedFramebufferTexture(shown, GL_COLOR_ATTACHMENT0, target.id(), 0);
+  const float zero[4] = {0, 0, 0, 0};
+  glClearNamedFramebufferfv(shown, GL_COLOR, 0, zero);
+  for (int k = 0; k < s.spp; ++k) {
+    prepared.draw(k);
+    // The sample into the shown texture with weight 1/spp.
+    glBindFramebuffer(GL_FRAMEBUFFER, shown);
+    glViewport(0, 0, s.width, s.height);
+    glDisable(GL_DEPTH_TEST);
+    glEnablei(GL_BLEND, 0);
+    glBlendColor(0, 0, 0, 1.0f / static_cast<float>(s.spp));
+    glBlendFunci(0, GL_CONSTANT_ALPHA, GL_ONE);
+    glUseProgram(state_->resolve->id());
+    glUniform1i(state_->resolve->uniform("sample_colour"), 0);
+    glBindTextureUnit(0, prepared.colour_texture());
+    glBindVertexArray(state_->empty_vao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDisablei(GL_BLEND, 0);
+    glEnable(GL_DEPTH_TEST);
+    if (s.progress) s.progress(static_cast<double>(k + 1) / s.spp);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glDeleteFramebuffers(1, &shown);
+  if (const GLenum e = glGetError(); e != GL_NO_ERROR)
+    throw std::runtime_error("OpenGL error " + std::to_string(e) + " while rendering");
 }
 
 std::vector<double> GlRenderer::frame_seconds(const geom::Scene& scene, const RenderSettings& s, int warmup,

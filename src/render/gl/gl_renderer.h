@@ -8,6 +8,7 @@
 namespace cs::render::gl {
 
 class GlContext;
+class FrameTexture;
 
 class GlRenderer : public Renderer {
  public:
@@ -27,6 +28,14 @@ class GlRenderer : public Renderer {
   // The minimal program of glsl/shaders/floor.frag (floor_frames.cpp).
   [[nodiscard]] std::vector<double> floor_frame_seconds(const RenderSettings& settings, int warmup,
                                                         int frames) override;
+  // Draws `settings` into `target` on the GPU (rows bottom-up, opaque, the samples averaged):
+  // the viewer's frame, with no read-back. Only for what the GPU draws alone
+  // (renders_to_texture); throws std::invalid_argument otherwise.
+  void render_to_texture(const geom::Scene& scene, const RenderSettings& settings, FrameTexture& target);
+  // Waits until the GPU has drawn everything asked of it (glFinish): for timing a frame.
+  void finish();
+  // No AOVs and no analysis map (whose colours core computes from the read-back channels).
+  [[nodiscard]] static bool renders_to_texture(const RenderSettings& settings);
   // How many programs were compiled so far: one per shader variant and kind drawn
   // (glsl/shader_variant.h), kept for the renderer's life.
   [[nodiscard]] std::size_t programs_built() const;
