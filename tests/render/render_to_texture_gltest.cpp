@@ -42,9 +42,10 @@ TEST(RenderToTexture, ShowsWhatRenderReadsBack) {
       EXPECT_TRUE(shown.bottom_up());
       const std::vector<float> rgb = shown.read_rgb();
       ASSERT_EQ(rgb.size(), read_back.rgb.size());
-      // The texture holds half floats (11 significant bits: a value up to 1 rounds by up to
-      // 2.4e-4), and each of the spp blends into it rounds once more: 2.4e-4 (spp + 1) bounds it.
-      EXPECT_LT(max_difference(rgb, read_back.rgb), 2.5e-4 * (spp + 1)) << preset << " spp " << spp;
+      // Each sample is drawn with the window's 8 bits (rounded by up to 0.5/255 = 1.96e-3) and
+      // blended into half floats (11 significant bits: a value up to 1 rounds by up to 2.4e-4
+      // a blend, and once more as stored): 1.96e-3 + 2.5e-4 (spp + 1) bounds it.
+      EXPECT_LT(max_difference(rgb, read_back.rgb), 1.96e-3 + 2.5e-4 * (spp + 1)) << preset << " spp " << spp;
       // Something was drawn: the objects differ from the background.
       int lit = 0;
       for (std::size_t p = 0; p < rgb.size() / 3; ++p) lit += std::abs(rgb[3 * p + 1] - read_back.rgb[1]) > 0.05f;

@@ -16,19 +16,21 @@ void FrameTargets::release() {
   fbo_ = depth_ = depth_copy_ = depth_fbo_ = 0;
   for (unsigned& c : colour_) c = 0;
   width_ = height_ = attachments_ = 0;
-  has_depth_copy_ = false;
+  has_depth_copy_ = display_ = false;
 }
 
-void FrameTargets::ensure(int width, int height, int attachments, bool depth_copy) {
-  if (fbo_ && width == width_ && height == height_ && attachments == attachments_ && depth_copy == has_depth_copy_)
+void FrameTargets::ensure(int width, int height, int attachments, bool depth_copy, bool display) {
+  if (fbo_ && width == width_ && height == height_ && attachments == attachments_ && depth_copy == has_depth_copy_ &&
+      display == display_)
     return;
   release();
+  display_ = display;
   glCreateTextures(GL_TEXTURE_2D, attachments, colour_);
   glCreateFramebuffers(1, &fbo_);
   attachments_ = attachments, width_ = width, height_ = height, has_depth_copy_ = depth_copy;
   GLenum draw_buffers[kMaxAttachments];
   for (int i = 0; i < attachments; ++i) {
-    glTextureStorage2D(colour_[i], 1, GL_RGBA32F, width, height);
+    glTextureStorage2D(colour_[i], 1, i == 0 && display ? GL_RGBA8 : GL_RGBA32F, width, height);
     glNamedFramebufferTexture(fbo_, GL_COLOR_ATTACHMENT0 + i, colour_[i], 0);
     draw_buffers[i] = GL_COLOR_ATTACHMENT0 + i;
   }

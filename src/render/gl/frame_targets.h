@@ -14,9 +14,11 @@ class FrameTargets {
   FrameTargets& operator=(const FrameTargets&) = delete;
 
   // Makes them width x height with `attachments` colour attachments, all drawn to, and a
-  // depth copy where asked; keeps the present ones where those agree. Throws
+  // depth copy where asked; the colour as 8-bit RGBA where `display` (a frame shown, not read
+  // back: the window has 8 bits, and a quarter of the memory traffic is a third of Phong's
+  // frame on llvmpipe), else RGBA32F. Keeps the present ones where all that agrees. Throws
   // std::runtime_error where the GPU cannot hold them.
-  void ensure(int width, int height, int attachments, bool depth_copy);
+  void ensure(int width, int height, int attachments, bool depth_copy, bool display);
   void release();
 
   [[nodiscard]] unsigned fbo() const { return fbo_; }
@@ -26,7 +28,7 @@ class FrameTargets {
 
  private:
   int width_ = 0, height_ = 0, attachments_ = 0;
-  bool has_depth_copy_ = false;
+  bool has_depth_copy_ = false, display_ = false;
   unsigned fbo_ = 0, depth_ = 0, colour_[kMaxAttachments]{}, depth_copy_ = 0, depth_fbo_ = 0;
 };
 

@@ -171,7 +171,9 @@ std::string GlRenderer::device() const { return context_->renderer(); }
 // as asked).
 class GlRenderer::Prepared {
  public:
-  Prepared(State& state, const geom::Scene& scene, const RenderSettings& s)
+  // `display`: the frame is shown, not read back (render_to_texture, and what frame_seconds
+  // times without AOVs): its colour attachment has the window's 8 bits, not 32-bit floats.
+  Prepared(State& state, const geom::Scene& scene, const RenderSettings& s, bool display = false)
       : programs_(state.programs),
         variant_(variant_of(s)),
         empty_vao_(state.empty_vao),
@@ -207,7 +209,7 @@ class GlRenderer::Prepared {
     // Only the attachments that are written: without AOVs that is the colour alone (each
     // RGBA32F target of 1400x1100 is 25 MB of host memory on llvmpipe, cleared every frame).
     attachments_ = analysis_ ? kAttachments : s.aovs.empty() ? 1 : kAnalysisAttachment;
-    state.targets.ensure(s.width, s.height, attachments_, !buffers_->volumes.empty());
+    state.targets.ensure(s.width, s.height, attachments_, !buffers_->volumes.empty(), display);
     // Kept for the next frame unless big (a poster-sized render need not hold its memory).
     if (static_cast<double>(s.width) * s.height * 16.0 * attachments_ > kKeptTargetBytes) release_targets_ = &state.targets;
     fbo_ = state.targets.fbo();
@@ -593,7 +595,7 @@ void GlRenderer::render_to_texture(const geom::Scene& scene, const RenderSetting
   if (!renders_to_texture(s))
     throw std::invalid_argument("AOVs and analysis maps are read back: render() them, not render_to_texture()");
   context_->make_current();
-  Prepared prepared(*state_, scene, s);
+  Prepared prepared(*state_, scene, s, true);
   if (!state_->resolve)
     state_->resolve = std::make_unique<GlProgram>("resolve", std::vector<std::string>{"fullscreen.vert"},
                                                   std::vector<std::string>{"resolve.frag"}, "");
@@ -631,7 +633,7 @@ std::vector<double> GlRenderer::frame_seconds(const geom::Scene& scene, const Re
                                               int frames) {
   check_supported(s);
   context_->make_current();
-  Prepared prepared(*state_, scene, s);
+  Prepared prepared(*state_, scene, s, renders_to_texture(s));  // as the viewer draws it
   for (int k = 0; k < warmup; ++k) prepared.draw(0);
   glFinish();
   std::vector<double> seconds;
