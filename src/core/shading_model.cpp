@@ -111,6 +111,14 @@ ShadingTerms ShadingModel::shade(const SurfacePoint& p, const Levels& levels, bo
   return t;
 }
 
+ShadingTerms ShadingModel::shade_at(const SurfacePoint& p, const PatternArguments& a, const Levels& levels,
+                                    bool all_terms) const {
+  ShadingTerms t = terms(a, glm::dot(p.normal, p.to_light), levels, all_terms);
+  const SilhouetteParams& s = params_.silhouette;
+  if (s.enabled && glm::dot(p.normal, p.to_viewer) < s.threshold) t.colour = s.colour;
+  return t;
+}
+
 ShadingTerms ShadingModel::terms(const PatternArguments& a, double diffuse_cosine, const Levels& levels,
                                  bool all_terms, const Rgb& tint) const {
   const ShadingParams& q = params_;

@@ -117,6 +117,31 @@ TEST(ShadingModel, EveryColourIsTheFormulaOfTheDocs) {
   }
 }
 
+// shade_at with the point's own arguments is shade, every term and level alike.
+TEST(ShadingModel, ShadeAtTheTakenArgumentsIsShade) {
+  for (const auto& [name, p] : colour_cases()) {
+    const ShadingModel m(p, Eval::Direct);
+    std::mt19937 rng(7);
+    for (int k = 0; k < 100; ++k) {
+      const SurfacePoint s = random_point(rng);
+      const Levels levels{0.5 * (k % 5), 0.25 * (k % 7)};
+      const ShadingTerms a = m.shade(s, levels), b = m.shade_at(s, m.arguments(s), levels);
+      for (int c = 0; c < 3; ++c) EXPECT_EQ(a.colour[c], b.colour[c]) << name << " " << k;
+      EXPECT_EQ(a.s_c, b.s_c);
+      EXPECT_EQ(a.s_h, b.s_h);
+      EXPECT_EQ(a.fade, b.fade);
+      EXPECT_EQ(a.alpha, b.alpha);
+    }
+    // Other arguments give another colour: they are used, not taken again.
+    const SurfacePoint s = random_point(rng);
+    PatternArguments other = m.arguments(s);
+    other.cycle += 0.05, other.hatch += 0.05;
+    if (p.pattern != Pattern::None) {
+      EXPECT_NE(m.shade_at(s, other).colour, m.shade(s).colour) << name;
+    }
+  }
+}
+
 TEST(ShadingModel, ArccosOffUsesTheCosineLinearly) {
   ShadingParams p = *preset("default");
   p.cycle.arccos = false;

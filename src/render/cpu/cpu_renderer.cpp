@@ -139,62 +139,117 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
     const core::Vec3 v = pf.view(ray.origin + t * ray.direction, ray.direction);
     return model.arguments({facing(*n, -ray.direction), pf.light, v, pf.up});
   };
-  // Each sample's levels from its quad partners' samples at the same offset, as gl's
-  // derivatives in the pass that draws that sample.
-  const auto levels_at = [&](int x, int y, double ox, double oy, const Hit& hit, const core::PatternArguments& own) {
-    const QuadPartners q = quad_partners(x, y, s.width, s.height);
-    auto ax = arguments_through(q.x, y, ox, oy, hit), ay = arguments_through(x, q.y, ox, oy, hit);
-    if (!ax) ax = arguments_through(q.other_x, y, ox, oy, hit);
-    if (!ay) ay = arguments_through(x, q.other_y, ox, oy, hit);
-    return pixel_levels(own, ax, ay, s.shading, s.aa_min_spacing_px);
+  const bool aa = s.aa && (!map || !s.aovs.empty());
+  // One sample's ray, hit and (with anti-aliasing) pattern arguments at a pixel.
+  struct Traced {
+    geom::Ray ray;
+    Hit hit;
+    std::optional<core::PatternArguments> arguments;  // nullopt: a miss
+  };
+  const auto trace = [&](int x, int y, double ox, double oy) {
+    Traced tr;
+    tr.ray = primary_ray(s.camera, cf, s.width, s.height, x + ox, y + oy);
+    tr.hit = nearest_hit(scene, meshes, tr.ray, exact);
+    if (aa && std::isfinite(tr.hit.t)) {
+      const core::Vec3 n = facing(tr.hit.normal, -tr.ray.direction);
+      tr.arguments = model.arguments({n, pf.light, pf.view(tr.ray.origin + tr.hit.t * tr.ray.direction, tr.ray.direction), pf.up});
+    }
+    return tr;
   };
 
-  tbb::parallel_for(tbb::blocked_range<int>(0, s.height), [&](const tbb::blocked_range<int>& rows) {
-    for (int y = rows.begin(); y < rows.end(); ++y) {
-      for (int x = 0; x < s.width; ++x) {
-        const std::size_t pixel = frame.pixel(x, y);
-        core::Rgb sum{0};
-        for (int k = 0; k < s.spp; ++k) {
-          const auto [ox, oy] = sample_offset(k);
-          const geom::Ray ray = primary_ray(s.camera, cf, s.width, s.height, x + ox, y + oy);
-          const Hit hit = nearest_hit(scene, meshes, ray, exact);
-          if (!surface_t.empty()) surface_t[pixel * static_cast<std::size_t>(s.spp) + k] = hit.t;
-          if (k == 0 && !depth.empty() && std::isfinite(hit.t))
-            depth[pixel] = static_cast<float>(hit.t * glm::dot(ray.direction, -cf.back));
-          if (!std::isfinite(hit.t)) {
-            sum += s.background;
-            continue;
+  // The image is drawn in bands of two rows, GL's 2x2 quads (pattern_levels.h), one sample
+  // at a time: a pixel's levels take its quad partners' own hits where they give what a GPU's
+  // quad would (an analytic surface: whatever the partner's ray hits; a mesh: the partner on
+  // the same triangle), and cast the partner's ray again only where not (a mesh's partner on
+  // another triangle: extrapolated on this one's plane; a partner outside the band).
+  const int bands = (s.height + 1) / 2;
+  tbb::parallel_for(tbb::blocked_range<int>(0, bands), [&](const tbb::blocked_range<int>& band_range) {
+    std::vector<Traced> traced;
+    std::vector<core::Rgb> sums;
+    for (int band = band_range.begin(); band < band_range.end(); ++band) {
+      // GL's rows 2 band and 2 band + 1 (counted from the bottom), as image rows (from the top).
+      const int rows[2] = {s.height - 1 - 2 * band, s.height - 2 - 2 * band};
+      const int row_count = rows[1] >= 0 ? 2 : 1;
+      traced.resize(static_cast<std::size_t>(row_count) * s.width);
+      sums.assign(traced.size(), core::Rgb{0});
+      const auto in_band = [&](int x, int y) -> const Traced* {
+        for (int r = 0; r < row_count; ++r)
+          if (rows[r] == y) return &traced[static_cast<std::size_t>(r) * s.width + x];
+        return nullptr;
+      };
+      for (int k = 0; k < s.spp; ++k) {
+        const auto [ox, oy] = sample_offset(k);
+        for (int r = 0; r < row_count; ++r)
+          for (int x = 0; x < s.width; ++x) traced[static_cast<std::size_t>(r) * s.width + x] = trace(x, rows[r], ox, oy);
+        // A partner's arguments as a GPU's quad gives them for a sample on `like`.
+        const auto partner = [&](int px, int py, const Hit& like) -> std::optional<core::PatternArguments> {
+          if (const Traced* p = in_band(px, py)) {
+            if (like.mesh < 0) return p->arguments;  // its own first hit (nullopt: a miss)
+            if (p->hit.mesh == like.mesh && p->hit.triangle == like.triangle) return p->arguments;
           }
-          const core::Vec3 n = facing(hit.normal, -ray.direction);  // shade the side facing the viewer
-          const core::SurfacePoint point{n, pf.light, pf.view(ray.origin + hit.t * ray.direction, ray.direction), pf.up};
-          core::Levels levels;
-          if (s.aa && (!map || !s.aovs.empty())) levels = levels_at(x, y, ox, oy, hit, model.arguments(point));
-          AnalysisValues values;
-          if (analysis.active() && (map || k == 0)) {
-            const geom::Vec3 outward = analysis.outward_normal(hit, ray);
-            if (analysis.needs_curvature()) values.curvature = analysis.curvature(hit, ray);
-            values.draft = analysis.draft(outward);
-            if (map) {  // the map's value and light; the shading only for its channels (as gl)
-              const std::size_t sample = pixel * static_cast<std::size_t>(s.spp) + k;
-              map_value[sample] = static_cast<float>(analysis.map_value(values.curvature, outward));
-              map_shade[sample] = static_cast<float>(core::analysis_shade(glm::dot(n, pf.light)));
-              if (k == 0 && !s.aovs.empty())
-                write_aovs(frame, pixel, models.of(hit.mesh).shade(point, levels, true), n,
-                           hit.t * glm::dot(ray.direction, -cf.back), values);
+          return arguments_through(px, py, ox, oy, like);
+        };
+        for (int r = 0; r < row_count; ++r)
+          for (int x = 0; x < s.width; ++x) {
+            const int y = rows[r];
+            const Traced& tr = traced[static_cast<std::size_t>(r) * s.width + x];
+            const geom::Ray& ray = tr.ray;
+            const Hit& hit = tr.hit;
+            const std::size_t pixel = frame.pixel(x, y);
+            core::Rgb& sum = sums[static_cast<std::size_t>(r) * s.width + x];
+            if (!surface_t.empty()) surface_t[pixel * static_cast<std::size_t>(s.spp) + k] = hit.t;
+            if (k == 0 && !depth.empty() && std::isfinite(hit.t))
+              depth[pixel] = static_cast<float>(hit.t * glm::dot(ray.direction, -cf.back));
+            if (!std::isfinite(hit.t)) {
+              sum += s.background;
               continue;
             }
+            const core::Vec3 n = facing(hit.normal, -ray.direction);  // shade the side facing the viewer
+            const core::SurfacePoint point{n, pf.light, pf.view(ray.origin + hit.t * ray.direction, ray.direction), pf.up};
+            core::Levels levels;
+            if (aa) {  // from the quad partners at the same sample offset, as gl's derivatives
+              const QuadPartners q = quad_partners(x, y, s.width, s.height);
+              auto ax = partner(q.x, y, hit), ay = partner(x, q.y, hit);
+              if (!ax) ax = partner(q.other_x, y, hit);
+              if (!ay) ay = partner(x, q.other_y, hit);
+              levels = pixel_levels(*tr.arguments, ax, ay, s.shading, s.aa_min_spacing_px);
+            }
+            AnalysisValues values;
+            if (analysis.active() && (map || k == 0)) {
+              const geom::Vec3 outward = analysis.outward_normal(hit, ray);
+              if (analysis.needs_curvature()) values.curvature = analysis.curvature(hit, ray);
+              values.draft = analysis.draft(outward);
+              if (map) {  // the map's value and light; the shading only for its channels (as gl)
+                const std::size_t sample = pixel * static_cast<std::size_t>(s.spp) + k;
+                map_value[sample] = static_cast<float>(analysis.map_value(values.curvature, outward));
+                map_shade[sample] = static_cast<float>(core::analysis_shade(glm::dot(n, pf.light)));
+                if (k == 0 && !s.aovs.empty())
+                  write_aovs(frame, pixel, models.of(hit.mesh).shade(point, levels, true), n,
+                             hit.t * glm::dot(ray.direction, -cf.back), values);
+                continue;
+              }
+            }
+            // With anti-aliasing the arguments are taken already (the same for every model).
+            const core::ShadingModel& shading = models.of(hit.mesh);
+            core::ShadingTerms t = tr.arguments ? shading.shade_at(point, *tr.arguments, levels, !s.aovs.empty())
+                                                : shading.shade(point, levels, !s.aovs.empty());
+            if (glm::dot(n, -ray.direction) < pf.silhouette_threshold) t.colour = s.shading.silhouette.colour;
+            sum += t.colour;
+            if (k == 0) write_aovs(frame, pixel, t, n, hit.t * glm::dot(ray.direction, -cf.back), values);
           }
-          core::ShadingTerms t = models.of(hit.mesh).shade(point, levels, !s.aovs.empty());
-          if (glm::dot(n, -ray.direction) < pf.silhouette_threshold) t.colour = s.shading.silhouette.colour;
-          sum += t.colour;
-          if (k == 0) write_aovs(frame, pixel, t, n, hit.t * glm::dot(ray.direction, -cf.back), values);
-        }
-        const core::Rgb c = sum / static_cast<double>(s.spp);
-        for (int ch = 0; ch < 3; ++ch) frame.rgb[3 * pixel + ch] = static_cast<float>(c[ch]);
       }
-      // Each row: a progress callback that throws (a cancelled render) stops it within a row.
-      const int done = ++rows_done;
-      if (s.progress) s.progress(static_cast<double>(done) / s.height);
+      for (int r = 0; r < row_count; ++r)
+        for (int x = 0; x < s.width; ++x) {
+          const core::Rgb c = sums[static_cast<std::size_t>(r) * s.width + x] / static_cast<double>(s.spp);
+          const std::size_t pixel = frame.pixel(x, rows[r]);
+          for (int ch = 0; ch < 3; ++ch) frame.rgb[3 * pixel + ch] = static_cast<float>(c[ch]);
+        }
+      // Each row of the band: a progress callback that throws (a cancelled render) stops it
+      // within a band.
+      for (int r = 0; r < row_count; ++r) {
+        const int done = ++rows_done;
+        if (s.progress) s.progress(static_cast<double>(done) / s.height);
+      }
     }
   });
   if (map) add_map_colours(frame, s, map_value, map_shade);

@@ -64,6 +64,10 @@ class ShadingModel {
   // `tint` as for shade_curve (volume samples coloured by a transfer function).
   [[nodiscard]] ShadingTerms shade(const SurfacePoint& p, const Levels& levels = {}, bool all_terms = true,
                                    const Rgb& tint = Rgb{1.0}) const;
+  // shade() with the point's arguments already taken (arguments(p), by this model or one of
+  // the same pattern: a renderer that needed them for the levels does not take them twice).
+  [[nodiscard]] ShadingTerms shade_at(const SurfacePoint& p, const PatternArguments& a, const Levels& levels = {},
+                                      bool all_terms = true) const;
 
   // Curves in R^3 (spec section 3): R.V from Eq. 7, the hatching angle from Eq. 8, and the
   // diffuse cosine of illuminated lines (Zoeckler et al. 1996), sqrt(1 - (L.T)^2), in place
