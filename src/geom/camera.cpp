@@ -49,16 +49,24 @@ CameraFrame camera_frame(const Camera& c) {
 }
 
 Ray primary_ray(const Camera& c, const CameraFrame& f, int width, int height, double x, double y) {
+  return PrimaryRays(c, f, width, height)(x, y);
+}
+
+PrimaryRays::PrimaryRays(const Camera& camera, const CameraFrame& frame, int width, int height)
+    : camera_(camera),
+      frame_(frame),
+      width_(width),
+      height_(height),
+      aspect_(static_cast<double>(width) / height),
+      scale_(camera.projection == Projection::Orthographic ? 0.5 * camera.view_height : std::tan(0.5 * camera.fov_y)) {}
+
+Ray PrimaryRays::operator()(double x, double y) const {
   // Image plane coordinates in [-aspect, aspect] x [-1, 1], y up.
-  const double aspect = static_cast<double>(width) / height;
-  const double u = (2.0 * x / width - 1.0) * aspect;
-  const double v = 1.0 - 2.0 * y / height;
-  if (c.projection == Projection::Orthographic) {
-    const double half = 0.5 * c.view_height;
-    return {c.eye + half * (u * f.right + v * f.up), -f.back};
-  }
-  const double t = std::tan(0.5 * c.fov_y);
-  return {c.eye, glm::normalize(t * (u * f.right + v * f.up) - f.back)};
+  const double u = (2.0 * x / width_ - 1.0) * aspect_;
+  const double v = 1.0 - 2.0 * y / height_;
+  const CameraFrame& f = frame_;
+  if (camera_.projection == Projection::Orthographic) return {camera_.eye + scale_ * (u * f.right + v * f.up), -f.back};
+  return {camera_.eye, glm::normalize(scale_ * (u * f.right + v * f.up) - f.back)};
 }
 
 }  // namespace cs::geom

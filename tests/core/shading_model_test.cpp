@@ -119,7 +119,13 @@ TEST(ShadingModel, EveryColourIsTheFormulaOfTheDocs) {
 
 // shade_at with the point's own arguments is shade, every term and level alike.
 TEST(ShadingModel, ShadeAtTheTakenArgumentsIsShade) {
-  for (const auto& [name, p] : colour_cases()) {
+  auto cases = colour_cases();
+  for (const Mode mode : {Mode::Zebra, Mode::Isophotes, Mode::HighlightLines}) {  // not among the colour cases
+    ShadingParams p = *preset("default");
+    apply_mode(p, mode);
+    cases.emplace_back(std::string(to_string(p.pattern)), p);
+  }
+  for (const auto& [name, p] : cases) {
     const ShadingModel m(p, Eval::Direct);
     std::mt19937 rng(7);
     for (int k = 0; k < 100; ++k) {
@@ -132,12 +138,24 @@ TEST(ShadingModel, ShadeAtTheTakenArgumentsIsShade) {
       EXPECT_EQ(a.fade, b.fade);
       EXPECT_EQ(a.alpha, b.alpha);
     }
-    // Other arguments give another colour: they are used, not taken again.
-    const SurfacePoint s = random_point(rng);
-    PatternArguments other = m.arguments(s);
-    other.cycle += 0.05, other.hatch += 0.05;
+    // A model of its own colour (core::tinted) shades the frame model's arguments as its own:
+    // the cpu backend takes them once for both.
+    const ShadingModel tinted(core::tinted(p, Rgb{0.8, 0.3, 0.2}), Eval::Direct);
+    for (int k = 0; k < 20; ++k) {
+      const SurfacePoint s = random_point(rng);
+      EXPECT_EQ(tinted.shade_at(s, m.arguments(s)).colour, tinted.shade(s).colour) << name;
+    }
+    // Other arguments give another colour somewhere (not where it is clamped or a
+    // silhouette): they are used, not taken again.
+    int differ = 0;
+    for (int k = 0; k < 20; ++k) {
+      const SurfacePoint s = random_point(rng);
+      PatternArguments other = m.arguments(s);
+      other.cycle += 0.05, other.hatch += 0.05;
+      differ += m.shade_at(s, other).colour != m.shade(s).colour;
+    }
     if (p.pattern != Pattern::None) {
-      EXPECT_NE(m.shade_at(s, other).colour, m.shade(s).colour) << name;
+      EXPECT_GT(differ, 0) << name;
     }
   }
 }

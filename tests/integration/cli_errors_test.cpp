@@ -252,12 +252,15 @@ TEST(CliBench, TimesAModelFileAsRenderLoadsIt) {
   EXPECT_NE(line.find("none.stl: no such file"), std::string::npos) << missing.err;
 }
 
-// The floor: the quad's formulas in a minimal gl program, Phong, cycle and hatched, each
-// row's x Phong taken from the floor's own Phong.
+#if CS_HAVE_GL
+// The floor: the quad's formulas in a minimal gl program, Phong, cycle and hatched.
+// (Without leak checks under the sanitizers, as the other gl runs of the program: the EGL
+// driver unloaded at exit now and then leaves 112 bytes LeakSanitizer cannot name.)
 TEST(CliBench, TheFloorTimesAMinimalProgramOnGl) {
   const fs::path dir = temp_dir();
   const CliResult r = run_cycleshade({"bench", "--backend", "gl", "--scenario", "floor", "--size", "64x48", "--frames",
-                                      "2", "--warmup", "0", "--json", (dir / "f.json").string()});
+                                      "2", "--warmup", "0", "--json", (dir / "f.json").string()},
+                                     {"ASAN_OPTIONS=detect_leaks=0"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json rows = nlohmann::json::parse(std::ifstream(dir / "f.json"));
   ASSERT_EQ(rows.size(), 3u) << rows.dump();
@@ -271,6 +274,7 @@ TEST(CliBench, TheFloorTimesAMinimalProgramOnGl) {
   EXPECT_EQ(rows[1]["mode"], "cycle");
   EXPECT_EQ(rows[2]["mode"], "hatched");
 }
+#endif
 
 TEST(CliBench, BadValuesAreNamed) {
   for (const auto& [args, expected] : std::vector<std::pair<std::vector<std::string>, std::string>>{

@@ -243,6 +243,35 @@ TEST(CpuRenderer, SupersamplingAveragesAndKeepsCentreSampleAovs) {
   EXPECT_GT(rim, 40);  // the rim crosses some 2 pi 12.8 = 80 pixels
 }
 
+// Anti-aliased images one pixel wide or high (and odd in both): every pixel's quad partner
+// lies off the image or outside its band of rows, and is found by another ray; each pixel
+// is the one of a wider image's column or row through the same centre.
+TEST(CpuRenderer, AntialiasedImagesOnePixelWideOrHighMatchAWiderOne) {
+  const geom::Scene scene = *geom::builtin_scene("sphere");
+  RenderSettings wide = ortho_sphere_settings(33);
+  wide.aa = true;
+  wide.aovs.clear();
+  wide.shading = *core::preset("default");
+  const auto render = [&](int w, int h) {
+    RenderSettings s = wide;
+    s.width = w, s.height = h;
+    s.camera.view_height = wide.camera.view_height * h / 33.0;  // the same pixel size
+    return make_renderer("cpu")->render(scene, s);
+  };
+  const Frame full = render(33, 33), column = render(1, 33), row = render(33, 1);
+  int lit = 0;
+  for (int y = 0; y < 33; ++y) {
+    // The column is the full image's middle column; its levels come from rays one pixel off
+    // it, as the full image's from its neighbours: the same pixel values up to the levels'
+    // own choice of side (compared loosely, as a colour).
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(column.rgb[3 * y + c], full.rgb[full.pixel(16, y) * 3 + c], 0.1) << y;
+    lit += column.rgb[3 * y + 1] > 0.2f;
+  }
+  for (int x = 0; x < 33; ++x)
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(row.rgb[3 * x + c], full.rgb[full.pixel(x, 16) * 3 + c], 0.1) << x;
+  EXPECT_GT(lit, 10);  // the sphere is in the column
+}
+
 TEST(CpuRenderer, ReportsProgressUpToCompletion) {
   RenderSettings s = ortho_sphere_settings(40);
   std::mutex m;

@@ -89,11 +89,12 @@ TEST(ProgramVariants, ARendererBuildsOneProgramPerVariantItDraws) {
   s.width = 40, s.height = 30;
   s.camera = sphere.camera;
   s.shading = *core::preset("phong");
+  // One program is built at start-up (a mesh program: shader errors show there).
+  EXPECT_EQ(gl.programs_built(), 1u);
   const auto built_after = [&](const RenderSettings& settings) {
     (void)gl.render(sphere, settings);
-    return gl.programs_built();
+    return gl.programs_built() - 1;
   };
-  EXPECT_EQ(gl.programs_built(), 0u);
   EXPECT_EQ(built_after(s), 1u);
   EXPECT_EQ(built_after(s), 1u);
   s.shading.phong.colour = {0.2, 0.5, 0.9};  // values: the same program
@@ -114,7 +115,7 @@ TEST(ProgramVariants, ARendererBuildsOneProgramPerVariantItDraws) {
   // A mesh draws with the mesh program of the same variant.
   geom::Scene both = sphere;
   both.meshes.push_back(geom::tessellate_sphere({0, 0, 0}, 0.5, 8, 16));
-  EXPECT_EQ([&] { (void)gl.render(both, s); return gl.programs_built(); }(), 5u);
+  EXPECT_EQ([&] { (void)gl.render(both, s); return gl.programs_built() - 1; }(), 5u);
 }
 
 }  // namespace

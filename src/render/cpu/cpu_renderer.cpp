@@ -23,20 +23,30 @@ namespace cs::render {
 
 namespace {
 
-// `exact`: where set, mesh hits take the exact surface normal (where it has one).
-Hit nearest_hit(const geom::Scene& scene, const EmbreeMeshes& meshes, const geom::Ray& ray,
-                const geom::ExactNormals* exact) {
+// The nearest analytic surface's hit (t infinite: none).
+Hit analytic_hit(const geom::Scene& scene, const geom::Ray& ray) {
   Hit best;
   for (const auto& s : scene.surfaces)
     if (auto h = s->intersect(ray, 0.0, best.t)) {
       best = Hit{};
       best.t = h->t, best.normal = h->normal, best.surface = s.get();
     }
-  if (auto h = meshes.intersect(ray, 0.0, best.t)) {
-    best = {h->hit.t, h->hit.normal, static_cast<int>(h->mesh), h->triangle, h->u, h->v, nullptr};
-    if (exact)
-      if (auto n = exact->normal(h->mesh, h->triangle, h->u, h->v, &ray)) best.normal = *n;
-  }
+  return best;
+}
+
+// A mesh's hit nearer than the analytic one; `exact`: where set, it takes the exact surface
+// normal (where it has one).
+Hit mesh_hit(const EmbreeMeshes::MeshHit& h, const geom::Ray& ray, const geom::ExactNormals* exact) {
+  Hit best{h.hit.t, h.hit.normal, static_cast<int>(h.mesh), h.triangle, h.u, h.v, nullptr};
+  if (exact)
+    if (auto n = exact->normal(h.mesh, h.triangle, h.u, h.v, &ray)) best.normal = *n;
+  return best;
+}
+
+Hit nearest_hit(const geom::Scene& scene, const EmbreeMeshes& meshes, const geom::Ray& ray,
+                const geom::ExactNormals* exact) {
+  Hit best = analytic_hit(scene, ray);
+  if (auto h = meshes.intersect(ray, 0.0, best.t)) best = mesh_hit(*h, ray, exact);
   return best;
 }
 
@@ -113,6 +123,7 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
   const core::ShadingModel& model = models.frame;  // the pattern arguments are the same for all
   Frame frame(s.width, s.height, s.aovs);
   const geom::CameraFrame cf = camera_frame(s.camera);
+  const geom::PrimaryRays rays_of(s.camera, cf, s.width, s.height);
   const PatternFrame pf = pattern_frame(s);
   std::atomic<int> rows_done{0};
   const geom::ExactNormals* exact = s.exact_normals ? scene.exact_normals.get() : nullptr;
@@ -127,7 +138,7 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
   // whatever the ray hits.
   const auto arguments_through = [&](int x, int y, double ox, double oy,
                                      const Hit& like) -> std::optional<core::PatternArguments> {
-    const geom::Ray ray = primary_ray(s.camera, cf, s.width, s.height, x + ox, y + oy);
+    const geom::Ray ray = rays_of(x + ox, y + oy);
     std::optional<geom::Vec3> n;
     double t = like.t;  // where V is taken when locked: a mesh's neighbour on the triangle's plane
     if (like.mesh >= 0) {
@@ -146,15 +157,27 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
     Hit hit;
     std::optional<core::PatternArguments> arguments;  // nullopt: a miss
   };
-  const auto trace = [&](int x, int y, double ox, double oy) {
-    Traced tr;
-    tr.ray = primary_ray(s.camera, cf, s.width, s.height, x + ox, y + oy);
-    tr.hit = nearest_hit(scene, meshes, tr.ray, exact);
-    if (aa && std::isfinite(tr.hit.t)) {
-      const core::Vec3 n = facing(tr.hit.normal, -tr.ray.direction);
-      tr.arguments = model.arguments({n, pf.light, pf.view(tr.ray.origin + tr.hit.t * tr.ray.direction, tr.ray.direction), pf.up});
+  // The rays of up to EmbreeMeshes::kPacket pixels (xs[i], ys[i]) into `out`, the meshes as
+  // one Embree packet (a tile of coherent primary rays).
+  const auto trace_tile = [&](const int* xs, const int* ys, int count, double ox, double oy, Traced** out) {
+    geom::Ray rays[EmbreeMeshes::kPacket];
+    double t_max[EmbreeMeshes::kPacket];
+    std::optional<EmbreeMeshes::MeshHit> mesh_hits[EmbreeMeshes::kPacket];
+    for (int i = 0; i < count; ++i) {
+      out[i]->ray = rays[i] = rays_of(xs[i] + ox, ys[i] + oy);
+      out[i]->hit = analytic_hit(scene, rays[i]);
+      t_max[i] = out[i]->hit.t;
     }
-    return tr;
+    meshes.intersect_packet(rays, t_max, count, mesh_hits);
+    for (int i = 0; i < count; ++i) {
+      Traced& tr = *out[i];
+      if (mesh_hits[i]) tr.hit = mesh_hit(*mesh_hits[i], tr.ray, exact);
+      tr.arguments.reset();
+      if (aa && std::isfinite(tr.hit.t)) {
+        const core::Vec3 n = facing(tr.hit.normal, -tr.ray.direction);
+        tr.arguments = model.arguments({n, pf.light, pf.view(tr.ray.at(tr.hit.t), tr.ray.direction), pf.up});
+      }
+    }
   };
 
   // The image is drawn in bands of two rows, GL's 2x2 quads (pattern_levels.h), one sample
@@ -173,14 +196,25 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
       traced.resize(static_cast<std::size_t>(row_count) * s.width);
       sums.assign(traced.size(), core::Rgb{0});
       const auto in_band = [&](int x, int y) -> const Traced* {
+        if (x < 0 || x >= s.width) return nullptr;  // a one-pixel-wide image's partner lies off it
         for (int r = 0; r < row_count; ++r)
           if (rows[r] == y) return &traced[static_cast<std::size_t>(r) * s.width + x];
         return nullptr;
       };
       for (int k = 0; k < s.spp; ++k) {
         const auto [ox, oy] = sample_offset(k);
-        for (int r = 0; r < row_count; ++r)
-          for (int x = 0; x < s.width; ++x) traced[static_cast<std::size_t>(r) * s.width + x] = trace(x, rows[r], ox, oy);
+        // Tiles of 4 x 2 pixels (8 x 1 in a band of one row): one packet each.
+        const int tile_width = EmbreeMeshes::kPacket / row_count;
+        for (int x0 = 0; x0 < s.width; x0 += tile_width) {
+          int xs[EmbreeMeshes::kPacket], ys[EmbreeMeshes::kPacket], count = 0;
+          Traced* out[EmbreeMeshes::kPacket];
+          for (int r = 0; r < row_count; ++r)
+            for (int x = x0; x < std::min(x0 + tile_width, s.width); ++x) {
+              xs[count] = x, ys[count] = rows[r];
+              out[count++] = &traced[static_cast<std::size_t>(r) * s.width + x];
+            }
+          trace_tile(xs, ys, count, ox, oy, out);
+        }
         // A partner's arguments as a GPU's quad gives them for a sample on `like`.
         const auto partner = [&](int px, int py, const Hit& like) -> std::optional<core::PatternArguments> {
           if (const Traced* p = in_band(px, py)) {
@@ -267,7 +301,7 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
         core::Rgb sum{0};
         for (int k = 0; k < s.spp; ++k) {
           const auto [ox, oy] = sample_offset(k);
-          const geom::Ray ray = primary_ray(s.camera, cf, s.width, s.height, x + ox, y + oy);
+          const geom::Ray ray = rays_of(x + ox, y + oy);
           const double t_curve = curve_depth[pixel] / glm::dot(ray.direction, -cf.back);
           const double t_limit = std::min(surface_t[pixel * static_cast<std::size_t>(s.spp) + k], t_curve);
           sum += volumes.composite(ray, t_limit, behind, volume_jitter(x, y, k));

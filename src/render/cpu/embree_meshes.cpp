@@ -80,18 +80,53 @@ std::optional<EmbreeMeshes::MeshHit> EmbreeMeshes::intersect(const geom::Ray& ra
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(handles_->scene, &context, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+  return mesh_hit(rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v, {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z},
+                  rh.ray.tfar);
+}
 
-  const geom::TriangleMesh& m = meshes_[rh.hit.geomID];
-  geom::Vec3 n{rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z};
+EmbreeMeshes::MeshHit EmbreeMeshes::mesh_hit(unsigned mesh, unsigned triangle, float u, float v,
+                                             const geom::Vec3& face_normal, float t) const {
+  const geom::TriangleMesh& m = meshes_[mesh];
+  geom::Vec3 n = face_normal;
   if (!flat_normals_ && !m.normals.empty()) {
-    const std::uint32_t* tri = &m.indices[3 * std::size_t{rh.hit.primID}];
-    const double u = rh.hit.u, v = rh.hit.v;
-    n = (1.0 - u - v) * geom::Vec3{m.normals[tri[0]]} + u * geom::Vec3{m.normals[tri[1]]} +
-        v * geom::Vec3{m.normals[tri[2]]};
+    const std::uint32_t* tri = &m.indices[3 * std::size_t{triangle}];
+    const double du = u, dv = v;
+    n = (1.0 - du - dv) * geom::Vec3{m.normals[tri[0]]} + du * geom::Vec3{m.normals[tri[1]]} +
+        dv * geom::Vec3{m.normals[tri[2]]};
   }
   const double len = glm::length(n);
-  return MeshHit{{rh.ray.tfar, len > 0 ? n / len : geom::Vec3{0, 0, 1}}, rh.hit.geomID, rh.hit.primID,
-                 rh.hit.u, rh.hit.v};
+  return MeshHit{{t, len > 0 ? n / len : geom::Vec3{0, 0, 1}}, mesh, triangle, u, v};
+}
+
+void EmbreeMeshes::intersect_packet(const geom::Ray* rays, const double* t_max, int count,
+                                    std::optional<MeshHit>* out) const {
+  for (int i = 0; i < count; ++i) out[i].reset();
+  if (meshes_.empty() || count <= 0) return;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // a tile of primary rays
+  alignas(32) int valid[kPacket];
+  alignas(32) RTCRayHit8 rh{};
+  for (int i = 0; i < kPacket; ++i) {
+    valid[i] = i < count ? -1 : 0;
+    if (i >= count) continue;
+    const geom::Ray& r = rays[i];
+    rh.ray.org_x[i] = static_cast<float>(r.origin.x);
+    rh.ray.org_y[i] = static_cast<float>(r.origin.y);
+    rh.ray.org_z[i] = static_cast<float>(r.origin.z);
+    rh.ray.dir_x[i] = static_cast<float>(r.direction.x);
+    rh.ray.dir_y[i] = static_cast<float>(r.direction.y);
+    rh.ray.dir_z[i] = static_cast<float>(r.direction.z);
+    rh.ray.tnear[i] = 0.0f;
+    rh.ray.tfar[i] = static_cast<float>(std::min(t_max[i], 3.0e38));
+    rh.ray.mask[i] = 0xFFFFFFFFu;
+    rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+  }
+  rtcIntersect8(valid, handles_->scene, &context, &rh);
+  for (int i = 0; i < count; ++i)
+    if (rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID)
+      out[i] = mesh_hit(rh.hit.geomID[i], rh.hit.primID[i], rh.hit.u[i], rh.hit.v[i],
+                        {rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]}, rh.ray.tfar[i]);
 }
 
 std::optional<geom::Vec3> EmbreeMeshes::extrapolated_normal(unsigned mesh, unsigned triangle,

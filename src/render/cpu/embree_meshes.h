@@ -26,6 +26,11 @@ class EmbreeMeshes {
   };
   // The nearest hit in (t_min, t_max); thread-safe.
   [[nodiscard]] std::optional<MeshHit> intersect(const geom::Ray& ray, double t_min, double t_max) const;
+  // The nearest hits of `count` (up to kPacket) rays at once, out[i] in (0, t_max[i]): one
+  // Embree packet, faster than one ray at a time where they are coherent (a tile of primary
+  // rays); thread-safe.
+  static constexpr int kPacket = 8;
+  void intersect_packet(const geom::Ray* rays, const double* t_max, int count, std::optional<MeshHit>* out) const;
   // The normal where `ray` meets the plane of the given triangle, interpolated with the
   // barycentric coordinates there even outside the triangle: what a GPU's helper pixel
   // computes for a derivative. nullopt if the ray runs parallel to the plane. `plane_t`: where
@@ -39,6 +44,9 @@ class EmbreeMeshes {
   [[nodiscard]] bool empty() const { return meshes_.empty(); }
 
  private:
+  // A hit from Embree's: the shading normal (interpolated, or the face's) and where.
+  [[nodiscard]] MeshHit mesh_hit(unsigned mesh, unsigned triangle, float u, float v, const geom::Vec3& face_normal,
+                                 float t) const;
   struct Handles;
   std::unique_ptr<Handles> handles_;
   const std::vector<geom::TriangleMesh>& meshes_;

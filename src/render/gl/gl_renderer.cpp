@@ -13,6 +13,7 @@
 #include <glm/mat4x4.hpp>
 
 #include <cs/core/mapping_table.h>
+#include <cs/core/presets.h>
 #include <cs/geom/iso_surface.h>
 #include <cs/geom/polyline_tangents.h>
 
@@ -136,7 +137,12 @@ struct GlRenderer::State {
   const geom::Scene* kept_scene = nullptr;  // keep_uploaded's scene and, once drawn, its buffers
   std::unique_ptr<SceneBuffers> kept;
   std::size_t uploads = 0;
-  State() { glCreateVertexArrays(1, &empty_vao); }
+  State() {
+    // One program at start-up, so that a driver that cannot compile our shaders fails here
+    // (make_renderer("auto") then falls back to the cpu), not at the first frame.
+    (void)programs.get(shader_variant(*core::preset("default"), false, true, false, true, false), ProgramKind::Mesh);
+    glCreateVertexArrays(1, &empty_vao);
+  }
   ~State() { glDeleteVertexArrays(1, &empty_vao); }
 };
 
@@ -255,6 +261,7 @@ class GlRenderer::Prepared {
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
     glViewport(0, 0, s_.width, s_.height);
     glEnable(GL_DEPTH_TEST);
+    glDisable(GL_DITHER);  // on by default: a driver may dither the 8-bit colour of shown frames
     const float background[4] = {static_cast<float>(s_.background.r), static_cast<float>(s_.background.g),
                                  static_cast<float>(s_.background.b), 0.0f};
     const float zero[4] = {0, 0, 0, 0};
@@ -600,8 +607,12 @@ void GlRenderer::render_to_texture(const geom::Scene& scene, const RenderSetting
     state_->resolve = std::make_unique<GlProgram>("resolve", std::vector<std::string>{"fullscreen.vert"},
                                                   std::vector<std::string>{"resolve.frag"}, "");
   target.reserve_drawn(s.width, s.height);
-  GLuint shown = 0;
-  glCreateFramebuffers(1, &shown);
+  struct Framebuffer {  // deleted also where a draw throws
+    GLuint id = 0;
+    ~Framebuffer() { glDeleteFramebuffers(1, &id); }
+  } framebuffer;
+  glCreateFramebuffers(1, &framebuffer.id);
+  const GLuint shown = framebuffer.id;
   glNamedFramebufferTexture(shown, GL_COLOR_ATTACHMENT0, target.id(), 0);
   const float zero[4] = {0, 0, 0, 0};
   glClearNamedFramebufferfv(shown, GL_COLOR, 0, zero);
@@ -624,7 +635,8 @@ void GlRenderer::render_to_texture(const geom::Scene& scene, const RenderSetting
     if (s.progress) s.progress(static_cast<double>(k + 1) / s.spp);
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glDeleteFramebuffers(1, &shown);
+  glBlendFunci(0, GL_ONE, GL_ZERO);  // the defaults again
+  glBlendColor(0, 0, 0, 0);
   if (const GLenum e = glGetError(); e != GL_NO_ERROR)
     throw std::runtime_error("OpenGL error " + std::to_string(e) + " while rendering");
 }

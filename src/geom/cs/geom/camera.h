@@ -43,6 +43,19 @@ struct CameraFrame {
 [[nodiscard]] Ray primary_ray(const Camera& camera, const CameraFrame& frame, int width,
                               int height, double x, double y);
 
+// primary_ray for the many pixels of one view: its aspect and tan(fov / 2) taken once
+// (primary_ray is this, made for one ray).
+class PrimaryRays {
+ public:
+  PrimaryRays(const Camera& camera, const CameraFrame& frame, int width, int height);
+  [[nodiscard]] Ray operator()(double x, double y) const;
+
+ private:
+  Camera camera_;
+  CameraFrame frame_;
+  double width_, height_, aspect_, scale_;  // scale_: half the view height, or tan(fov / 2)
+};
+
 // Where a world point appears: image x, y in pixel units (as primary_ray takes them) and
 // its depth along the view direction. nullopt behind a perspective camera's eye.
 struct ImagePoint {
