@@ -28,14 +28,21 @@ render::gl::GlRenderer& renderer() {
   return gl;
 }
 
-// args: window width (height 3/4 of it), divisor (1 still, 2 dragging), kept on the GPU.
-void BM_ViewerFrame(benchmark::State& state) {
-  const geom::Scene& scene = car();
+// The frame of a window state.range(0) wide (height 3/4 of it) at 1 / state.range(1) of
+// its size (1 still, 2 dragging), default preset.
+render::RenderSettings frame_settings(const benchmark::State& state, const geom::Scene& scene) {
   render::RenderSettings s;
   s.width = static_cast<int>(state.range(0) / state.range(1));
   s.height = s.width * 3 / 4;
   s.camera = scene.camera;
   s.shading = *core::preset("default");
+  return s;
+}
+
+// args: window width (height 3/4 of it), divisor (1 still, 2 dragging), kept on the GPU.
+void BM_ViewerFrame(benchmark::State& state) {
+  const geom::Scene& scene = car();
+  const render::RenderSettings s = frame_settings(state, scene);
   renderer().keep_uploaded(state.range(2) ? &scene : nullptr);
   for (auto _ : state) benchmark::DoNotOptimize(renderer().render(scene, s));
   state.SetLabel(std::to_string(s.width) + "x" + std::to_string(s.height) + (state.range(2) ? " kept" : " uploaded"));
@@ -51,11 +58,7 @@ BENCHMARK(BM_ViewerFrame)
 // (GlRenderer::render_to_texture), the model kept on the GPU, timed to its completion.
 void BM_ViewerFrameOnTheGpu(benchmark::State& state) {
   const geom::Scene& scene = car();
-  render::RenderSettings s;
-  s.width = static_cast<int>(state.range(0) / state.range(1));
-  s.height = s.width * 3 / 4;
-  s.camera = scene.camera;
-  s.shading = *core::preset("default");
+  const render::RenderSettings s = frame_settings(state, scene);
   renderer().keep_uploaded(&scene);
   render::gl::FrameTexture shown;
   for (auto _ : state) {
@@ -76,11 +79,7 @@ BENCHMARK(BM_ViewerFrameOnTheGpu)
 // its set-up outside), for the ratio of the viewer's frame to bench's in one run.
 void BM_BenchFrame(benchmark::State& state) {
   const geom::Scene& scene = car();
-  render::RenderSettings s;
-  s.width = static_cast<int>(state.range(0) / state.range(1));
-  s.height = s.width * 3 / 4;
-  s.camera = scene.camera;
-  s.shading = *core::preset("default");
+  const render::RenderSettings s = frame_settings(state, scene);
   renderer().keep_uploaded(&scene);
   for (auto _ : state) state.SetIterationTime(renderer().frame_seconds(scene, s, 0, 1).front());
   state.SetLabel(std::to_string(s.width) + "x" + std::to_string(s.height) + " as bench times it");
