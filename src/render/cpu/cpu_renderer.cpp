@@ -202,7 +202,8 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
         return nullptr;
       };
       for (int k = 0; k < s.spp; ++k) {
-        const auto [ox, oy] = sample_offset(k);
+        const std::pair<double, double> offset = sample_offset(k);
+        const double ox = offset.first, oy = offset.second;  // (lambdas below cannot capture bindings)
         // Tiles of 4 x 2 pixels (8 x 1 in a band of one row): one packet each.
         const int tile_width = EmbreeMeshes::kPacket / row_count;
         for (int x0 = 0; x0 < s.width; x0 += tile_width) {
