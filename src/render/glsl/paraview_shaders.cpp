@@ -1,7 +1,6 @@
 #include <cs/render/paraview_shaders.h>
 
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 #include <glm/geometric.hpp>
@@ -13,14 +12,8 @@
 namespace cs::render {
 namespace {
 
-// A GLSL float literal that reads back to the same float.
-std::string glsl_float(double v) {
-  char b[48];
-  std::snprintf(b, sizeof b, "%.9g", static_cast<float>(v));
-  std::string s = b;
-  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
-  return s;
-}
+// A GLSL float literal that reads back to the same float (the layout's own, gpu_layout.h).
+std::string glsl_float(double v) { return gl::glsl_value(static_cast<float>(v)); }
 
 // A mapping function's weight and colour lists as constant arrays (one element at least).
 std::string lists(const core::MappingFunction& g, const char* suffix) {
