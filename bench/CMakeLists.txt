@@ -32,6 +32,14 @@ if(TARGET cs::ugrid AND TARGET VTK::RenderingVolumeOpenGL2 AND TARGET VTK::IOIma
   vtk_module_autoinit(TARGETS volume_vs_vtk_benchmark MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 endif()
 
+if(TARGET cs::render AND CS_WITH_GL AND TARGET VTK::RenderingOpenGL2)
+  # Meshes on our gl backend next to VTK's vtkPolyDataMapper (docs/benchmarks.md).
+  cs_bench_program(mesh_vs_vtk_benchmark)
+  target_link_libraries(mesh_vs_vtk_benchmark PRIVATE cs::render cs::io
+    VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2 VTK::IOImage)
+  vtk_module_autoinit(TARGETS mesh_vs_vtk_benchmark MODULES VTK::RenderingOpenGL2)
+endif()
+
 if(TARGET cs::render AND CS_WITH_GL)
   # One frame of cycleshade-view on the paper's car (docs/benchmarks.md).
   cs_bench_program(viewer_frame_benchmark)

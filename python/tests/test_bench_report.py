@@ -243,3 +243,21 @@ def test_volume_vs_vtk_has_our_phong_as_the_control_row(tmp_path):
     assert "renderer llvmpipe on our gl backend" in r.stdout
     assert "| dvr | 4 s | 5 s | 6 s | 9 s | 12 s | 1.20 | 1.50 | 2.00 |" in r.stdout
     assert "| iso |  |  |  |  |  |  |  |  |" in r.stdout  # a case not run: empty, not made up
+
+
+def test_mesh_vs_vtk_ratios_a_model(tmp_path):
+    runs = [gbench_run("vtk_mapper/car_phong/iterations:10/manual_time", 600.0, label="vtkPolyDataMapper, its Phong",
+                       triangles=1143796),
+            gbench_run("vtk_mapper/car_cycle/iterations:10/manual_time", 630.0, triangles=1143796),
+            gbench_run("vtk_mapper/car_hatched/iterations:10/manual_time", 700.0, triangles=1143796),
+            gbench_run("ours/car_phong/iterations:10/manual_time", 150.0, label="llvmpipe"),
+            gbench_run("ours/car_cycle/iterations:10/manual_time", 180.0, label="llvmpipe"),
+            gbench_run("ours/car_hatched/iterations:10/manual_time", 200.0, label="llvmpipe")]
+    record = tmp_path / "meshes.json"
+    record.write_text(json.dumps({"context": {}, "benchmarks": runs}))
+    r = bench_report(record)
+    assert r.returncode == 0, r.stderr
+    assert "renderer llvmpipe on our gl backend" in r.stdout
+    # 600 / 150, 630 / 180, 600 / 180
+    assert "| car | 1,143,796 | 600 ms | 630 ms | 700 ms | 150 ms | 180 ms | 200 ms | 4.00 | 3.50 | 3.33 |" in r.stdout
+    assert "| big |" not in r.stdout  # a model not run: no row made up
