@@ -827,11 +827,13 @@ void run_viewer(const ViewerOptions& o) {
     if (v.dirty || v.texture.width() == 0) {
       // Half the resolution while dragging keeps big models responsive; full once still.
       const int scale = v.moving ? 2 : 1;
+      bool look_pending = false;
       try {
         const auto start = std::chrono::steady_clock::now();
         const int w = std::max(v.area.width / scale, 1), h = std::max(v.area.height / scale, 1);
         if (const render::RenderSettings s = frame_settings(v, w, h); drawn_on_the_gpu(v, s)) {
-          renderer.render_to_texture(v.scene, s, v.texture);  // no read-back
+          // No read-back; a new look still compiling draws the last look until it is ready.
+          look_pending = !renderer.render_to_texture(v.scene, s, v.texture, false);
           renderer.finish();  // so that the ms shown are the frame's, not its submission's
           v.probe = render::Frame();
         } else {
@@ -844,7 +846,7 @@ void run_viewer(const ViewerOptions& o) {
       } catch (const std::exception& e) {
         v.error = e.what();
       }
-      v.dirty = false;
+      v.dirty = look_pending;  // drawn again (without waiting for events) until it is
     }
     const ViewRect& a = v.area;
     const bool flip = v.texture.bottom_up();  // drawn on the GPU: row 0 at the bottom

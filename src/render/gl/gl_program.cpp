@@ -51,53 +51,99 @@ std::string info_log(GLuint id, GetIv get_iv, GetLog get_log) {
   return log;
 }
 
-GLuint compile(GLenum stage, const std::string& program, const std::vector<std::string>& names,
-               const std::string& preamble) {
-  std::string text = preamble;
+}  // namespace
+
+struct GlProgram::Stage {
+  GLuint shader = 0;
   std::vector<Piece> pieces;
+  ~Stage() {
+    if (shader) glDeleteShader(shader);
+  }
+};
+
+namespace {
+
+// Compiles a stage without asking for its status (which would wait for the compiler).
+std::unique_ptr<GlProgram::Stage> compile(GLenum stage, const std::vector<std::string>& names, const std::string& preamble) {
+  std::string text = preamble;
+  auto out = std::make_unique<GlProgram::Stage>();
   int line = 1 + static_cast<int>(std::count(preamble.begin(), preamble.end(), '\n'));
   for (const auto& n : names) {
     std::string src(shader_source(n));
     if (!src.empty() && src.back() != '\n') src += '\n';
     const int lines = static_cast<int>(std::count(src.begin(), src.end(), '\n'));
-    pieces.push_back({n, line, lines});
+    out->pieces.push_back({n, line, lines});
     line += lines;
     text += src;
   }
-  const GLuint s = glCreateShader(stage);
+  out->shader = glCreateShader(stage);
   const char* ptr = text.c_str();
-  glShaderSource(s, 1, &ptr, nullptr);
-  glCompileShader(s);
+  glShaderSource(out->shader, 1, &ptr, nullptr);
+  glCompileShader(out->shader);
+  return out;
+}
+
+// Throws the stage's compile error, if it has one.
+void check_compiled(const GlProgram::Stage& stage, const std::string& program) {
   GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    const std::string log = info_log(s, glGetShaderiv, glGetShaderInfoLog);
-    glDeleteShader(s);
-    throw std::runtime_error("shader compile error in " + program + ": " + locate(log, pieces));
-  }
-  return s;
+  glGetShaderiv(stage.shader, GL_COMPILE_STATUS, &ok);
+  if (!ok)
+    throw std::runtime_error("shader compile error in " + program + ": " +
+                             locate(info_log(stage.shader, glGetShaderiv, glGetShaderInfoLog), stage.pieces));
 }
 
 }  // namespace
 
 GlProgram::GlProgram(const std::string& name, const std::vector<std::string>& vertex_pieces,
-                     const std::vector<std::string>& fragment_pieces, const std::string& defines) {
+                     const std::vector<std::string>& fragment_pieces, const std::string& defines)
+    : GlProgram(name, vertex_pieces, fragment_pieces, defines, true) {}
+
+std::unique_ptr<GlProgram> GlProgram::start(const std::string& name, const std::vector<std::string>& vertex_pieces,
+                                            const std::vector<std::string>& fragment_pieces,
+                                            const std::string& defines) {
+  return std::unique_ptr<GlProgram>(new GlProgram(name, vertex_pieces, fragment_pieces, defines, false));
+}
+
+GlProgram::GlProgram(const std::string& name, const std::vector<std::string>& vertex_pieces,
+                     const std::vector<std::string>& fragment_pieces, const std::string& defines, bool wait)
+    : name_(name) {
   const std::string preamble = "#version 450 core\n" + defines;
-  const GLuint vs = compile(GL_VERTEX_SHADER, name, vertex_pieces, preamble);
-  const GLuint fs = compile(GL_FRAGMENT_SHADER, name, fragment_pieces, preamble);
+  vertex_ = compile(GL_VERTEX_SHADER, vertex_pieces, preamble);
+  fragment_ = compile(GL_FRAGMENT_SHADER, fragment_pieces, preamble);
   id_ = glCreateProgram();
-  glAttachShader(id_, vs);
-  glAttachShader(id_, fs);
+  glAttachShader(id_, vertex_->shader);
+  glAttachShader(id_, fragment_->shader);
   glLinkProgram(id_);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
+  if (wait) {
+    try {
+      check();
+    } catch (...) {
+      glDeleteProgram(id_);  // a throwing constructor runs no destructor
+      throw;
+    }
+  }
+}
+
+bool GlProgram::finished() const {
+  if (!vertex_ || !epoxy_has_gl_extension("GL_KHR_parallel_shader_compile")) return true;
+  GLint done = GL_TRUE;
+  glGetProgramiv(id_, GL_COMPLETION_STATUS_KHR, &done);
+  return done == GL_TRUE;
+}
+
+void GlProgram::check() {
+  if (!vertex_) return;
+  check_compiled(*vertex_, name_);
+  check_compiled(*fragment_, name_);
   GLint ok = 0;
   glGetProgramiv(id_, GL_LINK_STATUS, &ok);
   if (!ok) {
     const std::string log = info_log(id_, glGetProgramiv, glGetProgramInfoLog);
-    glDeleteProgram(id_);
-    throw std::runtime_error("shader link error in " + name + ": " + log.substr(0, log.find('\n')));
+    throw std::runtime_error("shader link error in " + name_ + ": " + log.substr(0, log.find('\n')));
   }
+  // Linked: the shaders are no longer needed (deleted once the program is, as it holds them).
+  vertex_.reset();
+  fragment_.reset();
 }
 
 GlProgram::~GlProgram() {

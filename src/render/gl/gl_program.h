@@ -1,5 +1,6 @@
 #pragma once
 // A linked GLSL program from embedded shader pieces. Needs a current context.
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -15,6 +16,13 @@ class GlProgram {
   // its line on a compile error, or the program on a link error.
   GlProgram(const std::string& name, const std::vector<std::string>& vertex_pieces,
             const std::vector<std::string>& fragment_pieces, const std::string& defines);
+  // The same program, compiled and linked without waiting for the driver: where it compiles
+  // in parallel (GL_KHR_parallel_shader_compile) finished() says when it is done, and
+  // check() (which waits) throws what the constructor would have thrown.
+  [[nodiscard]] static std::unique_ptr<GlProgram> start(const std::string& name,
+                                                        const std::vector<std::string>& vertex_pieces,
+                                                        const std::vector<std::string>& fragment_pieces,
+                                                        const std::string& defines);
   ~GlProgram();
   GlProgram(const GlProgram&) = delete;
   GlProgram& operator=(const GlProgram&) = delete;
@@ -26,9 +34,21 @@ class GlProgram {
   // The size of the program as the driver would store it (GL_PROGRAM_BINARY_LENGTH; Mesa's
   // is its optimised shaders): 0 where the driver stores none.
   [[nodiscard]] long stored_bytes() const;
+  // Whether the driver has finished compiling and linking (always true once checked, and
+  // where the driver compiles before returning). Does not wait.
+  [[nodiscard]] bool finished() const;
+  // Waits for the compile and link and throws std::runtime_error on an error in either
+  // (naming the piece and its line); a no-op once checked.
+  void check();
+
+  struct Stage;  // a stage's shader and its pieces' lines, until checked (gl_program.cpp)
 
  private:
+  GlProgram(const std::string& name, const std::vector<std::string>& vertex_pieces,
+            const std::vector<std::string>& fragment_pieces, const std::string& defines, bool wait);
   unsigned id_ = 0;
+  std::string name_;
+  std::unique_ptr<Stage> vertex_, fragment_;
 };
 
 }  // namespace cs::render::gl

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <tuple>
 #include <cmath>
 #include <stdexcept>
@@ -126,6 +127,31 @@ void bind_volume_samplers(const GlProgram& p) {
   glUniform1i(p.uniform("volume_bricks"), 8);
 }
 
+// What of the settings makes a frame's look (and chooses its shader variant with the AOVs
+// and analyses, which render_to_texture does not draw).
+struct Look {
+  core::ShadingParams shading;
+  core::Eval eval;
+  bool aa;
+  double aa_min_spacing_px;
+  explicit Look(const RenderSettings& s)
+      : shading(s.shading), eval(s.eval), aa(s.aa), aa_min_spacing_px(s.aa_min_spacing_px) {}
+  [[nodiscard]] RenderSettings applied_to(RenderSettings s) const {
+    s.shading = shading, s.eval = eval, s.aa = aa, s.aa_min_spacing_px = aa_min_spacing_px;
+    return s;
+  }
+};
+
+// The kinds of program that drawing `scene` uses.
+std::vector<ProgramKind> kinds_drawn(const geom::Scene& scene) {
+  std::vector<ProgramKind> kinds;
+  if (!scene.surfaces.empty()) kinds.push_back(ProgramKind::Raycast);
+  if (!scene.meshes.empty()) kinds.push_back(ProgramKind::Mesh);
+  if (!scene.curves.empty()) kinds.push_back(ProgramKind::Curve);
+  if (!scene.volumes.empty()) kinds.push_back(ProgramKind::Volume);
+  return kinds;
+}
+
 }  // namespace
 
 // The programs by variant (compiled when first drawn) and what stays between frames.
@@ -137,7 +163,10 @@ struct GlRenderer::State {
   const geom::Scene* kept_scene = nullptr;  // keep_uploaded's scene and, once drawn, its buffers
   std::unique_ptr<SceneBuffers> kept;
   std::size_t uploads = 0;
+  std::optional<Look> last_look;  // of the last frame render_to_texture drew in its own look
   State() {
+    // Compile on the driver's threads where it can (a new variant then need not stall a frame).
+    if (epoxy_has_gl_extension("GL_KHR_parallel_shader_compile")) glMaxShaderCompilerThreadsKHR(0xFFFFFFFFu);
     // One program at start-up, so that a driver that cannot compile our shaders fails here
     // (make_renderer("auto") then falls back to the cpu), not at the first frame.
     (void)programs.get(shader_variant(*core::preset("default"), false, true, false, true, false), ProgramKind::Mesh);
@@ -597,11 +626,26 @@ bool GlRenderer::renders_to_texture(const RenderSettings& s) {
   return s.aovs.empty() && s.analysis.kind == core::AnalysisKind::None;
 }
 
-void GlRenderer::render_to_texture(const geom::Scene& scene, const RenderSettings& s, FrameTexture& target) {
-  check_supported(s);
-  if (!renders_to_texture(s))
+void GlRenderer::delay_programs_for_testing(int polls) { state_->programs.delay_for_testing(polls); }
+
+bool GlRenderer::render_to_texture(const geom::Scene& scene, const RenderSettings& asked, FrameTexture& target,
+                                   bool wait_for_programs) {
+  check_supported(asked);
+  if (!renders_to_texture(asked))
     throw std::invalid_argument("AOVs and analysis maps are read back: render() them, not render_to_texture()");
   context_->make_current();
+  const auto ready = [&](const RenderSettings& s) {
+    bool all = true;  // every kind asked, so that all of them start compiling now
+    for (const ProgramKind kind : kinds_drawn(scene)) all = state_->programs.ready(variant_of(s), kind) && all;
+    return all;
+  };
+  bool own_look = true;
+  RenderSettings s = asked;
+  if (!wait_for_programs && !ready(asked) && state_->last_look) {
+    const RenderSettings last = state_->last_look->applied_to(asked);
+    if (ready(last)) s = last, own_look = false;  // else nothing to draw meanwhile: wait
+  }
+  if (own_look) state_->last_look = Look(asked);
   Prepared prepared(*state_, scene, s, true);
   if (!state_->resolve)
     state_->resolve = std::make_unique<GlProgram>("resolve", std::vector<std::string>{"fullscreen.vert"},
@@ -639,6 +683,7 @@ void GlRenderer::render_to_texture(const geom::Scene& scene, const RenderSetting
   glBlendColor(0, 0, 0, 0);
   if (const GLenum e = glGetError(); e != GL_NO_ERROR)
     throw std::runtime_error("OpenGL error " + std::to_string(e) + " while rendering");
+  return own_look;
 }
 
 std::vector<double> GlRenderer::frame_seconds(const geom::Scene& scene, const RenderSettings& s, int warmup,

@@ -30,8 +30,15 @@ class GlRenderer : public Renderer {
                                                         int frames) override;
   // Draws `settings` into `target` on the GPU (rows bottom-up, opaque, the samples averaged):
   // the viewer's frame, with no read-back. Only for what the GPU draws alone
-  // (renders_to_texture); throws std::invalid_argument otherwise.
-  void render_to_texture(const geom::Scene& scene, const RenderSettings& settings, FrameTexture& target);
+  // (renders_to_texture); throws std::invalid_argument otherwise. Returns true. With
+  // `wait_for_programs` false, where the programs `settings` needs are still compiling (on a
+  // driver that compiles in parallel), the frame is drawn in the look of the last frame this
+  // drew (its shading, table and anti-aliasing; the new view and size) and false returned:
+  // draw again until true, so that a new look never stalls a frame.
+  bool render_to_texture(const geom::Scene& scene, const RenderSettings& settings, FrameTexture& target,
+                         bool wait_for_programs = true);
+  // For tests on drivers that compile before returning: see ProgramCache::delay_for_testing.
+  void delay_programs_for_testing(int polls);
   // Waits until the GPU has drawn everything asked of it (glFinish): for timing a frame.
   void finish();
   // No AOVs and no analysis map (whose colours core computes from the read-back channels).

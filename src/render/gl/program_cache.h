@@ -1,6 +1,8 @@
 #pragma once
 // The linked programs by shader variant (glsl/shader_variant.h) and kind, each compiled
 // the first time it is asked for and kept for the renderer's life. Needs a current context.
+// Where the driver compiles in parallel (GL_KHR_parallel_shader_compile), ready() starts a
+// program without waiting for it, so that a frame can be drawn with another meanwhile.
 #include <cstddef>
 #include <map>
 #include <memory>
@@ -18,11 +20,23 @@ class ProgramCache {
  public:
   // The program of `kind` for `variant`; throws std::runtime_error on a compile or link error.
   const GlProgram& get(const ShaderVariant& variant, ProgramKind kind);
+  // Whether get() would return at once: starts the program if it is not yet (without
+  // waiting), and checks it once the driver is done (throwing as get() does).
+  [[nodiscard]] bool ready(const ShaderVariant& variant, ProgramKind kind);
+  // For tests on drivers that compile before returning (llvmpipe): each program started
+  // from now on reports not ready to its first `polls` calls of ready().
+  void delay_for_testing(int polls) { delay_ = polls; }
   // How many programs were compiled and linked so far.
   [[nodiscard]] std::size_t built() const { return programs_.size(); }
 
  private:
-  std::map<std::pair<ShaderVariant, ProgramKind>, std::unique_ptr<GlProgram>> programs_;
+  struct Entry {
+    std::unique_ptr<GlProgram> program;
+    int delayed_polls = 0;
+  };
+  Entry& started(const ShaderVariant& variant, ProgramKind kind);
+  std::map<std::pair<ShaderVariant, ProgramKind>, Entry> programs_;
+  int delay_ = 0;
 };
 
 }  // namespace cs::render::gl
