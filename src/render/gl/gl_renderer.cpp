@@ -522,7 +522,9 @@ Frame GlRenderer::render(const geom::Scene& scene, const RenderSettings& s) {
   context_->make_current();
   Prepared prepared(*state_, scene, s);
   Frame frame(s.width, s.height, s.aovs);
-  std::vector<double> sum(static_cast<std::size_t>(s.width) * s.height * 3, 0.0);
+  // Samples summed in doubles; one sample goes straight into the frame (at 1400x1100 the
+  // sum is 37 MB, and so is each copy of an attachment: none is made that is not needed).
+  std::vector<double> sum(s.spp > 1 ? static_cast<std::size_t>(s.width) * s.height * 3 : 0, 0.0);
   // GL rows run bottom-up; the frame's row 0 is the top.
   const auto texel = [&](const std::vector<float>& pixels, int x, int y, int c) {
     return pixels[(static_cast<std::size_t>(s.height - 1 - y) * s.width + x) * 4 + c];
@@ -585,10 +587,16 @@ Frame GlRenderer::render(const geom::Scene& scene, const RenderSettings& s) {
       prepared.write_colour(colour);
     }
     prepared.draw_overlays(k);
-    const std::vector<float> colour = prepared.read(0);
+    const std::vector<float>& read_colour = prepared.read(0);  // until the next read()
     for (int y = 0; y < s.height; ++y)
       for (int x = 0; x < s.width; ++x)
-        for (int c = 0; c < 3; ++c) sum[frame.pixel(x, y) * 3 + c] += texel(colour, x, y, c);
+        for (int c = 0; c < 3; ++c) {
+          const std::size_t i = frame.pixel(x, y) * 3 + c;
+          if (s.spp == 1) frame.rgb[i] = texel(read_colour, x, y, c);
+          else sum[i] += texel(read_colour, x, y, c);
+        }
+    // The analyses' AOVs read the centre sample's colour after the other attachments.
+    const std::vector<float> colour = k == 0 && prepared.analysis() ? read_colour : std::vector<float>();
     if (k == 0 && !s.aovs.empty()) {
       for (int attachment = 0; attachment < kAnalysisAttachment; ++attachment) {
         bool needed = false;
@@ -611,7 +619,8 @@ Frame GlRenderer::render(const geom::Scene& scene, const RenderSettings& s) {
     }
     if (s.progress) s.progress(static_cast<double>(k + 1) / s.spp);
   }
-  for (std::size_t i = 0; i < sum.size(); ++i) frame.rgb[i] = static_cast<float>(sum[i] / s.spp);
+  if (s.spp > 1)
+    for (std::size_t i = 0; i < sum.size(); ++i) frame.rgb[i] = static_cast<float>(sum[i] / s.spp);
   if (const GLenum e = glGetError(); e != GL_NO_ERROR)
     throw std::runtime_error("OpenGL error " + std::to_string(e) + " while rendering");
   return frame;
