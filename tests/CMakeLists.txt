@@ -129,7 +129,7 @@ if(CS_WITH_GL)
   # Mesa's llvmpipe keeps allocations to process exit that LeakSanitizer reports (in the
   # driver, not here): leak checks are off for the GL tests; address checks stay on.
   cs_test(render_gltest gltest render/gl_parity_gltest.cpp render/surface_analysis_gltest.cpp render/gpu_layout_gltest.cpp
-          render/program_variants_gltest.cpp render/render_to_texture_gltest.cpp
+          render/program_variants_gltest.cpp render/render_to_texture_gltest.cpp render/scene_buffers_gltest.cpp
           LIBS cs::render
           ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endif()

@@ -255,6 +255,18 @@ void SceneBuffers::add_curvature(const geom::Scene& scene) {
   }
 }
 
+long long SceneBuffers::mesh_bytes() const {
+  long long bytes = 0;
+  for (const MeshBuffers& b : meshes)
+    for (const GLuint buffer : {b.positions, b.normals, b.indices, b.tensors}) {
+      if (!buffer) continue;
+      GLint64 size = 0;
+      glGetNamedBufferParameteri64v(buffer, GL_BUFFER_SIZE, &size);
+      bytes += size;
+    }
+  return bytes;
+}
+
 void SceneBuffers::release_all() {
   for (MeshBuffers& b : meshes) release(b);
   meshes.clear();

@@ -59,6 +59,10 @@ class SceneBuffers {
   // (geom/mesh_curvature.h).
   void add_curvature(const geom::Scene& scene);
 
+  // The bytes the meshes' buffers hold on the GPU (positions, normals, indices, tensors), as
+  // the driver reports them (GL_BUFFER_SIZE).
+  [[nodiscard]] long long mesh_bytes() const;
+
  private:
   void release_all();
 };
