@@ -4,8 +4,10 @@
 // window, in one run. VTK's rows: its own Phong (per-fragment lighting, one light fixed to
 // the camera where ours is), and the same mapper with our shading spliced into its fragment
 // shader (the ParaView plugin's replacements, render/paraview_shaders.h) for cycle and
-// hatched shading. Each frame is timed to its completion (Render and WaitForCompletion, a
-// glFinish; ours frame_seconds, a glFinish a frame), the model uploaded once, untimed.
+// hatched shading; pattern anti-aliasing off on both. Each frame is timed to its completion
+// (Render and WaitForCompletion, a glFinish, which includes VTK's copy of its frame to the
+// window's buffer; ours frame_seconds, a glFinish a frame, into our frame's attachment), the
+// model uploaded once, untimed.
 // VTK renders through GLX, so run it under Xvfb:
 //   xvfb-run -s "-screen 0 1600x1200x24" build/bench/mesh_vs_vtk_benchmark
 // CS_BENCH_MODEL=FILE times any mesh that `render` reads instead of the two bodies (loaded as
@@ -65,6 +67,8 @@ const geom::Scene& scene_of(Model m) {
       load.size = std::to_string(kWidth) + "x" + std::to_string(kHeight);
       geom::Scene s = scene::load_scene(load);
       s.camera = scene::render_settings(load, s).camera;
+      for (geom::TriangleMesh& m : s.meshes)
+        if (m.normals.empty()) geom::compute_vertex_normals(m);  // VTK's rows take point normals
       return s;
     }
     return which == Model::Car ? geom::body_scene(geom::kPaperCarTriangles, false)
@@ -130,7 +134,15 @@ void write_vtk_frame(vtkRenderWindow* window, const std::string& name) {
 }
 
 // VTK's mapper, `mode` "vtk-phong" (its own shading) or a mode of ours spliced in.
+// With CS_BENCH_MODEL the file is timed in the car rows alone.
+bool skipped(benchmark::State& state, Model model) {
+  if (model != Model::Big || !std::getenv("CS_BENCH_MODEL")) return false;
+  state.SkipWithError("CS_BENCH_MODEL: its file is timed in the car rows");
+  return true;
+}
+
 void vtk_mapper(benchmark::State& state, Model model, const std::string& mode) {
+  if (skipped(state, model)) return;
   const geom::Scene& scene = scene_of(model);
   const vtkNew<vtkPolyData> poly = to_vtk(scene);
   vtkNew<vtkPolyDataMapper> mapper;
@@ -167,8 +179,13 @@ void vtk_mapper(benchmark::State& state, Model model, const std::string& mode) {
   camera->SetFocalPoint(cam.target.x, cam.target.y, cam.target.z);
   camera->SetViewUp(cam.up.x, cam.up.y, cam.up.z);
   camera->SetViewAngle(cam.fov_y * 180 / 3.14159265358979323846);
+  if (cam.projection == geom::Projection::Orthographic) {
+    camera->ParallelProjectionOn();
+    camera->SetParallelScale(0.5 * cam.view_height);
+  }
   renderer->ResetCameraClippingRange();
   vtkNew<vtkRenderWindow> window;
+  window->SetMultiSamples(0);  // one sample a pixel, as ours
   window->SetOffScreenRendering(1);
   window->SetSize(kWidth, kHeight);
   window->AddRenderer(renderer);
@@ -185,6 +202,7 @@ void vtk_mapper(benchmark::State& state, Model model, const std::string& mode) {
 }
 
 void ours(benchmark::State& state, Model model, const std::string& mode) {
+  if (skipped(state, model)) return;
   static const auto gl = render::make_renderer("gl");
   const geom::Scene& scene = scene_of(model);
   render::RenderSettings s;
@@ -192,12 +210,12 @@ void ours(benchmark::State& state, Model model, const std::string& mode) {
   s.camera = scene.camera;
   s.shading = mode_params(mode);
   s.light.direction = kLight;
+  s.aa = false;  // as VTK's rows with our shading (their anti-aliasing is off too)
   gl->keep_uploaded(&scene);
   (void)gl->frame_seconds(scene, s, kWarmup, 1);  // uploads, compiles: untimed
   for (auto _ : state) state.SetIterationTime(gl->frame_seconds(scene, s, 0, 1).front());
   state.SetLabel(gl->device());
   if (const char* dir = std::getenv("CS_BENCH_IMAGES")) {
-    s.aa = false;
     io::write_png(std::string(dir) + "/ours-" + (model == Model::Car ? "car-" : "big-") + mode + ".png", kWidth,
                   kHeight, gl->render(scene, s).rgb);
   }

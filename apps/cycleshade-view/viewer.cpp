@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <utility>
 
 #include <glm/geometric.hpp>
@@ -79,6 +80,7 @@ struct Viewer {
   FileBrowser browser;
   enum class Browse { Model, Preset, Camera } browsing = Browse::Model;
   bool dirty = true, moving = false, show_help = false;
+  std::optional<render::RenderSettings> pending_look;  // a frame drawn in the last look meanwhile (render_to_texture)
   bool panels_shown = true;  // Tab hides them: the view takes the whole window
   ViewRect area;             // where the view is drawn this frame (right of the panels)
   DragGesture drag;          // the drag under way: by the distance from where it began
@@ -808,7 +810,14 @@ void run_viewer(const ViewerOptions& o) {
 
   while (!glfwWindowShouldClose(window.window())) {
     if (v.dirty || v.loader.busy()) glfwPollEvents();  // the progress bar moves while loading
-    else glfwWaitEventsTimeout(0.1);
+    else glfwWaitEventsTimeout(v.pending_look ? 0.02 : 0.1);
+    // The last look was drawn while a new one compiles: drawn again once its programs are linked.
+    try {
+      if (v.pending_look && renderer.programs_ready(v.scene, *v.pending_look)) v.pending_look.reset(), v.dirty = true;
+    } catch (const std::exception& e) {  // the new look's programs failed: said, and the last look stays
+      v.error = e.what();
+      v.pending_look.reset();
+    }
     if (v.quit) break;
     int width = 0, height = 0;
     glfwGetFramebufferSize(window.window(), &width, &height);
@@ -827,13 +836,13 @@ void run_viewer(const ViewerOptions& o) {
     if (v.dirty || v.texture.width() == 0) {
       // Half the resolution while dragging keeps big models responsive; full once still.
       const int scale = v.moving ? 2 : 1;
-      bool look_pending = false;
+      v.pending_look.reset();
       try {
         const auto start = std::chrono::steady_clock::now();
         const int w = std::max(v.area.width / scale, 1), h = std::max(v.area.height / scale, 1);
         if (const render::RenderSettings s = frame_settings(v, w, h); drawn_on_the_gpu(v, s)) {
           // No read-back; a new look still compiling draws the last look until it is ready.
-          look_pending = !renderer.render_to_texture(v.scene, s, v.texture, false);
+          if (!renderer.render_to_texture(v.scene, s, v.texture, false)) v.pending_look = s;
           renderer.finish();  // so that the ms shown are the frame's, not its submission's
           v.probe = render::Frame();
         } else {
@@ -846,7 +855,7 @@ void run_viewer(const ViewerOptions& o) {
       } catch (const std::exception& e) {
         v.error = e.what();
       }
-      v.dirty = look_pending;  // drawn again (without waiting for events) until it is
+      v.dirty = false;
     }
     const ViewRect& a = v.area;
     const bool flip = v.texture.bottom_up();  // drawn on the GPU: row 0 at the bottom

@@ -10,7 +10,9 @@
 #include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <fstream>
@@ -20,6 +22,10 @@
 #include <stdexcept>
 
 #include <cs/core/sanitizers.h>
+#ifdef CS_ADDRESS_SANITIZER
+#include <sanitizer/asan_interface.h>
+#include <sanitizer/common_interface_defs.h>
+#endif
 
 #include "cs/io/io_error.h"
 #include "cs/io/read_policy.h"
@@ -28,7 +34,10 @@ namespace cs::io {
 namespace {
 
 // The pipe carries messages: one tag byte, an 8-byte length, the payload.
-enum Tag : char { kProgress = 'p', kWarning = 'w', kError = 'e', kOutOfMemory = 'm', kResult = 'r' };
+enum Tag : char {
+  kProgress = 'p', kWarning = 'w', kError = 'e', kOutOfMemory = 'm', kResult = 'r',
+  kSanitizerError = 's'  // sanitizer builds: a report of ASan or UBSan in the child (a bug, not the file's)
+};
 
 bool write_all(int fd, const char* data, std::size_t size) {
   while (size > 0) {
@@ -87,8 +96,37 @@ std::size_t inherited_address_space() {
 // locked: taking it again would deadlock).
 bool in_reader_child = false;
 
+#ifdef CS_ADDRESS_SANITIZER
+int child_pipe = -1;  // the reader child's end of the pipe, for the sanitizers' death callback
+
+// An allocation the sanitizer refused (ASan has no RLIMIT_AS to hit: its shadow needs the
+// address space) is what a hostile count does, and what the isolation is for: out of memory,
+// as a release build's bad_alloc. Any other report is a bug of ours or of a library: the
+// parent is told, and stops (its report went to the parent's stderr).
+void on_sanitizer_death() {
+  const char* what = __asan_get_report_description();
+  const std::string kind = what ? what : "";
+  for (const char* resource : {"out-of-memory", "allocation-size-too-big", "calloc-overflow", "rss-limit-exceeded",
+                               "malloc-limit-exceeded"})
+    if (kind == resource) {
+      send(child_pipe, kOutOfMemory, "");
+      return;
+    }
+  send(child_pipe, kSanitizerError, kind.empty() ? "undefined behaviour" : kind);
+}
+#endif
+
 [[noreturn]] void run_child(int fd, const IsolationLimits& limits, const std::function<std::string(ChildReport&)>& read) {
   in_reader_child = true;
+#ifdef CS_ADDRESS_SANITIZER
+  // The sanitizers' reports go where the parent's go (not to /dev/null with the readers'
+  // chatter), and their death is told to the parent instead of a host's callback (libFuzzer
+  // would write an empty finding: the child may write no files).
+  child_pipe = fd;
+  if (const int reports = ::dup(STDERR_FILENO); reports >= 0)
+    __sanitizer_set_report_fd(reinterpret_cast<void*>(static_cast<std::intptr_t>(reports)));
+  __sanitizer_set_death_callback(on_sanitizer_death);
+#endif
   // Readers print progress and complaints: to nowhere, not into our stdout.
   const int null = ::open("/dev/null", O_WRONLY);
   if (null >= 0) {
@@ -251,6 +289,7 @@ std::string read_isolated(const std::filesystem::path& file, const std::string& 
   const int fd = child.fd();
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(limits.seconds);
   bool timed_out = false, over_output = false, out_of_memory = false, have_result = false, too_big_here = false;
+  std::string sanitizer_error;  // kSanitizerError's (sanitizer builds)
   std::exception_ptr cancelled;  // what a callback threw
   std::string error, result;
   // Reads exactly `size` bytes into `into`, waiting until the deadline; false at EOF or timeout.
@@ -310,6 +349,7 @@ std::string read_isolated(const std::filesystem::path& file, const std::string& 
         break;
       case kError: error = std::move(payload); break;
       case kOutOfMemory: out_of_memory = true; break;
+      case kSanitizerError: sanitizer_error = std::move(payload); break;
       case kResult:
         result = std::move(payload);
         have_result = true;
@@ -319,6 +359,13 @@ std::string read_isolated(const std::filesystem::path& file, const std::string& 
     if (over_output || cancelled) break;
   }
   const int status = child.wait(timed_out || over_output || too_big_here || cancelled);
+  if (!sanitizer_error.empty()) {
+    // Only a sanitizer build's child sends it: a finding for the test or the fuzzer, which
+    // a contained crash would hide.
+    std::fprintf(stderr, "cycleshade: %s in the %s reader's child process reading %s (its report above)\n",
+                 sanitizer_error.c_str(), reader.c_str(), file.c_str());
+    std::abort();
+  }
   if (cancelled) std::rethrow_exception(cancelled);
   if (too_big_here)
     throw IoError(file, "the " + reader + " reader's output is more than this process can hold in memory");

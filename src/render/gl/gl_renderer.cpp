@@ -596,7 +596,8 @@ Frame GlRenderer::render(const geom::Scene& scene, const RenderSettings& s) {
           else sum[i] += texel(read_colour, x, y, c);
         }
     // The analyses' AOVs read the centre sample's colour after the other attachments.
-    const std::vector<float> colour = k == 0 && prepared.analysis() ? read_colour : std::vector<float>();
+    const std::vector<float> colour =
+        k == 0 && prepared.analysis() && !s.aovs.empty() ? read_colour : std::vector<float>();
     if (k == 0 && !s.aovs.empty()) {
       for (int attachment = 0; attachment < kAnalysisAttachment; ++attachment) {
         bool needed = false;
@@ -643,18 +644,12 @@ bool GlRenderer::render_to_texture(const geom::Scene& scene, const RenderSetting
   if (!renders_to_texture(asked))
     throw std::invalid_argument("AOVs and analysis maps are read back: render() them, not render_to_texture()");
   context_->make_current();
-  const auto ready = [&](const RenderSettings& s) {
-    bool all = true;  // every kind asked, so that all of them start compiling now
-    for (const ProgramKind kind : kinds_drawn(scene)) all = state_->programs.ready(variant_of(s), kind) && all;
-    return all;
-  };
   bool own_look = true;
   RenderSettings s = asked;
-  if (!wait_for_programs && !ready(asked) && state_->last_look) {
+  if (!wait_for_programs && !programs_ready(scene, asked) && state_->last_look) {
     const RenderSettings last = state_->last_look->applied_to(asked);
-    if (ready(last)) s = last, own_look = false;  // else nothing to draw meanwhile: wait
+    if (programs_ready(scene, last)) s = last, own_look = false;  // else nothing to draw meanwhile: wait
   }
-  if (own_look) state_->last_look = Look(asked);
   Prepared prepared(*state_, scene, s, true);
   if (!state_->resolve)
     state_->resolve = std::make_unique<GlProgram>("resolve", std::vector<std::string>{"fullscreen.vert"},
@@ -692,7 +687,15 @@ bool GlRenderer::render_to_texture(const geom::Scene& scene, const RenderSetting
   glBlendColor(0, 0, 0, 0);
   if (const GLenum e = glGetError(); e != GL_NO_ERROR)
     throw std::runtime_error("OpenGL error " + std::to_string(e) + " while rendering");
+  if (own_look) state_->last_look = Look(asked);  // drawn: a look whose programs work
   return own_look;
+}
+
+bool GlRenderer::programs_ready(const geom::Scene& scene, const RenderSettings& s) {
+  context_->make_current();
+  bool all = true;
+  for (const ProgramKind kind : kinds_drawn(scene)) all = state_->programs.ready(variant_of(s), kind) && all;
+  return all;
 }
 
 std::vector<double> GlRenderer::frame_seconds(const geom::Scene& scene, const RenderSettings& s, int warmup,

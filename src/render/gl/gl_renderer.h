@@ -37,13 +37,17 @@ class GlRenderer : public Renderer {
   // draw again until true, so that a new look never stalls a frame.
   bool render_to_texture(const geom::Scene& scene, const RenderSettings& settings, FrameTexture& target,
                          bool wait_for_programs = true);
+  // Whether the programs that drawing `scene` with `settings` needs are linked (starting
+  // them if not; does not wait): where render_to_texture drew the last look, when to draw again.
+  [[nodiscard]] bool programs_ready(const geom::Scene& scene, const RenderSettings& settings);
   // For tests on drivers that compile before returning: see ProgramCache::delay_for_testing.
   void delay_programs_for_testing(int polls);
   // Waits until the GPU has drawn everything asked of it (glFinish): for timing a frame.
   void finish();
   // No AOVs and no analysis map (whose colours core computes from the read-back channels).
   [[nodiscard]] static bool renders_to_texture(const RenderSettings& settings);
-  // How many programs were compiled so far: one per shader variant and kind drawn
+  // How many programs were started so far (compiled, or compiling where the driver does it
+  // in parallel): one per shader variant and kind drawn or asked about
   // (glsl/shader_variant.h), kept for the renderer's life.
   [[nodiscard]] std::size_t programs_built() const;
   [[nodiscard]] std::vector<double> frame_seconds(const geom::Scene& scene, const RenderSettings& settings, int warmup,

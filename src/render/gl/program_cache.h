@@ -26,7 +26,7 @@ class ProgramCache {
   // For tests on drivers that compile before returning (llvmpipe): each program started
   // from now on reports not ready to its first `polls` calls of ready().
   void delay_for_testing(int polls) { delay_ = polls; }
-  // How many programs were compiled and linked so far.
+  // How many programs were started so far (linked, or linking where the driver compiles in parallel).
   [[nodiscard]] std::size_t built() const { return programs_.size(); }
 
  private:

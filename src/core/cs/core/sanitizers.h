@@ -16,3 +16,12 @@ inline constexpr bool kAddressSanitizer = false;
 #endif
 
 }  // namespace cs
+
+// CS_ADDRESS_SANITIZER: the same for the preprocessor (to include the sanitizers' interface).
+#if defined(__SANITIZE_ADDRESS__)
+#define CS_ADDRESS_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define CS_ADDRESS_SANITIZER 1
+#endif
+#endif
