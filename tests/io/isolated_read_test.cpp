@@ -13,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include <cs/core/sanitizers.h>
 #include <cs/io/io_error.h>
 #include <cs/io/isolated_read.h>
 #include <cs/io/read_policy.h>
@@ -92,6 +93,49 @@ TEST(IsolatedRead, AnAllocationPastTheLimitIsNamed) {
             "model.ply: reading it needs more than the memory budget of 64.0 MiB (--memory-budget); a corrupt file, or "
             "a count in it that lies?");
 }
+
+TEST(IsolatedRead, AnAllocationNoProcessCanHoldIsOutOfMemory) {
+  // 4 TiB: past the child's address-space limit in the regular build (a bad_alloc there) and
+  // past ASan's largest allocation in the sanitizer build (its report, told to the parent as
+  // out of memory: what a hostile count does, not a bug): the same message in both.
+  IsolationLimits limits;
+  limits.memory_bytes = std::size_t{64} << 20;
+  limits.memory_limit_text = "the memory budget of 64.0 MiB (--memory-budget)";
+  const std::string e = error_of(
+      [](ChildReport&) {
+        volatile std::size_t n = std::size_t{1} << 42;
+        std::vector<char> v(n);
+        return std::string(v.data(), 1);
+      },
+      limits);
+  EXPECT_EQ(e,
+            "model.ply: reading it needs more than the memory budget of 64.0 MiB (--memory-budget); a corrupt file, or "
+            "a count in it that lies?");
+}
+
+#ifdef CS_ADDRESS_SANITIZER
+// Only the sanitizer build sees these: there a sanitizer's report in the child is a bug (of
+// ours or a library's) that must not pass as a hostile file's contained crash, so the parent
+// stops and says where; the regular build has no sanitizer to report anything.
+TEST(IsolatedRead, AMemoryErrorInTheChildStopsThisProcess) {
+  const auto overflow = [](ChildReport&) {
+    std::vector<int> v(2, 7);
+    volatile std::size_t i = 6;
+    return std::to_string(v.data()[i]);
+  };
+  EXPECT_DEATH((void)read_isolated(kFile, "test", {}, overflow),
+               "heap-buffer-overflow in the test reader's child process reading model.ply");
+}
+
+TEST(IsolatedRead, UndefinedBehaviourInTheChildStopsThisProcess) {
+  const auto overflow = [](ChildReport&) {
+    volatile int big = 2147483647;
+    return std::to_string(big + 1);
+  };
+  EXPECT_DEATH((void)read_isolated(kFile, "test", {}, overflow),
+               "undefined behaviour in the test reader's child process reading model.ply");
+}
+#endif
 
 TEST(IsolatedRead, OutputOverTheLimitIsRefused) {
   IsolationLimits limits;
