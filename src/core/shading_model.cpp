@@ -74,6 +74,16 @@ PatternArguments ShadingModel::arguments(const SurfacePoint& p) const {
   return a;
 }
 
+PatternArguments ShadingModel::colour_arguments(const SurfacePoint& p) const {
+  if (params_.pattern == Pattern::Hatched || params_.pattern == Pattern::Zebra ||
+      params_.pattern == Pattern::HighlightLines || params_.pattern == Pattern::Isophotes)
+    return arguments(p);
+  PatternArguments a;
+  a.r_dot_v = std::clamp(glm::dot(mirror_reflection(p.normal, p.to_light), p.to_viewer), -1.0, 1.0);
+  if (params_.pattern == Pattern::Cycle) a.cycle = pattern_argument(a.r_dot_v, params_.cycle.arccos);
+  return a;
+}
+
 PatternArguments ShadingModel::curve_arguments(const CurvePoint& p) const {
   PatternArguments a;
   a.r_dot_v = std::clamp(curve_reflection_cosine(p.tangent, p.to_light, p.to_viewer), -1.0, 1.0);
@@ -105,7 +115,8 @@ ShadingTerms ShadingModel::shade_curve(const CurvePoint& p, const Levels& levels
 }
 
 ShadingTerms ShadingModel::shade(const SurfacePoint& p, const Levels& levels, bool all_terms, const Rgb& tint) const {
-  ShadingTerms t = terms(arguments(p), glm::dot(p.normal, p.to_light), levels, all_terms, tint);
+  ShadingTerms t = terms(all_terms ? arguments(p) : colour_arguments(p), glm::dot(p.normal, p.to_light), levels,
+                         all_terms, tint);
   const SilhouetteParams& s = params_.silhouette;
   if (s.enabled && glm::dot(p.normal, p.to_viewer) < s.threshold) t.colour = s.colour;
   return t;
@@ -124,7 +135,11 @@ ShadingTerms ShadingModel::terms(const PatternArguments& a, double diffuse_cosin
   const ShadingParams& q = params_;
   ShadingTerms t;
   t.n_dot_l = diffuse_cosine;
-  t.alpha = std::acos(a.r_dot_v);
+  // alpha is arccos(R.V) in every mode; with arccos on, the cycle argument of Phong, cycle
+  // and hatched shading is that already (as the shaders take it).
+  const bool alpha_is_cycle = q.cycle.arccos && (q.pattern == Pattern::None || q.pattern == Pattern::Cycle ||
+                                                 q.pattern == Pattern::Hatched);
+  if (all_terms) t.alpha = alpha_is_cycle ? a.cycle : std::acos(a.r_dot_v);
 
   const bool need_cycle = all_terms || q.pattern != Pattern::None;
   const bool need_hatch = all_terms || q.pattern == Pattern::Hatched;

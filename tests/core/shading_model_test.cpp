@@ -117,6 +117,40 @@ TEST(ShadingModel, EveryColourIsTheFormulaOfTheDocs) {
   }
 }
 
+// Without the AOV terms (all_terms false, frames without AOVs) only the arguments the
+// pattern's colour reads are taken (colour_arguments): the colour is the same to the bit, in
+// every pattern and at every level, through shade and shade_at alike; alpha is then not taken.
+// With every term, alpha is arccos(R.V) in every pattern (the cycle argument reused where it is that).
+TEST(ShadingModel, TheColourAloneIsTheColourOfAllTerms) {
+  auto cases = colour_cases();
+  for (const Mode mode : {Mode::Zebra, Mode::Isophotes, Mode::HighlightLines}) {
+    ShadingParams p = *preset("default");
+    apply_mode(p, mode);
+    cases.emplace_back(std::string(to_string(p.pattern)), p);
+  }
+  for (auto [name, p] : cases)
+    for (const bool arccos : {true, false}) {
+      p.cycle.arccos = arccos;
+      const ShadingModel m(p, Eval::Lut);
+      std::mt19937 rng(11);
+      for (int k = 0; k < 200; ++k) {
+        const SurfacePoint s = random_point(rng);
+        const Levels levels{0.5 * (k % 5), 0.25 * (k % 7)};
+        const ShadingTerms all = m.shade(s, levels, true), colour = m.shade(s, levels, false),
+                           at = m.shade_at(s, m.colour_arguments(s), levels, false);
+        for (int c = 0; c < 3; ++c) {
+          EXPECT_EQ(colour.colour[c], all.colour[c]) << name << " " << k;
+          EXPECT_EQ(at.colour[c], all.colour[c]) << name << " " << k;
+        }
+        EXPECT_EQ(colour.alpha, 0.0);
+        // alpha from R.V itself, evaluated here independently of the model's reuse (acos's
+        // slope near R.V = +-1 turns an ulp of R.V into 1.5e-8).
+        const double r_dot_v = glm::dot(2.0 * glm::dot(s.normal, s.to_light) * s.normal - s.to_light, s.to_viewer);
+        EXPECT_NEAR(all.alpha, std::acos(std::clamp(r_dot_v, -1.0, 1.0)), 1e-7) << name << " " << k;
+      }
+    }
+}
+
 // shade_at with the point's own arguments is shade, every term and level alike.
 TEST(ShadingModel, ShadeAtTheTakenArgumentsIsShade) {
   auto cases = colour_cases();

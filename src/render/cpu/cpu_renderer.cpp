@@ -121,6 +121,11 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
   // Each sample's surface hit, where the volume pass ends its ray (kept, not traced again).
   std::vector<double> surface_t(scene.volumes.empty() ? 0 : pixels * static_cast<std::size_t>(s.spp), INFINITY);
   const core::ShadingModel& model = models.frame;  // the pattern arguments are the same for all
+  // The arguments the frame reads: all with AOVs, else those of the pattern's colour.
+  const bool all_terms = !s.aovs.empty();
+  const auto arguments_at = [&](const core::SurfacePoint& p) {
+    return all_terms ? model.arguments(p) : model.colour_arguments(p);
+  };
   Frame frame(s.width, s.height, s.aovs);
   const geom::CameraFrame cf = camera_frame(s.camera);
   const geom::PrimaryRays rays_of(s.camera, cf, s.width, s.height);
@@ -148,7 +153,7 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
     }
     if (!n) return std::nullopt;
     const core::Vec3 v = pf.view(ray.origin + t * ray.direction, ray.direction);
-    return model.arguments({facing(*n, -ray.direction), pf.light, v, pf.up});
+    return arguments_at({facing(*n, -ray.direction), pf.light, v, pf.up});
   };
   const bool aa = s.aa && (!map || !s.aovs.empty());
   // One sample's ray, hit and (with anti-aliasing) pattern arguments at a pixel.
@@ -175,7 +180,7 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
       tr.arguments.reset();
       if (aa && std::isfinite(tr.hit.t)) {
         const core::Vec3 n = facing(tr.hit.normal, -tr.ray.direction);
-        tr.arguments = model.arguments({n, pf.light, pf.view(tr.ray.at(tr.hit.t), tr.ray.direction), pf.up});
+        tr.arguments = arguments_at({n, pf.light, pf.view(tr.ray.at(tr.hit.t), tr.ray.direction), pf.up});
       }
     }
   };
@@ -266,8 +271,8 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
             }
             // With anti-aliasing the arguments are taken already (the same for every model).
             const core::ShadingModel& shading = models.of(hit.mesh);
-            core::ShadingTerms t = tr.arguments ? shading.shade_at(point, *tr.arguments, levels, !s.aovs.empty())
-                                                : shading.shade(point, levels, !s.aovs.empty());
+            core::ShadingTerms t = tr.arguments ? shading.shade_at(point, *tr.arguments, levels, all_terms)
+                                                : shading.shade(point, levels, all_terms);
             if (glm::dot(n, -ray.direction) < pf.silhouette_threshold) t.colour = s.shading.silhouette.colour;
             sum += t.colour;
             if (k == 0) write_aovs(frame, pixel, t, n, hit.t * glm::dot(ray.direction, -cf.back), values);

@@ -59,13 +59,18 @@ class ShadingModel {
   ShadingModel& operator=(ShadingModel&&) noexcept;
 
   [[nodiscard]] PatternArguments arguments(const SurfacePoint& p) const;
+  // Only the arguments the colour of this model's pattern reads (R.V always; the cycle
+  // argument unless the pattern is none; the hatching's only when hatched), the rest left
+  // at their defaults: for frames without AOVs (an arccos each costs more than a table lookup).
+  [[nodiscard]] PatternArguments colour_arguments(const SurfacePoint& p) const;
   // With `all_terms` false only what the colour needs is evaluated: s_c and s_h stay 0
-  // where the pattern does not use them (faster, for frames without AOVs).
+  // where the pattern does not use them, and alpha 0 (faster, for frames without AOVs).
   // `tint` as for shade_curve (volume samples coloured by a transfer function).
   [[nodiscard]] ShadingTerms shade(const SurfacePoint& p, const Levels& levels = {}, bool all_terms = true,
                                    const Rgb& tint = Rgb{1.0}) const;
   // shade() with the point's arguments already taken (arguments(p), by this model or one of
-  // the same pattern: a renderer that needed them for the levels does not take them twice).
+  // the same pattern: a renderer that needed them for the levels does not take them twice;
+  // colour_arguments(p) where `all_terms` is false).
   [[nodiscard]] ShadingTerms shade_at(const SurfacePoint& p, const PatternArguments& a, const Levels& levels = {},
                                       bool all_terms = true) const;
 
