@@ -209,7 +209,7 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
       for (int k = 0; k < s.spp; ++k) {
         const std::pair<double, double> offset = sample_offset(k);
         const double ox = offset.first, oy = offset.second;  // (lambdas below cannot capture bindings)
-        // Tiles of 4 x 2 pixels (8 x 1 in a band of one row): one packet each.
+        // Tiles of 8 x 2 pixels (16 x 1 in a band of one row): one packet each.
         const int tile_width = EmbreeMeshes::kPacket / row_count;
         for (int x0 = 0; x0 < s.width; x0 += tile_width) {
           int xs[EmbreeMeshes::kPacket], ys[EmbreeMeshes::kPacket], count = 0;

@@ -105,8 +105,8 @@ void EmbreeMeshes::intersect_packet(const geom::Ray* rays, const double* t_max, 
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // a tile of primary rays
-  alignas(32) int valid[kPacket];
-  alignas(32) RTCRayHit8 rh{};
+  alignas(64) int valid[kPacket];
+  alignas(64) RTCRayHit16 rh{};
   for (int i = 0; i < kPacket; ++i) {
     valid[i] = i < count ? -1 : 0;
     if (i >= count) continue;
@@ -122,7 +122,7 @@ void EmbreeMeshes::intersect_packet(const geom::Ray* rays, const double* t_max, 
     rh.ray.mask[i] = 0xFFFFFFFFu;
     rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
   }
-  rtcIntersect8(valid, handles_->scene, &context, &rh);
+  rtcIntersect16(valid, handles_->scene, &context, &rh);
   for (int i = 0; i < count; ++i)
     if (rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID)
       out[i] = mesh_hit(rh.hit.geomID[i], rh.hit.primID[i], rh.hit.u[i], rh.hit.v[i],

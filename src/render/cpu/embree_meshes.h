@@ -29,7 +29,9 @@ class EmbreeMeshes {
   // The nearest hits of `count` (up to kPacket) rays at once, out[i] in (0, t_max[i]): one
   // Embree packet, faster than one ray at a time where they are coherent (a tile of primary
   // rays); thread-safe.
-  static constexpr int kPacket = 8;
+  // 16: rtcIntersect16, about 5% faster than 8 on the 10M-triangle body on an AVX-512 CPU
+  // (docs/benchmarks.md); Embree splits it where the CPU is narrower.
+  static constexpr int kPacket = 16;
   void intersect_packet(const geom::Ray* rays, const double* t_max, int count, std::optional<MeshHit>* out) const;
   // The normal where `ray` meets the plane of the given triangle, interpolated with the
   // barycentric coordinates there even outside the triangle: what a GPU's helper pixel
