@@ -67,8 +67,8 @@ const geom::Scene& scene_of(Model m) {
       load.size = std::to_string(kWidth) + "x" + std::to_string(kHeight);
       geom::Scene s = scene::load_scene(load);
       s.camera = scene::render_settings(load, s).camera;
-      for (geom::TriangleMesh& m : s.meshes)
-        if (m.normals.empty()) geom::compute_vertex_normals(m);  // VTK's rows take point normals
+      for (geom::TriangleMesh& mesh : s.meshes)
+        if (mesh.normals.empty()) geom::compute_vertex_normals(mesh);  // VTK's rows take point normals
       return s;
     }
     return which == Model::Car ? geom::body_scene(geom::kPaperCarTriangles, false)
