@@ -359,13 +359,16 @@ std::string read_isolated(const std::filesystem::path& file, const std::string& 
     if (over_output || cancelled) break;
   }
   const int status = child.wait(timed_out || over_output || too_big_here || cancelled);
+#ifdef CS_ADDRESS_SANITIZER
   if (!sanitizer_error.empty()) {
-    // Only a sanitizer build's child sends it: a finding for the test or the fuzzer, which
-    // a contained crash would hide.
-    std::fprintf(stderr, "cycleshade: %s in the %s reader's child process reading %s (its report above)\n",
-                 sanitizer_error.c_str(), reader.c_str(), file.c_str());
+    // Only a sanitizer build's child sends it: a finding for the test or the fuzzer, which a
+    // contained crash would hide. Said as the sanitizer's own summary (its report is above).
+    const std::string summary =
+        sanitizer_error + " in the " + reader + " reader's child process reading " + file.string();
+    __sanitizer_report_error_summary(summary.c_str());
     std::abort();
   }
+#endif
   if (cancelled) std::rethrow_exception(cancelled);
   if (too_big_here)
     throw IoError(file, "the " + reader + " reader's output is more than this process can hold in memory");
