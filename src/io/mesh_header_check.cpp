@@ -31,8 +31,16 @@ class OffWalk {
     first >> word;
     // The keyword ([ST][C][N][4][n]OFF: "4OFF" begins with a digit) first; assimp also reads
     // an OFF without it, the counts first: walked the same way.
-    const bool keyword = word.size() >= 3 && word.substr(word.size() - 3) == "OFF";
+    bool keyword = word.size() >= 3 && word.substr(word.size() - 3) == "OFF";
     const bool headerless = !keyword && !word.empty() && (std::isdigit(static_cast<unsigned char>(word[0])) || word[0] == '-');
+    // The keyword with its first count glued on ("OFF1000000000 1 0"): assimp reads the
+    // count straight after the keyword, so it is walked so too.
+    if (const std::size_t at = word.find("OFF");
+        !keyword && !headerless && at != std::string::npos && at <= 5 &&
+        word.find_first_not_of("STCN4n") >= at && at + 3 < word.size()) {
+      keyword = true;
+      first = std::istringstream(magic.substr(magic.find("OFF") + 3));
+    }
     if (headerless) first = std::istringstream(magic);
     else if (!keyword) return;  // assimp names what it is
     long long counts[3] = {-1, -1, 0};
