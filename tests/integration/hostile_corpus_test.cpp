@@ -127,9 +127,9 @@ TEST(HostileCorpus, RenderFailsInOneLineOrWarns) {
     }
     ++cases;
   }
-  // tests/data/make-bad-inputs writes 148 cases, and 5 more from occt-misc's parts.
+  // tests/data/make-bad-inputs writes 149 cases, and 5 more from occt-misc's parts.
   const bool occt_data = fs::is_directory("/usr/share/opencascade/data");
-  EXPECT_EQ(cases, (occt_data ? 153 : 148) - kCasesLeftOut);
+  EXPECT_EQ(cases, (occt_data ? 154 : 149) - kCasesLeftOut);
   if (!occt_data) CS_SKIP_OR_FAIL_IN_CI("occt-misc missing: 5 cases left out");
 }
 
