@@ -119,9 +119,10 @@ void on_sanitizer_death() {
 [[noreturn]] void run_child(int fd, const IsolationLimits& limits, const std::function<std::string(ChildReport&)>& read) {
   in_reader_child = true;
 #ifdef CS_ADDRESS_SANITIZER
-  // The sanitizers' reports go where the parent's go (not to /dev/null with the readers'
-  // chatter), and their death is told to the parent instead of a host's callback (libFuzzer
-  // would write an empty finding: the child may write no files).
+  // The sanitizers' reports are to go where the parent's go (not to /dev/null with the
+  // readers' chatter; they do not arrive yet, the parent's summary line does), and their
+  // death is told to the parent instead of a host's callback (libFuzzer would write an
+  // empty finding: the child may write no files).
   child_pipe = fd;
   if (const int reports = ::dup(STDERR_FILENO); reports >= 0)
     __sanitizer_set_report_fd(reinterpret_cast<void*>(static_cast<std::intptr_t>(reports)));
@@ -362,7 +363,7 @@ std::string read_isolated(const std::filesystem::path& file, const std::string& 
 #ifdef CS_ADDRESS_SANITIZER
   if (!sanitizer_error.empty()) {
     // Only a sanitizer build's child sends it: a finding for the test or the fuzzer, which a
-    // contained crash would hide. Said as the sanitizer's own summary (its report is above).
+    // contained crash would hide. Said as the sanitizer's own summary.
     const std::string summary =
         sanitizer_error + " in the " + reader + " reader's child process reading " + file.string();
     __sanitizer_report_error_summary(summary.c_str());
