@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <pthread.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -114,6 +115,50 @@ void on_sanitizer_death() {
     }
   send(child_pipe, kSanitizerError, kind.empty() ? "undefined behaviour" : kind);
 }
+
+// ASan before LLVM 18 does not hold its allocator's locks across fork: a child forked while
+// another thread of the parent was inside malloc inherits a lock no one will release and
+// hangs at its first allocation (seen in CI, one read in a few hundred with threads reading
+// beside each other). LLVM 18 installs these atfork handlers itself; for clang 14's runtime
+// they are installed here, with the same internal functions (weak: a runtime without them
+// is left as it is).
+}  // namespace
+}  // namespace cs::io
+namespace __lsan {
+void LockThreadRegistry() __attribute__((weak));
+void UnlockThreadRegistry() __attribute__((weak));
+void LockAllocator() __attribute__((weak));
+void UnlockAllocator() __attribute__((weak));
+}  // namespace __lsan
+namespace __sanitizer {
+void StackDepotLockAll() __attribute__((weak));
+void StackDepotUnlockAll() __attribute__((weak));
+}  // namespace __sanitizer
+namespace cs::io {
+namespace {
+
+void lock_sanitizer_state() {
+  __lsan::LockThreadRegistry();
+  __lsan::LockAllocator();
+  __sanitizer::StackDepotLockAll();
+}
+
+void unlock_sanitizer_state() {
+  __sanitizer::StackDepotUnlockAll();
+  __lsan::UnlockAllocator();
+  __lsan::UnlockThreadRegistry();
+}
+
+void hold_sanitizer_locks_across_fork() {
+  static std::once_flag installed;
+  std::call_once(installed, [] {
+    if (__lsan::LockThreadRegistry && __lsan::UnlockThreadRegistry && __lsan::LockAllocator &&
+        __lsan::UnlockAllocator && __sanitizer::StackDepotLockAll && __sanitizer::StackDepotUnlockAll)
+      ::pthread_atfork(lock_sanitizer_state, unlock_sanitizer_state, unlock_sanitizer_state);
+  });
+}
+#else
+void hold_sanitizer_locks_across_fork() {}
 #endif
 
 [[noreturn]] void run_child(int fd, const IsolationLimits& limits, const std::function<std::string(ChildReport&)>& read) {
@@ -269,6 +314,7 @@ std::string read_isolated(const std::filesystem::path& file, const std::string& 
     here.to = &callbacks;
     return read(here);
   }
+  hold_sanitizer_locks_across_fork();
   std::unique_lock<std::mutex> forking(fork_mutex());
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0) throw IoError(file, std::string("cannot start the reader: ") + std::strerror(errno));

@@ -135,6 +135,42 @@ TEST(IsolatedRead, UndefinedBehaviourInTheChildStopsThisProcess) {
   EXPECT_DEATH((void)read_isolated(kFile, "test", {}, overflow),
                "undefined behaviour in the test reader's child process reading model.ply");
 }
+
+}  // namespace
+}  // namespace cs::io
+namespace __lsan {  // the sanitizer runtime's own (clang 14), which the reads' atfork handlers take
+void LockAllocator() __attribute__((weak));
+void UnlockAllocator() __attribute__((weak));
+}  // namespace __lsan
+namespace cs::io {
+namespace {
+
+TEST(IsolatedRead, AChildForkedWhileAnotherThreadHoldsTheAllocatorCanAllocate) {
+  // Another thread inside malloc at the fork: here held there on purpose, for 200 ms. The
+  // fork waits for it; without that the child inherits the held lock and never finishes.
+  ASSERT_TRUE(__lsan::LockAllocator && __lsan::UnlockAllocator) << "this sanitizer runtime has no allocator lock";
+  (void)read_isolated(kFile, "test", {}, [](ChildReport&) { return std::string(); });  // handlers installed first
+  std::thread holder([] {
+    __lsan::LockAllocator();
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    __lsan::UnlockAllocator();
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  IsolationLimits limits;
+  limits.seconds = 20;
+  std::string got;
+  try {
+    got = read_isolated(kFile, "test", limits, [](ChildReport&) {
+      std::vector<std::string> blocks;  // small and large blocks: both of the allocator's parts
+      for (std::size_t size = 16; size <= (std::size_t{4} << 20); size *= 2) blocks.emplace_back(size, 'x');
+      return std::to_string(blocks.size());
+    });
+  } catch (const IoError& e) {
+    got = e.what();
+  }
+  holder.join();
+  EXPECT_EQ(got, "19");
+}
 #endif
 
 TEST(IsolatedRead, OutputOverTheLimitIsRefused) {
