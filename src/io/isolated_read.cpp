@@ -20,6 +20,7 @@
 #include <iostream>
 #include <mutex>
 #include <new>
+#include <sstream>
 #include <stdexcept>
 
 #include <cs/core/sanitizers.h>
@@ -161,16 +162,56 @@ void hold_sanitizer_locks_across_fork() {
 void hold_sanitizer_locks_across_fork() {}
 #endif
 
-[[noreturn]] void run_child(int fd, const IsolationLimits& limits, const std::function<std::string(ChildReport&)>& read) {
-  in_reader_child = true;
+// Sanitizer builds: the pipe a reader child's sanitizer reports go through, for the parent
+// to show (the child cannot write them to a stderr that is a file: RLIMIT_FSIZE is 0 there).
+// Both ends non-blocking: a report past the pipe's 1 MiB is cut short, not a hung child.
+struct ReportPipe {
+  int read_end = -1, write_end = -1;
+  ReportPipe() {
 #ifdef CS_ADDRESS_SANITIZER
-  // The sanitizers' reports are to go where the parent's go (not to /dev/null with the
-  // readers' chatter; they do not arrive yet, the parent's summary line does), and their
-  // death is told to the parent instead of a host's callback (libFuzzer would write an
-  // empty finding: the child may write no files).
+    int ends[2];
+    if (::pipe2(ends, O_CLOEXEC | O_NONBLOCK) != 0) return;
+    read_end = ends[0];
+    write_end = ends[1];
+    ::fcntl(write_end, F_SETPIPE_SZ, 1 << 20);
+#endif
+  }
+  ReportPipe(const ReportPipe&) = delete;
+  ReportPipe& operator=(const ReportPipe&) = delete;
+  ~ReportPipe() {
+    close_read_end();
+    close_write_end();
+  }
+  void close_read_end() {
+    if (read_end >= 0) ::close(read_end);
+    read_end = -1;
+  }
+  void close_write_end() {
+    if (write_end >= 0) ::close(write_end);
+    write_end = -1;
+  }
+  // What the child wrote, once it has ended.
+  std::string drain() const {
+    std::string text;
+    char buffer[4096];
+    ssize_t n;
+    while (read_end >= 0 && ((n = ::read(read_end, buffer, sizeof buffer)) > 0 || (n < 0 && errno == EINTR)))
+      if (n > 0) text.append(buffer, static_cast<std::size_t>(n));
+    return text;
+  }
+};
+
+[[noreturn]] void run_child(int fd, ReportPipe& reports, const IsolationLimits& limits,
+                            const std::function<std::string(ChildReport&)>& read) {
+  in_reader_child = true;
+  reports.close_read_end();
+#ifdef CS_ADDRESS_SANITIZER
+  // The sanitizers' reports go to the parent (not to /dev/null with the readers' chatter),
+  // and their death is told to the parent instead of a host's callback (libFuzzer would
+  // write an empty finding: the child may write no files).
   child_pipe = fd;
-  if (const int reports = ::dup(STDERR_FILENO); reports >= 0)
-    __sanitizer_set_report_fd(reinterpret_cast<void*>(static_cast<std::intptr_t>(reports)));
+  if (reports.write_end >= 0)
+    __sanitizer_set_report_fd(reinterpret_cast<void*>(static_cast<std::intptr_t>(reports.write_end)));
   __sanitizer_set_death_callback(on_sanitizer_death);
 #endif
   // Readers print progress and complaints: to nowhere, not into our stdout.
@@ -318,6 +359,7 @@ std::string read_isolated(const std::filesystem::path& file, const std::string& 
   std::unique_lock<std::mutex> forking(fork_mutex());
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0) throw IoError(file, std::string("cannot start the reader: ") + std::strerror(errno));
+  ReportPipe reports;
   std::cout.flush();
   std::cerr.flush();
   const pid_t pid = ::fork();
@@ -328,9 +370,10 @@ std::string read_isolated(const std::filesystem::path& file, const std::string& 
   }
   if (pid == 0) {
     ::close(fds[0]);
-    run_child(fds[1], limits, read);
+    run_child(fds[1], reports, limits, read);
   }
   ::close(fds[1]);
+  reports.close_write_end();
   forking.unlock();
   ReaderProcess child(pid, fds[0]);
   const int fd = child.fd();
@@ -409,7 +452,10 @@ std::string read_isolated(const std::filesystem::path& file, const std::string& 
 #ifdef CS_ADDRESS_SANITIZER
   if (!sanitizer_error.empty()) {
     // Only a sanitizer build's child sends it: a finding for the test or the fuzzer, which a
-    // contained crash would hide. Said as the sanitizer's own summary.
+    // contained crash would hide. The child's report, then a summary, said through the
+    // sanitizer's own printer.
+    std::istringstream report(reports.drain());
+    for (std::string line; std::getline(report, line);) __sanitizer_report_error_summary(line.c_str());
     const std::string summary =
         sanitizer_error + " in the " + reader + " reader's child process reading " + file.string();
     __sanitizer_report_error_summary(summary.c_str());

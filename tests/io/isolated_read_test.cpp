@@ -116,7 +116,8 @@ TEST(IsolatedRead, AnAllocationNoProcessCanHoldIsOutOfMemory) {
 #ifdef CS_ADDRESS_SANITIZER
 // Only the sanitizer build sees these: there a sanitizer's report in the child is a bug (of
 // ours or a library's) that must not pass as a hostile file's contained crash, so the parent
-// stops and says where; the regular build has no sanitizer to report anything.
+// stops and says where, after the child's own report (its stderr here is gtest's file, which
+// the child cannot write); the regular build has no sanitizer to report anything.
 TEST(IsolatedRead, AMemoryErrorInTheChildStopsThisProcess) {
   const auto overflow = [](ChildReport&) {
     std::vector<int> v(2, 7);
@@ -124,7 +125,7 @@ TEST(IsolatedRead, AMemoryErrorInTheChildStopsThisProcess) {
     return std::to_string(v.data()[i]);
   };
   EXPECT_DEATH((void)read_isolated(kFile, "test", {}, overflow),
-               "heap-buffer-overflow in the test reader's child process reading model.ply");
+               "READ of size 4 at .*heap-buffer-overflow in the test reader's child process reading model.ply");
 }
 
 TEST(IsolatedRead, UndefinedBehaviourInTheChildStopsThisProcess) {
@@ -133,7 +134,7 @@ TEST(IsolatedRead, UndefinedBehaviourInTheChildStopsThisProcess) {
     return std::to_string(big + 1);
   };
   EXPECT_DEATH((void)read_isolated(kFile, "test", {}, overflow),
-               "undefined behaviour in the test reader's child process reading model.ply");
+               "signed integer overflow: 2147483647 \\+ 1 .*undefined behaviour in the test reader's child process reading model.ply");
 }
 
 }  // namespace
