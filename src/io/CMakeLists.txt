@@ -20,6 +20,7 @@ add_library(cs_io
   volume_file.cpp
   transfer_function_file.cpp
   ply_check.cpp
+  one_line.cpp
   read_policy.cpp
   isolated_read.cpp
   mesh_header_check.cpp)

@@ -76,6 +76,20 @@ TEST(ReadPolicy, MessagesStayOnOneLine) {
   EXPECT_STREQ(e.what(), "dir/a b.off: line 'x  y z' has ? in it");
 }
 
+TEST(ReadPolicy, MessagesKeepUtf8AndReplaceWhatIsNot) {
+  // Well-formed UTF-8 is the user's (a part named in Greek or Japanese) and stays.
+  EXPECT_EQ(one_line("B\xc3\xa9zier \xce\xb1 \xe6\xa8\xa1\xe5\x9e\x8b \xf0\x9f\x9a\x97"),
+            "B\xc3\xa9zier \xce\xb1 \xe6\xa8\xa1\xe5\x9e\x8b \xf0\x9f\x9a\x97");
+  // A C1 control (U+009B, an escape to some terminals) and DEL: '?' each.
+  EXPECT_EQ(one_line("a\xc2\x9b" "31mb\x7f"), "a?31mb?");
+  // Bytes that are not UTF-8: a stray continuation, a lead byte cut short at the end or
+  // before ASCII, an overlong '/' in two and in three bytes, a surrogate, past U+10FFFF, 0xff: '?' a byte.
+  EXPECT_EQ(one_line("\x80|\xc3|\xe6\xa8|\xc0\xaf|\xe0\x80\xaf|\xed\xa0\x80|\xf4\x90\x80\x80|\xff|\xe6"),
+            "?|?|??|??|???|???|????|?|?");
+  const IoError e("m\xff.ply", "vertex \xfe\x01");
+  EXPECT_STREQ(e.what(), "m?.ply: vertex ??");
+}
+
 TEST(ReadPolicy, ReferencesStayInTheModelsFolder) {
   const fs::path dir = test::temp_dir();
   fs::create_directories(dir / "model");
