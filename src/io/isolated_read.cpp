@@ -349,7 +349,7 @@ std::string read_isolated(const std::filesystem::path& file, const std::string& 
         if (to->progress) to->progress(f);
       }
       void warning(const std::string& w) override {
-        if (to->warning) to->warning(w);
+        if (to->warning) to->warning(one_line(w));
       }
     } here;
     here.to = &callbacks;
@@ -432,7 +432,7 @@ std::string read_isolated(const std::filesystem::path& file, const std::string& 
       }
       case kWarning:
         try {
-          if (callbacks.warning) callbacks.warning(payload);
+          if (callbacks.warning) callbacks.warning(one_line(payload));  // a library's text, from the file
         } catch (...) {
           cancelled = std::current_exception();
         }

@@ -43,6 +43,7 @@ TEST(IsolatedRead, ReturnsTheChildsBytesAndForwardsProgressAndWarnings) {
       [&](ChildReport& r) {
         r.progress(0.25);
         r.warning("2 degenerate triangles skipped");
+        r.warning("assimp: line 'v 1\n\x1b[2J' \xff");  // a library quoting the file: one line
         r.progress(1.0);
         std::cout << "a reader printing to stdout" << std::endl;  // goes nowhere
         return big;
@@ -50,7 +51,21 @@ TEST(IsolatedRead, ReturnsTheChildsBytesAndForwardsProgressAndWarnings) {
       {[&](double f) { progress.push_back(f); }, [&](const std::string& w) { warnings.push_back(w); }});
   EXPECT_EQ(got, big);
   EXPECT_EQ(progress, (std::vector<double>{0.25, 1.0}));
-  EXPECT_EQ(warnings, (std::vector<std::string>{"2 degenerate triangles skipped"}));
+  EXPECT_EQ(warnings, (std::vector<std::string>{"2 degenerate triangles skipped", "assimp: line 'v 1 ?[2J' ?"}));
+}
+
+TEST(IsolatedRead, WarningsInTheProcessAreOneLineToo) {
+  IsolationLimits limits;
+  limits.in_process = true;
+  std::vector<std::string> warnings;
+  (void)read_isolated(
+      kFile, "test", limits,
+      [](ChildReport& r) {
+        r.warning("a\r\nb");
+        return std::string();
+      },
+      {nullptr, [&](const std::string& w) { warnings.push_back(w); }});
+  EXPECT_EQ(warnings, (std::vector<std::string>{"a  b"}));
 }
 
 TEST(IsolatedRead, TheChildsExceptionIsOneLineNamingTheFileOnce) {
