@@ -2,7 +2,10 @@
 // into the window's texture on the GPU (render_to_texture, as the viewer draws a frame with
 // nothing over it), and the gl backend's render() with its read-back (as the viewer draws a
 // map, lines or labels), at the window's size when still and at half of it while dragging;
-// render() with the model kept on the GPU (as the viewer does) and uploaded each frame. docs/benchmarks.md quotes the figures.
+// render() with the model kept on the GPU (as the viewer does) and uploaded each frame; and
+// the frame on the GPU of the same car welded, as a reader leaves a file of it (the STL
+// reader and assimp merge a corner's copies: a sixth of the vertices). docs/benchmarks.md
+// quotes the figures.
 #include <benchmark/benchmark.h>
 
 #include "bench_context.h"
@@ -10,6 +13,7 @@
 #include <cs/core/presets.h>
 #include <cs/geom/benchmark_scenes.h>
 #include <cs/geom/camera.h>
+#include <cs/geom/triangle_mesh.h>
 
 #include "gl/frame_texture.h"
 #include "gl/gl_renderer.h"
@@ -20,6 +24,15 @@ using namespace cs;
 
 const geom::Scene& car() {
   static const geom::Scene scene = geom::body_scene(geom::kPaperCarTriangles, false);
+  return scene;
+}
+
+const geom::Scene& welded_car() {
+  static const geom::Scene scene = [] {
+    geom::Scene s = car();
+    for (geom::TriangleMesh& m : s.meshes) geom::weld_vertices(m);
+    return s;
+  }();
   return scene;
 }
 
@@ -55,9 +68,10 @@ BENCHMARK(BM_ViewerFrame)
     ->MinTime(2.0);
 
 // The frame as the viewer draws it now: into the texture the window shows, no read-back
-// (GlRenderer::render_to_texture), the model kept on the GPU, timed to its completion.
+// (GlRenderer::render_to_texture), the model kept on the GPU, timed to its completion;
+// args: window width, divisor, welded (the car as a reader leaves a file of it).
 void BM_ViewerFrameOnTheGpu(benchmark::State& state) {
-  const geom::Scene& scene = car();
+  const geom::Scene& scene = state.range(2) ? welded_car() : car();
   const render::RenderSettings s = frame_settings(state, scene);
   renderer().keep_uploaded(&scene);
   render::gl::FrameTexture shown;
@@ -65,13 +79,14 @@ void BM_ViewerFrameOnTheGpu(benchmark::State& state) {
     renderer().render_to_texture(scene, s, shown);
     renderer().finish();
   }
-  state.SetLabel(std::to_string(s.width) + "x" + std::to_string(s.height) + " kept, on the GPU");
+  state.SetLabel(std::to_string(s.width) + "x" + std::to_string(s.height) + " kept, on the GPU" +
+                 (state.range(2) ? ", welded: " + std::to_string(scene.meshes.front().positions.size()) + " vertices" : ""));
   shown.clear();
   renderer().keep_uploaded(nullptr);
 }
 BENCHMARK(BM_ViewerFrameOnTheGpu)
-    ->ArgsProduct({{800, 1400}, {1, 2}})
-    ->ArgNames({"window", "divisor"})
+    ->ArgsProduct({{800, 1400}, {1, 2}, {0, 1}})
+    ->ArgNames({"window", "divisor", "welded"})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
 
