@@ -2,6 +2,7 @@
 # stays inside this folder; it implements geom::ExactNormals for the renderers.
 add_library(cs_cad
   cad_reader.cpp
+  shape_transfer.cpp
   surface_normals.cpp
   tessellation.cpp
   continuity.cpp

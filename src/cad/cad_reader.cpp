@@ -37,6 +37,7 @@
 #include <cs/io/text_file.h>
 
 #include "cad_impl.h"
+#include "shape_transfer.h"
 
 namespace cs::cad {
 namespace fs = std::filesystem;
@@ -53,30 +54,6 @@ void silence_open_cascade() {
     return true;
   }();
   (void)done;
-}
-
-// Open CASCADE's readers crash, loop or allocate without end on some corrupt files (a null
-// curve in a BREP trimmed curve). Each file is first read in a child process under the
-// budget's limits (io::read_isolated): if that child dies, hangs or runs out of its memory,
-// the file is refused by name and this process never reads it. The child's other errors are
-// left for the real read here to report in its own words. (A second read for the real
-// thing: the price of not trusting the file.)
-template <class Read>
-void read_in_child_first(const fs::path& file, const io::ReadPolicy& policy, const Read& read) {
-  io::IsolationLimits limits = io::isolation_limits(file, policy);
-  std::error_code ec;  // STEP and IGES read at about 1 MB/s: twice the time of a mesh
-  limits.seconds = std::min(3600.0, 60 + 2 * static_cast<double>(fs::file_size(file, ec)) / (1 << 20));
-  (void)io::read_isolated(file, "Open CASCADE", limits, [&](io::ChildReport&) {
-    try {
-      read();
-    } catch (const Standard_OutOfMemory&) {
-      throw std::bad_alloc();
-    } catch (const std::bad_alloc&) {
-      throw;
-    } catch (...) {  // reported by the read in this process
-    }
-    return std::string();
-  });
 }
 
 // Sends std::cout to nowhere while alive (Open CASCADE reports syntax errors there).
@@ -122,8 +99,42 @@ std::optional<glm::vec3> colour_of(const Handle(XCAFDoc_ColorTool)& tool, const 
 
 struct XdeResult {
   TopoDS_Shape shape;
-  std::vector<std::pair<TopoDS_Shape, glm::vec3>> colours;  // solids and faces with a colour
+  ShapeColours colours;  // solids and faces with a colour
 };
+
+std::string open_cascade_failed(const Standard_Failure& e) {
+  return std::string("Open CASCADE failed: ") + e.DynamicType()->Name() + ": " +
+         (e.GetMessageString() ? e.GetMessageString() : "");
+}
+
+// Open CASCADE's readers crash, loop or allocate without end on some corrupt files (a null
+// curve in a BREP trimmed curve). The file is read in a child process under the budget's
+// limits (io::read_isolated), which sends back its shapes and colours (shape_transfer.h):
+// a crash, a hang or running out of the limits there refuses the file by name, and this
+// process never parses it.
+template <class Read>
+XdeResult read_in_child(const fs::path& file, const io::ReadPolicy& policy, const Read& read) {
+  io::IsolationLimits limits = io::isolation_limits(file, policy);
+  std::error_code ec;  // STEP and IGES read at about 1 MB/s: twice the time of a mesh
+  limits.seconds = std::min(3600.0, 60 + 2 * static_cast<double>(fs::file_size(file, ec)) / (1 << 20));
+  const std::string bytes = io::read_isolated(file, "Open CASCADE", limits, [&](io::ChildReport&) {
+    try {
+      const XdeResult r = read();
+      return pack_shapes(r.shape, r.colours);
+    } catch (const Standard_OutOfMemory&) {
+      throw std::bad_alloc();
+    } catch (const Standard_Failure& e) {
+      throw io::IoError(file, open_cascade_failed(e));
+    }
+  });
+  XdeResult r;
+  try {
+    unpack_shapes(bytes, r.shape, r.colours);
+  } catch (const std::runtime_error& e) {
+    throw io::IoError(file, e.what());
+  }
+  return r;
+}
 
 // The free shapes of an XDE document as one compound, with the colours of its sub-shapes.
 XdeResult shapes_of(const Handle(TDocStd_Document)& doc) {
@@ -197,45 +208,9 @@ XdeResult read_iges_unguarded(const fs::path& file) {
   return r;
 }
 
-XdeResult read_step(const fs::path& file, const io::ReadPolicy& policy) {
-  read_in_child_first(file, policy, [&file] { (void)read_step_unguarded(file); });
-  return read_step_unguarded(file);
-}
-
-XdeResult read_iges(const fs::path& file, const io::ReadPolicy& policy) {
-  check_iges_complete(file);
-  read_in_child_first(file, policy, [&file] { (void)read_iges_unguarded(file); });
-  return read_iges_unguarded(file);
-}
-
-TopoDS_Shape read_brep(const fs::path& file, const io::ReadPolicy& policy) {
-  if (head_of(file).find("CASCADE Topology") == std::string::npos)
-    throw io::IoError(file, "not a BREP file (no 'CASCADE Topology' header)");
-  const auto read = [&file] {
-    std::ifstream in(file, std::ios::binary);
-    // Open CASCADE's BREP reader loops forever on a truncated file (it ignores a failed
-    // stream): make the stream throw at the first read that fails instead.
-    in.exceptions(std::ios::failbit | std::ios::badbit);
-    TopoDS_Shape s;
-    BRep_Builder builder;
-    const SilentCout quiet;
-    BRepTools::Read(s, in, builder);
-    return s;
-  };
-  read_in_child_first(file, policy, read);
-  TopoDS_Shape shape;
-  try {
-    shape = read();
-  } catch (const std::ios_base::failure&) {
-    throw io::IoError(file, "truncated or corrupt BREP file (it ends before its shapes do)");
-  }
-  if (shape.IsNull()) throw io::IoError(file, "corrupt or truncated BREP file");
-  return shape;
-}
-
 // IGES files usually hold loose faces: sewn, their common edges become shared (so that
 // continuity can be measured across them) and colours follow the faces they were on.
-void sew(TopoDS_Shape& shape, std::vector<std::pair<TopoDS_Shape, glm::vec3>>& colours) {
+void sew(TopoDS_Shape& shape, ShapeColours& colours) {
   Bnd_Box box;
   BRepBndLib::Add(shape, box, false);
   if (box.IsVoid()) return;
@@ -252,6 +227,41 @@ void sew(TopoDS_Shape& shape, std::vector<std::pair<TopoDS_Shape, glm::vec3>>& c
     if (sewing.IsModified(face)) face = sewing.Modified(face);
   shape = sewn;
   colours = std::move(face_colours);
+}
+
+XdeResult read_step(const fs::path& file, const io::ReadPolicy& policy) {
+  return read_in_child(file, policy, [&file] { return read_step_unguarded(file); });
+}
+
+XdeResult read_iges(const fs::path& file, const io::ReadPolicy& policy) {
+  check_iges_complete(file);
+  return read_in_child(file, policy, [&file] {
+    XdeResult r = read_iges_unguarded(file);
+    sew(r.shape, r.colours);  // in the child too: sewing a hostile file's faces may loop
+    return r;
+  });
+}
+
+TopoDS_Shape read_brep(const fs::path& file, const io::ReadPolicy& policy) {
+  if (head_of(file).find("CASCADE Topology") == std::string::npos)
+    throw io::IoError(file, "not a BREP file (no 'CASCADE Topology' header)");
+  const XdeResult r = read_in_child(file, policy, [&file] {
+    std::ifstream in(file, std::ios::binary);
+    // Open CASCADE's BREP reader loops forever on a truncated file (it ignores a failed
+    // stream): make the stream throw at the first read that fails instead.
+    in.exceptions(std::ios::failbit | std::ios::badbit);
+    XdeResult read;
+    BRep_Builder builder;
+    const SilentCout quiet;
+    try {
+      BRepTools::Read(read.shape, in, builder);
+    } catch (const std::ios_base::failure&) {
+      throw io::IoError(file, "truncated or corrupt BREP file (it ends before its shapes do)");
+    }
+    if (read.shape.IsNull()) throw io::IoError(file, "corrupt or truncated BREP file");
+    return read;
+  });
+  return r.shape;
 }
 
 }  // namespace
@@ -302,7 +312,6 @@ CadModel CadModel::read(const fs::path& file, const io::ReadPolicy& policy) {
       XdeResult r = read_iges(file, policy);
       impl->shape = r.shape;
       colours = std::move(r.colours);
-      sew(impl->shape, colours);
     } else if (ext == ".brep" || ext == ".brp") {
       impl->shape = read_brep(file, policy);
     } else {
@@ -311,8 +320,7 @@ CadModel CadModel::read(const fs::path& file, const io::ReadPolicy& policy) {
     if (impl->shape.IsNull()) throw io::IoError(file, "no shapes");
     impl->index();
   } catch (const Standard_Failure& e) {
-    throw io::IoError(file, std::string("Open CASCADE failed: ") + e.DynamicType()->Name() + ": " +
-                                (e.GetMessageString() ? e.GetMessageString() : ""));
+    throw io::IoError(file, open_cascade_failed(e));
   }
   // Face colours win over solid colours, which win over the whole part's.
   for (auto it = colours.rbegin(); it != colours.rend(); ++it) {
