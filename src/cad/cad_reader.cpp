@@ -120,10 +120,10 @@ XdeResult read_in_child(const fs::path& file, const io::ReadPolicy& policy, cons
   const std::string bytes = io::read_isolated(file, "Open CASCADE", limits, [&](io::ChildReport&) {
     try {
       const XdeResult r = read();
-      std::string bytes = pack_shapes(r.shape, r.colours);
+      std::string packed = pack_shapes(r.shape, r.colours);
       XdeResult back;  // what this process does with them, first where a crash is contained
-      unpack_shapes(bytes, back.shape, back.colours);
-      return bytes;
+      unpack_shapes(packed, back.shape, back.colours);
+      return packed;
     } catch (const Standard_OutOfMemory&) {
       throw std::bad_alloc();
     } catch (const Standard_Failure& e) {
