@@ -3,6 +3,7 @@
 // Seed: a small wedge from Debian's occt-misc, or a hand-made box when it is missing.
 #include <cs/cad/cad_model.h>
 #include <cs/io/io_error.h>
+#include <cs/io/read_policy.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -21,7 +22,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto file = scratch();
   std::ofstream(file, std::ios::binary).write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   try {
-    const cs::cad::CadModel m = cs::cad::CadModel::read(file);
+    cs::io::ReadPolicy policy;
+    policy.seconds = 5;  // a shape that loops in the child: refused, not a fuzzer's timeout
+    const cs::cad::CadModel m = cs::cad::CadModel::read(file, policy);
     cs::cad::TessellationOptions o;
     o.angular_deflection = 0.5;
     (void)m.tessellate(o);

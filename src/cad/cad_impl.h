@@ -2,6 +2,7 @@
 // What a CadModel holds: the shape and the maps over its faces and edges. Private to src/cad.
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
@@ -23,9 +24,18 @@ struct CadModel::Impl {
   std::vector<int> face_solid;  // per face index - 1: 1-based solid, 0 for a free face
   geom::Bounds bounds;
   std::vector<std::string> warnings;
+  // What the faces' triangulations were made with (deflection, angle, control of the
+  // surface deflection); nullopt: not tessellated. The child that reads the file tessellates
+  // it at the defaults, so that meshing never meets a hostile shape's geometry first here.
+  using MeshedWith = std::tuple<double, double, bool>;
+  std::optional<MeshedWith> meshed_with;
 
   // Fills the maps from `shape`; throws IoError if there are no faces.
   void index();
+  // The parameters tessellate(options) meshes with; throws on options it refuses.
+  [[nodiscard]] MeshedWith mesh_parameters(const TessellationOptions& options) const;
+  // Triangulates the faces with BRepMesh at `with`, unless they already are.
+  void mesh(const MeshedWith& with);
   [[nodiscard]] double diagonal() const { return 2 * bounds.radius(); }
 };
 

@@ -108,18 +108,28 @@ std::string open_cascade_failed(const Standard_Failure& e) {
 }
 
 // Open CASCADE's readers crash, loop or allocate without end on some corrupt files (a null
-// curve in a BREP trimmed curve). The file is read in a child process under the budget's
-// limits (io::read_isolated), which sends back its shapes and colours (shape_transfer.h):
-// a crash, a hang or running out of the limits there refuses the file by name, and this
-// process never parses it.
+// curve in a BREP trimmed curve), and its algorithms on the shapes of others (an edge's
+// curve projected onto a plane loops in BRepMesh). The file is read in a child process
+// under the budget's limits (io::read_isolated), which indexes the shapes as this process
+// will, tessellates them at the defaults and sends back shapes, triangulations and colours
+// (shape_transfer.h): a crash, a hang or running out of the limits there refuses the file
+// by name, and this process never parses it nor meshes it first.
 template <class Read>
 XdeResult read_in_child(const fs::path& file, const io::ReadPolicy& policy, const Read& read) {
   io::IsolationLimits limits = io::isolation_limits(file, policy);
-  std::error_code ec;  // STEP and IGES read at about 1 MB/s: twice the time of a mesh
-  limits.seconds = std::min(3600.0, 60 + 2 * static_cast<double>(fs::file_size(file, ec)) / (1 << 20));
+  // STEP and IGES read at about 1 MB/s, and the child meshes the part too: occt-misc's
+  // terrain.brep (3.3 MiB, one noisy B-spline face) takes over a minute on 2 cores.
+  std::error_code ec;
+  if (policy.seconds <= 0)
+    limits.seconds = std::min(3600.0, 60 + 30 * static_cast<double>(fs::file_size(file, ec)) / (1 << 20));
   const std::string bytes = io::read_isolated(file, "Open CASCADE", limits, [&](io::ChildReport&) {
     try {
       const XdeResult r = read();
+      CadModel::Impl probe;  // shares r.shape's faces: their triangulations go along
+      probe.file = file;
+      probe.shape = r.shape;
+      probe.index();
+      probe.mesh(probe.mesh_parameters({}));
       std::string packed = pack_shapes(r.shape, r.colours);
       XdeResult back;  // what this process does with them, first where a crash is contained
       unpack_shapes(packed, back.shape, back.colours);
@@ -132,7 +142,7 @@ XdeResult read_in_child(const fs::path& file, const io::ReadPolicy& policy, cons
   });
   XdeResult r;
   try {
-    unpack_shapes(bytes, r.shape, r.colours);
+    unpack_shapes(bytes, r.shape, r.colours);  // triangulated at the defaults
   } catch (const std::runtime_error& e) {
     throw io::IoError(file, e.what());
   }
@@ -322,6 +332,7 @@ CadModel CadModel::read(const fs::path& file, const io::ReadPolicy& policy) {
     }
     if (impl->shape.IsNull()) throw io::IoError(file, "no shapes");
     impl->index();
+    impl->meshed_with = impl->mesh_parameters({});  // by the child (read_in_child)
   } catch (const Standard_Failure& e) {
     throw io::IoError(file, open_cascade_failed(e));
   }

@@ -38,7 +38,7 @@ T take(const std::string& in, std::size_t& at) {
 
 std::string pack_shapes(const TopoDS_Shape& shape, const ShapeColours& colours) {
   std::ostringstream brep(std::ios::binary);
-  BinTools::Write(shape, brep, Standard_False, Standard_False, BinTools_FormatVersion_CURRENT);
+  BinTools::Write(shape, brep, Standard_True, Standard_False, BinTools_FormatVersion_CURRENT);  // with triangles
   const std::string shapes = brep.str();
   std::vector<PackedColour> packed;
   TopTools_IndexedMapOfShape of_kind[TopAbs_SHAPE + 1];

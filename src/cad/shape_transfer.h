@@ -1,7 +1,8 @@
 #pragma once
 // A CAD file's shapes and colours as bytes: what the child process that reads the file sends
 // back (io::read_isolated), so that this process never parses the file itself. The shapes go
-// as Open CASCADE's binary BRep (exact geometry and topology, shared sub-shapes kept); each
+// as Open CASCADE's binary BRep (exact geometry and topology, shared sub-shapes kept, the
+// faces' triangulations with their (u, v) nodes); each
 // colour as its shape's kind and index among the shapes of that kind, which the same
 // traversal finds again in the shapes read back. Private to src/cad.
 #include <string>

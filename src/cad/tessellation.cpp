@@ -80,28 +80,40 @@ class CadExactNormals final : public geom::ExactNormals {
 
 }  // namespace
 
-Tessellation CadModel::tessellate(const TessellationOptions& options) const {
-  Impl& impl = *impl_;
-  Tessellation out;
-  out.deflection = options.deflection > 0 ? options.deflection : 1e-3 * impl.diagonal();
-  if (!(out.deflection > 0) || !std::isfinite(out.deflection))
-    throw io::IoError(impl.file, "cannot choose a deflection (the part has no size)");
+CadModel::Impl::MeshedWith CadModel::Impl::mesh_parameters(const TessellationOptions& options) const {
+  const double deflection = options.deflection > 0 ? options.deflection : 1e-3 * diagonal();
+  if (!(deflection > 0) || !std::isfinite(deflection))
+    throw io::IoError(file, "cannot choose a deflection (the part has no size)");
   if (!(options.angular_deflection > 0 && options.angular_deflection < core::kPi))
     throw std::invalid_argument("angular deflection must be between 0 and 180 degrees");
+  return {deflection, options.angular_deflection, options.control_surface_deflection};
+}
+
+void CadModel::Impl::mesh(const MeshedWith& with) {
+  if (meshed_with == with) return;
   try {
-    BRepTools::Clean(impl.shape);  // a new deflection must not keep an older, finer mesh
+    BRepTools::Clean(shape);  // a new deflection must not keep an older, finer mesh
     IMeshTools_Parameters p;
-    p.Deflection = out.deflection;
-    p.Angle = options.angular_deflection;
+    p.Deflection = std::get<0>(with);
+    p.Angle = std::get<1>(with);
     p.InParallel = true;
     // Checking the deflection inside B-spline faces again after meshing costs minutes on
     // large noisy faces (a terrain) and buys little: the exact normals carry the shape.
-    p.ControlSurfaceDeflection = options.control_surface_deflection;
-    BRepMesh_IncrementalMesh mesher(impl.shape, p);
+    p.ControlSurfaceDeflection = std::get<2>(with);
+    BRepMesh_IncrementalMesh mesher(shape, p);
     (void)mesher;
   } catch (const Standard_Failure& e) {
-    throw io::IoError(impl.file, std::string("tessellation failed: ") + e.DynamicType()->Name());
+    throw io::IoError(file, std::string("tessellation failed: ") + e.DynamicType()->Name());
   }
+  meshed_with = with;
+}
+
+Tessellation CadModel::tessellate(const TessellationOptions& options) const {
+  Impl& impl = *impl_;
+  Tessellation out;
+  const Impl::MeshedWith with = impl.mesh_parameters(options);
+  out.deflection = std::get<0>(with);
+  impl.mesh(with);
 
   auto normals = std::make_shared<CadExactNormals>();
   std::map<std::pair<int, std::optional<std::array<float, 3>>>, std::size_t> mesh_of;  // (solid, colour)

@@ -313,7 +313,7 @@ IsolationLimits isolation_limits(const std::filesystem::path& file, const ReadPo
   IsolationLimits limits;
   std::error_code ec;
   const double size = static_cast<double>(std::filesystem::file_size(file, ec));
-  limits.seconds = reading_seconds(ec ? 0 : size);
+  limits.seconds = policy.seconds > 0 ? policy.seconds : reading_seconds(ec ? 0 : size);
   double data = static_cast<double>(policy.memory_budget);
   if (per_file_byte > 0 && !ec) {
     const double cap = std::max(static_cast<double>(std::size_t{512} << 20), per_file_byte * size);

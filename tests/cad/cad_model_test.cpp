@@ -2,9 +2,11 @@
 // and normal is known exactly.
 #include <cs/cad/cad_model.h>
 #include <cs/io/io_error.h>
+#include <cs/io/read_policy.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 
@@ -203,6 +205,23 @@ TEST(CadModel, FilesWithoutFacesOrOfTheWrongKindFailInOneLine) {
   std::string bytes((std::istreambuf_iterator<char>(in)), {});
   std::ofstream(dir / "cut.brep", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
   expect_error(dir / "cut.brep", "BREP");
+}
+
+TEST(CadModel, AShapeThatLoopsOpenCascadeIsRefusedByTheChildThatReadsIt) {
+  // Found by brep_fuzz: a BREP that Open CASCADE reads, but whose edge's curve, projected onto
+  // its face's plane, loops (Geom_TrimmedCurve::SetTrim under BRepMesh and BRep_Tool's
+  // CurveOnSurface): it hung `cycleshade render` in this process's tessellation. The child
+  // that reads it meshes it too, and is stopped at its limit (here 3 s instead of 60 s).
+  io::ReadPolicy policy;
+  policy.seconds = 3;
+  const std::filesystem::path file = std::filesystem::path(CS_SOURCE_DIR) / "fuzz/findings/brep-mesh-hang-14e8932a.brep";
+  try {
+    (void)CadModel::read(file, policy);
+    ADD_FAILURE() << "read";
+  } catch (const io::IoError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              file.string() + ": the Open CASCADE reader did not finish in 3 s (a corrupt file?); it was stopped");
+  }
 }
 
 }  // namespace

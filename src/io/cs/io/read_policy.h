@@ -21,6 +21,10 @@ struct ReadPolicy {
   // debugger, and to measure what the isolation costs (bench/isolation_benchmark). A hostile
   // file can then crash or exhaust this process.
   bool in_process = false;
+  // The most seconds a third-party reader's child may take, where more than 0; else a limit
+  // from the file's size (io::reading_seconds, and more for CAD parts). For tests and fuzz
+  // targets, whose hostile inputs are to be refused sooner than a big file may take.
+  double seconds = 0;
 };
 
 // "4G", "512M", "64k", "1.5G" or a plain number of bytes (binary units: G = 2^30). Throws
