@@ -5,12 +5,14 @@
 #include <cs/io/read_policy.h>
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
 
 #include <glm/geometric.hpp>
+#include <tbb/parallel_for.h>
 
 #include "cad/test_parts.h"
 #include "support/temp_dir.h"
@@ -205,6 +207,28 @@ TEST(CadModel, FilesWithoutFacesOrOfTheWrongKindFailInOneLine) {
   std::string bytes((std::istreambuf_iterator<char>(in)), {});
   std::ofstream(dir / "cut.brep", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
   expect_error(dir / "cut.brep", "BREP");
+}
+
+TEST(CadModel, AChildMeshesInParallelAfterThisProcessHas) {
+  // The child that reads a part meshes it in parallel: forked from a process whose own
+  // meshing (a finer deflection) and renderers have started their thread pools, it must not
+  // wait for threads it does not have. Parts of many faces, so that the pools are used.
+  const std::filesystem::path dir = test::temp_dir();
+  const auto occ = [](const std::string& name) { return std::filesystem::path("/usr/share/opencascade/data/occ") / name; };
+  const std::filesystem::path first = std::filesystem::exists(occ("bottle.brep")) ? occ("bottle.brep") : test::write_box(dir, 1, 2, 3);
+  TessellationOptions fine;
+  fine.deflection = 0.01;
+  std::atomic<int> sum{0};
+  for (int round = 0; round < 3; ++round) {
+    const CadModel m = CadModel::read(first);
+    EXPECT_GT(m.tessellate(fine).meshes.size(), 0u);  // meshed here, in parallel
+    tbb::parallel_for(0, 1000, [&](int i) { sum += i; });  // the renderers' pool (TBB)
+  }
+  EXPECT_EQ(sum.load(), 3 * 499500);
+  io::ReadPolicy policy;
+  policy.seconds = 20;  // a child waiting on a pool fails here, not at 60 s
+  const CadModel again = CadModel::read(first, policy);
+  EXPECT_GT(again.tessellate({}).meshes.size(), 0u);
 }
 
 TEST(CadModel, AShapeThatLoopsOpenCascadeIsRefusedByTheChildThatReadsIt) {
