@@ -142,10 +142,11 @@ endif()
 if(TARGET cs::cad)
   # The parts are made with Open CASCADE in the test itself; the module under test only
   # sees the files they are written to.
-  cs_test(cad_test unit cad/cad_model_test.cpp cad/edge_report_test.cpp cad/exact_normals_render_test.cpp cad/exact_curvature_test.cpp cad/test_parts.cpp LIBS cs::cad cs::render
-          TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo TKPrim
+  cs_test(cad_test unit cad/cad_model_test.cpp cad/edge_report_test.cpp cad/exact_normals_render_test.cpp cad/exact_curvature_test.cpp cad/shape_transfer_test.cpp cad/test_parts.cpp
+          LIBS cs::cad cs::render TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo TKPrim TKMesh
           TKXSBase TKSTEP TKXCAF TKCDF TKLCAF TKCAF TKXDESTEP)
   target_include_directories(cad_test SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+  target_include_directories(cad_test PRIVATE ${PROJECT_SOURCE_DIR}/src/cad)  # shape_transfer.h, private to src/cad
 endif()
 
 # cs::scene: the loader, the format registry, and the option table (through the CLI's

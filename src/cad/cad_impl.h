@@ -34,8 +34,10 @@ struct CadModel::Impl {
   void index();
   // The parameters tessellate(options) meshes with; throws on options it refuses.
   [[nodiscard]] MeshedWith mesh_parameters(const TessellationOptions& options) const;
-  // Triangulates the faces with BRepMesh at `with`, unless they already are.
-  void mesh(const MeshedWith& with);
+  // Triangulates the faces with BRepMesh at `with`, unless they already are; on its threads
+  // or (in a reader's child, forked from a process whose thread pools may be mid-task) on
+  // this one.
+  void mesh(const MeshedWith& with, bool in_parallel = true);
   [[nodiscard]] double diagonal() const { return 2 * bounds.radius(); }
 };
 

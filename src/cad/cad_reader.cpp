@@ -115,7 +115,7 @@ std::string open_cascade_failed(const Standard_Failure& e) {
 // (shape_transfer.h): a crash, a hang or running out of the limits there refuses the file
 // by name, and this process never parses it nor meshes it first.
 template <class Read>
-XdeResult read_in_child(const fs::path& file, const io::ReadPolicy& policy, const Read& read) {
+PackedShapes read_in_child(const fs::path& file, const io::ReadPolicy& policy, const Read& read) {
   io::IsolationLimits limits = io::isolation_limits(file, policy);
   // STEP and IGES read at about 1 MB/s, and the child meshes the part too: occt-misc's
   // terrain.brep (3.3 MiB, one noisy B-spline face) takes over a minute on 2 cores.
@@ -129,10 +129,12 @@ XdeResult read_in_child(const fs::path& file, const io::ReadPolicy& policy, cons
       probe.file = file;
       probe.shape = r.shape;
       probe.index();
-      probe.mesh(probe.mesh_parameters({}));
-      std::string packed = pack_shapes(r.shape, r.colours);
-      XdeResult back;  // what this process does with them, first where a crash is contained
-      unpack_shapes(packed, back.shape, back.colours);
+      try {  // a part that does not mesh is still read (for continuity); a loop stops here
+        probe.mesh(probe.mesh_parameters({}), false);
+      } catch (const io::IoError&) {
+      }
+      const std::string packed = pack_shapes({r.shape, r.colours, probe.meshed_with});
+      (void)unpack_shapes(packed);  // what this process does with them, first where a crash is contained
       return packed;
     } catch (const Standard_OutOfMemory&) {
       throw std::bad_alloc();
@@ -140,13 +142,11 @@ XdeResult read_in_child(const fs::path& file, const io::ReadPolicy& policy, cons
       throw io::IoError(file, open_cascade_failed(e));
     }
   });
-  XdeResult r;
   try {
-    unpack_shapes(bytes, r.shape, r.colours);  // triangulated at the defaults
+    return unpack_shapes(bytes);
   } catch (const std::runtime_error& e) {
     throw io::IoError(file, e.what());
   }
-  return r;
 }
 
 // The free shapes of an XDE document as one compound, with the colours of its sub-shapes.
@@ -242,11 +242,11 @@ void sew(TopoDS_Shape& shape, ShapeColours& colours) {
   colours = std::move(face_colours);
 }
 
-XdeResult read_step(const fs::path& file, const io::ReadPolicy& policy) {
+PackedShapes read_step(const fs::path& file, const io::ReadPolicy& policy) {
   return read_in_child(file, policy, [&file] { return read_step_unguarded(file); });
 }
 
-XdeResult read_iges(const fs::path& file, const io::ReadPolicy& policy) {
+PackedShapes read_iges(const fs::path& file, const io::ReadPolicy& policy) {
   check_iges_complete(file);
   return read_in_child(file, policy, [&file] {
     XdeResult r = read_iges_unguarded(file);
@@ -255,10 +255,10 @@ XdeResult read_iges(const fs::path& file, const io::ReadPolicy& policy) {
   });
 }
 
-TopoDS_Shape read_brep(const fs::path& file, const io::ReadPolicy& policy) {
+PackedShapes read_brep(const fs::path& file, const io::ReadPolicy& policy) {
   if (head_of(file).find("CASCADE Topology") == std::string::npos)
     throw io::IoError(file, "not a BREP file (no 'CASCADE Topology' header)");
-  const XdeResult r = read_in_child(file, policy, [&file] {
+  return read_in_child(file, policy, [&file] {
     std::ifstream in(file, std::ios::binary);
     // Open CASCADE's BREP reader loops forever on a truncated file (it ignores a failed
     // stream): make the stream throw at the first read that fails instead.
@@ -274,7 +274,6 @@ TopoDS_Shape read_brep(const fs::path& file, const io::ReadPolicy& policy) {
     if (read.shape.IsNull()) throw io::IoError(file, "corrupt or truncated BREP file");
     return read;
   });
-  return r.shape;
 }
 
 }  // namespace
@@ -315,24 +314,18 @@ CadModel CadModel::read(const fs::path& file, const io::ReadPolicy& policy) {
   auto impl = std::make_shared<Impl>();
   impl->file = file;
   const std::string ext = lower_extension(file);
-  std::vector<std::pair<TopoDS_Shape, glm::vec3>> colours;
+  ShapeColours colours;
   try {
-    if (ext == ".step" || ext == ".stp") {
-      XdeResult r = read_step(file, policy);
-      impl->shape = r.shape;
-      colours = std::move(r.colours);
-    } else if (ext == ".iges" || ext == ".igs") {
-      XdeResult r = read_iges(file, policy);
-      impl->shape = r.shape;
-      colours = std::move(r.colours);
-    } else if (ext == ".brep" || ext == ".brp") {
-      impl->shape = read_brep(file, policy);
-    } else {
-      throw io::IoError(file, "not a CAD file (expected .step, .stp, .iges, .igs or .brep)");
-    }
+    PackedShapes read;
+    if (ext == ".step" || ext == ".stp") read = read_step(file, policy);
+    else if (ext == ".iges" || ext == ".igs") read = read_iges(file, policy);
+    else if (ext == ".brep" || ext == ".brp") read = read_brep(file, policy);
+    else throw io::IoError(file, "not a CAD file (expected .step, .stp, .iges, .igs or .brep)");
+    impl->shape = read.shape;
+    colours = std::move(read.colours);
     if (impl->shape.IsNull()) throw io::IoError(file, "no shapes");
     impl->index();
-    impl->meshed_with = impl->mesh_parameters({});  // by the child (read_in_child)
+    impl->meshed_with = read.meshed_with;  // by the child (read_in_child)
   } catch (const Standard_Failure& e) {
     throw io::IoError(file, open_cascade_failed(e));
   }

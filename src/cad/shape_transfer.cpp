@@ -12,12 +12,18 @@
 namespace cs::cad {
 namespace {
 
-// One colour: its shape's kind (TopAbs_ShapeEnum), its 1-based index among the shapes of
-// that kind (TopExp::MapShapes' order), and the linear RGB.
+// One colour: its shape's 1-based index among all the sub-shapes (TopExp::MapShapes' order),
+// its kind (TopAbs_ShapeEnum, checked on the way back) and the linear RGB.
 struct PackedColour {
-  std::int32_t kind;
   std::int32_t index;
+  std::int32_t kind;
   float rgb[3];
+};
+
+struct PackedMeshing {
+  std::uint8_t meshed;  // 0: no triangulations
+  std::uint8_t control_surface_deflection;
+  double deflection, angle;
 };
 
 template <class T>
@@ -36,44 +42,53 @@ T take(const std::string& in, std::size_t& at) {
 
 }  // namespace
 
-std::string pack_shapes(const TopoDS_Shape& shape, const ShapeColours& colours) {
+std::string pack_shapes(const PackedShapes& shapes) {
   std::ostringstream brep(std::ios::binary);
-  BinTools::Write(shape, brep, Standard_True, Standard_False, BinTools_FormatVersion_CURRENT);  // with triangles
-  const std::string shapes = brep.str();
+  BinTools::Write(shapes.shape, brep, Standard_True, Standard_False, BinTools_FormatVersion_CURRENT);  // with triangles
+  const std::string bytes = brep.str();
+  TopTools_IndexedMapOfShape all;
+  TopExp::MapShapes(shapes.shape, all);
   std::vector<PackedColour> packed;
-  TopTools_IndexedMapOfShape of_kind[TopAbs_SHAPE + 1];
-  for (const auto& [s, c] : colours) {
-    const int kind = s.ShapeType();
-    if (of_kind[kind].IsEmpty()) TopExp::MapShapes(shape, s.ShapeType(), of_kind[kind]);
-    if (const Standard_Integer i = of_kind[kind].FindIndex(s); i > 0) packed.push_back({kind, i, {c.r, c.g, c.b}});
+  for (const auto& [s, c] : shapes.colours)
+    if (const Standard_Integer i = all.FindIndex(s); i > 0) packed.push_back({i, s.ShapeType(), {c.r, c.g, c.b}});
+  PackedMeshing meshing{};
+  if (shapes.meshed_with) {
+    meshing.meshed = 1;
+    std::tie(meshing.deflection, meshing.angle, std::ignore) = *shapes.meshed_with;
+    meshing.control_surface_deflection = std::get<2>(*shapes.meshed_with) ? 1 : 0;
   }
   std::string out;
-  put(out, static_cast<std::uint64_t>(shapes.size()));
-  out += shapes;
+  put(out, meshing);
+  put(out, static_cast<std::uint64_t>(bytes.size()));
+  out += bytes;
   put(out, static_cast<std::uint64_t>(packed.size()));
   for (const PackedColour& p : packed) put(out, p);
   return out;
 }
 
-void unpack_shapes(const std::string& bytes, TopoDS_Shape& shape, ShapeColours& colours) {
+PackedShapes unpack_shapes(const std::string& bytes) {
+  PackedShapes shapes;
   std::size_t at = 0;
+  const auto meshing = take<PackedMeshing>(bytes, at);
+  if (meshing.meshed) shapes.meshed_with = MeshedWith{meshing.deflection, meshing.angle, meshing.control_surface_deflection != 0};
   const auto size = take<std::uint64_t>(bytes, at);
   if (size > bytes.size() - at) throw std::runtime_error("the reader's shapes end early");
   std::istringstream brep(bytes.substr(at, size), std::ios::binary);
   at += size;
-  BinTools::Read(shape, brep);
+  BinTools::Read(shapes.shape, brep);
+  if (!brep || shapes.shape.IsNull()) throw std::runtime_error("the reader's shapes could not be read back");
   const auto count = take<std::uint64_t>(bytes, at);
-  if (count > (bytes.size() - at) / sizeof(PackedColour)) throw std::runtime_error("the reader's colours end early");
-  TopTools_IndexedMapOfShape of_kind[TopAbs_SHAPE + 1];
-  colours.clear();
+  if (count != (bytes.size() - at) / sizeof(PackedColour) || (bytes.size() - at) % sizeof(PackedColour) != 0)
+    throw std::runtime_error("the reader's colours are not ours");
+  TopTools_IndexedMapOfShape all;
+  TopExp::MapShapes(shapes.shape, all);
   for (std::uint64_t k = 0; k < count; ++k) {
     const auto p = take<PackedColour>(bytes, at);
-    if (p.kind < 0 || p.kind > TopAbs_SHAPE) throw std::runtime_error("the reader's colours are not ours");
-    auto& map = of_kind[p.kind];
-    if (map.IsEmpty()) TopExp::MapShapes(shape, static_cast<TopAbs_ShapeEnum>(p.kind), map);
-    if (p.index < 1 || p.index > map.Extent()) throw std::runtime_error("the reader's colours are not ours");
-    colours.emplace_back(map(p.index), glm::vec3(p.rgb[0], p.rgb[1], p.rgb[2]));
+    if (p.index < 1 || p.index > all.Extent() || all(p.index).ShapeType() != p.kind)
+      throw std::runtime_error("the reader's colours are not ours");
+    shapes.colours.emplace_back(all(p.index), glm::vec3(p.rgb[0], p.rgb[1], p.rgb[2]));
   }
+  return shapes;
 }
 
 }  // namespace cs::cad

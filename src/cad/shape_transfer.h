@@ -2,10 +2,12 @@
 // A CAD file's shapes and colours as bytes: what the child process that reads the file sends
 // back (io::read_isolated), so that this process never parses the file itself. The shapes go
 // as Open CASCADE's binary BRep (exact geometry and topology, shared sub-shapes kept, the
-// faces' triangulations with their (u, v) nodes); each
-// colour as its shape's kind and index among the shapes of that kind, which the same
-// traversal finds again in the shapes read back. Private to src/cad.
+// faces' triangulations with their (u, v) nodes); each colour as its shape's index among
+// all the sub-shapes (TopExp::MapShapes, every level: compounds of an assembly too), which
+// the same traversal finds again in the shapes read back. Private to src/cad.
+#include <optional>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -15,10 +17,17 @@
 namespace cs::cad {
 
 using ShapeColours = std::vector<std::pair<TopoDS_Shape, glm::vec3>>;
+using MeshedWith = std::tuple<double, double, bool>;  // as CadModel::Impl's
 
-[[nodiscard]] std::string pack_shapes(const TopoDS_Shape& shape, const ShapeColours& colours);
+struct PackedShapes {
+  TopoDS_Shape shape;
+  ShapeColours colours;
+  std::optional<MeshedWith> meshed_with;  // what the faces' triangulations were made with
+};
+
+[[nodiscard]] std::string pack_shapes(const PackedShapes& shapes);
 
 // Throws std::runtime_error on bytes that pack_shapes did not write.
-void unpack_shapes(const std::string& bytes, TopoDS_Shape& shape, ShapeColours& colours);
+[[nodiscard]] PackedShapes unpack_shapes(const std::string& bytes);
 
 }  // namespace cs::cad

@@ -89,14 +89,15 @@ CadModel::Impl::MeshedWith CadModel::Impl::mesh_parameters(const TessellationOpt
   return {deflection, options.angular_deflection, options.control_surface_deflection};
 }
 
-void CadModel::Impl::mesh(const MeshedWith& with) {
+void CadModel::Impl::mesh(const MeshedWith& with, bool in_parallel) {
   if (meshed_with == with) return;
+  meshed_with.reset();  // until the mesher has finished
   try {
     BRepTools::Clean(shape);  // a new deflection must not keep an older, finer mesh
     IMeshTools_Parameters p;
     p.Deflection = std::get<0>(with);
     p.Angle = std::get<1>(with);
-    p.InParallel = true;
+    p.InParallel = in_parallel;
     // Checking the deflection inside B-spline faces again after meshing costs minutes on
     // large noisy faces (a terrain) and buys little: the exact normals carry the shape.
     p.ControlSurfaceDeflection = std::get<2>(with);

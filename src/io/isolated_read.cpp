@@ -164,7 +164,7 @@ void hold_sanitizer_locks_across_fork() {}
 
 // Sanitizer builds: the pipe a reader child's sanitizer reports go through, for the parent
 // to show (the child cannot write them to a stderr that is a file: RLIMIT_FSIZE is 0 there).
-// Both ends non-blocking: a report past the pipe's 1 MiB is cut short, not a hung child.
+// Both ends non-blocking: a report past the pipe's 64 KiB is cut short, not a hung child.
 struct ReportPipe {
   int read_end = -1, write_end = -1;
   ReportPipe() {
@@ -173,7 +173,6 @@ struct ReportPipe {
     if (::pipe2(ends, O_CLOEXEC | O_NONBLOCK) != 0) return;
     read_end = ends[0];
     write_end = ends[1];
-    ::fcntl(write_end, F_SETPIPE_SZ, 1 << 20);
 #endif
   }
   ReportPipe(const ReportPipe&) = delete;
@@ -302,7 +301,7 @@ std::mutex& fork_mutex() {
 
 // The message of the child's exception without the file's name it starts with.
 std::string problem_of(const std::filesystem::path& file, std::string what) {
-  const std::string prefix = file.string() + ": ";
+  const std::string prefix = one_line(file.string()) + ": ";  // as IoError wrote it in the child
   if (what.rfind(prefix, 0) == 0) what.erase(0, prefix.size());
   return what;
 }

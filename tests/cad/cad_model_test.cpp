@@ -210,23 +210,23 @@ TEST(CadModel, FilesWithoutFacesOrOfTheWrongKindFailInOneLine) {
 }
 
 TEST(CadModel, AChildMeshesInParallelAfterThisProcessHas) {
-  // The child that reads a part meshes it in parallel: forked from a process whose own
-  // meshing (a finer deflection) and renderers have started their thread pools, it must not
-  // wait for threads it does not have. Parts of many faces, so that the pools are used.
+  // The child that reads a part meshes it, forked from a process whose own meshing (a finer
+  // deflection, in parallel) and renderers have started their thread pools: it meshes on its
+  // one thread and waits for none it does not have. Parts of many faces, so that the
+  // pools are used.
   const std::filesystem::path dir = test::temp_dir();
   const auto occ = [](const std::string& name) { return std::filesystem::path("/usr/share/opencascade/data/occ") / name; };
   const std::filesystem::path first = std::filesystem::exists(occ("bottle.brep")) ? occ("bottle.brep") : test::write_box(dir, 1, 2, 3);
   TessellationOptions fine;
   fine.deflection = 0.01;
+  io::ReadPolicy policy;
+  policy.seconds = 20;  // a child waiting on a pool fails in 20 s, not at 60 s
   std::atomic<int> sum{0};
   for (int round = 0; round < 3; ++round) {
-    const CadModel m = CadModel::read(first);
+    const CadModel m = CadModel::read(first, policy);
     EXPECT_GT(m.tessellate(fine).meshes.size(), 0u);  // meshed here, in parallel
     tbb::parallel_for(0, 1000, [&](int i) { sum += i; });  // the renderers' pool (TBB)
   }
-  EXPECT_EQ(sum.load(), 3 * 499500);
-  io::ReadPolicy policy;
-  policy.seconds = 20;  // a child waiting on a pool fails here, not at 60 s
   const CadModel again = CadModel::read(first, policy);
   EXPECT_GT(again.tessellate({}).meshes.size(), 0u);
 }

@@ -3,6 +3,7 @@
 // throw, print), and the caller hears its progress and warnings.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
@@ -71,6 +72,14 @@ TEST(IsolatedRead, WarningsInTheProcessAreOneLineToo) {
 TEST(IsolatedRead, TheChildsExceptionIsOneLineNamingTheFileOnce) {
   const std::string e = error_of([](ChildReport&) -> std::string { throw IoError(kFile, "face 1 names vertex 9"); });
   EXPECT_EQ(e, "model.ply: face 1 names vertex 9");
+  // A name that is not UTF-8 (Latin-1 "caf\xe9") is written with a '?', once.
+  const std::filesystem::path latin1 = "caf\xe9.ply";
+  try {
+    (void)read_isolated(latin1, "test", {}, [&](ChildReport&) -> std::string { throw IoError(latin1, "bad"); });
+    ADD_FAILURE() << "no error";
+  } catch (const IoError& err) {
+    EXPECT_STREQ(err.what(), "caf?.ply: bad");
+  }
 }
 
 TEST(IsolatedRead, ACrashIsReportedAndThisProcessLivesOn) {
@@ -166,12 +175,14 @@ TEST(IsolatedRead, AChildForkedWhileAnotherThreadHoldsTheAllocatorCanAllocate) {
   // fork waits for it; without that the child inherits the held lock and never finishes.
   ASSERT_TRUE(__lsan::LockAllocator && __lsan::UnlockAllocator) << "this sanitizer runtime has no allocator lock";
   (void)read_isolated(kFile, "test", {}, [](ChildReport&) { return std::string(); });  // handlers installed first
-  std::thread holder([] {
+  std::atomic<bool> held{false};
+  std::thread holder([&held] {
     __lsan::LockAllocator();
+    held = true;
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
     __lsan::UnlockAllocator();
   });
-  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  while (!held) std::this_thread::yield();  // the fork comes while it is held
   IsolationLimits limits;
   limits.seconds = 20;
   std::string got;
