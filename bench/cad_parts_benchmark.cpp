@@ -1,9 +1,10 @@
 // CAD parts from Debian's occt-misc (docs/benchmarks.md, "CAD parts"): the tessellation at
 // the defaults, and one 800x600 frame on the cpu backend with and without exact normals,
 // through the calls `cycleshade render PART --size 800x600 [--exact-normals]` makes
-// (scene::load_scene, render_settings, render_with_lines). "tessellate" times
-// CadModel::tessellate alone, as `render -v` reports it; the file is read again before each
-// iteration, untimed, because a shape keeps its triangulation. Each frame benchmark draws
+// (scene::load_scene, render_settings, render_with_lines). "read_and_tessellate" times
+// CadModel::read and CadModel::tessellate at the defaults together: the child process that
+// reads the file meshes it at the defaults (src/cad/cad_reader.cpp), and tessellate then
+// builds the meshes from its triangulations. Each frame benchmark draws
 // one untimed frame first, so that first-use costs are not the frame's.
 //   build/bench/cad_parts_benchmark --benchmark_out=docs/bench/cad-parts-2core.json --benchmark_out_format=json
 #include <benchmark/benchmark.h>
@@ -46,8 +47,8 @@ void tessellate(benchmark::State& state, const fs::path& file) {
     state.PauseTiming();
     tess = {};
     model.reset();
-    model.emplace(cad::CadModel::read(file));
     state.ResumeTiming();
+    model.emplace(cad::CadModel::read(file));
     tess = model->tessellate();  // the defaults are the CLI's: 0.1% of the diagonal, 12 degrees
   }
   state.counters["faces"] = model->face_count();
@@ -73,7 +74,7 @@ void frame(benchmark::State& state, const fs::path& file, bool exact_normals) {
 int main(int argc, char** argv) {
   // occ/MAT.brep: one large face, tessellation only (as the table has it).
   for (const char* part : {"occ/bottle.brep", "step/linkrods.step", "iges/bearing.iges", "occ/MAT.brep"})
-    benchmark::RegisterBenchmark((std::string("tessellate/") + part).c_str(), tessellate, kData / part)
+    benchmark::RegisterBenchmark((std::string("read_and_tessellate/") + part).c_str(), tessellate, kData / part)
         ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.5);
   for (const char* part : {"occ/bottle.brep", "step/linkrods.step", "iges/bearing.iges"})
     for (const bool exact : {false, true})

@@ -2,7 +2,6 @@
 // What a CadModel holds: the shape and the maps over its faces and edges. Private to src/cad.
 #include <optional>
 #include <string>
-#include <tuple>
 #include <vector>
 
 #include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
@@ -12,6 +11,7 @@
 #include <glm/vec3.hpp>
 
 #include "cs/cad/cad_model.h"
+#include "shape_transfer.h"
 
 namespace cs::cad {
 
@@ -24,10 +24,9 @@ struct CadModel::Impl {
   std::vector<int> face_solid;  // per face index - 1: 1-based solid, 0 for a free face
   geom::Bounds bounds;
   std::vector<std::string> warnings;
-  // What the faces' triangulations were made with (deflection, angle, control of the
-  // surface deflection); nullopt: not tessellated. The child that reads the file tessellates
-  // it at the defaults, so that meshing never meets a hostile shape's geometry first here.
-  using MeshedWith = std::tuple<double, double, bool>;
+  // What the faces' triangulations were made with; nullopt: not tessellated. The child that
+  // reads the file tessellates it at the defaults, so that meshing never meets a hostile
+  // shape's geometry first here.
   std::optional<MeshedWith> meshed_with;
 
   // Fills the maps from `shape`; throws IoError if there are no faces.

@@ -54,8 +54,9 @@ std::string pack_shapes(const PackedShapes& shapes) {
   PackedMeshing meshing{};
   if (shapes.meshed_with) {
     meshing.meshed = 1;
-    std::tie(meshing.deflection, meshing.angle, std::ignore) = *shapes.meshed_with;
-    meshing.control_surface_deflection = std::get<2>(*shapes.meshed_with) ? 1 : 0;
+    meshing.deflection = shapes.meshed_with->deflection;
+    meshing.angle = shapes.meshed_with->angular_deflection;
+    meshing.control_surface_deflection = shapes.meshed_with->control_surface_deflection ? 1 : 0;
   }
   std::string out;
   put(out, meshing);

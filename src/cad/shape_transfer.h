@@ -7,7 +7,6 @@
 // the same traversal finds again in the shapes read back. Private to src/cad.
 #include <optional>
 #include <string>
-#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -17,7 +16,13 @@
 namespace cs::cad {
 
 using ShapeColours = std::vector<std::pair<TopoDS_Shape, glm::vec3>>;
-using MeshedWith = std::tuple<double, double, bool>;  // as CadModel::Impl's
+// What BRepMesh made a part's triangulations with (CadModel::Impl::mesh).
+struct MeshedWith {
+  double deflection = 0;
+  double angular_deflection = 0;
+  bool control_surface_deflection = false;
+  bool operator==(const MeshedWith&) const = default;
+};
 
 struct PackedShapes {
   TopoDS_Shape shape;

@@ -80,7 +80,7 @@ class CadExactNormals final : public geom::ExactNormals {
 
 }  // namespace
 
-CadModel::Impl::MeshedWith CadModel::Impl::mesh_parameters(const TessellationOptions& options) const {
+MeshedWith CadModel::Impl::mesh_parameters(const TessellationOptions& options) const {
   const double deflection = options.deflection > 0 ? options.deflection : 1e-3 * diagonal();
   if (!(deflection > 0) || !std::isfinite(deflection))
     throw io::IoError(file, "cannot choose a deflection (the part has no size)");
@@ -95,12 +95,12 @@ void CadModel::Impl::mesh(const MeshedWith& with, bool in_parallel) {
   try {
     BRepTools::Clean(shape);  // a new deflection must not keep an older, finer mesh
     IMeshTools_Parameters p;
-    p.Deflection = std::get<0>(with);
-    p.Angle = std::get<1>(with);
+    p.Deflection = with.deflection;
+    p.Angle = with.angular_deflection;
     p.InParallel = in_parallel;
     // Checking the deflection inside B-spline faces again after meshing costs minutes on
     // large noisy faces (a terrain) and buys little: the exact normals carry the shape.
-    p.ControlSurfaceDeflection = std::get<2>(with);
+    p.ControlSurfaceDeflection = with.control_surface_deflection;
     BRepMesh_IncrementalMesh mesher(shape, p);
     (void)mesher;
   } catch (const Standard_Failure& e) {
@@ -112,8 +112,8 @@ void CadModel::Impl::mesh(const MeshedWith& with, bool in_parallel) {
 Tessellation CadModel::tessellate(const TessellationOptions& options) const {
   Impl& impl = *impl_;
   Tessellation out;
-  const Impl::MeshedWith with = impl.mesh_parameters(options);
-  out.deflection = std::get<0>(with);
+  const MeshedWith with = impl.mesh_parameters(options);
+  out.deflection = with.deflection;
   impl.mesh(with);
 
   auto normals = std::make_shared<CadExactNormals>();

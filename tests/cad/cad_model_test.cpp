@@ -209,7 +209,7 @@ TEST(CadModel, FilesWithoutFacesOrOfTheWrongKindFailInOneLine) {
   expect_error(dir / "cut.brep", "BREP");
 }
 
-TEST(CadModel, AChildMeshesInParallelAfterThisProcessHas) {
+TEST(CadModel, AChildForkedAfterThisProcessMeshedInParallelStillReadsAndMeshes) {
   // The child that reads a part meshes it, forked from a process whose own meshing (a finer
   // deflection, in parallel) and renderers have started their thread pools: it meshes on its
   // one thread and waits for none it does not have. Parts of many faces, so that the
