@@ -71,17 +71,19 @@ geom::Scene load_cad_scene(const std::string& file, const CadRequest& o, bool ed
                            const io::ReadPolicy& policy) {
   const cad::TessellationOptions t = tessellation_options(o);
   const cad::ContinuityOptions c = continuity_options(o);
+  // The child process that reads the part meshes it at the defaults too (cad_reader.cpp):
+  // the time said is the read's and the tessellation's together.
+  reporter.message(Level::Status, format("reading and tessellating %s ...", file.c_str()));
+  const auto start = std::chrono::steady_clock::now();
   const cad::CadModel model = cad::CadModel::read(file, policy);
   warn(reporter, file, model.warnings());
-  reporter.message(Level::Status, format("tessellating %d faces of %s ...", model.face_count(), file.c_str()));
   if (reporter.cancelled()) throw Cancelled();
-  const auto start = std::chrono::steady_clock::now();
   cad::Tessellation tess = model.tessellate(t);
   warn(reporter, file, tess.warnings);
   std::size_t triangles = 0;
   for (const auto& m : tess.meshes) triangles += m.triangle_count();
-  reporter.message(Level::Status, format("%zu triangles in %zu objects (deflection %g, %g deg) in %.2f s", triangles,
-                                         tess.meshes.size(), tess.deflection, o.angular_deflection,
+  reporter.message(Level::Status, format("%d faces, %zu triangles in %zu objects (deflection %g, %g deg) in %.2f s",
+                                         model.face_count(), triangles, tess.meshes.size(), tess.deflection, o.angular_deflection,
                                          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()));
   geom::Scene scene;
   scene.name = fs::path(file).stem().string();
