@@ -152,6 +152,27 @@ def test_google_benchmark_field_lines_and_skipped_runs(tmp_path):
         assert text in r.stdout, text
 
 
+def test_google_benchmark_repetitions_give_their_median_and_spread(tmp_path):
+    def aggregate(run, kind, value, **more):
+        return gbench_run(f"{run}_{kind}", value, run_name=run, run_type="aggregate", repetitions=5,
+                          aggregate_name=kind, **more)
+    a, b = "BM_frame/window:800/min_time:2.000", "BM_frame/window:1400/min_time:2.000"
+    record = tmp_path / "frames.json"
+    record.write_text(json.dumps({"context": {}, "benchmarks": [
+        aggregate(a, "mean", 120.0, label="800x600"), aggregate(a, "median", 118.0, label="800x600"),
+        aggregate(a, "stddev", 6.0, label="800x600"), aggregate(a, "cv", 0.05, aggregate_unit="percentage"),
+        aggregate(b, "mean", 170.0), aggregate(b, "median", 160.0), aggregate(b, "cv", 0.125),
+        gbench_run("BM_once", 7.0)]}))
+    r = bench_report(record)
+    assert r.returncode == 0, r.stderr
+    for text in ("repetitions 5 a benchmark: time is their median, spread their coefficient of variation",
+                 "| benchmark | label | time | spread |", "| 800x600 | 118 ms | 5% |", "|  | 160 ms | 12% |"):
+        assert text in r.stdout, text
+    assert "120 ms" not in r.stdout and "170 ms" not in r.stdout  # the means are not shown
+    assert "| `BM_once` |  | 7 ms |  |" in r.stdout  # one without repetitions, as it is
+    assert r.stdout.count("ms |") == 3  # one row a benchmark
+
+
 def paraview_row(representation, preset, aa, ms):
     return {"representation": representation, "preset": preset, "aa": aa, "triangles": 1044480, "frames": 20,
             "ms_min": ms - 10, "ms_median": ms - 1, "ms_max": ms + 20, "ms_mean": ms}
