@@ -159,10 +159,12 @@ def test_google_benchmark_repetitions_give_their_median_and_spread(tmp_path):
     a, b = "BM_frame/window:800/min_time:2.000", "BM_frame/window:1400/min_time:2.000"
     record = tmp_path / "frames.json"
     record.write_text(json.dumps({"context": {}, "benchmarks": [
+        # (interleaved at random: written in the order they ran, shown in the program's)
+        aggregate(b, "mean", 170.0, per_family_instance_index=1), aggregate(b, "median", 160.0, per_family_instance_index=1),
+        aggregate(b, "cv", 0.125, per_family_instance_index=1),
         aggregate(a, "mean", 120.0, label="800x600"), aggregate(a, "median", 118.0, label="800x600"),
         aggregate(a, "stddev", 6.0, label="800x600"), aggregate(a, "cv", 0.05, aggregate_unit="percentage"),
-        aggregate(b, "mean", 170.0), aggregate(b, "median", 160.0), aggregate(b, "cv", 0.125),
-        gbench_run("BM_once", 7.0)]}))
+        gbench_run("BM_once", 7.0, family_index=1)]}))
     r = bench_report(record)
     assert r.returncode == 0, r.stderr
     for text in ("repetitions 5 a benchmark: time is their median, spread their coefficient of variation",
@@ -170,6 +172,7 @@ def test_google_benchmark_repetitions_give_their_median_and_spread(tmp_path):
         assert text in r.stdout, text
     assert "120 ms" not in r.stdout and "170 ms" not in r.stdout  # the means are not shown
     assert "| `BM_once` |  | 7 ms |  |" in r.stdout  # one without repetitions, as it is
+    assert r.stdout.index("118 ms") < r.stdout.index("160 ms") < r.stdout.index("7 ms")
     assert r.stdout.count("ms |") == 3  # one row a benchmark
 
 
