@@ -76,7 +76,11 @@ int recommended_samples(const MappingFunction& g) {
 
 double level_from_rate(const MappingFunction& g, double alpha_per_pixel, double min_spacing_px) {
   if (!(alpha_per_pixel > 0.0)) return 0.0;
-  const double lambda = std::log2(alpha_per_pixel * min_spacing_px / g.spacing);
+  // Maxima at least min_spacing_px apart (most pixels): level 0 without the two log2s (the
+  // clamp below would give 0 too).
+  const double crowding = alpha_per_pixel * min_spacing_px / g.spacing;
+  if (crowding <= 1.0) return 0.0;
+  const double lambda = std::log2(crowding);
   return std::clamp(lambda, 0.0, static_cast<double>(max_level(g)));
 }
 

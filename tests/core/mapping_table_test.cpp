@@ -131,5 +131,17 @@ TEST(LevelFromRate, ZeroWhileMaximaAreFarApartThenOneLevelPerHalving) {
   EXPECT_EQ(level_from_rate(g, NAN, min_px), 0.0);
 }
 
+TEST(LevelFromRate, JustCloserThanTheMinimumSpacingIsAlreadyFiltered) {
+  const MappingFunction g = gaussians(10, 1.5);
+  const double min_px = 4;
+  // (level 0 is taken without a logarithm where the maxima are far enough apart: the
+  // level just past that edge, and every rate, is the formula's own)
+  EXPECT_NEAR(level_from_rate(g, 1.01 * g.spacing / min_px, min_px), std::log2(1.01), 1e-12);
+  for (double rate = 1e-4; rate < 10; rate *= 1.0137) {
+    const double expected = std::clamp(std::log2(rate * min_px / g.spacing), 0.0, double(max_level(g)));
+    EXPECT_DOUBLE_EQ(level_from_rate(g, rate, min_px), expected) << rate;
+  }
+}
+
 }  // namespace
 }  // namespace cs::core
