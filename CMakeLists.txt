@@ -34,6 +34,15 @@ if(CS_BUILD_TESTS)
   enable_testing()  # before any folder adds tests (python/ does)
 endif()
 
+# LLVM's lld (Debian's lld, which scripts/install-deps installs) links in about a seventh of
+# GNU ld's time (cycleshade: 0.38 against 2.96 s; a minute of CI a build, over about a
+# hundred programs); the system's linker where it is missing.
+include(CheckLinkerFlag)
+check_linker_flag(CXX "-fuse-ld=lld" CS_HAVE_LLD)
+if(CS_HAVE_LLD)
+  add_link_options(-fuse-ld=lld)
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(Warnings)
 include(Sanitizers)

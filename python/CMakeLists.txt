@@ -18,6 +18,8 @@ pybind11_add_module(_cycleshade NO_EXTRAS
   src/flow.cpp
   src/cad.cpp)
 target_link_libraries(_cycleshade PRIVATE cs::scene cs::render cs::io cs::report)
+# pybind11's headers, parsed once for the module's files instead of once each (CI's time).
+target_precompile_headers(_cycleshade PRIVATE <pybind11/pybind11.h> <pybind11/stl.h> <pybind11/numpy.h>)
 set(package_dir ${CMAKE_BINARY_DIR}/python/cycleshade)
 set_target_properties(_cycleshade PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 cs_set_warnings(_cycleshade)
