@@ -34,7 +34,7 @@ if(CS_BUILD_TESTS)
   enable_testing()  # before any folder adds tests (python/ does)
 endif()
 
-# LLVM's lld (Debian's lld, which scripts/install-deps installs) links in about a seventh of
+# LLVM's lld (Debian's lld, which scripts/install-deps installs) links in about an eighth of
 # GNU ld's time (cycleshade: 0.38 against 2.96 s; a minute of CI a build, over about a
 # hundred programs); the system's linker where it is missing.
 include(CheckLinkerFlag)

@@ -162,6 +162,7 @@ def test_google_benchmark_repetitions_give_their_median_and_spread(tmp_path):
         # (interleaved at random: written in the order they ran, shown in the program's)
         aggregate(b, "mean", 170.0, per_family_instance_index=1), aggregate(b, "median", 160.0, per_family_instance_index=1),
         aggregate(b, "cv", 0.125, per_family_instance_index=1),
+        gbench_run(a, 111.0, label="800x600", repetitions=5), gbench_run(a, 131.0, label="800x600", repetitions=5),
         aggregate(a, "mean", 120.0, label="800x600"), aggregate(a, "median", 118.0, label="800x600"),
         aggregate(a, "stddev", 6.0, label="800x600"), aggregate(a, "cv", 0.05, aggregate_unit="percentage"),
         gbench_run("BM_once", 7.0, family_index=1)]}))
@@ -170,7 +171,8 @@ def test_google_benchmark_repetitions_give_their_median_and_spread(tmp_path):
     for text in ("repetitions 5 a benchmark: time is their median, spread their coefficient of variation",
                  "| benchmark | label | time | spread |", "| 800x600 | 118 ms | 5% |", "|  | 160 ms | 12% |"):
         assert text in r.stdout, text
-    assert "120 ms" not in r.stdout and "170 ms" not in r.stdout  # the means are not shown
+    # neither the repetitions themselves nor the other aggregates are shown
+    assert all(t not in r.stdout for t in ("111 ms", "131 ms", "120 ms", "170 ms"))
     assert "| `BM_once` |  | 7 ms |  |" in r.stdout  # one without repetitions, as it is
     assert r.stdout.index("118 ms") < r.stdout.index("160 ms") < r.stdout.index("7 ms")
     assert r.stdout.count("ms |") == 3  # one row a benchmark
