@@ -535,12 +535,16 @@ TEST_F(GlParity, A512CubedSixteenBitVolumeRendersOnGl) {
   // Hounsfield units are; its isosurface at the offset is the unit sphere on both backends.
   constexpr int n = 512;
   const double h = 3.0 / (n - 1);
+  // (each axis's squares taken once: the 134M samples were half of this test's time under
+  // the sanitizers, where test code is not optimised)
+  std::vector<double> square(n);
+  for (int k = 0; k < n; ++k) square[static_cast<std::size_t>(k)] = (k * h - 1.5) * (k * h - 1.5);
   std::vector<float> v(static_cast<std::size_t>(n) * n * n);
-  std::size_t i = 0;
+  float* out = v.data();
+  const double* sq = square.data();
   for (int z = 0; z < n; ++z)
     for (int y = 0; y < n; ++y)
-      for (int x = 0; x < n; ++x)
-        v[i++] = static_cast<float>(std::round(1000 * (glm::length(glm::dvec3(x, y, z) * h - 1.5) - 1.0)) - 1024);
+      for (int x = 0; x < n; ++x) *out++ = static_cast<float>(std::round(1000 * (std::sqrt(sq[x] + sq[y] + sq[z]) - 1.0)) - 1024);
   glm::dmat4 m = glm::scale(glm::translate(glm::dmat4(1.0), glm::dvec3(-1.5)), glm::dvec3(h));
   auto volume = std::make_shared<geom::ScalarVolume>(glm::ivec3(n), std::move(v), m, "ct");
   ASSERT_TRUE(geom::integer_coding(*volume));
