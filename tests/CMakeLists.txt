@@ -191,6 +191,7 @@ if(TARGET cs::ugrid)
   cs_test(ugrid_test unit
     ugrid/vtk_interop_test.cpp
     ugrid/vtk_xml_counts_test.cpp
+    ugrid/vtk_legacy_cells_test.cpp
     LIBS cs::ugrid cs::io VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy VTK::FiltersVerdict)
   # The .vtp export read back by VTK's reader.
   cs_test(line_export_test unit io/line_export_test.cpp LIBS cs::io cs::flow VTK::CommonCore VTK::CommonDataModel VTK::IOXML)

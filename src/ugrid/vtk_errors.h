@@ -13,6 +13,7 @@
 #include <cs/io/isolated_read.h>
 #include <cs/io/read_policy.h>
 
+#include "vtk_legacy_cells.h"
 #include "vtk_xml_counts.h"
 
 #include <vtkAlgorithm.h>
@@ -116,6 +117,7 @@ vtkSmartPointer<Output> read_with_vtk(const std::filesystem::path& file, bool xm
                                       const std::function<void(double)>& progress = {}) {
   io::check_readable_file(file);
   if (xml) check_vtk_xml_counts(file, policy);
+  if (!xml) check_vtk_legacy_cells(file);
   const auto read_here = [&](io::ChildReport& report) {
     ErrorCatcher errors;
     ProgressForwarder forward([&](double f) { report.progress(0.9 * f); });

@@ -1,0 +1,62 @@
+// The legacy cell lists' check (src/ugrid/vtk_legacy_cells.cpp): lines VTK 9.2's reader
+// frees a buffer twice on (ugrid_fuzz's finding) are refused first; good files pass.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <cs/io/io_error.h>
+#include <cs/ugrid/unstructured_field.h>
+
+#include "support/temp_dir.h"
+#include "vtk_legacy_cells.h"
+
+namespace cs::ugrid {
+namespace {
+namespace fs = std::filesystem;
+
+std::string error_of(const fs::path& file, const std::string& text) {
+  std::ofstream(file, std::ios::binary) << text;
+  try {
+    check_vtk_legacy_cells(file);
+  } catch (const io::IoError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+const std::string kGrid = "# vtk DataFile Version 3.0\ntet\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 float\n"
+                          "0 0 0 1 0 0 0 1 0 0 0 1\n";
+
+TEST(VtkLegacyCells, AListThatCannotHoldItsCellsIsRefused) {
+  const fs::path dir = test::temp_dir();
+  EXPECT_EQ(error_of(dir / "good.vtk", kGrid + "CELLS 1 5\n4 0 1 2 3\nCELL_TYPES 1\n10\n"), "no error");
+  EXPECT_NE(error_of(dir / "few.vtk", kGrid + "CELLS 5 1\n4 0 1 2 3\nCELL_TYPES 1\n10\n")
+                .find("CELLS says 5 cells in 1 numbers: each cell takes at least one"),
+            std::string::npos);
+  EXPECT_NE(error_of(dir / "negative.vtk", kGrid + "POLYGONS -1 4\n3 0 1 2\n").find("POLYGONS says -1 cells"),
+            std::string::npos);
+  // Version 5: offsets and connectivity, each its own array.
+  const std::string v5 = "# vtk DataFile Version 5.1\ntet\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 float\n"
+                         "0 0 0 1 0 0 0 1 0 0 0 1\n";
+  EXPECT_EQ(error_of(dir / "good5.vtk", v5 + "CELLS 2 4\nOFFSETS vtktypeint64\n0 4\nCONNECTIVITY vtktypeint64\n0 1 2 3\n"),
+            "no error");
+  EXPECT_NE(error_of(dir / "bad5.vtk", v5 + "CELLS 5 1\n4 0 1 2 3\n").find("CELLS is not followed by its OFFSETS"),
+            std::string::npos);
+}
+
+TEST(VtkLegacyCells, TheFuzzersDoubleFreeIsRefusedBeforeVtkReadsIt) {
+  // Under the sanitizers VTK's reader child reported a double free on it (a finding, which
+  // stops the program); in release builds VTK refused it in another error.
+  const fs::path file = fs::path(CS_SOURCE_DIR) / "fuzz/findings/ugrid-cells-double-free-c4747fc1.vtk";
+  try {
+    (void)UnstructuredField::read(file, "U");
+    ADD_FAILURE() << "read";
+  } catch (const io::IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("CELLS is not followed by its OFFSETS"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace cs::ugrid
