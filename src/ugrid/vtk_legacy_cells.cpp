@@ -32,8 +32,15 @@ void check_vtk_legacy_cells(const std::filesystem::path& file) {
     if (keyword != "CELLS" && keyword != "POLYGONS" && keyword != "LINES" && keyword != "VERTICES" &&
         keyword != "TRIANGLE_STRIPS")
       continue;
+    // The two counts, read as VTK reads them: on the next lines where the keyword's has none.
+    const auto count = [&](long long& v) {
+      if (words >> v) return true;
+      words.clear(), words.str("");
+      return static_cast<bool>(in >> v);
+    };
     long long cells = 0, numbers = 0;
-    if (!(words >> cells >> numbers)) continue;  // VTK says what is wrong with it
+    if (!count(cells) || !count(numbers)) return;  // VTK says what is wrong with it
+    if (major >= 5 && words.str().empty()) std::getline(in, line);  // the rest of the counts' line
     if (major >= 5) {  // "CELLS offsets connectivity", then an OFFSETS and a CONNECTIVITY array
       std::string next, word;
       std::getline(in, next);

@@ -37,6 +37,11 @@ TEST(VtkLegacyCells, AListThatCannotHoldItsCellsIsRefused) {
             std::string::npos);
   EXPECT_NE(error_of(dir / "negative.vtk", kGrid + "POLYGONS -1 4\n3 0 1 2\n").find("POLYGONS says -1 cells"),
             std::string::npos);
+  // The counts read across lines, as VTK reads them (the fuzzer's first finding of the kind,
+  // fuzz/findings/ugrid-bad-free-cc603c86.bin, has "CELLS 105" then "4 0 1 2 3").
+  EXPECT_NE(error_of(dir / "split.vtk", kGrid + "CELLS 105\n4 0 1 2 3\n").find("CELLS says 105 cells in 4 numbers"),
+            std::string::npos);
+  EXPECT_EQ(error_of(dir / "split-good.vtk", kGrid + "CELLS 1\n5\n4 0 1 2 3\nCELL_TYPES 1\n10\n"), "no error");
   // Version 5: offsets and connectivity, each its own array.
   const std::string v5 = "# vtk DataFile Version 5.1\ntet\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 float\n"
                          "0 0 0 1 0 0 0 1 0 0 0 1\n";
@@ -44,6 +49,8 @@ TEST(VtkLegacyCells, AListThatCannotHoldItsCellsIsRefused) {
             "no error");
   EXPECT_NE(error_of(dir / "bad5.vtk", v5 + "CELLS 5 1\n4 0 1 2 3\n").find("CELLS is not followed by its OFFSETS"),
             std::string::npos);
+  EXPECT_EQ(error_of(dir / "split5.vtk", v5 + "CELLS 2\n4\nOFFSETS vtktypeint64\n0 4\nCONNECTIVITY vtktypeint64\n0 1 2 3\n"),
+            "no error");
 }
 
 TEST(VtkLegacyCells, TheFuzzersDoubleFreeIsRefusedBeforeVtkReadsIt) {
