@@ -57,6 +57,7 @@ find_package(CLI11 REQUIRED)
 find_package(assimp REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Math (the study), Boost.Algorithm's strings
 # NRRD through teem, the format's reference library. Debian's TeemConfig.cmake exports a
 # target pointing into its build tree, so the library is found directly.
 find_library(TEEM_LIBRARY teem REQUIRED)

@@ -1,6 +1,7 @@
 #include "cs/io/grid_data.h"
 
 #include <bit>
+#include <boost/algorithm/string/case_conv.hpp>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -91,11 +92,6 @@ T big_endian(const char* p) {
   return v;
 }
 
-std::string upper(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
-
 // What an array is, for the messages: `what` "VECTORS U", `shape` "100x100x10 points of 3".
 struct Claim {
   std::string what, shape;
@@ -171,12 +167,12 @@ std::string legacy_vtk_dataset(const std::filesystem::path& file) {
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<std::size_t>(in.gcount()));
   if (head.rfind("# vtk DataFile", 0) != 0) return "";
-  const auto at = upper(head).find("DATASET");
+  const auto at = boost::algorithm::to_upper_copy(head).find("DATASET");
   if (at == std::string::npos) return "";
   std::istringstream words(head.substr(at + 7));
   std::string dataset;
   words >> dataset;
-  return upper(dataset);
+  return boost::algorithm::to_upper_copy(dataset);
 }
 
 GridData read_vtk_legacy_grid(const std::filesystem::path& file, const ReadPolicy& policy) {
@@ -185,11 +181,11 @@ GridData read_vtk_legacy_grid(const std::filesystem::path& file, const ReadPolic
   budget.take("the whole file", static_cast<double>(r.remaining()));
   if (r.line().rfind("# vtk DataFile", 0) != 0) r.fail("not a VTK legacy file (no '# vtk DataFile' line)");
   (void)r.line();  // title
-  const std::string format = upper(r.word());
+  const std::string format = boost::algorithm::to_upper_copy(r.word());
   if (format != "ASCII" && format != "BINARY") r.fail("expected ASCII or BINARY, got '" + format.substr(0, 40) + "'");
   const bool binary = format == "BINARY";
-  if (upper(r.word()) != "DATASET") r.fail("expected DATASET");
-  const std::string dataset = upper(r.word());
+  if (boost::algorithm::to_upper_copy(r.word()) != "DATASET") r.fail("expected DATASET");
+  const std::string dataset = boost::algorithm::to_upper_copy(r.word());
   const bool rectilinear = dataset == "RECTILINEAR_GRID";
   if (dataset != "STRUCTURED_POINTS" && !rectilinear)
     r.fail("dataset " + dataset.substr(0, 40) + " is not a grid this reader knows (STRUCTURED_POINTS, RECTILINEAR_GRID)");
@@ -197,7 +193,7 @@ GridData read_vtk_legacy_grid(const std::filesystem::path& file, const ReadPolic
   bool have_dims = false;
   std::size_t points = 0;
   while (!r.done()) {
-    const std::string key = upper(r.word());
+    const std::string key = boost::algorithm::to_upper_copy(r.word());
     if (key == "DIMENSIONS") {
       for (int a = 0; a < 3; ++a) g.dims[a] = static_cast<int>(r.integer(1, limits::kMaxAxisSamples, "DIMENSIONS"));
       have_dims = true;
@@ -250,12 +246,12 @@ GridData read_vtk_legacy_grid(const std::filesystem::path& file, const ReadPolic
       // An optional component count, then LOOKUP_TABLE on its own line.
       std::string next = r.word();
       int components = 1;
-      if (upper(next) != "LOOKUP_TABLE") {
+      if (boost::algorithm::to_upper_copy(next) != "LOOKUP_TABLE") {
         components = std::atoi(next.c_str());
         if (components < 1 || components > 4) r.fail("SCALARS " + name + ": bad component count");
         next = r.word();
       }
-      if (upper(next) != "LOOKUP_TABLE") r.fail("SCALARS " + name + ": expected LOOKUP_TABLE");
+      if (boost::algorithm::to_upper_copy(next) != "LOOKUP_TABLE") r.fail("SCALARS " + name + ": expected LOOKUP_TABLE");
       (void)r.word();  // table name
       if (g.active_scalars.empty()) g.active_scalars = name;
       g.arrays.push_back(read_array(r, budget, binary, std::move(name), type, components, g.dims, "SCALARS"));

@@ -1,6 +1,5 @@
 # cs::study: the user study of the paper (docs/study.md) without a window: its config, the
 # participants' trial plans, the results files, the protocol, and the analysis.
-find_package(Boost 1.74 REQUIRED)  # Boost.Math's F distribution (header-only)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_library(cs_study
   study_config.cpp

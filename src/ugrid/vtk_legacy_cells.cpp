@@ -1,9 +1,8 @@
 #include "vtk_legacy_cells.h"
 
-#include <algorithm>
-#include <cctype>
-#include <cstdlib>
+#include <boost/algorithm/string/predicate.hpp>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -12,40 +11,80 @@
 namespace cs::ugrid {
 
 namespace {
-std::string upper(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
-  return s;
+
+// The file's lines, each cut to its first kKept bytes: a binary array can run for the whole
+// file without a line end, and must not become a string as large as the file here, outside
+// the reader child's memory budget. A cell list's line is short; where its counts are not
+// in the kept start, they are read on from the stream.
+class LineStarts {
+ public:
+  static constexpr std::streamsize kKept = 256;
+
+  explicit LineStarts(const std::filesystem::path& file) : in_(file, std::ios::binary) {}
+
+  // The next line's start; false at the end of the file.
+  bool next(std::string& start) {
+    if (mid_line_) in_.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+    char kept[kKept];
+    in_.getline(kept, kKept);
+    if (in_.bad() || (in_.fail() && in_.gcount() == 0)) return false;
+    mid_line_ = in_.fail();  // kKept - 1 bytes kept before a line end
+    // getline ends the kept bytes with a NUL; a binary line may hold its own before that
+    start.assign(kept, mid_line_ ? static_cast<std::size_t>(in_.gcount()) : std::char_traits<char>::length(kept));
+    if (mid_line_) {
+      in_.clear();
+      // A word the cut split (a count: "1|5") is given back to the stream whole.
+      const auto space = start.find_last_of(" \t\r");
+      if (space != std::string::npos && space + 1 < start.size()) {
+        in_.seekg(-static_cast<std::streamoff>(start.size() - space - 1), std::ios::cur);
+        start.resize(space + 1);
+      }
+    }
+    return true;
+  }
+  // The stream after the last line's start, to read on from (the next `next` begins on the
+  // line after the one this reading ends in).
+  std::istream& read_on() {
+    mid_line_ = true;
+    return in_;
+  }
+
+ private:
+  std::ifstream in_;
+  bool mid_line_ = false;
+};
+
+// As VTK tells them: by the keyword's start, in any case ("cellsX" is CELLS).
+bool is_cell_list(const std::string& keyword) {
+  for (const char* list : {"CELLS", "POLYGONS", "LINES", "VERTICES", "TRIANGLE_STRIPS"})
+    if (boost::algorithm::istarts_with(keyword, list)) return true;
+  return false;
 }
+
 }  // namespace
 
+// One pass over the lines, at the speed of the disk's cache: a small cost beside VTK's own
+// parse in the reader child.
 void check_vtk_legacy_cells(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
+  LineStarts lines(file);
   std::string line;
-  std::getline(in, line);  // "# vtk DataFile Version M.m": VTK reads the cell lists by M
+  if (!lines.next(line)) return;
+  // "# vtk DataFile Version M.m": VTK reads the cell lists by M
   const auto at = line.find("Version");
   const long major = at == std::string::npos ? 0 : std::strtol(line.c_str() + at + 7, nullptr, 10);
-  while (std::getline(in, line)) {
+  while (lines.next(line)) {
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
-    keyword = upper(keyword);
-    if (keyword != "CELLS" && keyword != "POLYGONS" && keyword != "LINES" && keyword != "VERTICES" &&
-        keyword != "TRIANGLE_STRIPS")
-      continue;
+    if (!is_cell_list(keyword)) continue;
     // The two counts, read as VTK reads them: on the next lines where the keyword's has none.
-    const auto count = [&](long long& v) {
-      if (words >> v) return true;
-      words.clear(), words.str("");
-      return static_cast<bool>(in >> v);
-    };
+    const auto count = [&](long long& v) { return words >> v || lines.read_on() >> v; };
     long long cells = 0, numbers = 0;
     if (!count(cells) || !count(numbers)) return;  // VTK says what is wrong with it
-    if (major >= 5 && words.str().empty()) std::getline(in, line);  // the rest of the counts' line
     if (major >= 5) {  // "CELLS offsets connectivity", then an OFFSETS and a CONNECTIVITY array
       std::string next, word;
-      std::getline(in, next);
-      std::istringstream(next) >> word;
-      if (upper(word) != "OFFSETS")
+      if (lines.next(next)) std::istringstream(next) >> word;
+      if (!boost::algorithm::iequals(word, "OFFSETS"))
         throw io::IoError(file, keyword + " is not followed by its OFFSETS (the cell lists of a version " +
                                     std::to_string(major) + " file)");
     } else if (cells < 0 || numbers < cells) {

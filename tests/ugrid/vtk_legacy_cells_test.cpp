@@ -6,6 +6,8 @@
 #include <fstream>
 #include <string>
 
+#include <sys/resource.h>
+
 #include <cs/io/io_error.h>
 #include <cs/ugrid/unstructured_field.h>
 
@@ -51,6 +53,43 @@ TEST(VtkLegacyCells, AListThatCannotHoldItsCellsIsRefused) {
             std::string::npos);
   EXPECT_EQ(error_of(dir / "split5.vtk", v5 + "CELLS 2\n4\nOFFSETS vtktypeint64\n0 4\nCONNECTIVITY vtktypeint64\n0 1 2 3\n"),
             "no error");
+}
+
+TEST(VtkLegacyCells, LongLinesAreCutNotHeldAndTheirCountsReadWhole) {
+  const fs::path dir = test::temp_dir();
+  // VTK tells a keyword by its start, in any case.
+  EXPECT_NE(error_of(dir / "prefix.vtk", kGrid + "cellsX 5 1\n4 0 1 2 3\n").find("cellsX says 5 cells in 1 numbers"),
+            std::string::npos);
+  // A line is kept to its first 255 bytes; a count the cut splits ("1|5") is read whole.
+  const std::string pad(255 - 1 - 6, ' ');  // "CELLS " and the pad end one byte into "15"
+  EXPECT_NE(error_of(dir / "straddle.vtk", kGrid + "CELLS " + pad + "15 10\n4 0 1 2 3\n")
+                .find("CELLS says 15 cells in 10 numbers"),
+            std::string::npos);
+  EXPECT_EQ(error_of(dir / "straddle-good.vtk", kGrid + "CELLS " + pad + "1 5\n4 0 1 2 3\nCELL_TYPES 1\n10\n"),
+            "no error");
+}
+
+// A binary array with no line end in 64 MiB was one line, read whole into a string by the
+// check's first version: memory as large as the file, outside the reader child's budget.
+TEST(VtkLegacyCells, ALineAsLongAsTheFileIsNotHeldInMemory) {
+  const fs::path file = test::temp_dir() / "long-line.vtk";
+  {
+    std::ofstream out(file, std::ios::binary);
+    out << kGrid;
+    const std::string block(1 << 20, 'x');
+    for (int i = 0; i < 64; ++i) out << block;
+    out << "\nCELLS 5 1\n4 0 1 2 3\n";
+  }
+  rusage before{}, after{};
+  getrusage(RUSAGE_SELF, &before);
+  try {
+    check_vtk_legacy_cells(file);
+    ADD_FAILURE() << "the cell list after the long line was not checked";
+  } catch (const io::IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("CELLS says 5 cells in 1 numbers"), std::string::npos) << e.what();
+  }
+  getrusage(RUSAGE_SELF, &after);
+  EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 16 * 1024) << "KiB more at the peak";  // the line: 64 MiB
 }
 
 TEST(VtkLegacyCells, TheFuzzersDoubleFreeIsRefusedBeforeVtkReadsIt) {
