@@ -26,6 +26,6 @@ add_library(cs_io
   mesh_header_check.cpp)
 add_library(cs::io ALIAS cs_io)
 target_include_directories(cs_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cs_io PUBLIC cs::core cs::geom cs::flow
-  PRIVATE PNG::PNG OpenEXR::OpenEXR nlohmann_json::nlohmann_json assimp::assimp pugixml::pugixml ZLIB::ZLIB teem::teem nifti::nifti Boost::headers)
+target_link_libraries(cs_io PUBLIC cs::core cs::geom cs::flow Boost::headers
+  PRIVATE PNG::PNG OpenEXR::OpenEXR nlohmann_json::nlohmann_json assimp::assimp pugixml::pugixml ZLIB::ZLIB teem::teem nifti::nifti)
 cs_set_warnings(cs_io)

@@ -1,5 +1,6 @@
 #include "cs/io/mesh_header_check.h"
 
+#include <boost/algorithm/string/predicate.hpp>
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -162,9 +163,7 @@ void check_glb(const fs::path& file) {
 
 // An ASCII STL (not binary: that has its own reader) ends with "endsolid".
 void check_ascii_stl(const fs::path& file) {
-  std::string last = last_line(file);
-  for (char& ch : last) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  if (last.find("endsolid") == std::string::npos)
+  if (!boost::algorithm::icontains(last_line(file), "endsolid"))
     throw IoError(file, "truncated ASCII STL (it does not end with 'endsolid')");
 }
 

@@ -1,5 +1,6 @@
 #include "cs/io/ply_check.h"
 
+#include <boost/algorithm/string/predicate.hpp>
 #include <algorithm>
 #include <cctype>
 #include <bit>
@@ -582,9 +583,7 @@ void check_ply(const fs::path& file, const ReadPolicy& policy) {
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<std::size_t>(in.gcount()));
   // assimp also takes "PLY" or "Ply": such a file is refused here, not read unchecked.
-  std::string magic = head.substr(0, 3);
-  for (char& c : magic) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (magic != "ply") return;  // not a PLY: its own reader judges it
+  if (!boost::algorithm::iequals(head.substr(0, 3), "ply")) return;  // not a PLY: its own reader judges it
   if (head.rfind("ply", 0) != 0) throw IoError(file, "the first line begins '" + head.substr(0, 3) + "', not 'ply' (lower case)");
   std::error_code ec;
   const std::uint64_t size = fs::file_size(file, ec);

@@ -1,5 +1,6 @@
 #include "cs/io/volume_file.h"
 
+#include <boost/algorithm/string/predicate.hpp>
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -26,9 +27,8 @@ namespace fs = std::filesystem;
 namespace {
 
 bool is_nifti(const fs::path& file) {
-  std::string name = file.filename().string();
-  for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return name.ends_with(".nii") || name.ends_with(".nii.gz");
+  const std::string name = file.filename().string();
+  return boost::algorithm::iends_with(name, ".nii") || boost::algorithm::iends_with(name, ".nii.gz");
 }
 
 // Sends stderr to /dev/null while it lives. File descriptor 2 is the process's: two loads

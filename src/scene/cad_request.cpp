@@ -1,5 +1,6 @@
 #include "cs/scene/cad_request.h"
 
+#include <boost/algorithm/string/predicate.hpp>
 #include <algorithm>
 #include <cctype>
 #include <chrono>
@@ -25,12 +26,8 @@ const std::vector<std::string>& continuity_classes() {
 }
 
 std::optional<std::string> continuity_class(const std::string& name) {
-  const auto lower = [](std::string t) {
-    for (char& c : t) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return t;
-  };
   for (const std::string& c : continuity_classes())
-    if (lower(c) == lower(name)) return c;
+    if (boost::algorithm::iequals(c, name)) return c;
   return std::nullopt;
 }
 

@@ -1,5 +1,6 @@
 #include "cs/scene/formats.h"
 
+#include <boost/algorithm/string/predicate.hpp>
 #include <algorithm>
 #include <fstream>
 #include <system_error>
@@ -57,10 +58,7 @@ const Foreign kForeign[] = {
 };
 
 std::string extension_of(const fs::path& file) {
-  const std::string name = file.filename().string();
-  std::string lower = name;
-  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (lower.ends_with(".nii.gz")) return ".nii.gz";
+  if (boost::algorithm::iends_with(file.filename().string(), ".nii.gz")) return ".nii.gz";
   return io::lower_extension(file);
 }
 

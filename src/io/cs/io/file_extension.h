@@ -1,15 +1,13 @@
 #pragma once
 // File formats are chosen by extension, compared without case (".STL" is ".stl").
-#include <cctype>
+#include <boost/algorithm/string/case_conv.hpp>
 #include <filesystem>
 #include <string>
 
 namespace cs::io {
 
 [[nodiscard]] inline std::string lower_extension(const std::filesystem::path& file) {
-  std::string e = file.extension().string();
-  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e;
+  return boost::algorithm::to_lower_copy(file.extension().string());
 }
 
 }  // namespace cs::io
