@@ -8,6 +8,7 @@
 #include "gl/gl_context.h"
 #include "gl/gl_program.h"
 #include "gl/gpu_params.h"
+#include "glsl/shader_variant.h"
 
 namespace cs::render::gl {
 namespace {
@@ -15,7 +16,8 @@ namespace {
 TEST(GpuLayout, EveryFieldIsWhereTheDriverPutsIt) {
   const auto context = create_headless_context();
   const GlProgram probe("layout probe", {"fullscreen.vert"},
-                        {"gpu_layout.glsl", "shading_params.glsl", "frame_params.glsl", "layout_probe.frag"}, "");
+                        {"gpu_layout.glsl", "shading_params.glsl", "frame_params.glsl", "layout_probe.frag"},
+                        variant_defines(ShaderVariant{}));  // frame_params.glsl reads the variant's projection
   int checked = 0;
   for (const auto& [prefix, fields] : {std::pair<std::string, const GpuField*>{"P.", kShadingParamsFields},
                                       {"F.", kFrameParamsFields}}) {
@@ -26,7 +28,7 @@ TEST(GpuLayout, EveryFieldIsWhereTheDriverPutsIt) {
       ++checked;
     }
   }
-  EXPECT_EQ(checked, 43 + 18);  // ShadingParams' scalars (its two mappings' included) and FrameParams'
+  EXPECT_EQ(checked, 43 + 16);  // ShadingParams' scalars (its two mappings' included) and FrameParams'
   EXPECT_EQ(probe.block_offset("P.no_such_field"), -1);  // the query can fail
 }
 

@@ -115,7 +115,28 @@ TEST(ProgramVariants, ARendererBuildsOneProgramPerVariantItDraws) {
   // A mesh draws with the mesh program of the same variant.
   geom::Scene both = sphere;
   both.meshes.push_back(geom::tessellate_sphere({0, 0, 0}, 0.5, 8, 16));
-  EXPECT_EQ([&] { (void)gl.render(both, s); return gl.programs_built() - 1; }(), 5u);
+  const auto built_for = [&](const geom::Scene& scene) {
+    (void)gl.render(scene, s);
+    return gl.programs_built() - 1;
+  };
+  EXPECT_EQ(built_for(both), 5u);
+  // The projection and the patterns' lock are the frame's structure: the surface's and the
+  // mesh's programs again, for each (a test of a uniform runs both sides on llvmpipe).
+  s.camera.projection = geom::Projection::Orthographic;
+  EXPECT_EQ(built_for(both), 7u);
+  s.pattern_camera = s.camera;
+  EXPECT_EQ(built_for(both), 9u);
+  s.pattern_camera->projection = geom::Projection::Perspective;
+  EXPECT_EQ(built_for(both), 11u);
+  EXPECT_EQ(built_for(both), 11u);
+  // A mesh without normals of its own draws with the flat-normal program; one with them
+  // keeps its own beside it.
+  geom::Scene unnormalled = both;
+  unnormalled.meshes.push_back(unnormalled.meshes.front());
+  unnormalled.meshes.back().normals.clear();
+  EXPECT_EQ(built_for(unnormalled), 12u);
+  s.flat_normals = true;  // asked for: every mesh's
+  EXPECT_EQ(built_for(both), 12u);
 }
 
 }  // namespace

@@ -44,12 +44,22 @@ bool wants_analysis(const RenderSettings& s) {
   return s.analysis.kind != core::AnalysisKind::None || std::any_of(s.aovs.begin(), s.aovs.end(), is_analysis);
 }
 
-// The program variant that draws `s`: its pattern, base, evaluation, ... (see shading.glsl).
+// The program variant that draws `s`: its pattern, base, evaluation, ... (see shading.glsl),
+// the camera's projection and the patterns' lock; meshes then choose their normals' kind.
 ShaderVariant variant_of(const RenderSettings& s) {
   const bool aa = s.aa && s.aa_min_spacing_px > 0;
   const bool locked_silhouettes = s.pattern_camera && s.shading.silhouette.enabled;
-  return shader_variant(pattern_shading(s), s.eval == core::Eval::Lut, aa, locked_silhouettes, !s.aovs.empty(),
-                        wants_analysis(s));
+  ShaderVariant v = shader_variant(pattern_shading(s), s.eval == core::Eval::Lut, aa, locked_silhouettes,
+                                   !s.aovs.empty(), wants_analysis(s));
+  v.orthographic = s.camera.projection == geom::Projection::Orthographic;
+  v.pattern_lock = static_cast<GpuPatternLock>(pattern_frame(s).lock);  // gpu_params.cpp checks the values agree
+  return v;
+}
+
+// A mesh's variant: flat normals where asked, or where the mesh has none of its own.
+ShaderVariant mesh_variant(ShaderVariant v, const RenderSettings& s, bool has_normals) {
+  v.flat_normals = s.flat_normals || !has_normals;
+  return v;
 }
 
 // Row 0 the 1D table, then the rows of the 2D table (as mapping.glsl's lookup expects).
@@ -128,28 +138,44 @@ void bind_volume_samplers(const GlProgram& p) {
 }
 
 // What of the settings makes a frame's look (and chooses its shader variant with the AOVs
-// and analyses, which render_to_texture does not draw).
+// and analyses, which render_to_texture does not draw): the shading, the projection, the
+// patterns' lock and the normals' kind; the camera's place stays the frame's own.
 struct Look {
   core::ShadingParams shading;
   core::Eval eval;
   bool aa;
   double aa_min_spacing_px;
+  geom::Projection projection;
+  std::optional<geom::Camera> pattern_camera;
+  bool flat_normals;
   explicit Look(const RenderSettings& s)
-      : shading(s.shading), eval(s.eval), aa(s.aa), aa_min_spacing_px(s.aa_min_spacing_px) {}
+      : shading(s.shading),
+        eval(s.eval),
+        aa(s.aa),
+        aa_min_spacing_px(s.aa_min_spacing_px),
+        projection(s.camera.projection),
+        pattern_camera(s.pattern_camera),
+        flat_normals(s.flat_normals) {}
   [[nodiscard]] RenderSettings applied_to(RenderSettings s) const {
     s.shading = shading, s.eval = eval, s.aa = aa, s.aa_min_spacing_px = aa_min_spacing_px;
+    s.camera.projection = projection, s.pattern_camera = pattern_camera, s.flat_normals = flat_normals;
     return s;
   }
 };
 
-// The kinds of program that drawing `scene` uses.
-std::vector<ProgramKind> kinds_drawn(const geom::Scene& scene) {
-  std::vector<ProgramKind> kinds;
-  if (!scene.surfaces.empty()) kinds.push_back(ProgramKind::Raycast);
-  if (!scene.meshes.empty()) kinds.push_back(ProgramKind::Mesh);
-  if (!scene.curves.empty()) kinds.push_back(ProgramKind::Curve);
-  if (!scene.volumes.empty()) kinds.push_back(ProgramKind::Volume);
-  return kinds;
+// The programs that drawing `scene` with `s` uses: each kind's, a mesh's by its normals.
+std::vector<std::pair<ShaderVariant, ProgramKind>> programs_drawn(const geom::Scene& scene, const RenderSettings& s) {
+  const ShaderVariant v = variant_of(s);
+  std::vector<std::pair<ShaderVariant, ProgramKind>> programs;
+  if (!scene.surfaces.empty()) programs.emplace_back(v, ProgramKind::Raycast);
+  for (const bool has_normals : {true, false}) {
+    const auto has = [&](const geom::TriangleMesh& m) { return m.normals.empty() != has_normals; };
+    if (std::any_of(scene.meshes.begin(), scene.meshes.end(), has))
+      programs.emplace_back(mesh_variant(v, s, has_normals), ProgramKind::Mesh);
+  }
+  if (!scene.curves.empty()) programs.emplace_back(v, ProgramKind::Curve);
+  if (!scene.volumes.empty()) programs.emplace_back(v, ProgramKind::Volume);
+  return programs;
 }
 
 }  // namespace
@@ -317,19 +343,20 @@ class GlRenderer::Prepared {
         glDrawArrays(GL_TRIANGLES, 0, 3);
       }
     }
-    if (!buffers_->meshes.empty()) {
-      const GlProgram& mesh = program(ProgramKind::Mesh);
-      bind_samplers(mesh);
-      glUniformMatrix4fv(mesh.uniform("view_projection"), 1, GL_FALSE, &vp[0][0]);
-      set_pull(mesh);
-      for (std::size_t mi = 0; mi < buffers_->meshes.size(); ++mi) {
-        const MeshBuffers& b = buffers_->meshes[mi];
-        glUniform1i(mesh.uniform("has_tensors"), b.tensors ? 1 : 0);
-        glUniform1i(mesh.uniform("flat_normals"), s_.flat_normals || !b.has_normals ? 1 : 0);
-        glBindBufferBase(GL_UNIFORM_BUFFER, 0, mesh_shading_[mi] ? mesh_shading_[mi] : ubo_[0]);
-        glBindVertexArray(b.vao);
-        glDrawElements(GL_TRIANGLES, b.count, GL_UNSIGNED_INT, nullptr);
+    const GlProgram* bound = nullptr;
+    for (std::size_t mi = 0; mi < buffers_->meshes.size(); ++mi) {
+      const MeshBuffers& b = buffers_->meshes[mi];
+      const GlProgram& mesh = programs_.get(mesh_variant(variant_, s_, b.has_normals), ProgramKind::Mesh);
+      if (&mesh != bound) {
+        bound = &mesh;
+        bind_samplers(mesh);
+        glUniformMatrix4fv(mesh.uniform("view_projection"), 1, GL_FALSE, &vp[0][0]);
+        set_pull(mesh);
       }
+      glUniform1i(mesh.uniform("has_tensors"), b.tensors ? 1 : 0);
+      glBindBufferBase(GL_UNIFORM_BUFFER, 0, mesh_shading_[mi] ? mesh_shading_[mi] : ubo_[0]);
+      glBindVertexArray(b.vao);
+      glDrawElements(GL_TRIANGLES, b.count, GL_UNSIGNED_INT, nullptr);
     }
   }
 
@@ -694,7 +721,7 @@ bool GlRenderer::render_to_texture(const geom::Scene& scene, const RenderSetting
 bool GlRenderer::programs_ready(const geom::Scene& scene, const RenderSettings& s) {
   context_->make_current();
   bool all = true;
-  for (const ProgramKind kind : kinds_drawn(scene)) all = state_->programs.ready(variant_of(s), kind) && all;
+  for (const auto& [variant, kind] : programs_drawn(scene, s)) all = state_->programs.ready(variant, kind) && all;
   return all;
 }
 

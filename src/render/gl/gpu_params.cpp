@@ -17,7 +17,6 @@ GpuFrameParams pack_frame(const geom::Camera& c, const geom::CameraFrame& f, con
   GpuFrameParams g;
   const bool ortho = c.projection == geom::Projection::Orthographic;
   g.eye = v3(c.eye);
-  g.orthographic = ortho ? 1 : 0;
   g.right = v3(f.right);
   g.view_scale = static_cast<float>(ortho ? 0.5 * c.view_height : std::tan(0.5 * c.fov_y));
   g.up = v3(f.up);
@@ -30,7 +29,6 @@ GpuFrameParams pack_frame(const geom::Camera& c, const geom::CameraFrame& f, con
   g.light = v3(pattern.light);
   g.near = static_cast<float>(near);
   g.pattern_eye = v3(pattern.eye);
-  g.pattern_lock = static_cast<std::int32_t>(pattern.lock);
   g.pattern_back = v3(pattern.back);
   g.far = static_cast<float>(far);
   g.pattern_up = v3(pattern.up);

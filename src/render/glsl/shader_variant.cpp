@@ -70,7 +70,8 @@ std::string variant_defines(const ShaderVariant& v) {
          define("CS_HAS_WEIGHTS_H", as_int(v.weights_h)) + define("CS_HAS_COLOURS_H", as_int(v.colours_h)) +
          define("CS_EVAL", as_int(v.lut)) + define("CS_AA", as_int(v.aa)) +
          define("CS_LOCKED_SILHOUETTES", as_int(v.locked_silhouettes)) + define("CS_AOVS", as_int(v.aovs)) +
-         define("CS_ANALYSIS", as_int(v.analysis));
+         define("CS_ANALYSIS", as_int(v.analysis)) + define("CS_ORTHOGRAPHIC", as_int(v.orthographic)) +
+         define("CS_PATTERN_LOCK", as_int(v.pattern_lock)) + define("CS_FLAT_NORMALS", as_int(v.flat_normals));
 }
 
 std::string variant_name(const ShaderVariant& v) {
@@ -91,6 +92,10 @@ std::string variant_name(const ShaderVariant& v) {
   if (v.locked_silhouettes) s += " locked";
   if (v.analysis) s += " analysis";
   else if (v.aovs) s += " aovs";
+  if (v.orthographic) s += " orthographic";
+  if (v.pattern_lock == GpuPatternLock::perspective) s += " lock-perspective";
+  if (v.pattern_lock == GpuPatternLock::orthographic) s += " lock-orthographic";
+  if (v.flat_normals) s += " flat";
   return s;
 }
 

@@ -9,6 +9,8 @@
 
 #include <cs/core/shading_params.h>
 
+#include "gpu_layout.h"  // generated at build time: GpuPatternLock
+
 namespace cs::render::gl {
 
 struct ShaderVariant {
@@ -26,6 +28,11 @@ struct ShaderVariant {
   bool locked_silhouettes = false;  // patterns locked: the camera's silhouettes drawn apart
   bool aovs = false;                // the AOV attachments written
   bool analysis = false;            // the analyses' attachment written (implies aovs)
+  // The frame's structure (frame_params.glsl): the camera's projection, and how the
+  // patterns' view is taken (PatternFrame::Lock).
+  bool orthographic = false;
+  GpuPatternLock pattern_lock = GpuPatternLock::none;
+  bool flat_normals = false;  // meshes: the normal from the position's screen derivatives
 
   auto operator<=>(const ShaderVariant&) const = default;
   // What the shaders need to evaluate: the cycle's g, the hatching's g.
@@ -39,7 +46,8 @@ struct ShaderVariant {
 [[nodiscard]] ShaderVariant shader_variant(const core::ShadingParams& p, bool lut, bool aa, bool locked_silhouettes,
                                            bool aovs, bool analysis);
 
-// The #defines that select the variant in the shaders (CS_PATTERN, CS_BASE, CS_EVAL, ...).
+// The #defines that select the variant in the shaders (CS_PATTERN, CS_BASE, CS_EVAL, ...,
+// CS_ORTHOGRAPHIC, CS_PATTERN_LOCK, CS_FLAT_NORMALS).
 [[nodiscard]] std::string variant_defines(const ShaderVariant& v);
 
 // A short name for logs and benchmarks: "cycle phong lut aa", "none phong".

@@ -9,7 +9,7 @@ uniform mat4 view_projection;
 
 // Window depth of `point` moved `extra` further along the view direction.
 float window_depth(vec3 point, float depth, float extra) {
-  vec3 moved = F.eye + (F.orthographic == 1 ? point - F.eye + extra * -F.back
+  vec3 moved = F.eye + (CS_ORTHOGRAPHIC == 1 ? point - F.eye + extra * -F.back
                                                   : (point - F.eye) * ((depth + extra) / depth));
   vec4 clip = view_projection * vec4(moved, 1.0);
   return 0.5 * clip.z / clip.w + 0.5;
@@ -21,8 +21,8 @@ vec2 segment_levels() {
 #if !CS_AA
   return vec2(0.0);
 #else
-  vec3 da = F.orthographic == 1 ? -F.back : normalize(end_a - F.eye);
-  vec3 db = F.orthographic == 1 ? -F.back : normalize(end_b - F.eye);
+  vec3 da = CS_ORTHOGRAPHIC == 1 ? -F.back : normalize(end_a - F.eye);
+  vec3 db = CS_ORTHOGRAPHIC == 1 ? -F.back : normalize(end_b - F.eye);
   vec4 pa = curve_pattern_arguments(tangent_a, F.light, pattern_view(end_a, da), F.pattern_up);
   vec4 pb = curve_pattern_arguments(tangent_b, F.light, pattern_view(end_b, db), F.pattern_up);
   float pixels = max(length(pixel_b - pixel_a), 1e-6);
@@ -41,7 +41,7 @@ void main() {
   // Depth linear along the segment's image (as the cpu pass).
   float depth_a = dot(end_a - F.eye, -F.back), depth_b = dot(end_b - F.eye, -F.back);
   float depth = mix(depth_a, depth_b, u);
-  float pixel = 2.0 * F.view_scale / F.size.y * (F.orthographic == 1 ? 1.0 : depth);
+  float pixel = 2.0 * F.view_scale / F.size.y * (CS_ORTHOGRAPHIC == 1 ? 1.0 : depth);
   float bias = depth_bias * pixel;
   if (halo_pass == 1) {
     // The band around the curve, `halo_gap` behind it: hides what lies further back.
@@ -56,7 +56,7 @@ void main() {
   vec3 t3 = mix(tangent_a, tangent_b, u);
   if (!(length(t3) > 0.0)) discard;
   vec3 tangent = normalize(t3);
-  vec3 dir = F.orthographic == 1 ? -F.back : normalize(point - F.eye);
+  vec3 dir = CS_ORTHOGRAPHIC == 1 ? -F.back : normalize(point - F.eye);
   // Ranked as a tube: deeper by the cross-section off the centre line.
   float q = min(1.0, offset / half_width);
   gl_FragDepth = window_depth(point, depth, half_width * pixel * (1.0 - sqrt(1.0 - q * q)) - bias);
