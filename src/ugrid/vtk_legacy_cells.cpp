@@ -1,7 +1,10 @@
 #include "vtk_legacy_cells.h"
 
 #include <boost/algorithm/string/predicate.hpp>
+#include <algorithm>
 #include <fstream>
+#include <iomanip>
+#include <iterator>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -24,7 +27,7 @@ class LineStarts {
 
   // The next line's start; false at the end of the file.
   bool next(std::string& start) {
-    if (mid_line_) in_.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+    if (mid_line_) in_.clear(), in_.ignore(std::numeric_limits<std::streamsize>::max(), '\n');  // a count may have failed
     char kept[kKept];
     in_.getline(kept, kKept);
     if (in_.bad() || (in_.fail() && in_.gcount() == 0)) return false;
@@ -54,11 +57,22 @@ class LineStarts {
   bool mid_line_ = false;
 };
 
-// As VTK tells them: by the keyword's start, in any case ("cellsX" is CELLS).
-bool is_cell_list(const std::string& keyword) {
-  for (const char* list : {"CELLS", "POLYGONS", "LINES", "VERTICES", "TRIANGLE_STRIPS"})
-    if (boost::algorithm::istarts_with(keyword, list)) return true;
-  return false;
+constexpr const char* kCellLists[] = {"CELLS", "POLYGONS", "LINES", "VERTICES", "TRIANGLE_STRIPS"};
+
+// Whether `line` (its first word `keyword`) starts a cell list. VTK tells a keyword by its
+// start, in any case, where it expects one ("cellsX 5 1" is CELLS); a word that only starts
+// as one counts here where two integers alone follow it, since a FIELD array's header
+// ("LinesDir 3 1 float") has its type after them.
+bool is_cell_list(const std::string& keyword, const std::string& line) {
+  for (const char* list : kCellLists)
+    if (boost::algorithm::iequals(keyword, list)) return true;
+  const auto starts_one = [&](const char* list) { return boost::algorithm::istarts_with(keyword, list); };
+  if (std::none_of(std::begin(kCellLists), std::end(kCellLists), starts_one)) return false;
+  std::istringstream rest(line);
+  std::string word;
+  long long a = 0, b = 0;
+  rest >> word >> a >> b;
+  return rest && !(rest >> word);
 }
 
 }  // namespace
@@ -72,18 +86,22 @@ void check_vtk_legacy_cells(const std::filesystem::path& file) {
   // "# vtk DataFile Version M.m": VTK reads the cell lists by M
   const auto at = line.find("Version");
   const long major = at == std::string::npos ? 0 : std::strtol(line.c_str() + at + 7, nullptr, 10);
+  if (!lines.next(line)) return;  // the title: any text
   while (lines.next(line)) {
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
-    if (!is_cell_list(keyword)) continue;
+    if (!is_cell_list(keyword, line)) continue;
     // The two counts, read as VTK reads them: on the next lines where the keyword's has none.
-    const auto count = [&](long long& v) { return words >> v || lines.read_on() >> v; };
+    const auto count = [&](long long& v) {
+      if (words >> v) return true;
+      return words.eof() && static_cast<bool>(lines.read_on() >> v);  // not a word that is no count
+    };
     long long cells = 0, numbers = 0;
-    if (!count(cells) || !count(numbers)) return;  // VTK says what is wrong with it
+    if (!count(cells) || !count(numbers)) continue;  // VTK says what is wrong with them
     if (major >= 5) {  // "CELLS offsets connectivity", then an OFFSETS and a CONNECTIVITY array
-      std::string next, word;
-      if (lines.next(next)) std::istringstream(next) >> word;
+      std::string word;  // the next word, wherever it is, as VTK reads it
+      if (!(words >> std::setw(LineStarts::kKept) >> word)) lines.read_on() >> std::setw(LineStarts::kKept) >> word;
       if (!boost::algorithm::iequals(word, "OFFSETS"))
         throw io::IoError(file, keyword + " is not followed by its OFFSETS (the cell lists of a version " +
                                     std::to_string(major) + " file)");

@@ -69,6 +69,31 @@ TEST(VtkLegacyCells, LongLinesAreCutNotHeldAndTheirCountsReadWhole) {
             "no error");
 }
 
+TEST(VtkLegacyCells, WordsThatOnlyLookLikeACellListAreLeftToVtk) {
+  const fs::path dir = test::temp_dir();
+  const std::string v5 = "# vtk DataFile Version 5.1\ntet\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 float\n"
+                         "0 0 0 1 0 0 0 1 0 0 0 1\n";
+  const std::string cells5 = "CELLS 2 4\nOFFSETS vtktypeint64\n0 4\nCONNECTIVITY vtktypeint64\n0 1 2 3\n";
+  // FIELD arrays whose names start as a cell list's keyword: their type follows the counts.
+  EXPECT_EQ(error_of(dir / "field5.vtk", v5 + cells5 + "CELL_TYPES 1\n10\nCELL_DATA 1\nFIELD FieldData 1\n"
+                                                     "CellsArea 1 1 double\n0.5\n"),
+            "no error");
+  EXPECT_EQ(error_of(dir / "field3.vtk", kGrid + "CELLS 1 5\n4 0 1 2 3\nCELL_TYPES 1\n10\nCELL_DATA 1\n"
+                                                 "FIELD FieldData 1\nLinesDir 3 1 float\n1 0 0\n"),
+            "no error");
+  // The title is any text.
+  EXPECT_EQ(error_of(dir / "title.vtk", "# vtk DataFile Version 3.0\nCELLS 5 1\nASCII\nDATASET UNSTRUCTURED_GRID\n"
+                                        "POINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\nCELLS 1 5\n4 0 1 2 3\n"),
+            "no error");
+  // A keyword without counts does not end the check.
+  EXPECT_NE(error_of(dir / "after.vtk", kGrid + "LINES x\nCELLS 5 1\n4 0 1 2 3\n").find("CELLS says 5 cells"),
+            std::string::npos);
+  // Version 5's OFFSETS is the next word, as VTK reads it: after a blank line, or on the counts' line.
+  EXPECT_EQ(error_of(dir / "blank5.vtk", v5 + "CELLS 2 4\n\nOFFSETS vtktypeint64\n0 4\n"), "no error");
+  EXPECT_EQ(error_of(dir / "inline5.vtk", v5 + "CELLS 2 4 OFFSETS vtktypeint64\n0 4\n"), "no error");
+  EXPECT_EQ(error_of(dir / "split-inline5.vtk", v5 + "CELLS 2\n4 OFFSETS vtktypeint64\n0 4\n"), "no error");
+}
+
 // A binary array with no line end in 64 MiB was one line, read whole into a string by the
 // check's first version: memory as large as the file, outside the reader child's budget.
 TEST(VtkLegacyCells, ALineAsLongAsTheFileIsNotHeldInMemory) {
