@@ -2,11 +2,11 @@
 // frees a buffer twice on (ugrid_fuzz's finding) are refused first; good files pass.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
-#include <sys/resource.h>
 
 #include <cs/io/io_error.h>
 #include <cs/ugrid/unstructured_field.h>
@@ -94,6 +94,14 @@ TEST(VtkLegacyCells, WordsThatOnlyLookLikeACellListAreLeftToVtk) {
   EXPECT_EQ(error_of(dir / "split-inline5.vtk", v5 + "CELLS 2\n4 OFFSETS vtktypeint64\n0 4\n"), "no error");
 }
 
+// A field of /proc/self/status in KiB ("VmHWM:", the peak resident set), 0 if it is missing.
+long status_kib(const std::string& field) {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind(field, 0) == 0) return std::strtol(line.c_str() + field.size(), nullptr, 10);
+  return 0;
+}
+
 // A binary array with no line end in 64 MiB was one line, read whole into a string by the
 // check's first version: memory as large as the file, outside the reader child's budget.
 TEST(VtkLegacyCells, ALineAsLongAsTheFileIsNotHeldInMemory) {
@@ -105,16 +113,18 @@ TEST(VtkLegacyCells, ALineAsLongAsTheFileIsNotHeldInMemory) {
     for (int i = 0; i < 64; ++i) out << block;
     out << "\nCELLS 5 1\n4 0 1 2 3\n";
   }
-  rusage before{}, after{};
-  getrusage(RUSAGE_SELF, &before);
+  // The peak from here on: Linux sets the high-water mark back to the present RSS, so that no
+  // earlier test's peak in this process can hide this one's.
+  std::ofstream("/proc/self/clear_refs") << "5";
+  const long before = status_kib("VmHWM:");
+  ASSERT_GT(before, 0);
   try {
     check_vtk_legacy_cells(file);
     ADD_FAILURE() << "the cell list after the long line was not checked";
   } catch (const io::IoError& e) {
     EXPECT_NE(std::string(e.what()).find("CELLS says 5 cells in 1 numbers"), std::string::npos) << e.what();
   }
-  getrusage(RUSAGE_SELF, &after);
-  EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 16 * 1024) << "KiB more at the peak";  // the line: 64 MiB
+  EXPECT_LT(status_kib("VmHWM:") - before, 16 * 1024) << "KiB more at the peak";  // the line: 64 MiB
 }
 
 TEST(VtkLegacyCells, TheFuzzersDoubleFreeIsRefusedBeforeVtkReadsIt) {
