@@ -115,7 +115,9 @@ TEST(VtkLegacyCells, ALineAsLongAsTheFileIsNotHeldInMemory) {
   }
   // The peak from here on: Linux sets the high-water mark back to the present RSS, so that no
   // earlier test's peak in this process can hide this one's.
-  std::ofstream("/proc/self/clear_refs") << "5";
+  std::ofstream reset("/proc/self/clear_refs");
+  reset << "5" << std::flush;
+  ASSERT_TRUE(reset) << "cannot reset this process's peak RSS (/proc/self/clear_refs)";
   const long before = status_kib("VmHWM:");
   ASSERT_GT(before, 0);
   try {
