@@ -2,6 +2,7 @@
 
 #include <boost/algorithm/string/predicate.hpp>
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <iterator>
@@ -77,8 +78,8 @@ bool is_cell_list(const std::string& keyword, const std::string& line) {
 
 }  // namespace
 
-// One pass over the lines, at the speed of the disk's cache: a small cost beside VTK's own
-// parse in the reader child.
+// One pass over the lines, before the reader child's (the test's 64 MiB file takes under
+// 0.1 s from the page cache), beside which VTK's own parse is the cost.
 void check_vtk_legacy_cells(const std::filesystem::path& file) {
   LineStarts lines(file);
   std::string line;

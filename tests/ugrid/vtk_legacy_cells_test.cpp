@@ -7,7 +7,6 @@
 #include <fstream>
 #include <string>
 
-
 #include <cs/io/io_error.h>
 #include <cs/ugrid/unstructured_field.h>
 
