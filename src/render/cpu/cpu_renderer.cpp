@@ -177,11 +177,6 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
     for (int i = 0; i < count; ++i) {
       Traced& tr = *out[i];
       if (mesh_hits[i]) tr.hit = mesh_hit(*mesh_hits[i], tr.ray, exact);
-      tr.arguments.reset();
-      if (aa && std::isfinite(tr.hit.t)) {
-        const core::Vec3 n = facing(tr.hit.normal, -tr.ray.direction);
-        tr.arguments = arguments_at({n, pf.light, pf.view(tr.ray.at(tr.hit.t), tr.ray.direction), pf.up});
-      }
     }
   };
 
@@ -220,6 +215,17 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
               out[count++] = &traced[static_cast<std::size_t>(r) * s.width + x];
             }
           trace_tile(xs, ys, count, ox, oy, out);
+        }
+        // With anti-aliasing each hit's pattern arguments, for its own colour and its
+        // partners' levels. Taken here, once the band's packets are traced, not in each tile
+        // after its packet: the quad's anti-aliased row went from 100 to 80 ms so (2 threads,
+        // alternating runs; why the tile loop was slower was not found).
+        for (Traced& tr : traced) {
+          tr.arguments.reset();
+          if (aa && std::isfinite(tr.hit.t)) {
+            const core::Vec3 n = facing(tr.hit.normal, -tr.ray.direction);
+            tr.arguments = arguments_at({n, pf.light, pf.view(tr.ray.at(tr.hit.t), tr.ray.direction), pf.up});
+          }
         }
         // A partner's arguments as a GPU's quad gives them for a sample on `like`.
         const auto partner = [&](int px, int py, const Hit& like) -> std::optional<core::PatternArguments> {
