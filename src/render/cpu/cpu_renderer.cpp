@@ -8,6 +8,7 @@
 
 #include <glm/geometric.hpp>
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <cs/render/sample_offsets.h>
@@ -186,9 +187,17 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
   // the same triangle), and cast the partner's ray again only where not (a mesh's partner on
   // another triangle: extrapolated on this one's plane; a partner outside the band).
   const int bands = (s.height + 1) / 2;
-  tbb::parallel_for(tbb::blocked_range<int>(0, bands), [&](const tbb::blocked_range<int>& band_range) {
+  // Each thread's band buffers, kept for the frame: allocating and zeroing them for each
+  // band range anew cost the quad's and the car's Phong frames 12-14% (alternating runs of
+  // both builds, 2 threads). Sound while the band body waits on no TBB work, which would let
+  // the thread run another band range inside it.
+  struct BandBuffers {
     std::vector<Traced> traced;
     std::vector<core::Rgb> sums;
+  };
+  tbb::enumerable_thread_specific<BandBuffers> band_buffers;
+  tbb::parallel_for(tbb::blocked_range<int>(0, bands), [&](const tbb::blocked_range<int>& band_range) {
+    auto& [traced, sums] = band_buffers.local();
     for (int band = band_range.begin(); band < band_range.end(); ++band) {
       // GL's rows 2 band and 2 band + 1 (counted from the bottom), as image rows (from the top).
       const int rows[2] = {s.height - 1 - 2 * band, s.height - 2 - 2 * band};
