@@ -189,8 +189,9 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
   const int bands = (s.height + 1) / 2;
   // Each thread's band buffers, kept for the frame: allocating and zeroing them for each
   // band range anew cost the quad's and the car's Phong frames 12-14% (alternating runs of
-  // both builds, 2 threads). Sound while the band body waits on no TBB work, which would let
-  // the thread run another band range inside it.
+  // both builds, 2 threads). Another range run on the same thread while this one waits (a
+  // progress callback's own TBB work) would take the same buffers: sound, since the callback
+  // comes after a band's colours are written, and the next band fills the buffers anew.
   struct BandBuffers {
     std::vector<Traced> traced;
     std::vector<core::Rgb> sums;
