@@ -198,7 +198,9 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
   };
   tbb::enumerable_thread_specific<BandBuffers> band_buffers;
   tbb::parallel_for(tbb::blocked_range<int>(0, bands), [&](const tbb::blocked_range<int>& band_range) {
-    auto& [traced, sums] = band_buffers.local();
+    BandBuffers& buffers = band_buffers.local();
+    std::vector<Traced>& traced = buffers.traced;  // (lambdas below cannot capture bindings)
+    std::vector<core::Rgb>& sums = buffers.sums;
     for (int band = band_range.begin(); band < band_range.end(); ++band) {
       // GL's rows 2 band and 2 band + 1 (counted from the bottom), as image rows (from the top).
       const int rows[2] = {s.height - 1 - 2 * band, s.height - 2 - 2 * band};
