@@ -10,6 +10,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <cs/render/sample_offsets.h>
 
@@ -189,15 +190,15 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
   const int bands = (s.height + 1) / 2;
   // Each thread's band buffers, kept for the frame: allocating and zeroing them for each
   // band range anew cost the quad's and the car's Phong frames 12-14% (alternating runs of
-  // both builds, 2 threads). Another range run on the same thread while this one waits (a
-  // progress callback's own TBB work) would take the same buffers: sound, since the callback
-  // comes after a band's colours are written, and the next band fills the buffers anew.
+  // both builds, 2 threads). Each range is drawn isolated: TBB work waited on inside it (a
+  // progress callback's own, or any added later mid-band) cannot run another range on this
+  // thread, which would take the same buffers.
   struct BandBuffers {
     std::vector<Traced> traced;
     std::vector<core::Rgb> sums;
   };
   tbb::enumerable_thread_specific<BandBuffers> band_buffers;
-  tbb::parallel_for(tbb::blocked_range<int>(0, bands), [&](const tbb::blocked_range<int>& band_range) {
+  const auto draw_bands = [&](const tbb::blocked_range<int>& band_range) {
     BandBuffers& buffers = band_buffers.local();
     std::vector<Traced>& traced = buffers.traced;  // (lambdas below cannot capture bindings)
     std::vector<core::Rgb>& sums = buffers.sums;
@@ -232,13 +233,13 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
         // partners' levels. Taken here, once the band's packets are traced, not in each tile
         // after its packet: the quad's anti-aliased row went from 100 to 80 ms so (2 threads,
         // alternating runs; why the tile loop was slower was not found).
-        for (Traced& tr : traced) {
-          tr.arguments.reset();
-          if (aa && std::isfinite(tr.hit.t)) {
+        if (aa)
+          for (Traced& tr : traced) {
+            tr.arguments.reset();
+            if (!std::isfinite(tr.hit.t)) continue;
             const core::Vec3 n = facing(tr.hit.normal, -tr.ray.direction);
             tr.arguments = arguments_at({n, pf.light, pf.view(tr.ray.at(tr.hit.t), tr.ray.direction), pf.up});
           }
-        }
         // A partner's arguments as a GPU's quad gives them for a sample on `like`.
         const auto partner = [&](int px, int py, const Hit& like) -> std::optional<core::PatternArguments> {
           if (const Traced* p = in_band(px, py)) {
@@ -289,8 +290,8 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
             }
             // With anti-aliasing the arguments are taken already (the same for every model).
             const core::ShadingModel& shading = models.of(hit.mesh);
-            core::ShadingTerms t = tr.arguments ? shading.shade_at(point, *tr.arguments, levels, all_terms)
-                                                : shading.shade(point, levels, all_terms);
+            core::ShadingTerms t = aa ? shading.shade_at(point, *tr.arguments, levels, all_terms)
+                                      : shading.shade(point, levels, all_terms);
             if (glm::dot(n, -ray.direction) < pf.silhouette_threshold) t.colour = s.shading.silhouette.colour;
             sum += t.colour;
             if (k == 0) write_aovs(frame, pixel, t, n, hit.t * glm::dot(ray.direction, -cf.back), values);
@@ -309,6 +310,9 @@ Frame render_frame(const geom::Scene& scene, const RenderSettings& s, const Embr
         if (s.progress) s.progress(static_cast<double>(done) / s.height);
       }
     }
+  };
+  tbb::parallel_for(tbb::blocked_range<int>(0, bands), [&](const tbb::blocked_range<int>& band_range) {
+    tbb::this_task_arena::isolate([&] { draw_bands(band_range); });
   });
   if (map) add_map_colours(frame, s, map_value, map_shade);
   // Volumes last, over the surfaces and curves (as GL's volume pass): each sample's ray up to
