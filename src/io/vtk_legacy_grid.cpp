@@ -2,6 +2,7 @@
 
 #include <bit>
 #include <boost/algorithm/string/case_conv.hpp>
+#include <boost/algorithm/string/predicate.hpp>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -184,7 +185,7 @@ GridData read_vtk_legacy_grid(const std::filesystem::path& file, const ReadPolic
   const std::string format = boost::algorithm::to_upper_copy(r.word());
   if (format != "ASCII" && format != "BINARY") r.fail("expected ASCII or BINARY, got '" + format.substr(0, 40) + "'");
   const bool binary = format == "BINARY";
-  if (boost::algorithm::to_upper_copy(r.word()) != "DATASET") r.fail("expected DATASET");
+  if (!boost::algorithm::iequals(r.word(), "DATASET")) r.fail("expected DATASET");
   const std::string dataset = boost::algorithm::to_upper_copy(r.word());
   const bool rectilinear = dataset == "RECTILINEAR_GRID";
   if (dataset != "STRUCTURED_POINTS" && !rectilinear)
@@ -246,12 +247,12 @@ GridData read_vtk_legacy_grid(const std::filesystem::path& file, const ReadPolic
       // An optional component count, then LOOKUP_TABLE on its own line.
       std::string next = r.word();
       int components = 1;
-      if (boost::algorithm::to_upper_copy(next) != "LOOKUP_TABLE") {
+      if (!boost::algorithm::iequals(next, "LOOKUP_TABLE")) {
         components = std::atoi(next.c_str());
         if (components < 1 || components > 4) r.fail("SCALARS " + name + ": bad component count");
         next = r.word();
       }
-      if (boost::algorithm::to_upper_copy(next) != "LOOKUP_TABLE") r.fail("SCALARS " + name + ": expected LOOKUP_TABLE");
+      if (!boost::algorithm::iequals(next, "LOOKUP_TABLE")) r.fail("SCALARS " + name + ": expected LOOKUP_TABLE");
       (void)r.word();  // table name
       if (g.active_scalars.empty()) g.active_scalars = name;
       g.arrays.push_back(read_array(r, budget, binary, std::move(name), type, components, g.dims, "SCALARS"));

@@ -2,7 +2,6 @@
 
 #include <boost/algorithm/string/predicate.hpp>
 #include <algorithm>
-#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
